@@ -97,10 +97,14 @@ impl Rk4 {
                 let ([.., previous_v], [v, ..]) = self.kq.split_at_mut(stage) else {
                     unreachable!("stage ≥ 1")
                 };
-                let previous_a = &self.kv[stage - 1];
-                for i in 0..self.q.len() {
-                    self.q[i] = state.q[i] + c * previous_v[i];
-                    v[i] = state.v[i] + c * previous_a[i];
+                // Slices zipped, not indexed through `self`, so that the
+                // loops vectorise (`benches/README.md`).
+                let q = self.q.iter_mut().zip(&state.q).zip(previous_v.iter());
+                for ((q, q0), dv) in q {
+                    *q = q0 + c * dv;
+                }
+                for ((v, v0), a) in v.iter_mut().zip(&state.v).zip(&self.kv[stage - 1]) {
+                    *v = v0 + c * a;
                 }
             }
             self.slope(stage, t + weight * h, forcing);
@@ -108,9 +112,14 @@ impl Rk4 {
         let sixth = h / 6.0;
         let [q1, q2, q3, q4] = &self.kq;
         let [v1, v2, v3, v4] = &self.kv;
-        for i in 0..state.q.len() {
-            state.q[i] += sixth * (q1[i] + 2.0 * (q2[i] + q3[i]) + q4[i]);
-            state.v[i] += sixth * (v1[i] + 2.0 * (v2[i] + v3[i]) + v4[i]);
+        for (x, [k1, k2, k3, k4]) in [
+            (&mut state.q, [q1, q2, q3, q4]),
+            (&mut state.v, [v1, v2, v3, v4]),
+        ] {
+            let slopes = k1.iter().zip(k2.iter()).zip(k3.iter()).zip(k4.iter());
+            for (x, (((k1, k2), k3), k4)) in x.iter_mut().zip(slopes) {
+                *x += sixth * (k1 + 2.0 * (k2 + k3) + k4);
+            }
         }
         state.t = t + h;
         if state.is_finite() {

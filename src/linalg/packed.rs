@@ -5,17 +5,44 @@
 //! half of a chain row's entries are exact zeros.
 //! Dropping them, with 32-bit columns and the K values of an entry side by
 //! side, halves the entries and the bytes per entry of the time step's
-//! products (`benches/README.md`, issue 4).
+//! products (`benches/README.md`, issue 4). What is left of a row inside a
+//! span is a three-point stencil along its own chain, stored by diagonals.
 
 use faer::sparse::SymbolicSparseColMat;
+use std::ops::Range;
+
+/// The offset between a DOF and the same DOF of the next node inside a
+/// span, whose interior nodes carry two DOFs each (node-major numbering).
+const STRIDE: usize = 2;
 
 /// The rows of K symmetric matrices with their common exact zeros dropped.
+/// A row whose entries are exactly its own DOF and the same DOF of the two
+/// neighbouring nodes (columns j − 2, j, j + 2: every row inside a span)
+/// is a *stencil row*, stored by diagonals so that runs of them multiply
+/// in a loop without indices the compiler vectorises; the other rows
+/// (span ends, clamps) keep their columns.
 #[derive(Debug, Clone)]
 pub struct PackedProduct<const K: usize> {
-    /// Row j in `columns[row_start[j]..row_start[j + 1]]`.
+    n: usize,
+    /// The rows in order, each run of one storage.
+    runs: Vec<Run>,
+    /// Per matrix, its diagonals at −STRIDE, 0 and +STRIDE over the stencil
+    /// rows of all runs, in row order.
+    diagonals: [[Vec<f64>; 3]; K],
+    /// Other row i in `columns[row_start[i]..row_start[i + 1]]`, in row
+    /// order.
     row_start: Vec<u32>,
     columns: Vec<u32>,
     values: Vec<[f64; K]>,
+}
+
+/// Consecutive rows of one storage, from entry `at` of that storage's
+/// rows.
+#[derive(Debug, Clone)]
+struct Run {
+    rows: Range<usize>,
+    stencil: bool,
+    at: usize,
 }
 
 impl<const K: usize> PackedProduct<K> {
@@ -31,29 +58,66 @@ impl<const K: usize> PackedProduct<K> {
             assert_eq!(m.len(), rows.len());
         }
         assert!(rows.len() < u32::MAX as usize, "pattern too large to pack");
-        let mut row_start = Vec::with_capacity(pattern.ncols() + 1);
-        let (mut columns, mut values) = (Vec::new(), Vec::new());
-        row_start.push(0);
+        let mut packed = Self {
+            n: pattern.ncols(),
+            runs: Vec::new(),
+            diagonals: std::array::from_fn(|_| std::array::from_fn(|_| Vec::new())),
+            row_start: vec![0],
+            columns: Vec::new(),
+            values: Vec::new(),
+        };
+        let mut row = Vec::new();
         for j in 0..pattern.ncols() {
+            row.clear();
             for p in col_ptr[j]..col_ptr[j + 1] {
                 let entry: [f64; K] = std::array::from_fn(|k| matrices[k][p]);
                 if entry.iter().any(|&a| a != 0.0) {
-                    columns.push(rows[p] as u32);
-                    values.push(entry);
+                    row.push((rows[p], entry));
                 }
             }
-            row_start.push(columns.len() as u32);
+            let stencil = j >= STRIDE
+                && row.len() == 3
+                && [j - STRIDE, j, j + STRIDE]
+                    .iter()
+                    .zip(&row)
+                    .all(|(&c, &(r, _))| c == r);
+            packed.push_row(j, stencil, &row);
         }
-        Self {
-            row_start,
-            columns,
-            values,
+        packed
+    }
+
+    fn push_row(&mut self, j: usize, stencil: bool, row: &[(usize, [f64; K])]) {
+        let at = if stencil {
+            self.diagonals[0][1].len()
+        } else {
+            self.row_start.len() - 1
+        };
+        match self.runs.last_mut() {
+            Some(run) if run.stencil == stencil => run.rows.end = j + 1,
+            _ => self.runs.push(Run {
+                rows: j..j + 1,
+                stencil,
+                at,
+            }),
+        }
+        if stencil {
+            for (d, &(_, entry)) in row.iter().enumerate() {
+                for (k, &a) in entry.iter().enumerate() {
+                    self.diagonals[k][d].push(a);
+                }
+            }
+        } else {
+            for &(c, entry) in row {
+                self.columns.push(c as u32);
+                self.values.push(entry);
+            }
+            self.row_start.push(self.columns.len() as u32);
         }
     }
 
     /// Number of rows.
     pub fn len(&self) -> usize {
-        self.row_start.len() - 1
+        self.n
     }
 
     /// Whether there are no rows.
@@ -63,7 +127,12 @@ impl<const K: usize> PackedProduct<K> {
 
     /// Stored entries.
     pub fn entries(&self) -> usize {
-        self.columns.len()
+        self.columns.len() + 3 * self.stencil_rows()
+    }
+
+    /// Rows stored as stencil rows.
+    pub fn stencil_rows(&self) -> usize {
+        self.diagonals[0][1].len()
     }
 
     /// y = Σ_k A_k x_k, in one gathering pass.
@@ -76,15 +145,55 @@ impl<const K: usize> PackedProduct<K> {
         for xk in x {
             assert_eq!(xk.len(), n);
         }
-        for (j, yj) in y.iter_mut().enumerate() {
-            let range = self.row_start[j] as usize..self.row_start[j + 1] as usize;
+        for run in &self.runs {
+            let y = &mut y[run.rows.clone()];
+            if run.stencil {
+                self.mul_stencil(run, x, y);
+            } else {
+                self.mul_sparse(run, x, y);
+            }
+        }
+    }
+
+    /// The stencil rows of `run` (entries summed in column order, as
+    /// [`Self::mul_sparse`] sums them).
+    #[inline(always)]
+    fn mul_stencil(&self, run: &Run, x: [&[f64]; K], y: &mut [f64]) {
+        let (rows, len) = (run.rows.clone(), run.rows.len());
+        let diagonals = self
+            .diagonals
+            .each_ref()
+            .map(|d| d.each_ref().map(|d| &d[run.at..run.at + len]));
+        let neighbours = x.map(|x| {
+            [
+                &x[rows.start - STRIDE..rows.end - STRIDE],
+                &x[rows.clone()],
+                &x[rows.start + STRIDE..rows.end + STRIDE],
+            ]
+        });
+        for (i, yi) in y.iter_mut().enumerate() {
+            let mut sum = 0.0;
+            for d in 0..3 {
+                for k in 0..K {
+                    sum += diagonals[k][d][i] * neighbours[k][d][i];
+                }
+            }
+            *yi = sum;
+        }
+    }
+
+    #[inline(always)]
+    fn mul_sparse(&self, run: &Run, x: [&[f64]; K], y: &mut [f64]) {
+        for (i, yi) in y.iter_mut().enumerate() {
+            let row = run.at + i;
+            let range = self.row_start[row] as usize..self.row_start[row + 1] as usize;
             let mut sum = 0.0;
             for (&c, a) in self.columns[range.clone()].iter().zip(&self.values[range]) {
                 for k in 0..K {
                     sum += a[k] * x[k][c as usize];
                 }
             }
-            *yj = sum;
+            *yi = sum;
         }
     }
 }
@@ -123,5 +232,50 @@ mod tests {
         let mut y = vec![0.0; n];
         packed.mul([&x, &z], &mut y);
         assert_eq!(y, expected);
+    }
+
+    #[test]
+    fn chain_rows_become_stencil_rows_and_multiply_exactly() {
+        // Two interleaved chains of 6 nodes (DOFs 2i, 2i + 1), coupled to
+        // each other at node 0 only, as at a clamp.
+        let n = 12;
+        let coupled = |i: usize, j: usize| {
+            let same_chain = i % 2 == j % 2 && i.abs_diff(j) <= 2;
+            same_chain || (i < 2 && j < 2)
+        };
+        let mut col_ptr = vec![0];
+        let mut rows = Vec::new();
+        for j in 0..n {
+            rows.extend((0..n).filter(|&i| coupled(i, j)));
+            col_ptr.push(rows.len());
+        }
+        let pattern = SymbolicSparseColMat::new_checked(n, n, col_ptr.clone(), None, rows.clone());
+        let values = |scale: f64| -> Vec<f64> {
+            (0..n)
+                .flat_map(|j| {
+                    let r = &rows[col_ptr[j]..col_ptr[j + 1]];
+                    r.iter()
+                        .map(move |&i| scale / (1.0 + (i + j) as f64) + (i * j) as f64)
+                })
+                .collect()
+        };
+        let (a, b) = (values(1.0), values(-3.0));
+        let packed = PackedProduct::new(&pattern, [&a, &b]);
+        // Rows 2..10 have exactly (j - 2, j, j + 2); rows 0, 1 couple and
+        // rows 10, 11 end the chains.
+        assert_eq!(packed.stencil_rows(), 8);
+        assert_eq!(packed.entries(), rows.len());
+        let x: Vec<f64> = (0..n).map(|i| (i as f64 * 0.7).sin()).collect();
+        let z: Vec<f64> = (0..n).map(|i| (i as f64 * 1.3).cos()).collect();
+        let mut expected = vec![0.0; n];
+        shared_pattern_mul(&pattern, &[(&a, &x), (&b, &z)], &mut expected);
+        let mut y = vec![0.0; n];
+        packed.mul([&x, &z], &mut y);
+        for (got, want) in y.iter().zip(&expected) {
+            assert!(
+                (got - want).abs() <= 1e-14 * want.abs().max(1.0),
+                "{y:?} {expected:?}"
+            );
+        }
     }
 }

@@ -14,17 +14,21 @@
 //! projected on either frame), so every element's load lies in its span's
 //! plane. Dead-end nodes do not move but still load their neighbours.
 //!
-//! The elements are a chain (element e joins nodes e and e + 1), so the load
-//! of node k gathers the densities of k − 1, k and k + 1 in one pass over
-//! the nodes, with no scatter (`benches/README.md`, issue 4). Every array is
-//! flat and sized once; [`AeroLoad::force`] allocates nothing.
+//! Each span is a *segment*: its nodes, both ends included, at consecutive
+//! positions of flat arrays (a support between two spans has a position in
+//! each). Inside a segment everything stays in the span's frame, where an
+//! interior node's two DOFs are the frame's own axes, in-plane then
+//! out-of-plane at consecutive indices: velocities and loads move between
+//! the DOF vector and the segment's arrays without projection, and the
+//! consistent loads are a three-point stencil. Only the span ends project
+//! (`benches/README.md`, issue 4). Every array is sized once;
+//! [`AeroLoad::force`] allocates nothing.
 
 use crate::aero::{span_aerodynamics, QuasiSteady};
 use crate::integrate::Forcing;
-use crate::mesh::{DofKind, Mesh};
+use crate::mesh::{DofKind, Mesh, NodeKind};
 use crate::model::Section;
 use crate::statics::StaticState;
-use std::ops::Range;
 
 type Vec3 = [f64; 3];
 
@@ -35,7 +39,41 @@ fn dot(a: Vec3, b: Vec3) -> f64 {
     a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 }
 
-/// One span's force model and the nodes whose frame it is.
+/// The consistent load at a node from the force densities of its own
+/// (`own`) and neighbouring positions, with `left` and `right` the l/6 of
+/// its elements (0 where it has none).
+#[inline(always)]
+fn consistent(left: f64, right: f64, previous: f64, own: f64, next: f64) -> f64 {
+    left * (previous + 2.0 * own) + right * (2.0 * own + next)
+}
+
+/// A span's end node as that span sees it.
+#[derive(Debug, Clone)]
+struct End {
+    /// Its DOFs (in-plane or longitudinal, out-of-plane), [`NONE`] where it
+    /// has none.
+    dofs: [usize; 2],
+    /// The DOF indices its velocity is gathered from: its own, or 0 with a
+    /// zero projection where it has none.
+    gather: [usize; 2],
+    /// Components of its DOF directions on the span's axes (y', z'):
+    /// `projection[axis][slot]`.
+    projection: [[f64; 2]; 2],
+}
+
+impl End {
+    /// m/s, its velocity on the span's axes (y', z').
+    #[inline(always)]
+    fn velocity(&self, v: &[f64]) -> (f64, f64) {
+        let (p, [a, b]) = (&self.projection, self.gather);
+        (
+            p[0][0] * v[a] + p[0][1] * v[b],
+            p[1][0] * v[a] + p[1][1] * v[b],
+        )
+    }
+}
+
+/// One span's force model and its segment.
 #[derive(Debug, Clone)]
 struct SpanKernel {
     model: QuasiSteady,
@@ -43,162 +81,147 @@ struct SpanKernel {
     mean: [f64; 2],
     /// Frame axes y' and z' (global unit vectors).
     axes: [Vec3; 2],
-    nodes: Range<usize>,
+    /// The segment's first position; its nodes take positions
+    /// `start..=start + elements`.
+    start: usize,
+    elements: usize,
+    /// The in-plane DOF of the first interior node: interior node i
+    /// (1 ≤ i < elements) has DOFs `interior + 2 (i − 1)` (in-plane, along
+    /// z') and the next one (out-of-plane, along y').
+    interior: usize,
+    /// The first and the last node.
+    ends: [End; 2],
+}
+
+impl SpanKernel {
+    /// Positions of the segment.
+    fn positions(&self) -> std::ops::Range<usize> {
+        self.start..self.start + self.elements + 1
+    }
+
+    /// The interior nodes' DOFs, two per node.
+    fn interior_dofs(&self) -> std::ops::Range<usize> {
+        self.interior..self.interior + 2 * (self.elements - 1)
+    }
 }
 
 /// The aerodynamic load of a section's mesh.
 #[derive(Debug, Clone)]
 pub struct AeroLoad {
     spans: Vec<SpanKernel>,
+    elements_per_span: usize,
     /// Per node, its two DOFs (in-plane or longitudinal, out-of-plane).
     dofs: Vec<[usize; 2]>,
-    /// Per node, the components on (y', z') of its two DOF directions:
-    /// `projection[k][axis][slot]`.
-    projection: Vec<[[f64; 2]; 2]>,
     /// Per node, its two DOF directions (global).
     directions: Vec<[Vec3; 2]>,
-    /// Per node, the DOF indices its velocity is gathered from: its own,
-    /// or 0 with a zero projection where it has none.
-    gather: Vec<[usize; 2]>,
-    /// Elements as (node a, node b, stretched length in m).
-    elements: Vec<(usize, usize, f64)>,
-    /// Per node, the consistent weights l/6 (m) of the elements to its left
-    /// and right (0 past the ends).
-    weights: Vec<[f64; 2]>,
+    /// Per node, whether it is inside a span (its DOFs are the frame's axes).
+    interior: Vec<bool>,
+    /// Per position, the l/6 (m) of the element to its right, 0 at a
+    /// segment's last position (l the element's stretched length).
+    weights: Vec<f64>,
+    /// Per position, the velocity (m/s) on the span's axes.
     vel_y: Vec<f64>,
     vel_z: Vec<f64>,
+    /// Per position, the force density (N/m) on the span's axes, mean
+    /// removed.
     force_y: Vec<f64>,
     force_z: Vec<f64>,
     ones: Vec<f64>,
-    /// N/m, global force density of node k at `nodal[k + 1]` as its own span
-    /// (the element to its right) sees it, zero at both ends of the padding.
-    nodal: Vec<Vec3>,
-    /// N/m, the same as the element to the left of node k sees it, at
-    /// `left_nodal[k + 1]`: `nodal` but at the [`SharedNode`]s.
-    left_nodal: Vec<Vec3>,
-    /// Supports between two spans, whose left elements use the left span.
-    shared: Vec<SharedNode>,
-}
-
-/// A node that ends one span's elements and starts the next one's.
-#[derive(Debug, Clone)]
-struct SharedNode {
-    node: usize,
-    /// The span to its left.
-    span: usize,
-    /// Its DOF directions on that span's axes, as `AeroLoad::projection`.
-    projection: [[f64; 2]; 2],
 }
 
 impl AeroLoad {
     /// The load of `mesh` (meshed about `state`), or `None` if the case has
     /// no `[aero]` and `[wind]` tables.
+    ///
+    /// # Panics
+    /// If an interior node's DOFs are not its span's axes at consecutive
+    /// indices (the mesh guarantees it).
     pub fn new(section: &Section, state: &StaticState, mesh: &Mesh) -> Option<Self> {
         let aero = span_aerodynamics(section)?;
         let wind = section.wind.as_ref()?;
         let n = mesh.nodes.len();
-        let mut first = vec![n; aero.len()];
-        let mut last = vec![0; aero.len()];
-        for (k, node) in mesh.nodes.iter().enumerate() {
-            first[node.span] = first[node.span].min(k);
-            last[node.span] = last[node.span].max(k + 1);
-        }
-        let spans: Vec<SpanKernel> = aero
-            .iter()
-            .enumerate()
-            .map(|(j, a)| {
-                let model = a.in_swung_plane(wind, state.spans[j].swing_angle());
-                SpanKernel {
-                    mean: model.mean_force(),
-                    model,
-                    axes: [mesh.spans[j].out_of_plane, mesh.spans[j].in_plane],
-                    nodes: first[j]..last[j],
-                }
+        let dofs: Vec<[usize; 2]> = (0..n)
+            .map(|k| {
+                let along = (mesh.dofs.dof(k, DofKind::InPlane))
+                    .or(mesh.dofs.dof(k, DofKind::Longitudinal));
+                let across = mesh.dofs.dof(k, DofKind::OutOfPlane);
+                [along, across].map(|d| d.unwrap_or(NONE))
             })
             .collect();
-        let mut dofs = vec![[NONE; 2]; n];
-        let mut projection = vec![[[0.0; 2]; 2]; n];
-        let mut directions = vec![[[0.0; 3]; 2]; n];
-        for (k, node) in mesh.nodes.iter().enumerate() {
-            let axes = spans[node.span].axes;
-            let slots = [
-                (mesh.dofs.dof(k, DofKind::InPlane))
-                    .or(mesh.dofs.dof(k, DofKind::Longitudinal))
-                    .map(|d| (d, node.in_plane)),
-                mesh.dofs
-                    .dof(k, DofKind::OutOfPlane)
-                    .map(|d| (d, node.out_of_plane)),
-            ];
-            for (slot, entry) in slots.iter().enumerate() {
-                if let Some((d, dir)) = entry {
-                    dofs[k][slot] = *d;
-                    directions[k][slot] = *dir;
-                    for (axis, e) in axes.iter().enumerate() {
-                        projection[k][axis][slot] = dot(*dir, *e);
-                    }
-                }
-            }
-        }
-        let elements: Vec<(usize, usize, f64)> = mesh
-            .elements
+        let directions: Vec<[Vec3; 2]> = mesh
+            .nodes
             .iter()
-            .map(|e| {
-                let [a, b] = e.nodes;
-                let (p, q) = (&mesh.nodes[a], &mesh.nodes[b]);
+            .map(|node| [node.in_plane, node.out_of_plane])
+            .collect();
+        let interior: Vec<bool> = mesh
+            .nodes
+            .iter()
+            .map(|node| node.kind == NodeKind::Interior)
+            .collect();
+        let elements_per_span = mesh.spans.first().map_or(0, |s| s.nodes.len() - 1);
+        let mut weights = Vec::with_capacity(n + mesh.spans.len());
+        let mut spans = Vec::with_capacity(mesh.spans.len());
+        for (j, (span, a)) in mesh.spans.iter().zip(&aero).enumerate() {
+            let model = a.in_swung_plane(wind, state.spans[j].swing_angle());
+            let axes = [span.out_of_plane, span.in_plane];
+            let (first, last) = (span.nodes.start, span.nodes.end - 1);
+            assert_eq!(last - first, elements_per_span, "equal elements per span");
+            let end = |k: usize| End {
+                dofs: dofs[k],
+                gather: dofs[k].map(|d| if d == NONE { 0 } else { d }),
+                projection: projection(&dofs[k], &directions[k], false, axes),
+            };
+            let interior_dof = if last > first + 1 {
+                dofs[first + 1][0]
+            } else {
+                0
+            };
+            for (i, k) in (first + 1..last).enumerate() {
+                let expected = [interior_dof + 2 * i, interior_dof + 2 * i + 1];
+                assert!(
+                    interior[k] && dofs[k] == expected && directions[k] == [axes[1], axes[0]],
+                    "node {k} inside span {j} moves along its span's axes"
+                );
+            }
+            weights.extend(span.nodes.clone().map(|k| {
+                if k == last {
+                    return 0.0;
+                }
+                let (p, q) = (&mesh.nodes[k], &mesh.nodes[k + 1]);
                 let length =
                     ((q.x - p.x).powi(2) + (q.y - p.y).powi(2) + (q.z - p.z).powi(2)).sqrt();
-                (a, b, length)
-            })
-            .collect();
-        let mut weights = vec![[0.0; 2]; n];
-        for (e, &(a, b, l)) in elements.iter().enumerate() {
-            assert!(a == e && b == e + 1, "the mesh's elements form a chain");
-            weights[a][1] = l / 6.0;
-            weights[b][0] = l / 6.0;
+                length / 6.0
+            }));
+            spans.push(SpanKernel {
+                mean: model.mean_force(),
+                model,
+                axes,
+                start: first + j,
+                elements: elements_per_span,
+                interior: interior_dof,
+                ends: [end(first), end(last)],
+            });
         }
-        let gather = dofs
-            .iter()
-            .map(|slots| slots.map(|d| if d == NONE { 0 } else { d }))
-            .collect();
-        let shared = (1..n)
-            .filter(|&k| mesh.elements[k - 1].span != mesh.nodes[k].span)
-            .map(|k| {
-                let span = mesh.elements[k - 1].span;
-                let axes = spans[span].axes;
-                let projection = std::array::from_fn(|axis| {
-                    std::array::from_fn(|slot| {
-                        if dofs[k][slot] == NONE {
-                            0.0
-                        } else {
-                            dot(directions[k][slot], axes[axis])
-                        }
-                    })
-                });
-                SharedNode {
-                    node: k,
-                    span,
-                    projection,
-                }
-            })
-            .collect();
-        let zeros = || vec![0.0; n];
+        let positions = weights.len();
+        let zeros = || vec![0.0; positions];
         Some(Self {
             spans,
+            elements_per_span,
             dofs,
-            projection,
             directions,
-            gather,
-            elements,
+            interior,
             weights,
             vel_y: zeros(),
             vel_z: zeros(),
             force_y: zeros(),
             force_z: zeros(),
-            ones: vec![1.0; n],
-            nodal: vec![[0.0; 3]; n + 2],
-            left_nodal: vec![[0.0; 3]; n + 2],
-            shared,
+            ones: vec![1.0; positions],
         })
+    }
+
+    /// Components on `axes` (y', z') of node `k`'s DOF directions.
+    fn node_projection(&self, k: usize, axes: [Vec3; 2]) -> [[f64; 2]; 2] {
+        projection(&self.dofs[k], &self.directions[k], self.interior[k], axes)
     }
 
     /// N/m, the force density (y', z') of span `span`'s model on its node
@@ -206,11 +229,12 @@ impl AeroLoad {
     /// mean force removed; for tests and reports.
     pub fn density(&self, span: usize, k: usize, v: &[f64]) -> [f64; 2] {
         let kernel = &self.spans[span];
+        let p = self.node_projection(k, kernel.axes);
         let mut velocity = [0.0; 2];
-        for (axis, e) in kernel.axes.iter().enumerate() {
-            for (&d, &dir) in self.dofs[k].iter().zip(&self.directions[k]) {
+        for (axis, row) in p.iter().enumerate() {
+            for (&d, &c) in self.dofs[k].iter().zip(row) {
                 if d != NONE {
-                    velocity[axis] += dot(dir, *e) * v[d];
+                    velocity[axis] += c * v[d];
                 }
             }
         }
@@ -226,42 +250,27 @@ impl AeroLoad {
     /// l/6 (2, 1; 1, 2), so C_a couples the two nodes of every element and
     /// lies within the pattern of M and K.
     pub fn velocity_jacobian(&self, mut entry: impl FnMut(usize, usize, f64)) {
-        // Per node, ∂g_k/∂v_(k, slot): the global nodal force density per
-        // unit velocity of each of its DOFs (N·s/m² per m/s).
-        let mut slope = vec![[[0.0; 3]; 2]; self.dofs.len()];
-        let jacobians: Vec<_> = self
-            .spans
-            .iter()
-            .map(|s| s.model.jacobian(0.0, 0.0))
-            .collect();
-        for (span, jac) in self.spans.iter().zip(&jacobians) {
-            for k in span.nodes.clone() {
-                slope[k] = frame_slopes(jac, span.axes, &self.projection[k]);
-            }
-        }
-        // A shared node's slopes in the frame of the span to its left.
-        let mut left_slope = slope.clone();
-        for shared in &self.shared {
-            let (span, jac) = (&self.spans[shared.span], &jacobians[shared.span]);
-            left_slope[shared.node] = frame_slopes(jac, span.axes, &shared.projection);
-        }
-        for &(a, b, l) in &self.elements {
-            let seen = [slope[a], left_slope[b]];
-            for (i, k, weight) in [
-                (a, 0, l / 3.0),
-                (a, 1, l / 6.0),
-                (b, 0, l / 6.0),
-                (b, 1, l / 3.0),
-            ] {
-                let col_dofs = [self.dofs[a], self.dofs[b]][k];
-                for (s, &row) in self.dofs[i].iter().enumerate() {
-                    if row == NONE {
-                        continue;
-                    }
-                    let e = self.directions[i][s];
-                    for (t, &col) in col_dofs.iter().enumerate() {
-                        if col != NONE {
-                            entry(row, col, weight * dot(e, seen[k][t]));
+        let per_span = self.elements_per_span;
+        for (j, span) in self.spans.iter().enumerate() {
+            let jac = span.model.jacobian(0.0, 0.0);
+            // Per node of the segment, ∂g_k/∂v_(k, slot): the global force
+            // density per unit velocity of each of its DOFs (N·s/m² per m/s).
+            let first = j * per_span;
+            let slope: Vec<[Vec3; 2]> = (first..=first + per_span)
+                .map(|k| frame_slopes(&jac, span.axes, &self.node_projection(k, span.axes)))
+                .collect();
+            for e in 0..per_span {
+                let (a, b, l6) = (first + e, first + e + 1, self.weights[span.start + e]);
+                for (i, k, weight) in [(a, a, 2.0 * l6), (a, b, l6), (b, a, l6), (b, b, 2.0 * l6)] {
+                    for (s, &row) in self.dofs[i].iter().enumerate() {
+                        if row == NONE {
+                            continue;
+                        }
+                        let direction = self.directions[i][s];
+                        for (t, &col) in self.dofs[k].iter().enumerate() {
+                            if col != NONE {
+                                entry(row, col, weight * dot(direction, slope[k - first][t]));
+                            }
                         }
                     }
                 }
@@ -273,23 +282,67 @@ impl AeroLoad {
     /// force densities of the latest [`Forcing::force`] call, whether or not
     /// the node has DOFs: at a support it is the share the support carries
     /// directly.
-    #[inline(always)]
     pub fn nodal_load(&self, k: usize) -> Vec3 {
-        let [left, right] = self.weights[k];
-        let (before, own_left) = (self.nodal[k], self.left_nodal[k + 1]);
-        let (own_right, after) = (self.nodal[k + 1], self.left_nodal[k + 2]);
-        std::array::from_fn(|c| {
-            left * (before[c] + 2.0 * own_left[c]) + right * (2.0 * own_right[c] + after[c])
-        })
+        let per_span = self.elements_per_span;
+        let mut load = [0.0; 3];
+        let mut add = |j: usize, local: usize| {
+            let span = &self.spans[j];
+            let [gy, gz] = self.frame_load(span, local);
+            let [ey, ez] = span.axes;
+            for c in 0..3 {
+                load[c] += gy * ey[c] + gz * ez[c];
+            }
+        };
+        let (j, local) = (k / per_span, k % per_span);
+        if j < self.spans.len() {
+            add(j, local);
+        }
+        if local == 0 && j > 0 {
+            add(j - 1, per_span);
+        }
+        load
     }
 
+    /// N, the consistent load (y', z') of node `local` of span `span`'s
+    /// segment from that span's elements.
     #[inline(always)]
-    fn node_velocity(&self, k: usize, v: &[f64]) -> (f64, f64) {
-        let p = &self.projection[k];
-        let [a, b] = self.gather[k];
-        let (va, vb) = (v[a], v[b]);
-        (p[0][0] * va + p[0][1] * vb, p[1][0] * va + p[1][1] * vb)
+    fn frame_load(&self, span: &SpanKernel, local: usize) -> [f64; 2] {
+        let p = span.start + local;
+        let last = local == span.elements;
+        let (left, right) = (
+            if local == 0 { 0.0 } else { self.weights[p - 1] },
+            self.weights[p],
+        );
+        [&self.force_y, &self.force_z].map(|f| {
+            let previous = if local == 0 { 0.0 } else { f[p - 1] };
+            let next = if last { 0.0 } else { f[p + 1] };
+            consistent(left, right, previous, f[p], next)
+        })
     }
+}
+
+/// Components on `axes` (y', z') of the DOF directions of a node with
+/// `dofs` along `directions`; exactly the identity (in-plane on z',
+/// out-of-plane on y') for an interior node, as in the mesh's element
+/// matrices, where dot products would leave round-off.
+fn projection(
+    dofs: &[usize; 2],
+    directions: &[Vec3; 2],
+    interior: bool,
+    axes: [Vec3; 2],
+) -> [[f64; 2]; 2] {
+    if interior {
+        return [[0.0, 1.0], [1.0, 0.0]];
+    }
+    std::array::from_fn(|axis| {
+        std::array::from_fn(|slot| {
+            if dofs[slot] == NONE {
+                0.0
+            } else {
+                dot(directions[slot], axes[axis])
+            }
+        })
+    })
 }
 
 /// Per DOF slot, the global force density per unit DOF velocity of a node
@@ -309,46 +362,51 @@ impl Forcing for AeroLoad {
         if v.is_empty() {
             return;
         }
-        for k in 0..self.dofs.len() {
-            (self.vel_y[k], self.vel_z[k]) = self.node_velocity(k, v);
-        }
         for span in &self.spans {
-            let r = span.nodes.clone();
-            span.model.forces_into(
-                &self.vel_y[r.clone()],
-                &self.vel_z[r.clone()],
-                &self.ones[r.clone()],
-                &mut self.force_y[r.clone()],
-                &mut self.force_z[r.clone()],
-            );
-            let [ey, ez] = span.axes;
-            for k in r {
-                let (fy, fz) = (
-                    self.force_y[k] - span.mean[0],
-                    self.force_z[k] - span.mean[1],
-                );
-                self.nodal[k + 1] = std::array::from_fn(|c| fy * ey[c] + fz * ez[c]);
-                self.left_nodal[k + 1] = self.nodal[k + 1];
+            let r = span.positions();
+            let (vel_y, vel_z) = (&mut self.vel_y[r.clone()], &mut self.vel_z[r.clone()]);
+            for (end, p) in span.ends.iter().zip([0, span.elements]) {
+                (vel_y[p], vel_z[p]) = end.velocity(v);
+            }
+            let inside = v[span.interior_dofs()].chunks_exact(2);
+            for ((y, z), pair) in vel_y[1..].iter_mut().zip(&mut vel_z[1..]).zip(inside) {
+                (*z, *y) = (pair[0], pair[1]);
+            }
+            let (force_y, force_z) = (&mut self.force_y[r.clone()], &mut self.force_z[r.clone()]);
+            span.model
+                .forces_into(vel_y, vel_z, &self.ones[r], force_y, force_z);
+            for (y, z) in force_y.iter_mut().zip(force_z.iter_mut()) {
+                *y -= span.mean[0];
+                *z -= span.mean[1];
             }
         }
-        for shared in &self.shared {
-            let kernel = &self.spans[shared.span];
-            let (p, [a, b]) = (&shared.projection, self.gather[shared.node]);
-            let (vy, vz) = (
-                p[0][0] * v[a] + p[0][1] * v[b],
-                p[1][0] * v[a] + p[1][1] * v[b],
-            );
-            let [fy, fz] = kernel.model.force(vy, vz);
-            let (fy, fz) = (fy - kernel.mean[0], fz - kernel.mean[1]);
-            let [ey, ez] = kernel.axes;
-            self.left_nodal[shared.node + 1] = std::array::from_fn(|c| fy * ey[c] + fz * ez[c]);
-        }
-        // Every DOF is a slot of one node: each f[d] is written once.
-        for k in 0..self.dofs.len() {
-            let load = self.nodal_load(k);
-            for (&d, &e) in self.dofs[k].iter().zip(&self.directions[k]) {
+        // A support's DOFs gather the loads of both spans' end elements.
+        for end in self.spans.iter().flat_map(|s| &s.ends) {
+            for &d in &end.dofs {
                 if d != NONE {
-                    f[d] = dot(load, e);
+                    f[d] = 0.0;
+                }
+            }
+        }
+        for span in &self.spans {
+            let r = span.positions();
+            let (w, fy, fz) = (
+                &self.weights[r.clone()],
+                &self.force_y[r.clone()],
+                &self.force_z[r],
+            );
+            let inside = f[span.interior_dofs()].chunks_exact_mut(2);
+            for (i, pair) in inside.enumerate() {
+                let (left, right) = (w[i], w[i + 1]);
+                pair[0] = consistent(left, right, fz[i], fz[i + 1], fz[i + 2]);
+                pair[1] = consistent(left, right, fy[i], fy[i + 1], fy[i + 2]);
+            }
+            for (end, local) in span.ends.iter().zip([0, span.elements]) {
+                let [gy, gz] = self.frame_load(span, local);
+                for (slot, &d) in end.dofs.iter().enumerate() {
+                    if d != NONE {
+                        f[d] += gy * end.projection[0][slot] + gz * end.projection[1][slot];
+                    }
                 }
             }
         }
