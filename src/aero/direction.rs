@@ -63,9 +63,15 @@ fn diamond_point(p: f64) -> (f64, f64) {
 /// of the relative wind.
 #[derive(Debug, Clone, PartialEq)]
 pub struct DirectionTable {
-    /// Per cell: C_D then C_L as cubic coefficients c0..c3 in t ∈ [0, 1].
-    cells: Vec<[f64; 8]>,
+    cells: Vec<Cell>,
 }
+
+/// The cubic coefficients c0..c3 in t ∈ [0, 1] of C_D and C_L over one
+/// cell, as (C_D, C_L) pairs: the evaluation runs on both at once in one
+/// two-lane register, and one cache line holds the cell.
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[repr(align(64))]
+struct Cell([[f64; 2]; 4]);
 
 impl DirectionTable {
     /// Tabulates `coefficients` at α = `ice_angle` + φ for every relative-wind
@@ -99,7 +105,7 @@ impl DirectionTable {
                 ]
             };
             let (d, l) = (cubic(0), cubic(2));
-            cells.push([d[0], d[1], d[2], d[3], l[0], l[1], l[2], l[3]]);
+            cells.push(Cell(std::array::from_fn(|power| [d[power], l[power]])));
             left = right;
         }
         Self { cells }
@@ -120,11 +126,9 @@ impl DirectionTable {
         // result stays NaN).
         let j = (u as usize).min(CELLS - 1);
         let t = u - j as f64;
-        let c = &self.cells[j];
-        (
-            ((c[3] * t + c[2]) * t + c[1]) * t + c[0],
-            ((c[7] * t + c[6]) * t + c[5]) * t + c[4],
-        )
+        let [c0, c1, c2, c3] = self.cells[j].0;
+        let horner = |lane: usize| ((c3[lane] * t + c2[lane]) * t + c1[lane]) * t + c0[lane];
+        (horner(0), horner(1))
     }
 
     /// C_D and C_L for the relative wind (U_ry, U_rz) (any positive scale).

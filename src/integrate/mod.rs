@@ -95,6 +95,12 @@ impl Structure {
         self.lowrank.add_outer_mul(q, scratch, out);
     }
 
+    /// out −= C v + K q; `scratch` has length r.
+    pub fn sub_internal_force(&self, q: &[f64], v: &[f64], scratch: &mut [f64], out: &mut [f64]) {
+        self.stiffness_damping.sub_mul([q, v], out);
+        self.lowrank.sub_outer_mul(q, scratch, out);
+    }
+
     /// J, kinetic plus strain energy ½ vᵀ M v + ½ qᵀ K q.
     pub fn energy(&self, q: &[f64], v: &[f64]) -> f64 {
         let n = self.len();

@@ -251,18 +251,23 @@ impl Newmark {
         std::mem::swap(&mut state.v, &mut self.v_old);
         std::mem::swap(&mut state.a, &mut self.a_old);
         let dt = self.dt;
-        for i in 0..n {
-            let (q, v, a) = (self.q_old[i], self.v_old[i], self.a_old[i]);
-            self.mq[i] = a0 * q + a2 * v + a3 * a;
-            self.cq[i] = w * (a1 * q + a4 * v + a5 * a);
-            state.q[i] = q + dt * v + 0.5 * dt * dt * a;
-            state.v[i] = v + dt * a;
+        // Every loop zips slices rather than indexing through `self`, so
+        // that it vectorises (`benches/README.md`).
+        let old = self.q_old.iter().zip(&self.v_old).zip(&self.a_old);
+        let history = self.mq.iter_mut().zip(self.cq.iter_mut());
+        let predicted = state.q.iter_mut().zip(state.v.iter_mut());
+        for (((&q, &v), &a), ((mq, cq), (q1, v1))) in old.zip(history.zip(predicted)) {
+            *mq = a0 * q + a2 * v + a3 * a;
+            *cq = w * (a1 * q + a4 * v + a5 * a);
+            *q1 = q + dt * v + 0.5 * dt * dt * a;
+            *v1 = v + dt * a;
         }
         self.mass_damping
             .mul([&self.mq, &self.cq], &mut self.history);
         if alpha != 0.0 {
-            for i in 0..n {
-                self.history[i] += alpha * (self.force_old[i] - self.internal_old[i]);
+            let old = self.force_old.iter().zip(&self.internal_old);
+            for (h, (f, r)) in self.history.iter_mut().zip(old) {
+                *h += alpha * (f - r);
             }
         }
         let tolerance = match self.load {
@@ -273,8 +278,9 @@ impl Newmark {
         let mut increment = f64::INFINITY;
         for _ in 0..MAX_ITERATIONS {
             forcing.force(t1, &state.q, &state.v, &mut self.force);
-            for i in 0..n {
-                self.rhs[i] = w * self.force[i] + self.history[i];
+            let fixed = self.force.iter().zip(&self.history);
+            for (rhs, (f, h)) in self.rhs.iter_mut().zip(fixed) {
+                *rhs = w * f + h;
             }
             self.solver.solve_vec(&mut self.rhs);
             self.passes += 1;
@@ -296,18 +302,21 @@ impl Newmark {
     /// Takes the solve in `rhs` as the new q₁, with v₁ and a₁ from it, in one
     /// pass; returns (max |Δq|, max |q₁|).
     fn accept(&self, state: &mut State) -> (f64, f64) {
-        let [a0, a1, a2, a3, a4, a5] = self.c;
-        let (mut increment, mut scale) = (0.0f64, 0.0f64);
-        for i in 0..state.q.len() {
-            let q = self.rhs[i];
-            increment = increment.max((q - state.q[i]).abs());
-            scale = scale.max(q.abs());
-            state.q[i] = q;
-            let dq = q - self.q_old[i];
-            state.a[i] = a0 * dq - a2 * self.v_old[i] - a3 * self.a_old[i];
-            state.v[i] = a1 * dq - a4 * self.v_old[i] - a5 * self.a_old[i];
+        let [c0, c1, c2, c3, c4, c5] = self.c;
+        let measures = increment_and_scale(&self.rhs, &state.q);
+        let old = self.q_old.iter().zip(&self.v_old).zip(&self.a_old);
+        let new = state
+            .q
+            .iter_mut()
+            .zip(state.v.iter_mut())
+            .zip(state.a.iter_mut());
+        for ((&q, ((&q0, &v0), &a0)), ((q1, v1), a1)) in self.rhs.iter().zip(old).zip(new) {
+            *q1 = q;
+            let dq = q - q0;
+            *a1 = c0 * dq - c2 * v0 - c3 * a0;
+            *v1 = c1 * dq - c4 * v0 - c5 * a0;
         }
-        (increment, scale)
+        measures
     }
 
     fn finish<F: Forcing>(
@@ -339,4 +348,24 @@ impl Newmark {
         }
         Ok(())
     }
+}
+
+/// (max |new − old|, max |new|), in four lanes so that the pass
+/// vectorises (a single running maximum waits on every comparison).
+fn increment_and_scale(new: &[f64], old: &[f64]) -> (f64, f64) {
+    let (mut increment, mut scale) = ([0.0f64; 4], [0.0f64; 4]);
+    let (new4, old4) = (new.chunks_exact(4), old.chunks_exact(4));
+    let tail = new4.remainder().iter().zip(old4.remainder());
+    for (n, o) in new4.zip(old4) {
+        for lane in 0..4 {
+            increment[lane] = increment[lane].max((n[lane] - o[lane]).abs());
+            scale[lane] = scale[lane].max(n[lane].abs());
+        }
+    }
+    for (n, o) in tail {
+        increment[0] = increment[0].max((n - o).abs());
+        scale[0] = scale[0].max(n.abs());
+    }
+    let max = |lanes: [f64; 4]| lanes.into_iter().fold(0.0f64, f64::max);
+    (max(increment), max(scale))
 }

@@ -20,8 +20,6 @@ pub struct Rk4 {
     kv: [Vec<f64>; 4],
     /// Stage displacement.
     q: Vec<f64>,
-    force: Vec<f64>,
-    internal: Vec<f64>,
     scratch: Vec<f64>,
 }
 
@@ -51,8 +49,6 @@ impl Rk4 {
             kq: [zeros(), zeros(), zeros(), zeros()],
             kv: [zeros(), zeros(), zeros(), zeros()],
             q: zeros(),
-            force: zeros(),
-            internal: zeros(),
             scratch: vec![0.0; structure.lowrank.ncols()],
             structure,
         })
@@ -65,14 +61,10 @@ impl Rk4 {
 
     /// Slopes at (t, q, kq[stage]) into kv[stage] (kq[stage] is the stage v).
     fn slope<F: Forcing>(&mut self, stage: usize, t: f64, forcing: &mut F) {
-        let v = &self.kq[stage];
-        forcing.force(t, &self.q, v, &mut self.force);
+        let (v, kv) = (&self.kq[stage], &mut self.kv[stage]);
+        forcing.force(t, &self.q, v, kv);
         self.structure
-            .internal_force(&self.q, v, &mut self.scratch, &mut self.internal);
-        let kv = &mut self.kv[stage];
-        for ((k, f), r) in kv.iter_mut().zip(&self.force).zip(&self.internal) {
-            *k = f - r;
-        }
+            .sub_internal_force(&self.q, v, &mut self.scratch, kv);
         self.mass.solve_vec(kv);
     }
 

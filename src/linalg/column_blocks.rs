@@ -101,10 +101,19 @@ impl ColumnBlocks {
     pub fn col_dot(&self, j: usize, x: &[f64]) -> f64 {
         debug_assert_eq!(x.len(), self.nrows);
         let col = self.col(j);
-        col.iter()
-            .zip(&x[self.start[j]..])
+        let x = &x[self.start[j]..self.start[j] + col.len()];
+        // Four partial sums, so that the reduction vectorises.
+        let (col4, x4) = (col.chunks_exact(4), x.chunks_exact(4));
+        let tail: f64 = (col4.remainder().iter().zip(x4.remainder()))
             .map(|(u, x)| u * x)
-            .sum()
+            .sum();
+        let mut sums = [0.0; 4];
+        for (u, x) in col4.zip(x4) {
+            for c in 0..4 {
+                sums[c] += u[c] * x[c];
+            }
+        }
+        (sums[0] + sums[1]) + (sums[2] + sums[3]) + tail
     }
 
     /// out = Uᵀ x (length r).
@@ -149,6 +158,13 @@ impl ColumnBlocks {
     /// y += U (Uᵀ x); `scratch` has length r.
     pub fn add_outer_mul(&self, x: &[f64], scratch: &mut [f64], y: &mut [f64]) {
         self.tr_mul(x, scratch);
+        self.add_mul(scratch, y);
+    }
+
+    /// y −= U (Uᵀ x); `scratch` has length r.
+    pub fn sub_outer_mul(&self, x: &[f64], scratch: &mut [f64], y: &mut [f64]) {
+        self.tr_mul(x, scratch);
+        scratch.iter_mut().for_each(|s| *s = -*s);
         self.add_mul(scratch, y);
     }
 

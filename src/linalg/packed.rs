@@ -140,6 +140,20 @@ impl<const K: usize> PackedProduct<K> {
     /// # Panics
     /// If the sizes differ.
     pub fn mul(&self, x: [&[f64]; K], y: &mut [f64]) {
+        self.apply(x, y, |y, sum| *y = sum);
+    }
+
+    /// y −= Σ_k A_k x_k, in one gathering pass.
+    ///
+    /// # Panics
+    /// If the sizes differ.
+    pub fn sub_mul(&self, x: [&[f64]; K], y: &mut [f64]) {
+        self.apply(x, y, |y, sum| *y -= sum);
+    }
+
+    /// `store(y_j, (Σ_k A_k x_k)_j)` for every row j.
+    #[inline(always)]
+    fn apply(&self, x: [&[f64]; K], y: &mut [f64], store: impl Fn(&mut f64, f64) + Copy) {
         let n = self.len();
         assert_eq!(y.len(), n);
         for xk in x {
@@ -148,9 +162,9 @@ impl<const K: usize> PackedProduct<K> {
         for run in &self.runs {
             let y = &mut y[run.rows.clone()];
             if run.stencil {
-                self.mul_stencil(run, x, y);
+                self.mul_stencil(run, x, y, store);
             } else {
-                self.mul_sparse(run, x, y);
+                self.mul_sparse(run, x, y, store);
             }
         }
     }
@@ -158,7 +172,7 @@ impl<const K: usize> PackedProduct<K> {
     /// The stencil rows of `run` (entries summed in column order, as
     /// [`Self::mul_sparse`] sums them).
     #[inline(always)]
-    fn mul_stencil(&self, run: &Run, x: [&[f64]; K], y: &mut [f64]) {
+    fn mul_stencil(&self, run: &Run, x: [&[f64]; K], y: &mut [f64], store: impl Fn(&mut f64, f64)) {
         let (rows, len) = (run.rows.clone(), run.rows.len());
         let diagonals = self
             .diagonals
@@ -178,12 +192,12 @@ impl<const K: usize> PackedProduct<K> {
                     sum += diagonals[k][d][i] * neighbours[k][d][i];
                 }
             }
-            *yi = sum;
+            store(yi, sum);
         }
     }
 
     #[inline(always)]
-    fn mul_sparse(&self, run: &Run, x: [&[f64]; K], y: &mut [f64]) {
+    fn mul_sparse(&self, run: &Run, x: [&[f64]; K], y: &mut [f64], store: impl Fn(&mut f64, f64)) {
         for (i, yi) in y.iter_mut().enumerate() {
             let row = run.at + i;
             let range = self.row_start[row] as usize..self.row_start[row + 1] as usize;
@@ -193,7 +207,7 @@ impl<const K: usize> PackedProduct<K> {
                     sum += a[k] * x[k][c as usize];
                 }
             }
-            *yi = sum;
+            store(yi, sum);
         }
     }
 }

@@ -20,6 +20,24 @@ pub struct ProfileLdlt {
     inverse_pivots: Vec<f64>,
     /// Per row, the part of L the solves use, after [`Self::factorize`].
     solve_rows: Vec<SolveRow>,
+    /// The rows in order as runs, after [`Self::factorize`].
+    runs: Vec<Run>,
+    /// The one entry of every chain row, in row order.
+    chain: Vec<f64>,
+}
+
+/// The rows of an interleaved pair of chains (two DOF families of a span's
+/// interior) each have one entry, at column i − 2: a linear recurrence the
+/// solve runs with both chains' last values in registers, without reading
+/// a row record (`benches/README.md`, issue 4).
+const CHAIN_STRIDE: usize = 2;
+
+/// Consecutive rows, either all chain rows (their entries at `chain[at..]`)
+/// or rows solved through their [`SolveRow`]s.
+#[derive(Debug, Clone)]
+struct Run {
+    rows: std::ops::Range<usize>,
+    chain: Option<usize>,
 }
 
 /// Row i's entries of L in columns `lo..lo + len`, at `values[start..]`:
@@ -52,6 +70,8 @@ impl ProfileLdlt {
             values: vec![0.0; offset[first.len()]],
             inverse_pivots: vec![0.0; first.len()],
             solve_rows: vec![SolveRow::default(); first.len()],
+            runs: Vec::new(),
+            chain: Vec::new(),
             first,
             offset,
         }
@@ -121,32 +141,89 @@ impl ProfileLdlt {
                 len: (hi - lo) as u32,
             };
         }
+        self.find_chains();
         Some(negative)
+    }
+
+    /// Splits the rows into runs of chain rows and of other rows.
+    fn find_chains(&mut self) {
+        self.runs.clear();
+        self.chain.clear();
+        for (i, row) in self.solve_rows.iter().enumerate() {
+            let is_chain = row.len == 1 && row.lo as usize + CHAIN_STRIDE == i;
+            let at = self.chain.len();
+            if is_chain {
+                self.chain.push(self.values[row.start as usize]);
+            }
+            match self.runs.last_mut() {
+                Some(run) if run.chain.is_some() == is_chain => run.rows.end = i + 1,
+                _ => self.runs.push(Run {
+                    rows: i..i + 1,
+                    chain: is_chain.then_some(at),
+                }),
+            }
+        }
     }
 
     /// Overwrites `x` with (L D Lᵀ)⁻¹ x.
     pub fn solve_in_place(&self, x: &mut [f64]) {
         assert_eq!(x.len(), self.len());
-        for (i, row) in self.solve_rows.iter().enumerate() {
-            let (head, tail) = x.split_at_mut(i);
-            let (l, y) = (self.entries(row), &head[row.columns()]);
-            // A chain row has one entry: no dot product set-up.
-            tail[0] -= match l {
-                [l] => l * y[0],
-                _ => dot(l, y),
-            };
+        for run in &self.runs {
+            match run.chain {
+                Some(at) => self.forward_chain(at, run.rows.clone(), x),
+                None => {
+                    for i in run.rows.clone() {
+                        let row = &self.solve_rows[i];
+                        let (head, tail) = x.split_at_mut(i);
+                        let (l, y) = (self.entries(row), &head[row.columns()]);
+                        tail[0] -= dot(l, y);
+                    }
+                }
+            }
         }
         for (x, inverse) in x.iter_mut().zip(&self.inverse_pivots) {
             *x *= inverse;
         }
-        for (i, row) in self.solve_rows.iter().enumerate().rev() {
-            let (head, tail) = x.split_at_mut(i);
-            let (l, y) = (self.entries(row), &mut head[row.columns()]);
-            let xi = tail[0];
-            match l {
-                [l] => y[0] -= l * xi,
-                _ => y.iter_mut().zip(l).for_each(|(y, l)| *y -= l * xi),
+        for run in self.runs.iter().rev() {
+            match run.chain {
+                Some(at) => self.backward_chain(at, run.rows.clone(), x),
+                None => {
+                    for i in run.rows.clone().rev() {
+                        let row = &self.solve_rows[i];
+                        let (head, tail) = x.split_at_mut(i);
+                        let (l, y) = (self.entries(row), &mut head[row.columns()]);
+                        let xi = tail[0];
+                        y.iter_mut().zip(l).for_each(|(y, l)| *y -= l * xi);
+                    }
+                }
             }
+        }
+    }
+
+    /// x_i −= l_i x_(i−2) over the chain rows `rows`.
+    #[inline(always)]
+    fn forward_chain(&self, at: usize, rows: std::ops::Range<usize>, x: &mut [f64]) {
+        let l = &self.chain[at..at + rows.len()];
+        let x = &mut x[rows.start - CHAIN_STRIDE..rows.end];
+        let (mut before, mut last) = (x[0], x[1]);
+        for (xi, l) in x[CHAIN_STRIDE..].iter_mut().zip(l) {
+            let value = *xi - l * before;
+            *xi = value;
+            (before, last) = (last, value);
+        }
+    }
+
+    /// x_(i−2) −= l_i x_i over the chain rows `rows`, last row first.
+    #[inline(always)]
+    fn backward_chain(&self, at: usize, rows: std::ops::Range<usize>, x: &mut [f64]) {
+        let len = rows.len();
+        let l = &self.chain[at..at + len];
+        let x = &mut x[rows.start - CHAIN_STRIDE..rows.end];
+        let (mut after, mut next) = (x[len + 1], x[len]);
+        for (xi, l) in x[..len].iter_mut().rev().zip(l.iter().rev()) {
+            let value = *xi - l * after;
+            *xi = value;
+            (after, next) = (next, value);
         }
     }
 
@@ -223,5 +300,39 @@ mod tests {
         let r = &dense * nalgebra::DVector::from_column_slice(&x)
             - nalgebra::DVector::from_column_slice(&b);
         assert!(r.amax() < 1e-13, "residual {}", r.amax());
+    }
+
+    #[test]
+    fn interleaved_chains_solve_as_chain_runs() {
+        // Two interleaved tridiagonal chains (DOFs 2i and 2i + 1 couple to
+        // 2i ± 2 only) and a last row over every column: the chain rows
+        // take the register recurrence, the rest the row records.
+        let n = 11;
+        let dense = nalgebra::DMatrix::from_fn(n, n, |i, j| match (i, j) {
+            (10, 10) => 30.0,
+            (10, _) | (_, 10) => 0.25 + 0.1 * (i + j) as f64,
+            _ if i == j => 4.0 + 0.1 * i as f64,
+            _ if i.abs_diff(j) == 2 => -1.0 - 0.05 * (i + j) as f64,
+            _ => 0.0,
+        });
+        let first: Vec<usize> = (0..n)
+            .map(|i| if i == 10 { 0 } else { i.saturating_sub(2) })
+            .collect();
+        let mut p = ProfileLdlt::zeros(first.clone());
+        for i in 0..n {
+            for j in first[i]..=i {
+                let s = p.slot(i, j);
+                p.values_mut()[s] = dense[(i, j)];
+            }
+        }
+        assert_eq!(p.factorize(), Some(0));
+        // Rows 2..10 are chain rows.
+        assert_eq!(p.chain.len(), 8);
+        let b: Vec<f64> = (0..n).map(|i| (1.0 + i as f64).sin()).collect();
+        let mut x = b.clone();
+        p.solve_in_place(&mut x);
+        let r = &dense * nalgebra::DVector::from_column_slice(&x)
+            - nalgebra::DVector::from_column_slice(&b);
+        assert!(r.amax() < 1e-14, "residual {}", r.amax());
     }
 }
