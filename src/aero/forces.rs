@@ -141,19 +141,52 @@ impl QuasiSteady {
         out_y: &mut [f64],
         out_z: &mut [f64],
     ) {
+        assert_eq!(weights.len(), vel_y.len(), "forces_into: weights");
+        self.forces_then(vel_y, vel_z, out_y, out_z, |i, [f_y, f_z]| {
+            [weights[i] * f_y, weights[i] * f_z]
+        });
+    }
+
+    /// Force densities (N/m) over flat arrays less a fixed force `minus`:
+    /// `out[i] = F(vel[i]) − minus`, as [`Self::forces_into`] computes F.
+    ///
+    /// # Panics
+    /// If the four slices do not have the same length.
+    pub fn densities_into(
+        &self,
+        vel_y: &[f64],
+        vel_z: &[f64],
+        minus: [f64; 2],
+        out_y: &mut [f64],
+        out_z: &mut [f64],
+    ) {
+        self.forces_then(vel_y, vel_z, out_y, out_z, |_, [f_y, f_z]| {
+            [f_y - minus[0], f_z - minus[1]]
+        });
+    }
+
+    /// `out[i] = finish(i, F(vel[i]))`, in blocks.
+    #[inline(always)]
+    fn forces_then(
+        &self,
+        vel_y: &[f64],
+        vel_z: &[f64],
+        out_y: &mut [f64],
+        out_z: &mut [f64],
+        finish: impl Fn(usize, [f64; 2]) -> [f64; 2],
+    ) {
         let n = vel_y.len();
         assert!(
-            vel_z.len() == n && weights.len() == n && out_y.len() == n && out_z.len() == n,
-            "forces_into: all slices must have the same length"
+            vel_z.len() == n && out_y.len() == n && out_z.len() == n,
+            "forces: all slices must have the same length"
         );
         let mut position = [0.0; BLOCK];
         let mut speed = [0.0; BLOCK];
         let blocks = vel_y
             .chunks(BLOCK)
             .zip(vel_z.chunks(BLOCK))
-            .zip(weights.chunks(BLOCK))
             .zip(out_y.chunks_mut(BLOCK).zip(out_z.chunks_mut(BLOCK)));
-        for (((vy, vz), w), (fy, fz)) in blocks {
+        for (b, ((vy, vz), (fy, fz))) in blocks.enumerate() {
             let first = position.iter_mut().zip(speed.iter_mut());
             for ((u, s), (&vy, &vz)) in first.zip(vy.iter().zip(vz)) {
                 let [ry, rz] = self.relative_wind(vy, vz);
@@ -162,9 +195,8 @@ impl QuasiSteady {
             }
             for i in 0..vy.len() {
                 let [ry, rz] = self.relative_wind(vy[i], vz[i]);
-                let [f_y, f_z] = self.force_at(ry, rz, speed[i], position[i]);
-                fy[i] = w[i] * f_y;
-                fz[i] = w[i] * f_z;
+                [fy[i], fz[i]] =
+                    finish(b * BLOCK + i, self.force_at(ry, rz, speed[i], position[i]));
             }
         }
     }

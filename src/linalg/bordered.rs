@@ -38,6 +38,10 @@ pub struct Bordered {
     /// Profile slot of each CSC entry of A (lower triangle), or [`UPPER`].
     slots: Vec<usize>,
     u: ColumnBlocks,
+    /// `dof_position` as blocks of consecutive DOFs at consecutive
+    /// positions, (first DOF, first position, length): the solve moves the
+    /// right-hand side in and out block by block (a few blocks per span).
+    blocks: Vec<(usize, usize, usize)>,
     /// Right-hand side in B's ordering.
     work: Vec<f64>,
 }
@@ -85,12 +89,20 @@ impl Bordered {
                 }
             })
             .collect();
+        let mut blocks: Vec<(usize, usize, usize)> = Vec::new();
+        for (i, &p) in dof_position.iter().enumerate() {
+            match blocks.last_mut() {
+                Some((d, q, len)) if *d + *len == i && *q + *len == p => *len += 1,
+                _ => blocks.push((i, p, 1)),
+            }
+        }
         Self {
             factor,
             dof_position,
             border_position,
             slots,
             u: u.clone(),
+            blocks,
             work: vec![0.0; n + r],
         }
     }
@@ -149,12 +161,12 @@ impl Bordered {
         for &p in &self.border_position {
             self.work[p] = 0.0;
         }
-        for (&p, &x) in self.dof_position.iter().zip(x.iter()) {
-            self.work[p] = x;
+        for &(d, p, len) in &self.blocks {
+            self.work[p..p + len].copy_from_slice(&x[d..d + len]);
         }
         self.factor.solve_in_place(&mut self.work);
-        for (&p, x) in self.dof_position.iter().zip(x.iter_mut()) {
-            *x = self.work[p];
+        for &(d, p, len) in &self.blocks {
+            x[d..d + len].copy_from_slice(&self.work[p..p + len]);
         }
     }
 }

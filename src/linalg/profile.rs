@@ -22,14 +22,20 @@ pub struct ProfileLdlt {
     solve_rows: Vec<SolveRow>,
     /// The rows in order as runs, after [`Self::factorize`].
     runs: Vec<Run>,
-    /// The one entry of every chain row, in row order.
+    /// The one entry l_i of every chain row, in row order.
     chain: Vec<f64>,
+    /// l_i l_(i−2) per chain row (0 for a run's first two rows): two steps
+    /// of a chain at once.
+    chain_products: Vec<f64>,
 }
 
 /// The rows of an interleaved pair of chains (two DOF families of a span's
-/// interior) each have one entry, at column i − 2: a linear recurrence the
-/// solve runs with both chains' last values in registers, without reading
-/// a row record (`benches/README.md`, issue 4).
+/// interior) each have one entry, at column i − 2: a linear recurrence
+/// x_i −= l_i x_(i−2) the solve runs with both chains' last values in
+/// registers, without reading a row record. Four rows at a time, the third
+/// and fourth from the values before the first two,
+/// x_(i+2) −= l_(i+2) x_i − l_(i+2) l_i x_(i−2), so that each chain waits
+/// on one multiply-add per two rows (`benches/README.md`, issue 4).
 const CHAIN_STRIDE: usize = 2;
 
 /// Consecutive rows, either all chain rows (their entries at `chain[at..]`)
@@ -72,6 +78,7 @@ impl ProfileLdlt {
             solve_rows: vec![SolveRow::default(); first.len()],
             runs: Vec::new(),
             chain: Vec::new(),
+            chain_products: Vec::new(),
             first,
             offset,
         }
@@ -149,18 +156,27 @@ impl ProfileLdlt {
     fn find_chains(&mut self) {
         self.runs.clear();
         self.chain.clear();
+        self.chain_products.clear();
         for (i, row) in self.solve_rows.iter().enumerate() {
             let is_chain = row.len == 1 && row.lo as usize + CHAIN_STRIDE == i;
             let at = self.chain.len();
-            if is_chain {
-                self.chain.push(self.values[row.start as usize]);
-            }
             match self.runs.last_mut() {
                 Some(run) if run.chain.is_some() == is_chain => run.rows.end = i + 1,
                 _ => self.runs.push(Run {
                     rows: i..i + 1,
                     chain: is_chain.then_some(at),
                 }),
+            }
+            if is_chain {
+                let l = self.values[row.start as usize];
+                let run = self.runs.last().expect("pushed above");
+                let product = if i >= run.rows.start + CHAIN_STRIDE {
+                    l * self.chain[at - CHAIN_STRIDE]
+                } else {
+                    0.0
+                };
+                self.chain.push(l);
+                self.chain_products.push(product);
             }
         }
     }
@@ -203,10 +219,24 @@ impl ProfileLdlt {
     /// x_i −= l_i x_(i−2) over the chain rows `rows`.
     #[inline(always)]
     fn forward_chain(&self, at: usize, rows: std::ops::Range<usize>, x: &mut [f64]) {
-        let l = &self.chain[at..at + rows.len()];
+        let len = rows.len();
+        let (l, products) = (
+            &self.chain[at..at + len],
+            &self.chain_products[at..at + len],
+        );
         let x = &mut x[rows.start - CHAIN_STRIDE..rows.end];
         let (mut before, mut last) = (x[0], x[1]);
-        for (xi, l) in x[CHAIN_STRIDE..].iter_mut().zip(l) {
+        let mut quads = x[CHAIN_STRIDE..].chunks_exact_mut(4);
+        let (l4, p4) = (l.chunks_exact(4), products.chunks_exact(4));
+        let l_rest = l4.remainder();
+        for ((x, l), p) in (&mut quads).zip(l4).zip(p4) {
+            let (first, second) = (x[0] - l[0] * before, x[1] - l[1] * last);
+            let third = (x[2] - l[2] * x[0]) + p[2] * before;
+            let fourth = (x[3] - l[3] * x[1]) + p[3] * last;
+            (x[0], x[1], x[2], x[3]) = (first, second, third, fourth);
+            (before, last) = (third, fourth);
+        }
+        for (xi, l) in quads.into_remainder().iter_mut().zip(l_rest) {
             let value = *xi - l * before;
             *xi = value;
             (before, last) = (last, value);
@@ -217,10 +247,24 @@ impl ProfileLdlt {
     #[inline(always)]
     fn backward_chain(&self, at: usize, rows: std::ops::Range<usize>, x: &mut [f64]) {
         let len = rows.len();
-        let l = &self.chain[at..at + len];
+        let (l, products) = (
+            &self.chain[at..at + len],
+            &self.chain_products[at..at + len],
+        );
         let x = &mut x[rows.start - CHAIN_STRIDE..rows.end];
         let (mut after, mut next) = (x[len + 1], x[len]);
-        for (xi, l) in x[..len].iter_mut().rev().zip(l.iter().rev()) {
+        let mut quads = x[..len].rchunks_exact_mut(4);
+        let (l4, p4) = (l.rchunks_exact(4), products.rchunks_exact(4));
+        let l_rest = l4.remainder();
+        for ((x, l), p) in (&mut quads).zip(l4).zip(p4) {
+            let (fourth, third) = (x[3] - l[3] * after, x[2] - l[2] * next);
+            let second = (x[1] - l[1] * x[3]) + p[3] * after;
+            let first = (x[0] - l[0] * x[2]) + p[2] * next;
+            (x[0], x[1], x[2], x[3]) = (first, second, third, fourth);
+            (after, next) = (second, first);
+        }
+        let rest = quads.into_remainder();
+        for (xi, l) in rest.iter_mut().rev().zip(l_rest.iter().rev()) {
             let value = *xi - l * after;
             *xi = value;
             (after, next) = (next, value);
@@ -306,33 +350,36 @@ mod tests {
     fn interleaved_chains_solve_as_chain_runs() {
         // Two interleaved tridiagonal chains (DOFs 2i and 2i + 1 couple to
         // 2i ± 2 only) and a last row over every column: the chain rows
-        // take the register recurrence, the rest the row records.
-        let n = 11;
-        let dense = nalgebra::DMatrix::from_fn(n, n, |i, j| match (i, j) {
-            (10, 10) => 30.0,
-            (10, _) | (_, 10) => 0.25 + 0.1 * (i + j) as f64,
-            _ if i == j => 4.0 + 0.1 * i as f64,
-            _ if i.abs_diff(j) == 2 => -1.0 - 0.05 * (i + j) as f64,
-            _ => 0.0,
-        });
-        let first: Vec<usize> = (0..n)
-            .map(|i| if i == 10 { 0 } else { i.saturating_sub(2) })
-            .collect();
-        let mut p = ProfileLdlt::zeros(first.clone());
-        for i in 0..n {
-            for j in first[i]..=i {
-                let s = p.slot(i, j);
-                p.values_mut()[s] = dense[(i, j)];
+        // take the register recurrence, four at a time and the rest one by
+        // one, the last row its row record. Chains of 6 to 10 rows cover
+        // every remainder.
+        for n in 9..14 {
+            let arrow = n - 1;
+            let dense = nalgebra::DMatrix::from_fn(n, n, |i, j| match (i, j) {
+                _ if i == arrow && j == arrow => 30.0,
+                _ if i == arrow || j == arrow => 0.25 + 0.1 * (i + j) as f64,
+                _ if i == j => 4.0 + 0.1 * i as f64,
+                _ if i.abs_diff(j) == 2 => -1.0 - 0.05 * (i + j) as f64,
+                _ => 0.0,
+            });
+            let first: Vec<usize> = (0..n)
+                .map(|i| if i == arrow { 0 } else { i.saturating_sub(2) })
+                .collect();
+            let mut p = ProfileLdlt::zeros(first.clone());
+            for i in 0..n {
+                for j in first[i]..=i {
+                    let s = p.slot(i, j);
+                    p.values_mut()[s] = dense[(i, j)];
+                }
             }
+            assert_eq!(p.factorize(), Some(0));
+            assert_eq!(p.chain.len(), n - 3, "rows 2..{arrow} are chain rows");
+            let b: Vec<f64> = (0..n).map(|i| (1.0 + i as f64).sin()).collect();
+            let mut x = b.clone();
+            p.solve_in_place(&mut x);
+            let r = &dense * nalgebra::DVector::from_column_slice(&x)
+                - nalgebra::DVector::from_column_slice(&b);
+            assert!(r.amax() < 1e-14, "n = {n}: residual {}", r.amax());
         }
-        assert_eq!(p.factorize(), Some(0));
-        // Rows 2..10 are chain rows.
-        assert_eq!(p.chain.len(), 8);
-        let b: Vec<f64> = (0..n).map(|i| (1.0 + i as f64).sin()).collect();
-        let mut x = b.clone();
-        p.solve_in_place(&mut x);
-        let r = &dense * nalgebra::DVector::from_column_slice(&x)
-            - nalgebra::DVector::from_column_slice(&b);
-        assert!(r.amax() < 1e-14, "residual {}", r.amax());
     }
 }

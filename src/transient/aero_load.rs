@@ -126,7 +126,6 @@ pub struct AeroLoad {
     /// removed.
     force_y: Vec<f64>,
     force_z: Vec<f64>,
-    ones: Vec<f64>,
 }
 
 impl AeroLoad {
@@ -215,7 +214,6 @@ impl AeroLoad {
             vel_z: zeros(),
             force_y: zeros(),
             force_z: zeros(),
-            ones: vec![1.0; positions],
         })
     }
 
@@ -372,13 +370,9 @@ impl Forcing for AeroLoad {
             for ((y, z), pair) in vel_y[1..].iter_mut().zip(&mut vel_z[1..]).zip(inside) {
                 (*z, *y) = (pair[0], pair[1]);
             }
-            let (force_y, force_z) = (&mut self.force_y[r.clone()], &mut self.force_z[r.clone()]);
+            let (force_y, force_z) = (&mut self.force_y[r.clone()], &mut self.force_z[r]);
             span.model
-                .forces_into(vel_y, vel_z, &self.ones[r], force_y, force_z);
-            for (y, z) in force_y.iter_mut().zip(force_z.iter_mut()) {
-                *y -= span.mean[0];
-                *z -= span.mean[1];
-            }
+                .densities_into(vel_y, vel_z, span.mean, force_y, force_z);
         }
         // A support's DOFs gather the loads of both spans' end elements.
         for end in self.spans.iter().flat_map(|s| &s.ends) {
