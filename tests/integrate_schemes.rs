@@ -286,7 +286,7 @@ struct ViscousLoad {
 
 impl Forcing for ViscousLoad {
     fn force(&mut self, _: f64, _: &[f64], v: &[f64], f: &mut [f64]) {
-        gallop::linalg::shared_pattern_mul(&self.mass.pattern, &[(&self.mass.mass, v)], f);
+        gallop::linalg::shared_pattern_mul(self.mass.pattern(), &[(self.mass.mass(), v)], f);
         f.iter_mut().for_each(|x| *x *= -self.c);
     }
 }

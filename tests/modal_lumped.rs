@@ -112,7 +112,7 @@ fn the_windy_sections_lumped_mass_solves_by_two_by_two_blocks() {
     let mut x = b.clone();
     solver.solve_vec(&mut x);
     let mut mx = vec![0.0; n];
-    gallop::linalg::shared_pattern_mul(&structure.pattern, &[(&structure.mass, &x)], &mut mx);
+    gallop::linalg::shared_pattern_mul(structure.pattern(), &[(structure.mass(), &x)], &mut mx);
     let residual = mx
         .iter()
         .zip(&b)

@@ -388,7 +388,7 @@ fn a_symmetric_mode_loads_both_ends_alike_at_its_frequency() {
         state0.q[i] = 0.1 * shape[i] / largest;
     }
     let reactions = SupportReactions::new(&s, &state, &model);
-    let mut accelerations = Accelerations::new(&model).unwrap();
+    let mut accelerations = Accelerations::new(model.structure()).unwrap();
     let dt = 0.01;
     let mut newmark =
         Newmark::new(model.structure(), NewmarkParams::AVERAGE_ACCELERATION, dt).unwrap();

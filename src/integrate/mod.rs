@@ -22,19 +22,20 @@ use crate::linalg::{shared_pattern_mul, ColumnBlocks, PackedProduct, SpdSolver};
 use faer::sparse::SymbolicSparseColMat;
 
 /// The linear structure: matrices on one shared pattern, values in CSC
-/// order. The values are read-only after [`Structure::new`], which packs
-/// K and C for [`Structure::internal_force`].
+/// order. The values are fixed by [`Structure::new`], which packs K and C
+/// for [`Structure::internal_force`]; they are read through accessors, so
+/// the packed copy cannot go stale.
 #[derive(Debug, Clone)]
 pub struct Structure {
-    pub pattern: SymbolicSparseColMat<usize>,
+    pattern: SymbolicSparseColMat<usize>,
     /// kg.
-    pub mass: Vec<f64>,
+    mass: Vec<f64>,
     /// N·s/m.
-    pub damping: Vec<f64>,
+    damping: Vec<f64>,
     /// N/m, the banded part of K.
-    pub stiffness: Vec<f64>,
+    stiffness: Vec<f64>,
     /// √(N/m), n × r: K = K_sparse + U Uᵀ.
-    pub lowrank: ColumnBlocks,
+    lowrank: ColumnBlocks,
     /// K_sparse and C packed for the product.
     stiffness_damping: PackedProduct<2>,
 }
@@ -57,6 +58,31 @@ impl Structure {
             lowrank,
             stiffness_damping,
         }
+    }
+
+    /// The pattern all three matrices share.
+    pub fn pattern(&self) -> &SymbolicSparseColMat<usize> {
+        &self.pattern
+    }
+
+    /// kg, M's values in the pattern's CSC order.
+    pub fn mass(&self) -> &[f64] {
+        &self.mass
+    }
+
+    /// N·s/m, C's values in the pattern's CSC order.
+    pub fn damping(&self) -> &[f64] {
+        &self.damping
+    }
+
+    /// N/m, K_sparse's values in the pattern's CSC order.
+    pub fn stiffness(&self) -> &[f64] {
+        &self.stiffness
+    }
+
+    /// √(N/m), the span factor U of K = K_sparse + U Uᵀ.
+    pub fn lowrank(&self) -> &ColumnBlocks {
+        &self.lowrank
     }
 
     /// M factorised for solves, ordered like the effective matrices: with

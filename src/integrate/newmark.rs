@@ -27,6 +27,7 @@
 use super::{Forcing, State, Structure};
 use crate::error::IntegrateError;
 use crate::linalg::{clear_upper_state, PackedProduct, SpdSolver};
+use std::sync::Arc;
 
 /// Parameters of the Newmark family.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -88,7 +89,8 @@ impl Default for LoadCoupling {
 /// The Newmark/HHT integrator with its factorised K_eff and workspace.
 #[derive(Debug)]
 pub struct Newmark {
-    structure: Structure,
+    /// Shared (`Arc`): one copy of the matrices however many hold it.
+    structure: Arc<Structure>,
     params: NewmarkParams,
     dt: f64,
     solver: SpdSolver,
@@ -127,10 +129,11 @@ impl Newmark {
     /// # Panics
     /// If dt is not positive and finite or β, γ are not positive.
     pub fn new(
-        structure: Structure,
+        structure: impl Into<Arc<Structure>>,
         params: NewmarkParams,
         dt: f64,
     ) -> Result<Self, IntegrateError> {
+        let structure: Arc<Structure> = structure.into();
         assert!(dt > 0.0 && dt.is_finite() && params.beta > 0.0 && params.gamma > 0.0);
         let NewmarkParams { gamma, beta, alpha } = params;
         let c = [
@@ -190,6 +193,11 @@ impl Newmark {
     /// s.
     pub fn dt(&self) -> f64 {
         self.dt
+    }
+
+    /// The structure it integrates.
+    pub fn structure(&self) -> &Arc<Structure> {
+        &self.structure
     }
 
     /// Load-and-solve passes of the load iteration since the start (one per

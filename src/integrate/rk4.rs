@@ -7,11 +7,13 @@
 use super::{stability, Forcing, State, Structure};
 use crate::error::IntegrateError;
 use crate::linalg::{clear_upper_state, SpdSolver};
+use std::sync::Arc;
 
 /// RK4 with its workspace, sized once.
 #[derive(Debug)]
 pub struct Rk4 {
-    structure: Structure,
+    /// Shared (`Arc`): one copy of the matrices however many hold it.
+    structure: Arc<Structure>,
     mass: SpdSolver,
     dt: f64,
     /// Stage slopes of q and v; the slope of q is the stage velocity, so
@@ -30,7 +32,8 @@ impl Rk4 {
     /// # Errors
     /// [`IntegrateError::TimeStepTooLarge`] above the limit; a
     /// [`crate::error::SolveError`] if M is not positive definite.
-    pub fn new(structure: Structure, dt: f64) -> Result<Self, IntegrateError> {
+    pub fn new(structure: impl Into<Arc<Structure>>, dt: f64) -> Result<Self, IntegrateError> {
+        let structure: Arc<Structure> = structure.into();
         let n = structure.len();
         let mut mass = structure.mass_solver()?;
         let limit = stability::rk4_limit(&structure, &mut mass)?;
@@ -57,6 +60,11 @@ impl Rk4 {
     /// s.
     pub fn dt(&self) -> f64 {
         self.dt
+    }
+
+    /// The structure it integrates.
+    pub fn structure(&self) -> &Arc<Structure> {
+        &self.structure
     }
 
     /// Slopes at (t, q, kq[stage]) into kv[stage] (kq[stage] is the stage v).

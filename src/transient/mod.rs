@@ -23,7 +23,7 @@ use crate::assemble::LinearModel;
 use crate::error::{CaseError, Error, IntegrateError};
 use crate::integrate::newmark::{Newmark, NewmarkParams};
 use crate::integrate::rk4::Rk4;
-use crate::integrate::{Forcing, State};
+use crate::integrate::{Forcing, State, Structure};
 use crate::mesh::{DofKind, Mesh};
 use crate::modal::{self, ModalOptions, Modes};
 use crate::model::solver::{InitialKind, Scheme, Solver};
@@ -31,6 +31,7 @@ use crate::model::Section;
 use crate::orbit::OrbitMetrics;
 use crate::statics::{self, StaticState};
 use serde::Serialize;
+use std::sync::Arc;
 
 /// Modes computed for the damping anchors and the initial shape.
 const MODES: usize = 20;
@@ -151,6 +152,14 @@ impl Stepper {
         match self {
             Stepper::Rk4(_) => None,
             Stepper::Newmark(s) => Some(s.passes()),
+        }
+    }
+
+    /// The structure it integrates.
+    pub fn structure(&self) -> &Arc<Structure> {
+        match self {
+            Stepper::Rk4(s) => s.structure(),
+            Stepper::Newmark(s) => s.structure(),
         }
     }
 
@@ -303,7 +312,7 @@ impl Transient {
 
     fn newmark(
         &self,
-        structure: crate::integrate::Structure,
+        structure: Structure,
         params: NewmarkParams,
         dt: f64,
     ) -> Result<Stepper, Error> {
@@ -372,7 +381,7 @@ impl Transient {
         let mesh = &self.model.mesh;
         let reactions = SupportReactions::new(&self.section, &self.state, &self.model);
         let support_nodes: Vec<usize> = reactions.nodes().collect();
-        let mut accelerations = Accelerations::new(&self.model)?;
+        let mut accelerations = Accelerations::new(stepper.structure().clone())?;
         let mut support_loads = vec![[0.0; 3]; reactions.len()];
         let mut support_reactions = vec![[0.0; 3]; reactions.len()];
         let mut peaks = ReactionRecord::new(&reactions.kinds, &reactions.statics, window);

@@ -44,6 +44,7 @@ use crate::linalg::SpdSolver;
 use crate::mesh::DofKind;
 use crate::model::{Section, SupportKind};
 use crate::statics::StaticState;
+use std::sync::Arc;
 
 type Vec3 = [f64; 3];
 
@@ -321,7 +322,8 @@ impl SupportReactions {
 /// banded solve; allocation-free.
 #[derive(Debug)]
 pub struct Accelerations {
-    structure: Structure,
+    /// Shared with the stepper (`Arc`).
+    structure: Arc<Structure>,
     mass: SpdSolver,
     force: Vec<f64>,
     internal: Vec<f64>,
@@ -331,19 +333,20 @@ pub struct Accelerations {
 }
 
 impl Accelerations {
-    /// Factorises the mass matrix of `model`.
+    /// Factorises the mass matrix of `structure` (pass the stepper's, to
+    /// share one copy).
     ///
     /// # Errors
     /// [`crate::error::SolveError`] if M is not positive definite.
-    pub fn new(model: &LinearModel) -> Result<Self, crate::error::SolveError> {
-        let structure = model.structure();
+    pub fn new(structure: impl Into<Arc<Structure>>) -> Result<Self, crate::error::SolveError> {
+        let structure: Arc<Structure> = structure.into();
         let n = structure.len();
         let mass = structure.mass_solver()?;
         Ok(Self {
             mass,
             force: vec![0.0; n],
             internal: vec![0.0; n],
-            scratch: vec![0.0; structure.lowrank.ncols()],
+            scratch: vec![0.0; structure.lowrank().ncols()],
             a: vec![0.0; n],
             structure,
         })
