@@ -216,15 +216,27 @@ impl ProfileLdlt {
         }
     }
 
+    /// The entries and products of the chain rows `rows` from `at`, and
+    /// `x` from two rows before them.
+    #[inline(always)]
+    fn chain_run<'a>(
+        &'a self,
+        at: usize,
+        rows: std::ops::Range<usize>,
+        x: &'a mut [f64],
+    ) -> (&'a [f64], &'a [f64], &'a mut [f64]) {
+        let len = rows.len();
+        (
+            &self.chain[at..at + len],
+            &self.chain_products[at..at + len],
+            &mut x[rows.start - CHAIN_STRIDE..rows.end],
+        )
+    }
+
     /// x_i −= l_i x_(i−2) over the chain rows `rows`.
     #[inline(always)]
     fn forward_chain(&self, at: usize, rows: std::ops::Range<usize>, x: &mut [f64]) {
-        let len = rows.len();
-        let (l, products) = (
-            &self.chain[at..at + len],
-            &self.chain_products[at..at + len],
-        );
-        let x = &mut x[rows.start - CHAIN_STRIDE..rows.end];
+        let (l, products, x) = self.chain_run(at, rows, x);
         let (mut before, mut last) = (x[0], x[1]);
         let mut quads = x[CHAIN_STRIDE..].chunks_exact_mut(4);
         let (l4, p4) = (l.chunks_exact(4), products.chunks_exact(4));
@@ -246,12 +258,8 @@ impl ProfileLdlt {
     /// x_(i−2) −= l_i x_i over the chain rows `rows`, last row first.
     #[inline(always)]
     fn backward_chain(&self, at: usize, rows: std::ops::Range<usize>, x: &mut [f64]) {
-        let len = rows.len();
-        let (l, products) = (
-            &self.chain[at..at + len],
-            &self.chain_products[at..at + len],
-        );
-        let x = &mut x[rows.start - CHAIN_STRIDE..rows.end];
+        let (l, products, x) = self.chain_run(at, rows, x);
+        let len = l.len();
         let (mut after, mut next) = (x[len + 1], x[len]);
         let mut quads = x[..len].rchunks_exact_mut(4);
         let (l4, p4) = (l.rchunks_exact(4), products.rchunks_exact(4));
