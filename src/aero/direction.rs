@@ -63,7 +63,8 @@ fn diamond_point(p: f64) -> (f64, f64) {
 /// of the relative wind.
 #[derive(Debug, Clone, PartialEq)]
 pub struct DirectionTable {
-    cells: Vec<Cell>,
+    /// A fixed-size array: an index masked to it needs no bounds check.
+    cells: Box<[Cell; CELLS]>,
 }
 
 /// The cubic coefficients c0..c3 in t ∈ [0, 1] of C_D and C_L over one
@@ -108,6 +109,7 @@ impl DirectionTable {
             cells.push(Cell(std::array::from_fn(|power| [d[power], l[power]])));
             left = right;
         }
+        let cells = cells.into_boxed_slice().try_into().expect("CELLS cells");
         Self { cells }
     }
 
@@ -118,17 +120,36 @@ impl DirectionTable {
         p * CELLS_PER_QUADRANT as f64
     }
 
+    /// The cell and the offset t ∈ [0, 1] in it of table position `u`
+    /// (from [`Self::position`]), in arithmetic that vectorises: u − ½ is
+    /// rounded to an integer by adding 1.5·2⁵² (where the doubles are the
+    /// integers) and the cell read from the bits, with no float-to-integer
+    /// conversion. At an integer u the rounding may take the cell to the
+    /// left with t = 1, the same value to round-off (the cubics join);
+    /// u = 4·cells (a rounded p = 4) is clamped into the last cell, and a
+    /// NaN u gives the last cell with a NaN offset (the result stays NaN).
+    #[inline(always)]
+    pub fn locate(u: f64) -> (usize, f64) {
+        const ROUND: f64 = 6755399441055744.0; // 1.5 · 2⁵²
+        let rounded = (u - 0.5 + ROUND).min(ROUND + (CELLS - 1) as f64);
+        let cell = rounded.to_bits().wrapping_sub(ROUND.to_bits());
+        (cell as usize, u - (rounded - ROUND))
+    }
+
+    /// C_D and C_L at offset `t` ∈ [0, 1] of cell `cell` (from
+    /// [`Self::locate`]).
+    #[inline(always)]
+    pub fn drag_lift_in(&self, cell: usize, t: f64) -> (f64, f64) {
+        let [c0, c1, c2, c3] = self.cells[cell & (CELLS - 1)].0;
+        let horner = |lane: usize| ((c3[lane] * t + c2[lane]) * t + c1[lane]) * t + c0[lane];
+        (horner(0), horner(1))
+    }
+
     /// C_D and C_L at table position `u` (from [`Self::position`]).
     #[inline(always)]
     pub fn drag_lift_at(&self, u: f64) -> (f64, f64) {
-        // u ≥ 0, so truncation is the floor; the clamp keeps u = 4·cells
-        // (a rounded p = 4) inside the table, and NaN casts to cell 0 (the
-        // result stays NaN).
-        let j = (u as usize).min(CELLS - 1);
-        let t = u - j as f64;
-        let [c0, c1, c2, c3] = self.cells[j].0;
-        let horner = |lane: usize| ((c3[lane] * t + c2[lane]) * t + c1[lane]) * t + c0[lane];
-        (horner(0), horner(1))
+        let (cell, t) = Self::locate(u);
+        self.drag_lift_in(cell, t)
     }
 
     /// C_D and C_L for the relative wind (U_ry, U_rz) (any positive scale).

@@ -113,15 +113,15 @@ impl QuasiSteady {
     pub fn force(&self, vel_y: f64, vel_z: f64) -> [f64; 2] {
         let [ry, rz] = self.relative_wind(vel_y, vel_z);
         let speed = (ry * ry + rz * rz).sqrt();
-        let u = DirectionTable::position(pseudo_angle(ry, rz));
-        self.force_at(ry, rz, speed, u)
+        let (cell, t) = DirectionTable::locate(DirectionTable::position(pseudo_angle(ry, rz)));
+        self.force_at(ry, rz, speed, cell, t)
     }
 
-    /// The force for relative wind (ry, rz) of magnitude `speed` at
-    /// direction-table position `u`.
+    /// The force for relative wind (ry, rz) of magnitude `speed` at offset
+    /// `t` of direction-table cell `cell`.
     #[inline(always)]
-    fn force_at(&self, ry: f64, rz: f64, speed: f64, u: f64) -> [f64; 2] {
-        let (cd, cl) = self.table.drag_lift_at(u);
+    fn force_at(&self, ry: f64, rz: f64, speed: f64, cell: usize, t: f64) -> [f64; 2] {
+        let (cd, cl) = self.table.drag_lift_in(cell, t);
         let k = self.half_rho_d * speed;
         [k * (cd * ry - cl * rz), k * (cd * rz + cl * ry)]
     }
@@ -180,23 +180,24 @@ impl QuasiSteady {
             vel_z.len() == n && out_y.len() == n && out_z.len() == n,
             "forces: all slices must have the same length"
         );
-        let mut position = [0.0; BLOCK];
-        let mut speed = [0.0; BLOCK];
+        let (mut cell, mut offset, mut speed) = ([0usize; BLOCK], [0.0; BLOCK], [0.0; BLOCK]);
         let blocks = vel_y
             .chunks(BLOCK)
             .zip(vel_z.chunks(BLOCK))
             .zip(out_y.chunks_mut(BLOCK).zip(out_z.chunks_mut(BLOCK)));
         for (b, ((vy, vz), (fy, fz))) in blocks.enumerate() {
-            let first = position.iter_mut().zip(speed.iter_mut());
-            for ((u, s), (&vy, &vz)) in first.zip(vy.iter().zip(vz)) {
+            let first = cell.iter_mut().zip(offset.iter_mut()).zip(speed.iter_mut());
+            for (((j, t), s), (&vy, &vz)) in first.zip(vy.iter().zip(vz)) {
                 let [ry, rz] = self.relative_wind(vy, vz);
                 *s = (ry * ry + rz * rz).sqrt();
-                *u = DirectionTable::position(pseudo_angle(ry, rz));
+                (*j, *t) = DirectionTable::locate(DirectionTable::position(pseudo_angle(ry, rz)));
             }
             for i in 0..vy.len() {
                 let [ry, rz] = self.relative_wind(vy[i], vz[i]);
-                [fy[i], fz[i]] =
-                    finish(b * BLOCK + i, self.force_at(ry, rz, speed[i], position[i]));
+                [fy[i], fz[i]] = finish(
+                    b * BLOCK + i,
+                    self.force_at(ry, rz, speed[i], cell[i], offset[i]),
+                );
             }
         }
     }
