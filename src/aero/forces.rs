@@ -40,10 +40,11 @@ use super::coefficients::Coefficients;
 use super::direction::{pseudo_angle, DirectionTable};
 use super::wind::Wind;
 
-/// Nodes per block of [`QuasiSteady::forces_into`]: speeds and table
-/// positions of a block are computed first (a loop the compiler vectorises),
-/// then the table is read; the split cuts the cost per node by about a third
-/// against one fused loop (`benches/README.md`).
+/// Nodes per block of [`QuasiSteady::forces_into`]: speeds and table cells
+/// and offsets of a block are computed first (a loop the compiler
+/// vectorises), then the table is read; the split cuts the cost per node by
+/// about a third against one fused loop, and finding the cells in the first
+/// pass by another 23 % (`benches/README.md`).
 const BLOCK: usize = 64;
 
 /// Quasi-steady aerodynamics of one conductor section in a steady mean wind.
