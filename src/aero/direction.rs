@@ -193,9 +193,28 @@ mod tests {
                 "({y}, {z})"
             );
         }
-        // A NaN position reads cell 0 without panicking and stays NaN, so the
+        // A NaN position reads the last cell without panicking and stays NaN, so the
         // caller's finiteness checks see it.
         let (cd, cl) = table.drag_lift_at(f64::NAN);
         assert!(cd.is_nan() && cl.is_nan());
+    }
+
+    #[test]
+    fn locate_splits_every_position_into_a_cell_and_an_offset() {
+        // Integer positions (the quadrant corners among them) may land at
+        // t = 1 of the cell to their left; every position is recovered
+        // exactly and stays inside the table, the end u = 4·cells included.
+        let halves = (0..=2 * CELLS).map(|k| k as f64 / 2.0);
+        let inside = (0..10_000).map(|k| CELLS as f64 * k as f64 / 10_000.0 + 1e-9);
+        for u in halves.chain(inside) {
+            let (cell, t) = DirectionTable::locate(u);
+            assert!(
+                cell < CELLS && (0.0..=1.0).contains(&t),
+                "u = {u}: {cell}, {t}"
+            );
+            assert_eq!(cell as f64 + t, u, "u = {u}");
+        }
+        let (cell, t) = DirectionTable::locate(f64::NAN);
+        assert!(cell < CELLS && t.is_nan());
     }
 }
