@@ -153,6 +153,7 @@ impl QuasiSteady {
     ///
     /// # Panics
     /// If the four slices do not have the same length.
+    #[inline(always)]
     pub fn densities_into(
         &self,
         vel_y: &[f64],

@@ -117,14 +117,24 @@ impl Structure {
 
     /// out = C v + K q; `scratch` has length r.
     pub fn internal_force(&self, q: &[f64], v: &[f64], scratch: &mut [f64], out: &mut [f64]) {
-        self.stiffness_damping.mul([q, v], out);
-        self.lowrank.add_outer_mul(q, scratch, out);
+        crate::linalg::wide(
+            #[inline(always)]
+            || {
+                self.stiffness_damping.mul([q, v], out);
+                self.lowrank.add_outer_mul(q, scratch, out);
+            },
+        )
     }
 
     /// out −= C v + K q; `scratch` has length r.
     pub fn sub_internal_force(&self, q: &[f64], v: &[f64], scratch: &mut [f64], out: &mut [f64]) {
-        self.stiffness_damping.sub_mul([q, v], out);
-        self.lowrank.sub_outer_mul(q, scratch, out);
+        crate::linalg::wide(
+            #[inline(always)]
+            || {
+                self.stiffness_damping.sub_mul([q, v], out);
+                self.lowrank.sub_outer_mul(q, scratch, out);
+            },
+        )
     }
 
     /// J, kinetic plus strain energy ½ vᵀ M v + ½ qᵀ K q.

@@ -6,7 +6,7 @@
 
 use super::{stability, Forcing, State, Structure};
 use crate::error::IntegrateError;
-use crate::linalg::{clear_upper_state, SpdSolver};
+use crate::linalg::{clear_upper_state, wide, SpdSolver};
 use std::sync::Arc;
 
 /// RK4 with its workspace, sized once.
@@ -68,6 +68,7 @@ impl Rk4 {
     }
 
     /// Slopes at (t, q, kq[stage]) into kv[stage] (kq[stage] is the stage v).
+    #[inline(always)]
     fn slope<F: Forcing>(&mut self, stage: usize, t: f64, forcing: &mut F) {
         let (v, kv) = (&self.kq[stage], &mut self.kv[stage]);
         forcing.force(t, &self.q, v, kv);
@@ -86,6 +87,19 @@ impl Rk4 {
         forcing: &mut F,
     ) -> Result<(), IntegrateError> {
         clear_upper_state();
+        wide(
+            #[inline(always)]
+            || self.advance(state, forcing),
+        )
+    }
+
+    /// [`Self::step`] after the vector state is cleared.
+    #[inline(always)]
+    fn advance<F: Forcing>(
+        &mut self,
+        state: &mut State,
+        forcing: &mut F,
+    ) -> Result<(), IntegrateError> {
         let (t, h) = (state.t, self.dt);
         let weights = [0.0, 0.5, 0.5, 1.0];
         for (stage, weight) in weights.into_iter().enumerate() {

@@ -158,16 +158,21 @@ impl Bordered {
     /// Overwrites `x` (length n) with (A + U Uᵀ)⁻¹ x. Allocates nothing.
     pub fn solve_in_place(&mut self, x: &mut [f64]) {
         assert_eq!(x.len(), self.len());
-        for &p in &self.border_position {
-            self.work[p] = 0.0;
-        }
-        for &(d, p, len) in &self.blocks {
-            self.work[p..p + len].copy_from_slice(&x[d..d + len]);
-        }
-        self.factor.solve_in_place(&mut self.work);
-        for &(d, p, len) in &self.blocks {
-            x[d..d + len].copy_from_slice(&self.work[p..p + len]);
-        }
+        super::wide(
+            #[inline(always)]
+            || {
+                for &p in &self.border_position {
+                    self.work[p] = 0.0;
+                }
+                for &(d, p, len) in &self.blocks {
+                    self.work[p..p + len].copy_from_slice(&x[d..d + len]);
+                }
+                self.factor.solve_in_place(&mut self.work);
+                for &(d, p, len) in &self.blocks {
+                    x[d..d + len].copy_from_slice(&self.work[p..p + len]);
+                }
+            },
+        )
     }
 }
 

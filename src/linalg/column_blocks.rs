@@ -98,6 +98,7 @@ impl ColumnBlocks {
     }
 
     /// Column j dotted with the n-vector x.
+    #[inline(always)]
     pub fn col_dot(&self, j: usize, x: &[f64]) -> f64 {
         debug_assert_eq!(x.len(), self.nrows);
         let col = self.col(j);
@@ -120,6 +121,7 @@ impl ColumnBlocks {
     ///
     /// # Panics
     /// If the lengths do not match.
+    #[inline(always)]
     pub fn tr_mul(&self, x: &[f64], out: &mut [f64]) {
         assert!(x.len() == self.nrows && out.len() == self.ncols());
         for (j, o) in out.iter_mut().enumerate() {
@@ -145,6 +147,7 @@ impl ColumnBlocks {
     ///
     /// # Panics
     /// If the lengths do not match.
+    #[inline(always)]
     pub fn add_mul(&self, s: &[f64], y: &mut [f64]) {
         assert!(y.len() == self.nrows && s.len() == self.ncols());
         for (j, s) in s.iter().enumerate() {
@@ -156,12 +159,14 @@ impl ColumnBlocks {
     }
 
     /// y += U (Uᵀ x); `scratch` has length r.
+    #[inline(always)]
     pub fn add_outer_mul(&self, x: &[f64], scratch: &mut [f64], y: &mut [f64]) {
         self.tr_mul(x, scratch);
         self.add_mul(scratch, y);
     }
 
     /// y −= U (Uᵀ x); `scratch` has length r.
+    #[inline(always)]
     pub fn sub_outer_mul(&self, x: &[f64], scratch: &mut [f64], y: &mut [f64]) {
         self.tr_mul(x, scratch);
         scratch.iter_mut().for_each(|s| *s = -*s);

@@ -13,7 +13,7 @@ pub mod spd;
 
 pub use column_blocks::ColumnBlocks;
 pub use packed::PackedProduct;
-pub use simd_state::clear_upper_state;
+pub use simd_state::{clear_upper_state, wide};
 pub use spd::SpdSolver;
 
 use faer::sparse::SymbolicSparseColMat;

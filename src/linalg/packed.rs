@@ -139,6 +139,7 @@ impl<const K: usize> PackedProduct<K> {
     ///
     /// # Panics
     /// If the sizes differ.
+    #[inline(always)]
     pub fn mul(&self, x: [&[f64]; K], y: &mut [f64]) {
         self.apply(x, y, |y, sum| *y = sum);
     }
@@ -147,6 +148,7 @@ impl<const K: usize> PackedProduct<K> {
     ///
     /// # Panics
     /// If the sizes differ.
+    #[inline(always)]
     pub fn sub_mul(&self, x: [&[f64]; K], y: &mut [f64]) {
         self.apply(x, y, |y, sum| *y -= sum);
     }

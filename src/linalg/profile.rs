@@ -9,6 +9,8 @@
 //! quasi-definite in any order, Vanderbei 1995); an indefinite matrix that
 //! happens to factorise gives its inertia (Sylvester).
 
+use std::ops::Range;
+
 /// The profile factors L (unit lower) and D, in place of the matrix.
 #[derive(Debug, Clone)]
 pub struct ProfileLdlt {
@@ -24,19 +26,31 @@ pub struct ProfileLdlt {
     runs: Vec<Run>,
     /// The one entry l_i of every chain row, in row order.
     chain: Vec<f64>,
-    /// l_i l_(i−2) per chain row (0 for a run's first two rows): two steps
-    /// of a chain at once.
-    chain_products: Vec<f64>,
+    /// Per chain row, the factor by which the chain's value before the row's
+    /// block of [`CHAIN_BLOCK`] rows enters the row in the forward
+    /// substitution: −l_i in the block's first two rows, −l_i times the
+    /// factor of row i − 2 after them. Blocks are counted from the run's
+    /// first row.
+    forward_carry: Vec<f64>,
+    /// The same for the backward substitution, whose blocks are counted
+    /// from the run's last row down: row i takes the value of row i + 2
+    /// with −l_(i+2) (the entry of row i + 2), and so on up the block.
+    backward_carry: Vec<f64>,
 }
 
 /// The rows of an interleaved pair of chains (two DOF families of a span's
 /// interior) each have one entry, at column i − 2: a linear recurrence
 /// x_i −= l_i x_(i−2) the solve runs with both chains' last values in
-/// registers, without reading a row record. Four rows at a time, the third
-/// and fourth from the values before the first two,
-/// x_(i+2) −= l_(i+2) x_i − l_(i+2) l_i x_(i−2), so that each chain waits
-/// on one multiply-add per two rows (`benches/README.md`, issue 4).
+/// registers, without reading a row record.
 const CHAIN_STRIDE: usize = 2;
+
+/// Chain rows per block of the substitutions. Within a block each chain is
+/// first solved as if its value before the block were zero (s); that
+/// value y then enters every row at once, x = s + carry · y. Only the last
+/// step carries a block's result to the next, so each chain waits on one
+/// multiply-add per four of its rows instead of one per row, and the local
+/// solutions of successive blocks overlap (`benches/README.md`, issue 4).
+const CHAIN_BLOCK: usize = 8;
 
 /// Consecutive rows, either all chain rows (their entries at `chain[at..]`)
 /// or rows solved through their [`SolveRow`]s.
@@ -46,14 +60,32 @@ struct Run {
     chain: Option<usize>,
 }
 
-/// Row i's entries of L in columns `lo..lo + len`, at `values[start..]`:
-/// outside them its stored entries are exact zeros, which the solves skip.
-/// A zero entry next to the diagonal would chain every row to the one
-/// before it, where the rows of two uncoupled DOF families (in-plane and
-/// out-of-plane chains) can run side by side. 32-bit fields keep the row
-/// records of a long chain in few cache lines.
+/// Below this, relative to √|a_ii|, an entry's share |l_ij| √|d_j| of row
+/// i of the factor is skipped by the solves (ε²). The fill of a suspension
+/// clamp's row along the chain of the next span decays geometrically (by
+/// about a quarter per node for the mass matrix), and its tail is far
+/// below round-off long before the span ends: skipping it perturbs A by
+/// about len · ε² √(a_ii a_kk), 10¹⁴ times less than the factorisation's
+/// own rounding, and takes most of those rows' entries out of the solves
+/// (`benches/README.md`, issue 4).
+const NEGLIGIBLE: f64 = f64::EPSILON * f64::EPSILON;
+
+/// The entries of row i of L that the solves use: at most two runs of
+/// columns, outside which its stored entries are exact zeros or negligible
+/// ([`NEGLIGIBLE`]). A zero entry next to the diagonal would chain every
+/// row to the one before it, where the rows of two uncoupled DOF families
+/// (in-plane and out-of-plane chains) can run side by side; a clamp's row
+/// is significant at both ends of the span it waits for and negligible in
+/// between.
 #[derive(Debug, Clone, Copy, Default)]
 struct SolveRow {
+    parts: [Part; 2],
+}
+
+/// Entries of a row in columns `lo..lo + len`, at `values[start..]`. 32-bit
+/// fields keep the row records of a long chain in few cache lines.
+#[derive(Debug, Clone, Copy, Default)]
+struct Part {
     start: u32,
     lo: u32,
     len: u32,
@@ -78,7 +110,8 @@ impl ProfileLdlt {
             solve_rows: vec![SolveRow::default(); first.len()],
             runs: Vec::new(),
             chain: Vec::new(),
-            chain_products: Vec::new(),
+            forward_carry: Vec::new(),
+            backward_carry: Vec::new(),
             first,
             offset,
         }
@@ -124,7 +157,8 @@ impl ProfileLdlt {
                 let sum: f64 = row[m0 - f..j - f].iter().zip(lj).map(|(t, l)| t * l).sum();
                 row[j - f] -= sum;
             }
-            let mut d = row[i - f];
+            let diagonal = row[i - f];
+            let mut d = diagonal;
             for j in f..i {
                 let t = row[j - f];
                 let l = t / done[self.offset[j + 1] - 1];
@@ -137,51 +171,68 @@ impl ProfileLdlt {
             negative += usize::from(d < 0.0);
             row[i - f] = d;
             self.inverse_pivots[i] = 1.0 / d;
-            let lower = &row[..i - f];
-            let lo = lower.iter().position(|&l| l != 0.0).unwrap_or(i - f);
-            let hi = lower.iter().rposition(|&l| l != 0.0).map_or(lo, |p| p + 1);
-            let start = self.offset[i] + lo;
-            assert!(start < u32::MAX as usize, "profile too large");
-            self.solve_rows[i] = SolveRow {
-                start: start as u32,
-                lo: (f + lo) as u32,
-                len: (hi - lo) as u32,
-            };
+            let negligible = NEGLIGIBLE * diagonal.abs().sqrt();
+            let pivot = |j: usize| done[self.offset[f + j + 1] - 1].abs();
+            let significant = |j: usize| row[j].abs() * pivot(j).sqrt() > negligible;
+            let parts = significant_parts(i - f, significant).map(|r| {
+                let start = self.offset[i] + r.start;
+                assert!(start < u32::MAX as usize, "profile too large");
+                Part {
+                    start: start as u32,
+                    lo: (f + r.start) as u32,
+                    len: r.len() as u32,
+                }
+            });
+            self.solve_rows[i] = SolveRow { parts };
         }
         self.find_chains();
         Some(negative)
     }
 
-    /// Splits the rows into runs of chain rows and of other rows.
+    /// Splits the rows into runs of chain rows and of other rows, with the
+    /// carry factors of the chain rows.
     fn find_chains(&mut self) {
         self.runs.clear();
         self.chain.clear();
-        self.chain_products.clear();
         for (i, row) in self.solve_rows.iter().enumerate() {
-            let is_chain = row.len == 1 && row.lo as usize + CHAIN_STRIDE == i;
-            let at = self.chain.len();
+            let [part, rest] = row.parts;
+            let is_chain = rest.len == 0 && part.len == 1 && part.lo as usize + CHAIN_STRIDE == i;
             match self.runs.last_mut() {
                 Some(run) if run.chain.is_some() == is_chain => run.rows.end = i + 1,
                 _ => self.runs.push(Run {
                     rows: i..i + 1,
-                    chain: is_chain.then_some(at),
+                    chain: is_chain.then_some(self.chain.len()),
                 }),
             }
             if is_chain {
-                let l = self.values[row.start as usize];
-                let run = self.runs.last().expect("pushed above");
-                let product = if i >= run.rows.start + CHAIN_STRIDE {
-                    l * self.chain[at - CHAIN_STRIDE]
-                } else {
-                    0.0
+                self.chain.push(self.values[part.start as usize]);
+            }
+        }
+        self.forward_carry = vec![0.0; self.chain.len()];
+        self.backward_carry = vec![0.0; self.chain.len()];
+        for run in &self.runs {
+            let Some(at) = run.chain else { continue };
+            let len = run.rows.len();
+            let l = &self.chain[at..at + len];
+            let forward = &mut self.forward_carry[at..at + len];
+            for k in 0..len {
+                forward[k] = match k % CHAIN_BLOCK {
+                    0 | 1 => -l[k],
+                    _ => -l[k] * forward[k - CHAIN_STRIDE],
                 };
-                self.chain.push(l);
-                self.chain_products.push(product);
+            }
+            let backward = &mut self.backward_carry[at..at + len];
+            for k in (0..len).rev() {
+                backward[k] = match (len - 1 - k) % CHAIN_BLOCK {
+                    0 | 1 => -l[k],
+                    _ => -l[k] * backward[k + CHAIN_STRIDE],
+                };
             }
         }
     }
 
     /// Overwrites `x` with (L D Lᵀ)⁻¹ x.
+    #[inline(always)]
     pub fn solve_in_place(&self, x: &mut [f64]) {
         assert_eq!(x.len(), self.len());
         for run in &self.runs {
@@ -189,10 +240,10 @@ impl ProfileLdlt {
                 Some(at) => self.forward_chain(at, run.rows.clone(), x),
                 None => {
                     for i in run.rows.clone() {
-                        let row = &self.solve_rows[i];
                         let (head, tail) = x.split_at_mut(i);
-                        let (l, y) = (self.entries(row), &head[row.columns()]);
-                        tail[0] -= dot(l, y);
+                        for part in &self.solve_rows[i].parts {
+                            tail[0] -= dot(self.entries(part), &head[part.columns()]);
+                        }
                     }
                 }
             }
@@ -205,89 +256,142 @@ impl ProfileLdlt {
                 Some(at) => self.backward_chain(at, run.rows.clone(), x),
                 None => {
                     for i in run.rows.clone().rev() {
-                        let row = &self.solve_rows[i];
                         let (head, tail) = x.split_at_mut(i);
-                        let (l, y) = (self.entries(row), &mut head[row.columns()]);
                         let xi = tail[0];
-                        y.iter_mut().zip(l).for_each(|(y, l)| *y -= l * xi);
+                        for part in &self.solve_rows[i].parts {
+                            let (l, y) = (self.entries(part), &mut head[part.columns()]);
+                            y.iter_mut().zip(l).for_each(|(y, l)| *y -= l * xi);
+                        }
                     }
                 }
             }
         }
     }
 
-    /// The entries and products of the chain rows `rows` from `at`, and
-    /// `x` from two rows before them.
+    /// The entries and carry factors (`forward_carry` or `backward_carry`)
+    /// of the chain rows `rows` from `at`, and `x` from two rows before them.
     #[inline(always)]
     fn chain_run<'a>(
         &'a self,
         at: usize,
         rows: std::ops::Range<usize>,
+        carry: &'a [f64],
         x: &'a mut [f64],
     ) -> (&'a [f64], &'a [f64], &'a mut [f64]) {
         let len = rows.len();
         (
             &self.chain[at..at + len],
-            &self.chain_products[at..at + len],
+            &carry[at..at + len],
             &mut x[rows.start - CHAIN_STRIDE..rows.end],
         )
     }
 
-    /// x_i −= l_i x_(i−2) over the chain rows `rows`.
+    /// x_i −= l_i x_(i−2) over the chain rows `rows`, in blocks from the
+    /// first (local solution, then the carry of the two values before).
     #[inline(always)]
     fn forward_chain(&self, at: usize, rows: std::ops::Range<usize>, x: &mut [f64]) {
-        let (l, products, x) = self.chain_run(at, rows, x);
-        let (mut before, mut last) = (x[0], x[1]);
-        let mut quads = x[CHAIN_STRIDE..].chunks_exact_mut(4);
-        let (l4, p4) = (l.chunks_exact(4), products.chunks_exact(4));
-        let l_rest = l4.remainder();
-        for ((x, l), p) in (&mut quads).zip(l4).zip(p4) {
-            let (first, second) = (x[0] - l[0] * before, x[1] - l[1] * last);
-            let third = (x[2] - l[2] * x[0]) + p[2] * before;
-            let fourth = (x[3] - l[3] * x[1]) + p[3] * last;
-            (x[0], x[1], x[2], x[3]) = (first, second, third, fourth);
-            (before, last) = (third, fourth);
+        let (l, carry, x) = self.chain_run(at, rows, &self.forward_carry, x);
+        let mut before = [x[0], x[1]];
+        let mut blocks = x[CHAIN_STRIDE..].chunks_exact_mut(CHAIN_BLOCK);
+        let (lb, cb) = (l.chunks_exact(CHAIN_BLOCK), carry.chunks_exact(CHAIN_BLOCK));
+        let l_rest = lb.remainder();
+        for ((x, l), c) in (&mut blocks).zip(lb).zip(cb) {
+            // In a local array, so that the block stays in registers.
+            let mut s: [f64; CHAIN_BLOCK] = x.try_into().expect("a block");
+            for k in CHAIN_STRIDE..CHAIN_BLOCK {
+                s[k] -= l[k] * s[k - CHAIN_STRIDE];
+            }
+            for k in 0..CHAIN_BLOCK {
+                s[k] += c[k] * before[k % CHAIN_STRIDE];
+            }
+            x.copy_from_slice(&s);
+            before = [s[CHAIN_BLOCK - 2], s[CHAIN_BLOCK - 1]];
         }
-        for (xi, l) in quads.into_remainder().iter_mut().zip(l_rest) {
-            let value = *xi - l * before;
-            *xi = value;
-            (before, last) = (last, value);
+        let rest = blocks.into_remainder();
+        for (k, (xi, l)) in rest.iter_mut().zip(l_rest).enumerate() {
+            *xi -= l * before[k % CHAIN_STRIDE];
+            before[k % CHAIN_STRIDE] = *xi;
         }
     }
 
-    /// x_(i−2) −= l_i x_i over the chain rows `rows`, last row first.
+    /// x_(i−2) −= l_i x_i over the chain rows `rows`, last row first, in
+    /// blocks from the last.
     #[inline(always)]
     fn backward_chain(&self, at: usize, rows: std::ops::Range<usize>, x: &mut [f64]) {
-        let (l, products, x) = self.chain_run(at, rows, x);
+        let (l, carry, x) = self.chain_run(at, rows, &self.backward_carry, x);
         let len = l.len();
-        let (mut after, mut next) = (x[len + 1], x[len]);
-        let mut quads = x[..len].rchunks_exact_mut(4);
-        let (l4, p4) = (l.rchunks_exact(4), products.rchunks_exact(4));
-        let l_rest = l4.remainder();
-        for ((x, l), p) in (&mut quads).zip(l4).zip(p4) {
-            let (fourth, third) = (x[3] - l[3] * after, x[2] - l[2] * next);
-            let second = (x[1] - l[1] * x[3]) + p[3] * after;
-            let first = (x[0] - l[0] * x[2]) + p[2] * next;
-            (x[0], x[1], x[2], x[3]) = (first, second, third, fourth);
-            (after, next) = (second, first);
+        let mut after = [x[len], x[len + 1]];
+        let mut blocks = x[..len].rchunks_exact_mut(CHAIN_BLOCK);
+        let (lb, cb) = (
+            l.rchunks_exact(CHAIN_BLOCK),
+            carry.rchunks_exact(CHAIN_BLOCK),
+        );
+        let l_rest = lb.remainder();
+        for ((x, l), c) in (&mut blocks).zip(lb).zip(cb) {
+            let mut s: [f64; CHAIN_BLOCK] = x.try_into().expect("a block");
+            for k in (0..CHAIN_BLOCK - CHAIN_STRIDE).rev() {
+                s[k] -= l[k] * s[k + CHAIN_STRIDE];
+            }
+            for k in 0..CHAIN_BLOCK {
+                s[k] += c[k] * after[k % CHAIN_STRIDE];
+            }
+            x.copy_from_slice(&s);
+            after = [s[0], s[1]];
         }
-        let rest = quads.into_remainder();
-        for (xi, l) in rest.iter_mut().rev().zip(l_rest.iter().rev()) {
-            let value = *xi - l * after;
-            *xi = value;
-            (after, next) = (next, value);
+        // The rows below the whole blocks: row k takes x[k + 2], which is
+        // `after[j]` for k + 2 = rest.len() + j.
+        let rest = blocks.into_remainder();
+        let above = rest.len();
+        for (k, (xi, l)) in rest.iter_mut().zip(l_rest).enumerate().rev() {
+            let j = (k + above) % CHAIN_STRIDE;
+            *xi -= l * after[j];
+            after[j] = *xi;
         }
     }
 
-    /// A row's entries of L that the solves use.
+    /// The entries of L of a part of a row.
     #[inline(always)]
-    fn entries(&self, row: &SolveRow) -> &[f64] {
-        let start = row.start as usize;
-        &self.values[start..start + row.len as usize]
+    fn entries(&self, part: &Part) -> &[f64] {
+        let start = part.start as usize;
+        &self.values[start..start + part.len as usize]
     }
 }
 
-impl SolveRow {
+/// The positions in `0..len` of a row's significant entries (at which
+/// `significant` holds) as two runs, from the first to the last of them with
+/// the longest run of other entries between taken out, if it is at least
+/// [`MIN_GAP`] long; the second run is empty otherwise, and both are if no
+/// entry is significant.
+fn significant_parts(len: usize, significant: impl Fn(usize) -> bool) -> [Range<usize>; 2] {
+    let Some(lo) = (0..len).find(|&j| significant(j)) else {
+        return [0..0, 0..0];
+    };
+    let hi = (0..len).rfind(|&j| significant(j)).map_or(lo, |j| j + 1);
+    let (mut gap, mut run) = (hi..hi, None);
+    for j in lo..hi {
+        match (significant(j), run) {
+            (false, None) => run = Some(j),
+            (true, Some(from)) => {
+                if j - from > gap.len() {
+                    gap = from..j;
+                }
+                run = None;
+            }
+            _ => {}
+        }
+    }
+    if gap.len() >= MIN_GAP {
+        [lo..gap.start, gap.end..hi]
+    } else {
+        [lo..hi, hi..hi]
+    }
+}
+
+/// Negligible entries a row's parts skip at least: a shorter gap costs
+/// less to multiply than to step over.
+const MIN_GAP: usize = 8;
+
+impl Part {
     /// The columns of the entries.
     #[inline(always)]
     fn columns(&self) -> std::ops::Range<usize> {
@@ -358,16 +462,16 @@ mod tests {
     fn interleaved_chains_solve_as_chain_runs() {
         // Two interleaved tridiagonal chains (DOFs 2i and 2i + 1 couple to
         // 2i ± 2 only) and a last row over every column: the chain rows
-        // take the register recurrence, four at a time and the rest one by
-        // one, the last row its row record. Chains of 6 to 10 rows cover
-        // every remainder.
-        for n in 9..14 {
+        // take the register recurrence, in blocks of eight and the rest one
+        // by one, the last row its row record. Chains of 2 to 27 rows cover
+        // no block, one and three, with every remainder of both parities.
+        for n in 5..31 {
             let arrow = n - 1;
             let dense = nalgebra::DMatrix::from_fn(n, n, |i, j| match (i, j) {
                 _ if i == arrow && j == arrow => 30.0,
-                _ if i == arrow || j == arrow => 0.25 + 0.1 * (i + j) as f64,
-                _ if i == j => 4.0 + 0.1 * i as f64,
-                _ if i.abs_diff(j) == 2 => -1.0 - 0.05 * (i + j) as f64,
+                _ if i == arrow || j == arrow => 0.25 + 0.1 * ((i + j) % 7) as f64,
+                _ if i == j => 4.0 + 0.1 * (i % 5) as f64,
+                _ if i.abs_diff(j) == 2 => -1.0 - 0.05 * ((i + j) % 9) as f64,
                 _ => 0.0,
             });
             let first: Vec<usize> = (0..n)
@@ -388,6 +492,56 @@ mod tests {
             let r = &dense * nalgebra::DVector::from_column_slice(&x)
                 - nalgebra::DVector::from_column_slice(&b);
             assert!(r.amax() < 1e-14, "n = {n}: residual {}", r.amax());
+        }
+    }
+
+    #[test]
+    fn a_clamp_row_skips_its_negligible_fill_and_still_solves_to_round_off() {
+        // Two interleaved chains of 100 nodes (DOFs 0..200) and a last row,
+        // like a clamp eliminated after its span, coupled to both ends of
+        // the chains. Its fill decays by 2 − √3 per node away from the
+        // first node: below ε² after about 55 nodes, so the solves skip a
+        // gap between the two ends. With −1.99 off the diagonal the fill
+        // decays by 0.905 per node, and every entry is kept.
+        let n = 201;
+        let arrow = n - 1;
+        let matrix = |off: f64| {
+            nalgebra::DMatrix::from_fn(n, n, |i, j| match (i.min(j), i.max(j)) {
+                (a, b) if a == b && b == arrow => 50.0,
+                (a, b) if a == b => 4.0,
+                (a, b) if b == arrow && (a < 2 || a >= arrow - 2) => 0.7,
+                (a, b) if b - a == 2 && b < arrow => off,
+                _ => 0.0,
+            })
+        };
+        for (off, skips) in [(-1.0, true), (-1.99, false)] {
+            let dense = matrix(off);
+            let first: Vec<usize> = (0..n)
+                .map(|i| if i == arrow { 0 } else { i.saturating_sub(2) })
+                .collect();
+            let mut p = ProfileLdlt::zeros(first.clone());
+            for i in 0..n {
+                for j in first[i]..=i {
+                    let s = p.slot(i, j);
+                    p.values_mut()[s] = dense[(i, j)];
+                }
+            }
+            assert_eq!(p.factorize(), Some(0));
+            let [head, tail] = p.solve_rows[arrow].parts;
+            let kept = (head.len + tail.len) as usize;
+            if skips {
+                assert_eq!(head.lo, 0, "the significant fill starts at the first node");
+                assert_eq!((tail.lo + tail.len) as usize, arrow, "and ends at the last");
+                assert!(kept < 140, "{kept} of {arrow} entries kept");
+            } else {
+                assert_eq!(kept, arrow, "slow decay: every entry is significant");
+            }
+            let b: Vec<f64> = (0..n).map(|i| (0.3 + i as f64).cos()).collect();
+            let mut x = b.clone();
+            p.solve_in_place(&mut x);
+            let r = &dense * nalgebra::DVector::from_column_slice(&x)
+                - nalgebra::DVector::from_column_slice(&b);
+            assert!(r.amax() < 1e-14, "off {off}: residual {}", r.amax());
         }
     }
 }

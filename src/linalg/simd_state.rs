@@ -17,3 +17,19 @@ pub fn clear_upper_state() {
         unsafe { std::arch::x86_64::_mm256_zeroupper() }
     }
 }
+
+/// Runs `f` compiled for AVX2 where the CPU has it, as compiled otherwise.
+/// `f` is inlined into the AVX2 copy, loops and all.
+#[inline(always)]
+pub fn wide<R>(f: impl FnOnce() -> R) -> R {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx2") {
+        #[target_feature(enable = "avx2")]
+        fn avx2<R>(f: impl FnOnce() -> R) -> R {
+            f()
+        }
+        // SAFETY: AVX2 is present (checked at run time).
+        return unsafe { avx2(f) };
+    }
+    f()
+}

@@ -357,6 +357,19 @@ fn frame_slopes(jac: &[[f64; 2]; 2], axes: [Vec3; 2], p: &[[f64; 2]; 2]) -> [Vec
 
 impl Forcing for AeroLoad {
     fn force(&mut self, _t: f64, _q: &[f64], v: &[f64], f: &mut [f64]) {
+        // AVX2 where the CPU has it: the kernel and the stencil take 8 %
+        // less time (`benches/README.md`).
+        crate::linalg::wide(
+            #[inline(always)]
+            || self.load_into(v, f),
+        );
+    }
+}
+
+impl AeroLoad {
+    /// The consistent nodal loads at DOF velocities `v` into `f`.
+    #[inline(always)]
+    fn load_into(&mut self, v: &[f64], f: &mut [f64]) {
         if v.is_empty() {
             return;
         }
