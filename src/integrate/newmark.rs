@@ -26,7 +26,7 @@
 
 use super::{Forcing, State, Structure};
 use crate::error::IntegrateError;
-use crate::linalg::{clear_upper_state, PackedProduct, SpdSolver};
+use crate::linalg::{clear_upper_state, wide, PackedProduct, SpdSolver};
 use std::sync::Arc;
 
 /// Parameters of the Newmark family.
@@ -244,6 +244,19 @@ impl Newmark {
             self.initialise(state, forcing)?;
         }
         clear_upper_state();
+        wide(
+            #[inline(always)]
+            || self.advance(state, forcing),
+        )
+    }
+
+    /// [`Self::step`] after the start and the vector state are seen to.
+    #[inline(always)]
+    fn advance<F: Forcing>(
+        &mut self,
+        state: &mut State,
+        forcing: &mut F,
+    ) -> Result<(), IntegrateError> {
         let [a0, a1, a2, a3, a4, a5] = self.c;
         let alpha = self.params.alpha;
         let w = 1.0 - alpha;
@@ -292,10 +305,14 @@ impl Newmark {
             }
             self.solver.solve_vec(&mut self.rhs);
             self.passes += 1;
+            let Some(tolerance) = tolerance else {
+                self.accept(state);
+                return self.finish(state, forcing, t1);
+            };
             let scale;
-            (increment, scale) = self.accept(state);
-            let converged = |tol| increment <= tol * scale + self.absolute_tolerance;
-            if tolerance.is_none_or(converged) {
+            (increment, scale) = increment_and_scale(&self.rhs, &state.q);
+            self.accept(state);
+            if increment <= tolerance * scale + self.absolute_tolerance {
                 return self.finish(state, forcing, t1);
             }
         }
@@ -307,26 +324,22 @@ impl Newmark {
         })
     }
 
-    /// Takes the solve in `rhs` as the new q₁, with v₁ and a₁ from it, in one
-    /// pass; returns (max |Δq|, max |q₁|).
-    fn accept(&self, state: &mut State) -> (f64, f64) {
+    /// Takes the solve in `rhs` as the new q₁ (by swapping the buffers: `rhs`
+    /// is rewritten by the next pass), with v₁ and a₁ from it in one pass.
+    #[inline(always)]
+    fn accept(&mut self, state: &mut State) {
         let [c0, c1, c2, c3, c4, c5] = self.c;
-        let measures = increment_and_scale(&self.rhs, &state.q);
+        std::mem::swap(&mut self.rhs, &mut state.q);
         let old = self.q_old.iter().zip(&self.v_old).zip(&self.a_old);
-        let new = state
-            .q
-            .iter_mut()
-            .zip(state.v.iter_mut())
-            .zip(state.a.iter_mut());
-        for ((&q, ((&q0, &v0), &a0)), ((q1, v1), a1)) in self.rhs.iter().zip(old).zip(new) {
-            *q1 = q;
+        let new = state.v.iter_mut().zip(state.a.iter_mut());
+        for ((&q, ((&q0, &v0), &a0)), (v1, a1)) in state.q.iter().zip(old).zip(new) {
             let dq = q - q0;
             *a1 = c0 * dq - c2 * v0 - c3 * a0;
             *v1 = c1 * dq - c4 * v0 - c5 * a0;
         }
-        measures
     }
 
+    #[inline(always)]
     fn finish<F: Forcing>(
         &mut self,
         state: &mut State,
