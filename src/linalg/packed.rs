@@ -26,9 +26,14 @@ pub struct PackedProduct<const K: usize> {
     n: usize,
     /// The rows in order, each run of one storage.
     runs: Vec<Run>,
-    /// Per matrix, its diagonals at −STRIDE, 0 and +STRIDE over the stencil
-    /// rows of all runs, in row order.
-    diagonals: [[Vec<f64>; 3]; K],
+    /// Per matrix, its diagonal over the stencil rows of all runs, in row
+    /// order.
+    diagonal: [Vec<f64>; K],
+    /// Per matrix and stencil run, the entries at −STRIDE of the run's
+    /// first two rows, then the entry at +STRIDE of every row: by symmetry
+    /// the entry at −STRIDE of row i is the one at +STRIDE of row i − 2, so
+    /// each is stored once (a third less matrix data to read per product).
+    off_diagonal: [Vec<f64>; K],
     /// Other row i in `columns[row_start[i]..row_start[i + 1]]`, in row
     /// order.
     row_start: Vec<u32>,
@@ -37,12 +42,13 @@ pub struct PackedProduct<const K: usize> {
 }
 
 /// Consecutive rows of one storage, from entry `at` of that storage's
-/// rows.
+/// rows (and, for stencil rows, `off_at` of the off-diagonals).
 #[derive(Debug, Clone)]
 struct Run {
     rows: Range<usize>,
     stencil: bool,
     at: usize,
+    off_at: usize,
 }
 
 impl<const K: usize> PackedProduct<K> {
@@ -61,7 +67,8 @@ impl<const K: usize> PackedProduct<K> {
         let mut packed = Self {
             n: pattern.ncols(),
             runs: Vec::new(),
-            diagonals: std::array::from_fn(|_| std::array::from_fn(|_| Vec::new())),
+            diagonal: std::array::from_fn(|_| Vec::new()),
+            off_diagonal: std::array::from_fn(|_| Vec::new()),
             row_start: vec![0],
             columns: Vec::new(),
             values: Vec::new(),
@@ -87,24 +94,40 @@ impl<const K: usize> PackedProduct<K> {
     }
 
     fn push_row(&mut self, j: usize, stencil: bool, row: &[(usize, [f64; K])]) {
-        let at = if stencil {
-            self.diagonals[0][1].len()
-        } else {
-            self.row_start.len() - 1
+        let off_len = self.off_diagonal[0].len();
+        // A stencil row continues a stencil run if its entry at −STRIDE is
+        // the one stored at +STRIDE of row j − 2 (symmetry, to the bit).
+        let continues = |run: &Run| {
+            let local = j - run.rows.start;
+            run.stencil == stencil
+                && (!stencil
+                    || local < STRIDE
+                    || (0..K).all(|k| self.off_diagonal[k][run.off_at + local] == row[0].1[k]))
         };
         match self.runs.last_mut() {
-            Some(run) if run.stencil == stencil => run.rows.end = j + 1,
+            Some(run) if continues(run) => run.rows.end = j + 1,
             _ => self.runs.push(Run {
                 rows: j..j + 1,
                 stencil,
-                at,
+                at: if stencil {
+                    self.diagonal[0].len()
+                } else {
+                    self.row_start.len() - 1
+                },
+                off_at: off_len,
             }),
         }
+        let run = self.runs.last().expect("pushed above");
         if stencil {
-            for (d, &(_, entry)) in row.iter().enumerate() {
-                for (k, &a) in entry.iter().enumerate() {
-                    self.diagonals[k][d].push(a);
+            let local = j - run.rows.start;
+            for k in 0..K {
+                if local < STRIDE {
+                    // The run's first rows: their entry at −STRIDE goes
+                    // before the entries at +STRIDE.
+                    self.off_diagonal[k].insert(run.off_at + local, row[0].1[k]);
                 }
+                self.diagonal[k].push(row[1].1[k]);
+                self.off_diagonal[k].push(row[2].1[k]);
             }
         } else {
             for &(c, entry) in row {
@@ -132,7 +155,7 @@ impl<const K: usize> PackedProduct<K> {
 
     /// Rows stored as stencil rows.
     pub fn stencil_rows(&self) -> usize {
-        self.diagonals[0][1].len()
+        self.diagonal[0].len()
     }
 
     /// y = Σ_k A_k x_k, in one gathering pass.
@@ -176,10 +199,10 @@ impl<const K: usize> PackedProduct<K> {
     #[inline(always)]
     fn mul_stencil(&self, run: &Run, x: [&[f64]; K], y: &mut [f64], store: impl Fn(&mut f64, f64)) {
         let (rows, len) = (run.rows.clone(), run.rows.len());
-        let diagonals = self
-            .diagonals
-            .each_ref()
-            .map(|d| d.each_ref().map(|d| &d[run.at..run.at + len]));
+        let diagonal = self.diagonal.each_ref().map(|d| &d[run.at..run.at + len]);
+        let below = (self.off_diagonal.each_ref()).map(|d| &d[run.off_at..run.off_at + len]);
+        let above = (self.off_diagonal.each_ref())
+            .map(|d| &d[run.off_at + STRIDE..run.off_at + STRIDE + len]);
         let neighbours = x.map(|x| {
             [
                 &x[rows.start - STRIDE..rows.end - STRIDE],
@@ -189,9 +212,9 @@ impl<const K: usize> PackedProduct<K> {
         });
         for (i, yi) in y.iter_mut().enumerate() {
             let mut sum = 0.0;
-            for d in 0..3 {
+            for (d, coefficients) in [below, diagonal, above].iter().enumerate() {
                 for k in 0..K {
-                    sum += diagonals[k][d][i] * neighbours[k][d][i];
+                    sum += coefficients[k][i] * neighbours[k][d][i];
                 }
             }
             store(yi, sum);
@@ -275,23 +298,33 @@ mod tests {
                 })
                 .collect()
         };
-        let (a, b) = (values(1.0), values(-3.0));
-        let packed = PackedProduct::new(&pattern, [&a, &b]);
-        // Rows 2..10 have exactly (j - 2, j, j + 2); rows 0, 1 couple and
-        // rows 10, 11 end the chains.
-        assert_eq!(packed.stencil_rows(), 8);
-        assert_eq!(packed.entries(), rows.len());
+        let (a, mut b) = (values(1.0), values(-3.0));
         let x: Vec<f64> = (0..n).map(|i| (i as f64 * 0.7).sin()).collect();
         let z: Vec<f64> = (0..n).map(|i| (i as f64 * 1.3).cos()).collect();
-        let mut expected = vec![0.0; n];
-        shared_pattern_mul(&pattern, &[(&a, &x), (&b, &z)], &mut expected);
-        let mut y = vec![0.0; n];
-        packed.mul([&x, &z], &mut y);
-        for (got, want) in y.iter().zip(&expected) {
-            assert!(
-                (got - want).abs() <= 1e-14 * want.abs().max(1.0),
-                "{y:?} {expected:?}"
-            );
+        // Symmetric, then with entry (6, 4) of b one ulp off (6, 4)'s mirror:
+        // row 6 then starts a new run, with its own entry at −2.
+        for asymmetric in [false, true] {
+            if asymmetric {
+                let p = (col_ptr[4]..col_ptr[5]).find(|&p| rows[p] == 6).unwrap();
+                b[p] = f64::from_bits(b[p].to_bits() + 1);
+            }
+            let packed = PackedProduct::new(&pattern, [&a, &b]);
+            // Rows 2..10 have exactly (j - 2, j, j + 2); rows 0, 1 couple and
+            // rows 10, 11 end the chains.
+            assert_eq!(packed.stencil_rows(), 8);
+            assert_eq!(packed.entries(), rows.len());
+            let stencil_runs = packed.runs.iter().filter(|r| r.stencil).count();
+            assert_eq!(stencil_runs, 1 + usize::from(asymmetric));
+            let mut expected = vec![0.0; n];
+            shared_pattern_mul(&pattern, &[(&a, &x), (&b, &z)], &mut expected);
+            let mut y = vec![0.0; n];
+            packed.mul([&x, &z], &mut y);
+            for (got, want) in y.iter().zip(&expected) {
+                assert!(
+                    (got - want).abs() <= 1e-14 * want.abs().max(1.0),
+                    "{y:?} {expected:?}"
+                );
+            }
         }
     }
 }
