@@ -17,7 +17,7 @@ use gallop::assemble::{LinearModel, Rayleigh};
 use gallop::integrate::newmark::{LoadCoupling, Newmark, NewmarkParams};
 use gallop::integrate::rk4::Rk4;
 use gallop::integrate::{Forcing, State};
-use gallop::linalg::{clear_upper_state, SpdSolver};
+use gallop::linalg::SpdSolver;
 use gallop::model::MassKind;
 use gallop::statics;
 use gallop::transient::{half_sine, AeroLoad};
@@ -80,8 +80,8 @@ fn bench_steps(c: &mut Criterion) {
 /// internal force C v + K q, the mass solve (RK4's, four per step) and the
 /// solve with Newmark's effective matrix K + 4/dt² M + 2/dt C at dt 0.02 s
 /// (once per step with the explicit load). Throughput in nodes, as above.
-/// Each part clears the upper vector state first, as the steppers do
-/// (`gallop::linalg::simd_state`): building the model leaves it dirty.
+/// Each part runs as in a step, in AVX2 where the CPU has it
+/// (`gallop::linalg::wide`).
 fn bench_step_parts(c: &mut Criterion) {
     let mut group = c.benchmark_group("step-part");
     group.sample_size(10);
@@ -97,17 +97,11 @@ fn bench_step_parts(c: &mut Criterion) {
     let v: Vec<f64> = q.iter().map(|x| 3.0 * x).collect();
     let mut out = vec![0.0; n];
     group.bench_function("aero-load", |b| {
-        b.iter(|| {
-            clear_upper_state();
-            load.force(0.0, black_box(&q), &v, &mut out)
-        })
+        b.iter(|| load.force(0.0, black_box(&q), &v, &mut out))
     });
     let mut scratch = vec![0.0; structure.lowrank().ncols()];
     group.bench_function("internal-force", |b| {
-        b.iter(|| {
-            clear_upper_state();
-            structure.internal_force(black_box(&q), &v, &mut scratch, &mut out)
-        })
+        b.iter(|| structure.internal_force(black_box(&q), &v, &mut scratch, &mut out))
     });
     let mut mass = structure.mass_solver().expect("M");
     group.bench_function("mass-solve", |b| {

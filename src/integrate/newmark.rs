@@ -26,7 +26,7 @@
 
 use super::{Forcing, State, Structure};
 use crate::error::IntegrateError;
-use crate::linalg::{clear_upper_state, wide, PackedProduct, SpdSolver};
+use crate::linalg::{wide, PackedProduct, SpdSolver};
 use std::sync::Arc;
 
 /// Parameters of the Newmark family.
@@ -243,85 +243,76 @@ impl Newmark {
         if !self.initialised {
             self.initialise(state, forcing)?;
         }
-        clear_upper_state();
         wide(
             #[inline(always)]
-            || self.advance(state, forcing),
+            || {
+                let [a0, a1, a2, a3, a4, a5] = self.c;
+                let alpha = self.params.alpha;
+                let w = 1.0 - alpha;
+                let n = self.mq.len();
+                assert!(state.q.len() == n && state.v.len() == n && state.a.len() == n);
+                let t1 = state.t + self.dt;
+                // The old state kept by swapping buffers (state.a is rewritten by
+                // every accepted iterate, and the load reads q and v only); the
+                // terms of the right-hand side fixed by it; the predictor: constant
+                // acceleration over the step (its rates by the Newmark relations are
+                // v + dt a and a).
+                std::mem::swap(&mut state.q, &mut self.q_old);
+                std::mem::swap(&mut state.v, &mut self.v_old);
+                std::mem::swap(&mut state.a, &mut self.a_old);
+                let dt = self.dt;
+                // Every loop zips slices rather than indexing through `self`, so
+                // that it vectorises (`benches/README.md`).
+                let old = self.q_old.iter().zip(&self.v_old).zip(&self.a_old);
+                let history = self.mq.iter_mut().zip(self.cq.iter_mut());
+                let predicted = state.q.iter_mut().zip(state.v.iter_mut());
+                for (((&q, &v), &a), ((mq, cq), (q1, v1))) in old.zip(history.zip(predicted)) {
+                    *mq = a0 * q + a2 * v + a3 * a;
+                    *cq = w * (a1 * q + a4 * v + a5 * a);
+                    *q1 = q + dt * v + 0.5 * dt * dt * a;
+                    *v1 = v + dt * a;
+                }
+                self.mass_damping
+                    .mul([&self.mq, &self.cq], &mut self.history);
+                if alpha != 0.0 {
+                    let old = self.force_old.iter().zip(&self.internal_old);
+                    for (h, (f, r)) in self.history.iter_mut().zip(old) {
+                        *h += alpha * (f - r);
+                    }
+                }
+                let tolerance = match self.load {
+                    _ if !forcing.depends_on_state() => None,
+                    LoadCoupling::Implicit { tolerance } => Some(tolerance),
+                    LoadCoupling::Explicit => None,
+                };
+                let mut increment = f64::INFINITY;
+                for _ in 0..MAX_ITERATIONS {
+                    forcing.force(t1, &state.q, &state.v, &mut self.force);
+                    let fixed = self.force.iter().zip(&self.history);
+                    for (rhs, (f, h)) in self.rhs.iter_mut().zip(fixed) {
+                        *rhs = w * f + h;
+                    }
+                    self.solver.solve_vec(&mut self.rhs);
+                    self.passes += 1;
+                    let Some(tolerance) = tolerance else {
+                        self.accept(state);
+                        return self.finish(state, forcing, t1);
+                    };
+                    let scale;
+                    (increment, scale) = increment_and_scale(&self.rhs, &state.q);
+                    self.accept(state);
+                    if increment <= tolerance * scale + self.absolute_tolerance {
+                        return self.finish(state, forcing, t1);
+                    }
+                }
+                Err(IntegrateError::NoConvergence {
+                    scheme: "Newmark",
+                    t: t1,
+                    iterations: MAX_ITERATIONS,
+                    increment,
+                })
+            },
         )
-    }
-
-    /// [`Self::step`] after the start and the vector state are seen to.
-    #[inline(always)]
-    fn advance<F: Forcing>(
-        &mut self,
-        state: &mut State,
-        forcing: &mut F,
-    ) -> Result<(), IntegrateError> {
-        let [a0, a1, a2, a3, a4, a5] = self.c;
-        let alpha = self.params.alpha;
-        let w = 1.0 - alpha;
-        let n = self.mq.len();
-        assert!(state.q.len() == n && state.v.len() == n && state.a.len() == n);
-        let t1 = state.t + self.dt;
-        // The old state kept by swapping buffers (state.a is rewritten by
-        // every accepted iterate, and the load reads q and v only); the
-        // terms of the right-hand side fixed by it; the predictor: constant
-        // acceleration over the step (its rates by the Newmark relations are
-        // v + dt a and a).
-        std::mem::swap(&mut state.q, &mut self.q_old);
-        std::mem::swap(&mut state.v, &mut self.v_old);
-        std::mem::swap(&mut state.a, &mut self.a_old);
-        let dt = self.dt;
-        // Every loop zips slices rather than indexing through `self`, so
-        // that it vectorises (`benches/README.md`).
-        let old = self.q_old.iter().zip(&self.v_old).zip(&self.a_old);
-        let history = self.mq.iter_mut().zip(self.cq.iter_mut());
-        let predicted = state.q.iter_mut().zip(state.v.iter_mut());
-        for (((&q, &v), &a), ((mq, cq), (q1, v1))) in old.zip(history.zip(predicted)) {
-            *mq = a0 * q + a2 * v + a3 * a;
-            *cq = w * (a1 * q + a4 * v + a5 * a);
-            *q1 = q + dt * v + 0.5 * dt * dt * a;
-            *v1 = v + dt * a;
-        }
-        self.mass_damping
-            .mul([&self.mq, &self.cq], &mut self.history);
-        if alpha != 0.0 {
-            let old = self.force_old.iter().zip(&self.internal_old);
-            for (h, (f, r)) in self.history.iter_mut().zip(old) {
-                *h += alpha * (f - r);
-            }
-        }
-        let tolerance = match self.load {
-            _ if !forcing.depends_on_state() => None,
-            LoadCoupling::Implicit { tolerance } => Some(tolerance),
-            LoadCoupling::Explicit => None,
-        };
-        let mut increment = f64::INFINITY;
-        for _ in 0..MAX_ITERATIONS {
-            forcing.force(t1, &state.q, &state.v, &mut self.force);
-            let fixed = self.force.iter().zip(&self.history);
-            for (rhs, (f, h)) in self.rhs.iter_mut().zip(fixed) {
-                *rhs = w * f + h;
-            }
-            self.solver.solve_vec(&mut self.rhs);
-            self.passes += 1;
-            let Some(tolerance) = tolerance else {
-                self.accept(state);
-                return self.finish(state, forcing, t1);
-            };
-            let scale;
-            (increment, scale) = increment_and_scale(&self.rhs, &state.q);
-            self.accept(state);
-            if increment <= tolerance * scale + self.absolute_tolerance {
-                return self.finish(state, forcing, t1);
-            }
-        }
-        Err(IntegrateError::NoConvergence {
-            scheme: "Newmark",
-            t: t1,
-            iterations: MAX_ITERATIONS,
-            increment,
-        })
     }
 
     /// Takes the solve in `rhs` as the new q₁ (by swapping the buffers: `rhs`

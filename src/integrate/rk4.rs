@@ -6,7 +6,7 @@
 
 use super::{stability, Forcing, State, Structure};
 use crate::error::IntegrateError;
-use crate::linalg::{clear_upper_state, wide, SpdSolver};
+use crate::linalg::{wide, SpdSolver};
 use std::sync::Arc;
 
 /// RK4 with its workspace, sized once.
@@ -86,63 +86,54 @@ impl Rk4 {
         state: &mut State,
         forcing: &mut F,
     ) -> Result<(), IntegrateError> {
-        clear_upper_state();
         wide(
             #[inline(always)]
-            || self.advance(state, forcing),
+            || {
+                let (t, h) = (state.t, self.dt);
+                let weights = [0.0, 0.5, 0.5, 1.0];
+                for (stage, weight) in weights.into_iter().enumerate() {
+                    if stage == 0 {
+                        self.q.copy_from_slice(&state.q);
+                        self.kq[0].copy_from_slice(&state.v);
+                    } else {
+                        let c = weight * h;
+                        let ([.., previous_v], [v, ..]) = self.kq.split_at_mut(stage) else {
+                            unreachable!("stage ≥ 1")
+                        };
+                        // Slices zipped, not indexed through `self`, so that the
+                        // loops vectorise (`benches/README.md`).
+                        let q = self.q.iter_mut().zip(&state.q).zip(previous_v.iter());
+                        for ((q, q0), dv) in q {
+                            *q = q0 + c * dv;
+                        }
+                        for ((v, v0), a) in v.iter_mut().zip(&state.v).zip(&self.kv[stage - 1]) {
+                            *v = v0 + c * a;
+                        }
+                    }
+                    self.slope(stage, t + weight * h, forcing);
+                }
+                let sixth = h / 6.0;
+                let [q1, q2, q3, q4] = &self.kq;
+                let [v1, v2, v3, v4] = &self.kv;
+                for (x, [k1, k2, k3, k4]) in [
+                    (&mut state.q, [q1, q2, q3, q4]),
+                    (&mut state.v, [v1, v2, v3, v4]),
+                ] {
+                    let slopes = k1.iter().zip(k2.iter()).zip(k3.iter()).zip(k4.iter());
+                    for (x, (((k1, k2), k3), k4)) in x.iter_mut().zip(slopes) {
+                        *x += sixth * (k1 + 2.0 * (k2 + k3) + k4);
+                    }
+                }
+                state.t = t + h;
+                if state.is_finite() {
+                    Ok(())
+                } else {
+                    Err(IntegrateError::Diverged {
+                        t: state.t,
+                        cause: "the state became non-finite".into(),
+                    })
+                }
+            },
         )
-    }
-
-    /// [`Self::step`] after the vector state is cleared.
-    #[inline(always)]
-    fn advance<F: Forcing>(
-        &mut self,
-        state: &mut State,
-        forcing: &mut F,
-    ) -> Result<(), IntegrateError> {
-        let (t, h) = (state.t, self.dt);
-        let weights = [0.0, 0.5, 0.5, 1.0];
-        for (stage, weight) in weights.into_iter().enumerate() {
-            if stage == 0 {
-                self.q.copy_from_slice(&state.q);
-                self.kq[0].copy_from_slice(&state.v);
-            } else {
-                let c = weight * h;
-                let ([.., previous_v], [v, ..]) = self.kq.split_at_mut(stage) else {
-                    unreachable!("stage ≥ 1")
-                };
-                // Slices zipped, not indexed through `self`, so that the
-                // loops vectorise (`benches/README.md`).
-                let q = self.q.iter_mut().zip(&state.q).zip(previous_v.iter());
-                for ((q, q0), dv) in q {
-                    *q = q0 + c * dv;
-                }
-                for ((v, v0), a) in v.iter_mut().zip(&state.v).zip(&self.kv[stage - 1]) {
-                    *v = v0 + c * a;
-                }
-            }
-            self.slope(stage, t + weight * h, forcing);
-        }
-        let sixth = h / 6.0;
-        let [q1, q2, q3, q4] = &self.kq;
-        let [v1, v2, v3, v4] = &self.kv;
-        for (x, [k1, k2, k3, k4]) in [
-            (&mut state.q, [q1, q2, q3, q4]),
-            (&mut state.v, [v1, v2, v3, v4]),
-        ] {
-            let slopes = k1.iter().zip(k2.iter()).zip(k3.iter()).zip(k4.iter());
-            for (x, (((k1, k2), k3), k4)) in x.iter_mut().zip(slopes) {
-                *x += sixth * (k1 + 2.0 * (k2 + k3) + k4);
-            }
-        }
-        state.t = t + h;
-        if state.is_finite() {
-            Ok(())
-        } else {
-            Err(IntegrateError::Diverged {
-                t: state.t,
-                cause: "the state became non-finite".into(),
-            })
-        }
     }
 }

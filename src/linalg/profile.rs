@@ -421,13 +421,33 @@ fn dot(a: &[f64], b: &[f64]) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::ProfileLdlt;
+    use nalgebra::{DMatrix, DVector};
+
+    /// The profile of `dense` with row i from column `first[i]`, unfactorised.
+    fn profile_of(dense: &DMatrix<f64>, first: Vec<usize>) -> ProfileLdlt {
+        let mut p = ProfileLdlt::zeros(first.clone());
+        for (i, &f) in first.iter().enumerate() {
+            for j in f..=i {
+                let s = p.slot(i, j);
+                p.values_mut()[s] = dense[(i, j)];
+            }
+        }
+        p
+    }
+
+    /// max |A x − b| for the solve of `b` with the factorised `p` of A.
+    fn residual(p: &ProfileLdlt, dense: &DMatrix<f64>, b: &[f64]) -> f64 {
+        let mut x = b.to_vec();
+        p.solve_in_place(&mut x);
+        (dense * DVector::from_column_slice(&x) - DVector::from_column_slice(b)).amax()
+    }
 
     #[test]
     fn an_indefinite_arrow_matrix_solves_and_counts_its_negative_pivots() {
         // Tridiagonal 2 on the diagonal, -1 beside it, and a last row over
         // every column with diagonal -3: eigenvalues of both signs.
         let n = 6;
-        let dense = nalgebra::DMatrix::from_fn(n, n, |i, j| match (i, j) {
+        let dense = DMatrix::from_fn(n, n, |i, j| match (i, j) {
             (5, 5) => -3.0,
             (5, _) | (_, 5) => 0.5,
             _ if i == j => 2.0,
@@ -437,13 +457,7 @@ mod tests {
         let first: Vec<usize> = (0..n)
             .map(|i| if i == 5 { 0 } else { i.saturating_sub(1) })
             .collect();
-        let mut p = ProfileLdlt::zeros(first.clone());
-        for i in 0..n {
-            for j in first[i]..=i {
-                let s = p.slot(i, j);
-                p.values_mut()[s] = dense[(i, j)];
-            }
-        }
+        let mut p = profile_of(&dense, first);
         let negative = p.factorize().unwrap();
         let eig = dense.clone().symmetric_eigen();
         assert_eq!(
@@ -451,11 +465,8 @@ mod tests {
             eig.eigenvalues.iter().filter(|&&e| e < 0.0).count()
         );
         let b: Vec<f64> = (0..n).map(|i| 1.0 + i as f64).collect();
-        let mut x = b.clone();
-        p.solve_in_place(&mut x);
-        let r = &dense * nalgebra::DVector::from_column_slice(&x)
-            - nalgebra::DVector::from_column_slice(&b);
-        assert!(r.amax() < 1e-13, "residual {}", r.amax());
+        let r = residual(&p, &dense, &b);
+        assert!(r < 1e-13, "residual {r}");
     }
 
     #[test]
@@ -467,7 +478,7 @@ mod tests {
         // no block, one and three, with every remainder of both parities.
         for n in 5..31 {
             let arrow = n - 1;
-            let dense = nalgebra::DMatrix::from_fn(n, n, |i, j| match (i, j) {
+            let dense = DMatrix::from_fn(n, n, |i, j| match (i, j) {
                 _ if i == arrow && j == arrow => 30.0,
                 _ if i == arrow || j == arrow => 0.25 + 0.1 * ((i + j) % 7) as f64,
                 _ if i == j => 4.0 + 0.1 * (i % 5) as f64,
@@ -477,21 +488,12 @@ mod tests {
             let first: Vec<usize> = (0..n)
                 .map(|i| if i == arrow { 0 } else { i.saturating_sub(2) })
                 .collect();
-            let mut p = ProfileLdlt::zeros(first.clone());
-            for i in 0..n {
-                for j in first[i]..=i {
-                    let s = p.slot(i, j);
-                    p.values_mut()[s] = dense[(i, j)];
-                }
-            }
+            let mut p = profile_of(&dense, first);
             assert_eq!(p.factorize(), Some(0));
             assert_eq!(p.chain.len(), n - 3, "rows 2..{arrow} are chain rows");
             let b: Vec<f64> = (0..n).map(|i| (1.0 + i as f64).sin()).collect();
-            let mut x = b.clone();
-            p.solve_in_place(&mut x);
-            let r = &dense * nalgebra::DVector::from_column_slice(&x)
-                - nalgebra::DVector::from_column_slice(&b);
-            assert!(r.amax() < 1e-14, "n = {n}: residual {}", r.amax());
+            let r = residual(&p, &dense, &b);
+            assert!(r < 1e-14, "n = {n}: residual {r}");
         }
     }
 
@@ -506,7 +508,7 @@ mod tests {
         let n = 201;
         let arrow = n - 1;
         let matrix = |off: f64| {
-            nalgebra::DMatrix::from_fn(n, n, |i, j| match (i.min(j), i.max(j)) {
+            DMatrix::from_fn(n, n, |i, j| match (i.min(j), i.max(j)) {
                 (a, b) if a == b && b == arrow => 50.0,
                 (a, b) if a == b => 4.0,
                 (a, b) if b == arrow && (a < 2 || a >= arrow - 2) => 0.7,
@@ -519,13 +521,7 @@ mod tests {
             let first: Vec<usize> = (0..n)
                 .map(|i| if i == arrow { 0 } else { i.saturating_sub(2) })
                 .collect();
-            let mut p = ProfileLdlt::zeros(first.clone());
-            for i in 0..n {
-                for j in first[i]..=i {
-                    let s = p.slot(i, j);
-                    p.values_mut()[s] = dense[(i, j)];
-                }
-            }
+            let mut p = profile_of(&dense, first);
             assert_eq!(p.factorize(), Some(0));
             let [head, tail] = p.solve_rows[arrow].parts;
             let kept = (head.len + tail.len) as usize;
@@ -537,11 +533,8 @@ mod tests {
                 assert_eq!(kept, arrow, "slow decay: every entry is significant");
             }
             let b: Vec<f64> = (0..n).map(|i| (0.3 + i as f64).cos()).collect();
-            let mut x = b.clone();
-            p.solve_in_place(&mut x);
-            let r = &dense * nalgebra::DVector::from_column_slice(&x)
-                - nalgebra::DVector::from_column_slice(&b);
-            assert!(r.amax() < 1e-14, "off {off}: residual {}", r.amax());
+            let r = residual(&p, &dense, &b);
+            assert!(r < 1e-14, "off {off}: residual {r}");
         }
     }
 }
