@@ -44,3 +44,80 @@ pub fn wide<R>(f: impl FnOnce() -> R) -> R {
     clear_upper_state();
     f()
 }
+
+#[cfg(test)]
+mod tests {
+    use super::wide;
+    use crate::linalg::packed::PackedProduct;
+    use crate::linalg::profile::ProfileLdlt;
+    use faer::sparse::SymbolicSparseColMat;
+
+    #[test]
+    fn the_avx2_copy_computes_the_same_bits_as_the_baseline() {
+        // Two interleaved chains of 60 nodes and a clamp-like last row: the
+        // packed product (stencil runs) and the profile solve (chain blocks,
+        // two-part rows), once through `wide` (the AVX2 copy where the CPU
+        // has it) and once as compiled for the baseline.
+        let n = 121;
+        let last = n - 1;
+        let value = |i: usize, j: usize| -> f64 {
+            let (a, b) = (i.min(j), i.max(j));
+            match b - a {
+                0 if b == last => 40.0,
+                0 => 4.0 + 0.01 * (a % 7) as f64,
+                _ if b == last && (a < 2 || a + 3 > last) => 0.6,
+                2 if b != last => -1.0 - 0.02 * (a % 5) as f64,
+                _ => 0.0,
+            }
+        };
+        let mut col_ptr = vec![0];
+        let mut rows = Vec::new();
+        let mut values = Vec::new();
+        for j in 0..n {
+            for i in 0..n {
+                if value(i, j) != 0.0 {
+                    rows.push(i);
+                    values.push(value(i, j));
+                }
+            }
+            col_ptr.push(rows.len());
+        }
+        let pattern = SymbolicSparseColMat::new_checked(n, n, col_ptr, None, rows);
+        let scaled: Vec<f64> = values.iter().map(|v| 0.3 * v).collect();
+        let packed = PackedProduct::new(&pattern, [&values, &scaled]);
+        let first: Vec<usize> = (0..n)
+            .map(|i| if i == last { 0 } else { i.saturating_sub(2) })
+            .collect();
+        let mut profile = ProfileLdlt::zeros(first.clone());
+        for (i, &f) in first.iter().enumerate() {
+            for j in f..=i {
+                let s = profile.slot(i, j);
+                profile.values_mut()[s] = value(i, j);
+            }
+        }
+        assert_eq!(profile.factorize(), Some(0));
+        let x: Vec<f64> = (0..n).map(|i| (0.37 * i as f64).sin()).collect();
+        let z: Vec<f64> = (0..n).map(|i| (0.11 * i as f64).cos()).collect();
+        let baseline = product_then_solve(&packed, &profile, [&x, &z]);
+        let dispatched = wide(
+            #[inline(always)]
+            || product_then_solve(&packed, &profile, [&x, &z]),
+        );
+        let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+        assert_eq!(bits(&baseline), bits(&dispatched));
+        assert!(baseline.iter().all(|v| v.is_finite() && *v != 0.0));
+    }
+
+    /// (L D Lᵀ)⁻¹ (A x + B z), inlined into its caller's compilation.
+    #[inline(always)]
+    fn product_then_solve(
+        packed: &PackedProduct<2>,
+        profile: &ProfileLdlt,
+        x: [&[f64]; 2],
+    ) -> Vec<f64> {
+        let mut y = vec![0.0; x[0].len()];
+        packed.mul(x, &mut y);
+        profile.solve_in_place(&mut y);
+        y
+    }
+}
