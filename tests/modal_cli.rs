@@ -49,11 +49,21 @@ fn assemble_writes_matrix_market_files_that_agree_with_each_other() {
         assert_eq!(lines.count(), size[2], "{name}: entry count");
         assert!(text.starts_with("%%MatrixMarket matrix coordinate real general"));
     }
+    // U: one column per span, its entries on that span's DOFs only (the
+    // three spans share their two suspension clamps' DOFs).
     let u = read("K_lowrank.mtx");
-    assert!(u.starts_with("%%MatrixMarket matrix array real general"));
+    assert!(u.starts_with("%%MatrixMarket matrix coordinate real general"));
     let mut lines = u.lines().filter(|l| !l.starts_with('%'));
-    assert_eq!(lines.next().unwrap(), format!("{n} 3"));
-    assert_eq!(lines.count(), 3 * n);
+    let size: Vec<usize> = (lines.next().unwrap().split(' '))
+        .map(|x| x.parse().unwrap())
+        .collect();
+    assert_eq!(&size[..2], &[n, 3]);
+    assert!(size[2] >= n && size[2] < 2 * n, "{} entries", size[2]);
+    let columns: Vec<usize> = lines
+        .map(|l| l.split(' ').nth(1).unwrap().parse().unwrap())
+        .collect();
+    assert_eq!(columns.len(), size[2]);
+    assert!(columns.windows(2).all(|c| c[0] <= c[1]) && columns[0] == 1);
     // No temporary left behind.
     let names: Vec<_> = std::fs::read_dir(&dir)
         .unwrap()

@@ -1,6 +1,7 @@
 //! Matrix Market and CSV dumps of a [`LinearModel`], for checks in scipy or
 //! MATLAB: `M.mtx`, `C.mtx`, `K_sparse.mtx` (coordinate, general, 1-based),
-//! `K_lowrank.mtx` (dense array n × r, column-major) and `dofs.csv`.
+//! `K_lowrank.mtx` (coordinate, n × r, the entries on each span's DOFs)
+//! and `dofs.csv`.
 
 use super::LinearModel;
 use crate::error::Error;
@@ -40,18 +41,20 @@ pub fn write_sparse(
     Ok(())
 }
 
-/// Writes the low-rank factor U as a Matrix Market dense array (n × r
-/// lines: meant for the small models one checks by hand).
+/// Writes the low-rank factor U in Matrix Market coordinate format, the
+/// entries on each column's support: O(n) lines for a chain of spans,
+/// where a dense array has n × r.
 ///
 /// # Errors
 /// The writer's I/O error.
-pub fn write_dense(out: &mut impl Write, u: &ColumnBlocks, comment: &str) -> std::io::Result<()> {
-    writeln!(out, "%%MatrixMarket matrix array real general")?;
+pub fn write_blocks(out: &mut impl Write, u: &ColumnBlocks, comment: &str) -> std::io::Result<()> {
+    writeln!(out, "%%MatrixMarket matrix coordinate real general")?;
     writeln!(out, "% {comment}")?;
-    writeln!(out, "{} {}", u.nrows(), u.ncols())?;
+    let entries: usize = (0..u.ncols()).map(|j| u.col(j).len()).sum();
+    writeln!(out, "{} {} {}", u.nrows(), u.ncols(), entries)?;
     for j in 0..u.ncols() {
-        for i in 0..u.nrows() {
-            writeln!(out, "{:.17e}", u[(i, j)])?;
+        for (i, v) in u.support(j).zip(u.col(j)) {
+            writeln!(out, "{} {} {:.17e}", i + 1, j + 1, v)?;
         }
     }
     Ok(())
@@ -123,7 +126,7 @@ pub fn write_dir(model: &LinearModel, dir: &Path) -> Result<(), Error> {
                     &model.stiffness,
                     "gallop banded stiffness K_sparse (N/m); K = K_sparse + U U^T",
                 ),
-                "K_lowrank.mtx" => write_dense(
+                "K_lowrank.mtx" => write_blocks(
                     &mut out,
                     &model.lowrank,
                     "gallop low-rank factor U (sqrt(N/m)), one column per span",
@@ -150,4 +153,33 @@ pub fn write_dir(model: &LinearModel, dir: &Path) -> Result<(), Error> {
         }
     }
     result
+}
+
+#[cfg(test)]
+mod tests {
+    use super::write_blocks;
+    use crate::linalg::ColumnBlocks;
+
+    #[test]
+    fn the_low_rank_factor_round_trips_through_its_coordinate_file() {
+        // Three columns on overlapping row ranges, like spans sharing clamps.
+        let mut u = ColumnBlocks::zeros(9, &[0..4, 3..7, 6..9]);
+        for j in 0..3 {
+            for (k, v) in u.col_mut(j).iter_mut().enumerate() {
+                *v = 0.1 + (j * 10 + k) as f64 / 7.0;
+            }
+        }
+        let mut text = Vec::new();
+        write_blocks(&mut text, &u, "test").unwrap();
+        let text = String::from_utf8(text).unwrap();
+        let mut lines = text.lines().filter(|l| !l.starts_with('%'));
+        assert_eq!(lines.next(), Some("9 3 11"));
+        let mut read = faer::Mat::<f64>::zeros(9, 3);
+        for line in lines {
+            let f: Vec<&str> = line.split(' ').collect();
+            let (i, j): (usize, usize) = (f[0].parse().unwrap(), f[1].parse().unwrap());
+            read[(i - 1, j - 1)] = f[2].parse().unwrap();
+        }
+        assert_eq!(read, u.to_dense());
+    }
 }
