@@ -65,9 +65,11 @@ struct Run {
 /// clamp's row along the chain of the next span decays geometrically (by
 /// about a quarter per node for the mass matrix), and its tail is far
 /// below round-off long before the span ends: skipping it perturbs A by
-/// about len · ε² √(a_ii a_kk), 10¹⁴ times less than the factorisation's
-/// own rounding, and takes most of those rows' entries out of the solves
-/// (`benches/README.md`, issue 4).
+/// at most len · ε² · g √(a_ii a_kk), where g bounds |l_kj| √|d_j| / √|a_kk|
+/// (1 for an SPD matrix; the growth of the factorisation otherwise, as for
+/// the shifted matrices of the modal solves), about 10¹⁴ times less than
+/// the factorisation's own rounding; and it takes most of those rows'
+/// entries out of the solves (`benches/README.md`, issue 4).
 const NEGLIGIBLE: f64 = f64::EPSILON * f64::EPSILON;
 
 /// The entries of row i of L that the solves use: at most two runs of
