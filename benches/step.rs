@@ -76,7 +76,7 @@ fn bench_steps(c: &mut Criterion) {
     group.finish();
 }
 
-/// The parts of a step at 10 spans, each once: the aerodynamic load, the
+/// The parts of a step at 10 and 1000 spans, each once: the aerodynamic load, the
 /// internal force C v + K q, the mass solve (RK4's, four per step) and the
 /// solve with Newmark's effective matrix K + 4/dt² M + 2/dt C at dt 0.02 s
 /// (once per step with the explicit load). Throughput in nodes, as above.
@@ -85,51 +85,53 @@ fn bench_steps(c: &mut Criterion) {
 fn bench_step_parts(c: &mut Criterion) {
     let mut group = c.benchmark_group("step-part");
     group.sample_size(10);
-    let section = common::line_section(10);
-    let state = statics::solve(&section).expect("statics");
-    let mut model = LinearModel::new(&section, &state);
-    model.set_damping(Rayleigh::matched(0.005, 0.835, 4.27));
-    let mut load = AeroLoad::new(&section, &state, &model.mesh).expect("aero");
-    group.throughput(Throughput::Elements(model.mesh.nodes.len() as u64));
-    let structure = model.structure();
-    let n = structure.len();
-    let q = half_sine(&model.mesh, 0.05);
-    let v: Vec<f64> = q.iter().map(|x| 3.0 * x).collect();
-    let mut out = vec![0.0; n];
-    group.bench_function("aero-load", |b| {
-        b.iter(|| load.force(0.0, black_box(&q), &v, &mut out))
-    });
-    let mut scratch = vec![0.0; structure.lowrank().ncols()];
-    group.bench_function("internal-force", |b| {
-        b.iter(|| structure.internal_force(black_box(&q), &v, &mut scratch, &mut out))
-    });
-    let mut mass = structure.mass_solver().expect("M");
-    group.bench_function("mass-solve", |b| {
-        b.iter(|| {
-            out.copy_from_slice(&q);
-            mass.solve_vec(black_box(&mut out))
-        })
-    });
-    let dt = 0.02;
-    let effective: Vec<f64> = (structure.stiffness().iter())
-        .zip(structure.mass())
-        .zip(structure.damping())
-        .map(|((k, m), c)| k + 4.0 / (dt * dt) * m + 2.0 / dt * c)
-        .collect();
-    let mut solver = SpdSolver::new(
-        structure.pattern(),
-        &effective,
-        structure.lowrank(),
-        1,
-        "K_eff",
-    )
-    .expect("K_eff");
-    group.bench_function("effective-solve", |b| {
-        b.iter(|| {
-            out.copy_from_slice(&q);
-            solver.solve_vec(black_box(&mut out))
-        })
-    });
+    for spans in [10, 1000] {
+        let section = common::line_section(spans);
+        let state = statics::solve(&section).expect("statics");
+        let mut model = LinearModel::new(&section, &state);
+        model.set_damping(Rayleigh::matched(0.005, 0.835, 4.27));
+        let mut load = AeroLoad::new(&section, &state, &model.mesh).expect("aero");
+        group.throughput(Throughput::Elements(model.mesh.nodes.len() as u64));
+        let structure = model.structure();
+        let n = structure.len();
+        let q = half_sine(&model.mesh, 0.05);
+        let v: Vec<f64> = q.iter().map(|x| 3.0 * x).collect();
+        let mut out = vec![0.0; n];
+        group.bench_function(BenchmarkId::new("aero-load", spans), |b| {
+            b.iter(|| load.force(0.0, black_box(&q), &v, &mut out))
+        });
+        let mut scratch = vec![0.0; structure.lowrank().ncols()];
+        group.bench_function(BenchmarkId::new("internal-force", spans), |b| {
+            b.iter(|| structure.internal_force(black_box(&q), &v, &mut scratch, &mut out))
+        });
+        let mut mass = structure.mass_solver().expect("M");
+        group.bench_function(BenchmarkId::new("mass-solve", spans), |b| {
+            b.iter(|| {
+                out.copy_from_slice(&q);
+                mass.solve_vec(black_box(&mut out))
+            })
+        });
+        let dt = 0.02;
+        let effective: Vec<f64> = (structure.stiffness().iter())
+            .zip(structure.mass())
+            .zip(structure.damping())
+            .map(|((k, m), c)| k + 4.0 / (dt * dt) * m + 2.0 / dt * c)
+            .collect();
+        let mut solver = SpdSolver::new(
+            structure.pattern(),
+            &effective,
+            structure.lowrank(),
+            1,
+            "K_eff",
+        )
+        .expect("K_eff");
+        group.bench_function(BenchmarkId::new("effective-solve", spans), |b| {
+            b.iter(|| {
+                out.copy_from_slice(&q);
+                solver.solve_vec(black_box(&mut out))
+            })
+        });
+    }
     group.finish();
 }
 

@@ -119,7 +119,7 @@ pub struct AeroLoad {
     /// Per position, the l/6 (m) of the element to its right, 0 at a
     /// segment's last position (l the element's stretched length).
     weights: Vec<f64>,
-    /// Per position, the velocity (m/s) on the span's axes.
+    /// Per node of one segment, the velocity (m/s) on the span's axes.
     vel_y: Vec<f64>,
     vel_z: Vec<f64>,
     /// Per position, the force density (N/m) on the span's axes, mean
@@ -210,8 +210,8 @@ impl AeroLoad {
             directions,
             interior,
             weights,
-            vel_y: zeros(),
-            vel_z: zeros(),
+            vel_y: vec![0.0; elements_per_span + 1],
+            vel_z: vec![0.0; elements_per_span + 1],
             force_y: zeros(),
             force_z: zeros(),
         })
@@ -367,25 +367,13 @@ impl Forcing for AeroLoad {
 }
 
 impl AeroLoad {
-    /// The consistent nodal loads at DOF velocities `v` into `f`.
+    /// The consistent nodal loads at DOF velocities `v` into `f`, span by
+    /// span: each span's densities go through its stencil while they are in
+    /// cache, and its velocities live only in the span-sized scratch.
     #[inline(always)]
     fn load_into(&mut self, v: &[f64], f: &mut [f64]) {
         if v.is_empty() {
             return;
-        }
-        for span in &self.spans {
-            let r = span.positions();
-            let (vel_y, vel_z) = (&mut self.vel_y[r.clone()], &mut self.vel_z[r.clone()]);
-            for (end, p) in span.ends.iter().zip([0, span.elements]) {
-                (vel_y[p], vel_z[p]) = end.velocity(v);
-            }
-            let inside = v[span.interior_dofs()].chunks_exact(2);
-            for ((y, z), pair) in vel_y[1..].iter_mut().zip(&mut vel_z[1..]).zip(inside) {
-                (*z, *y) = (pair[0], pair[1]);
-            }
-            let (force_y, force_z) = (&mut self.force_y[r.clone()], &mut self.force_z[r]);
-            span.model
-                .densities_into(vel_y, vel_z, span.mean, force_y, force_z);
         }
         // A support's DOFs gather the loads of both spans' end elements.
         for end in self.spans.iter().flat_map(|s| &s.ends) {
@@ -397,11 +385,17 @@ impl AeroLoad {
         }
         for span in &self.spans {
             let r = span.positions();
-            let (w, fy, fz) = (
-                &self.weights[r.clone()],
-                &self.force_y[r.clone()],
-                &self.force_z[r],
-            );
+            let (vel_y, vel_z) = (&mut self.vel_y[..r.len()], &mut self.vel_z[..r.len()]);
+            for (end, p) in span.ends.iter().zip([0, span.elements]) {
+                (vel_y[p], vel_z[p]) = end.velocity(v);
+            }
+            let inside = v[span.interior_dofs()].chunks_exact(2);
+            for ((y, z), pair) in vel_y[1..].iter_mut().zip(&mut vel_z[1..]).zip(inside) {
+                (*z, *y) = (pair[0], pair[1]);
+            }
+            let (fy, fz) = (&mut self.force_y[r.clone()], &mut self.force_z[r.clone()]);
+            span.model.densities_into(vel_y, vel_z, span.mean, fy, fz);
+            let w = &self.weights[r];
             let inside = f[span.interior_dofs()].chunks_exact_mut(2);
             for (i, pair) in inside.enumerate() {
                 let (left, right) = (w[i], w[i + 1]);
