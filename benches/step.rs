@@ -135,9 +135,33 @@ fn bench_step_parts(c: &mut Criterion) {
     group.finish();
 }
 
+/// The machine's streaming bandwidth, the floor of a step that runs out of
+/// cache: the triad a = b + s c over three vectors of the 1000-span step's
+/// length (200,000 DOFs, 4.8 MB: in L3) and of 8,000,000 (192 MB: out of
+/// every cache). Throughput in bytes moved (24 per entry: two read, one
+/// written); `benches/README.md` sets a step's traffic against it.
+fn bench_bandwidth(c: &mut Criterion) {
+    let mut group = c.benchmark_group("step-bandwidth");
+    group.sample_size(10);
+    for n in [200_000, 8_000_000] {
+        let (b, c_) = (vec![1.0; n], vec![2.0; n]);
+        let mut a = vec![0.0; n];
+        group.throughput(Throughput::Bytes(24 * n as u64));
+        group.bench_function(BenchmarkId::new("triad", n), |bench| {
+            bench.iter(|| {
+                for ((a, b), c) in a.iter_mut().zip(&b).zip(&c_) {
+                    *a = b + 0.5 * c;
+                }
+                black_box(&mut a);
+            })
+        });
+    }
+    group.finish();
+}
+
 criterion_group! {
     name = benches;
     config = Criterion::default().without_plots();
-    targets = bench_steps, bench_step_parts
+    targets = bench_steps, bench_step_parts, bench_bandwidth
 }
 criterion_main!(benches);
