@@ -108,8 +108,8 @@ impl SpanKernel {
 /// The aerodynamic load of a section's mesh.
 #[derive(Debug, Clone)]
 pub struct AeroLoad {
+    /// One kernel per span, all with the same number of elements.
     spans: Vec<SpanKernel>,
-    elements_per_span: usize,
     /// Per node, its two DOFs (in-plane or longitudinal, out-of-plane).
     dofs: Vec<[usize; 2]>,
     /// Per node, its two DOF directions (global).
@@ -205,7 +205,6 @@ impl AeroLoad {
         let zeros = || vec![0.0; positions];
         Some(Self {
             spans,
-            elements_per_span,
             dofs,
             directions,
             interior,
@@ -215,6 +214,11 @@ impl AeroLoad {
             force_y: zeros(),
             force_z: zeros(),
         })
+    }
+
+    /// Elements in every span.
+    fn elements_per_span(&self) -> usize {
+        self.spans.first().map_or(0, |s| s.elements)
     }
 
     /// Components on `axes` (y', z') of node `k`'s DOF directions.
@@ -248,7 +252,7 @@ impl AeroLoad {
     /// l/6 (2, 1; 1, 2), so C_a couples the two nodes of every element and
     /// lies within the pattern of M and K.
     pub fn velocity_jacobian(&self, mut entry: impl FnMut(usize, usize, f64)) {
-        let per_span = self.elements_per_span;
+        let per_span = self.elements_per_span();
         for (j, span) in self.spans.iter().enumerate() {
             let jac = span.model.jacobian(0.0, 0.0);
             // Per node of the segment, ∂g_k/∂v_(k, slot): the global force
@@ -281,7 +285,7 @@ impl AeroLoad {
     /// the node has DOFs: at a support it is the share the support carries
     /// directly.
     pub fn nodal_load(&self, k: usize) -> Vec3 {
-        let per_span = self.elements_per_span;
+        let per_span = self.elements_per_span();
         let mut load = [0.0; 3];
         let mut add = |j: usize, local: usize| {
             let span = &self.spans[j];
