@@ -213,13 +213,19 @@ fn table_files_resolve_beside_the_case_file() {
     let aero = s.aero.unwrap();
     assert_eq!(aero.drag(), &Curve::Constant(1.0));
     assert_eq!(aero.lift(), &Curve::Constant(0.65));
-    // A missing file is a read error naming the resolved path.
+    // A missing file is an error of the case's `aero.table` naming the
+    // resolved path.
     let text = format!("{BASE}[aero]\ntable = \"aero/no-such-table.toml\"\n");
     match Section::from_toml(&text, &label.display().to_string()) {
-        Err(CaseError::Read { path, .. }) => {
-            assert!(path.ends_with("meshes/aero/no-such-table.toml"), "{path}")
+        Err(CaseError::Invalid { path, key, reason }) => {
+            assert!(path.ends_with("meshes/some-case.toml"), "{path}");
+            assert_eq!(key, "aero.table");
+            assert!(
+                reason.contains("meshes/aero/no-such-table.toml"),
+                "{reason}"
+            )
         }
-        other => panic!("expected a read error, got {other:?}"),
+        other => panic!("expected an invalid aero.table, got {other:?}"),
     }
 }
 

@@ -351,3 +351,43 @@ fn missing_file() {
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert!(stderr.contains("/nonexistent/case.toml"), "{stderr}");
 }
+
+#[test]
+fn a_duration_that_is_not_a_whole_number_of_steps() {
+    rejects(
+        &GOOD.replace("duration = 300.0", "duration = 300.01"),
+        2,
+        &[
+            "solver.duration",
+            "whole number of steps",
+            "300 s or 300.02 s",
+        ],
+    );
+}
+
+#[test]
+fn a_step_that_makes_too_many_steps() {
+    rejects(
+        &GOOD.replace("dt = 0.02 ", "dt = 1e-8 "),
+        2,
+        &["solver.dt", "3.000e10 steps", "at most"],
+    );
+}
+
+#[test]
+fn an_empty_output_file_name() {
+    rejects(
+        &format!("{GOOD}\n[output]\nfile = \"\"\n"),
+        2,
+        &["output.file"],
+    );
+}
+
+#[test]
+fn a_coefficient_table_that_is_not_there() {
+    rejects(
+        &GOOD.replace("aero/illustrative-galloping.toml", "aero/absent.toml"),
+        2,
+        &["aero.table", "absent.toml", "coefficient table"],
+    );
+}

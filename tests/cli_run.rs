@@ -315,3 +315,119 @@ fn modes_file_and_plots_from_files() {
     assert_eq!(code, 2);
     assert!(stderr.contains("unknown plot"), "{stderr}");
 }
+
+/// A result never replaces the case it comes from, and an unusable `--csv`
+/// is refused before an earlier result at `--out` is touched.
+#[test]
+fn outputs_replace_neither_the_case_nor_an_earlier_result() {
+    let (dir, path) = case("overwrite", |t| {
+        t.replace("duration = 60.0", "duration = 2.0")
+    });
+    let text = std::fs::read_to_string(&path).unwrap();
+    let (code, _, stderr) = gallop(&["run", s(&path), "--out", s(&path), "--quiet"]);
+    assert_eq!(code, 1, "{stderr}");
+    assert!(stderr.contains("is the input file"), "{stderr}");
+    assert_eq!(std::fs::read_to_string(&path).unwrap(), text);
+    let h5 = dir.join("results.h5");
+    let (code, _, stderr) = gallop(&["run", s(&path), "--out", s(&h5), "--quiet"]);
+    assert_eq!(code, 0, "{stderr}");
+    let before = std::fs::read(&h5).unwrap();
+    let file = dir.join("a-file");
+    std::fs::write(&file, "not a folder").unwrap();
+    let (code, _, stderr) = gallop(&[
+        "run",
+        s(&path),
+        "--out",
+        s(&h5),
+        "--csv",
+        s(&file),
+        "--quiet",
+    ]);
+    assert_eq!(code, 1, "{stderr}");
+    assert!(
+        stderr.contains("--csv") && stderr.contains("not a folder"),
+        "{stderr}"
+    );
+    assert_eq!(
+        std::fs::read(&h5).unwrap(),
+        before,
+        "the earlier result stays"
+    );
+}
+
+/// A failed run into folders an earlier run wrote leaves none of that run's
+/// files beside its own incomplete ones (they would pass for its results),
+/// and a finished run removes an earlier run's incomplete CSVs.
+#[test]
+fn a_failed_run_leaves_no_earlier_result_beside_its_own() {
+    let (dir, good) = case("stale-good", |t| {
+        t.replace("duration = 60.0", "duration = 4.0")
+    });
+    let (_, bad) = case("stale-bad", |t| {
+        t.replace(
+            "output_every = 5",
+            "output_every = 5\ndivergence_limit = 0.08",
+        )
+    });
+    let (csv, plots) = (dir.join("csv"), dir.join("plots"));
+    let run = |case: &Path| {
+        gallop(&[
+            "run",
+            s(case),
+            "--csv",
+            s(&csv),
+            "--plot",
+            s(&plots),
+            "--quiet",
+        ])
+        .0
+    };
+    assert_eq!(run(&good), 0);
+    assert!(csv.join("monitors.csv").exists() && plots.join("orbit.png").exists());
+    assert_eq!(run(&bad), 1);
+    assert!(csv.join("monitors.incomplete.csv").exists());
+    assert!(!csv.join("monitors.csv").exists());
+    assert!(!plots.join("orbit.png").exists() && !plots.join("history.png").exists());
+    assert!(!read_transient(&plots.join("results.h5")).unwrap().complete);
+    assert_eq!(run(&good), 0);
+    assert!(csv.join("monitors.csv").exists());
+    assert!(!csv.join("monitors.incomplete.csv").exists());
+}
+
+/// `conductor.rated_strength`: the summary gives the largest tension as a
+/// share of it, and every span above it is warned about.
+#[test]
+fn tension_above_the_rated_strength_is_warned_about() {
+    let (_, path) = case("rts", |t| {
+        t.replace("duration = 60.0", "duration = 2.0")
+            .replace("rated_strength = 180000.0", "rated_strength = 30000.0")
+    });
+    let (code, stdout, stderr) = gallop(&["run", s(&path), "--quiet"]);
+    assert_eq!(code, 0, "{stderr}");
+    assert!(
+        stdout.contains("% of the rated strength 30000 N"),
+        "{stdout}"
+    );
+    let (code, stdout, stderr) = gallop(&["run", s(&path), "--json"]);
+    assert_eq!(code, 0);
+    let json: serde_json::Value = serde_json::from_str(&stdout).unwrap();
+    let ratio = json["max_tension_ratio"].as_f64().unwrap();
+    let expected = json["max_tension"].as_f64().unwrap() / 30000.0;
+    assert!((ratio - expected).abs() < 1e-12 && ratio > 1.0, "{ratio}");
+    // A warning for exactly the spans above it (the iced middle span is).
+    let per_span = json["max_tension_per_span"].as_array().unwrap();
+    assert!(per_span[1].as_f64().unwrap() > 30000.0);
+    for (j, t) in per_span.iter().enumerate() {
+        let warned = stderr.contains(&format!(
+            "span {}: the largest tension of the run {:.1} N exceeds the rated strength 30000 N",
+            j + 1,
+            t.as_f64().unwrap()
+        ));
+        assert_eq!(
+            warned,
+            t.as_f64().unwrap() > 30000.0,
+            "span {}: {stderr}",
+            j + 1
+        );
+    }
+}

@@ -225,6 +225,61 @@ fn failing_cases_are_rows_with_their_reason() {
         field(&header, failed.unwrap(), "vertical_peak_to_peak_m"),
         ""
     );
+    // A sweep whose every case fails gives no result: exit 1, the table
+    // still written with each reason.
+    let (code, _, stderr) = gallop(&[
+        "sweep",
+        "--quiet",
+        s(&path),
+        "--damping",
+        "1.005:2.005:0.5",
+        "--out",
+        s(&out),
+    ]);
+    assert_eq!(code, 1, "{stderr}");
+    assert!(stderr.contains("every case failed"), "{stderr}");
+    let (header, table) = rows(&out);
+    assert!(table
+        .iter()
+        .all(|r| field(&header, r, "status") == "failed"));
+}
+
+/// Shards run from different texts under one file name are not one sweep:
+/// the table's case identity carries a digest of the text.
+#[test]
+fn merge_refuses_shards_of_another_case_text() {
+    let (dir, path) = case("digest", |t| t);
+    let first = dir.join("first.csv");
+    sweep(&[
+        s(&path),
+        "--wind",
+        "8:16:8",
+        "--shard",
+        "1/2",
+        "--out",
+        s(&first),
+    ]);
+    let text = std::fs::read_to_string(&path).unwrap();
+    std::fs::write(
+        &path,
+        text.replace("horizontal = 25000.0", "horizontal = 26000.0"),
+    )
+    .unwrap();
+    let second = dir.join("second.csv");
+    sweep(&[
+        s(&path),
+        "--wind",
+        "8:16:8",
+        "--shard",
+        "2/2",
+        "--out",
+        s(&second),
+    ]);
+    let merged = dir.join("merged.csv");
+    let (code, _, stderr) = gallop(&["merge", s(&first), s(&second), "--out", s(&merged)]);
+    assert_eq!(code, 2, "{stderr}");
+    assert!(stderr.contains("is not a shard of the sweep"), "{stderr}");
+    assert!(!merged.exists());
 }
 
 #[test]

@@ -109,7 +109,14 @@ impl AeroTable {
                 "give either a table file or inline coefficients, not both",
             ));
         }
-        Self::from_file(&table_base(label).join(file))
+        Self::from_file(&table_base(label).join(file)).map_err(|e| match e {
+            CaseError::Read { path, source } => invalid(
+                label,
+                "aero.table",
+                format!("cannot read the coefficient table {path}: {source}"),
+            ),
+            other => other,
+        })
     }
 
     /// Reads and validates a coefficient table file (keys at the top level).

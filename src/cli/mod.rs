@@ -122,24 +122,22 @@ pub const EXIT_FAILED: u8 = 1;
 
 /// The HDF5 result path of a command with `--out` and `--plot DIR` (which
 /// writes `DIR/results.h5` when no `--out` is given), checked writable and
-/// with the plot folder created, before any work starts.
+/// with the plot folder created, before any work starts; never the case
+/// file `case` itself.
 ///
 /// # Errors
 /// [`Error::Output`] naming the folder or file that cannot be written.
 fn output_paths(
     out: Option<std::path::PathBuf>,
     plot: Option<&std::path::Path>,
+    case: &std::path::Path,
 ) -> Result<Option<std::path::PathBuf>, Error> {
     let out = out.or_else(|| plot.map(|d| d.join("results.h5")));
     if let Some(dir) = plot {
-        std::fs::create_dir_all(dir).map_err(|e| {
-            Error::Output(format!(
-                "{}: cannot create the plot directory: {e}",
-                dir.display()
-            ))
-        })?;
+        crate::output::check_output_dir(dir, "--plot")?;
     }
     if let Some(path) = &out {
+        crate::output::check_not_input(path, case)?;
         crate::output::check_output_path(path)?;
     }
     Ok(out)

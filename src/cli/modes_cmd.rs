@@ -31,6 +31,7 @@ struct ModesReport {
 pub fn run(case: &Path, count: usize, json: bool, out: Option<&Path>) -> Result<()> {
     let section = Section::from_file(case)?;
     if let Some(path) = out {
+        crate::output::check_not_input(path, case)?;
         crate::output::check_output_path(path)?;
     }
     let state = statics::solve(&section)?;

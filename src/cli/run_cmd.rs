@@ -47,6 +47,11 @@ struct RunSummary {
     max_tension: f64,
     /// N, per span.
     max_tension_per_span: Vec<f64>,
+    /// `max_tension` over `conductor.rated_strength` (1 = at the rated
+    /// strength); `null` without a rated strength.
+    max_tension_ratio: Option<f64>,
+    /// N, `conductor.rated_strength`.
+    rated_strength: Option<f64>,
     /// Per support, its reaction's extremes (N, force on the support).
     supports: Vec<ReactionSummary>,
     steps: usize,
@@ -214,25 +219,42 @@ impl CsvSink {
         writeln!(self.reactions).map_err(fail)
     }
 
-    /// Renames the files into place (complete) or to `*.incomplete.csv`.
+    /// Renames the files into place (complete) or to `*.incomplete.csv`,
+    /// removing the other name's file of an earlier run.
     fn close(mut self, complete: bool) -> Result<Vec<PathBuf>> {
         let fail = |e: std::io::Error| Error::Output(format!("{}: {e}", self.dir.display()));
-        self.monitors.flush().map_err(fail)?;
-        self.tension.flush().map_err(fail)?;
-        self.reactions.flush().map_err(fail)?;
-        CSV_FILES
+        // A file that did not flush (a full disk) is renamed incomplete too.
+        let flushed = [
+            self.monitors.flush(),
+            self.tension.flush(),
+            self.reactions.flush(),
+        ]
+        .into_iter()
+        .collect::<std::io::Result<()>>();
+        let complete = complete && flushed.is_ok();
+        let renamed = CSV_FILES
             .iter()
             .map(|name| {
                 let from = self.dir.join(format!("{name}.tmp"));
-                let to = if complete {
-                    self.dir.join(name)
+                let finished = self.dir.join(name);
+                let stopped = self.dir.join(name.replace(".csv", ".incomplete.csv"));
+                let (to, stale) = if complete {
+                    (finished, stopped)
                 } else {
-                    self.dir.join(name.replace(".csv", ".incomplete.csv"))
+                    (stopped, finished)
                 };
                 std::fs::rename(&from, &to).map_err(fail)?;
+                // The other name, left by an earlier run in this folder,
+                // would pass for this run's result.
+                match std::fs::remove_file(&stale) {
+                    Err(e) if e.kind() != std::io::ErrorKind::NotFound => return Err(fail(e)),
+                    _ => {}
+                }
                 Ok(to)
             })
-            .collect()
+            .collect();
+        flushed.map_err(fail)?;
+        renamed
     }
 }
 
@@ -295,7 +317,14 @@ fn print_table(s: &RunSummary) {
             None => println!("{:>4}   no oscillation over the record{label}", m.span),
         }
     }
-    println!("max tension {:.1} N", s.max_tension);
+    match (s.max_tension_ratio, s.rated_strength) {
+        (Some(ratio), Some(rts)) => println!(
+            "max tension {:.1} N ({:.1} % of the rated strength {rts} N)",
+            s.max_tension,
+            100.0 * ratio
+        ),
+        _ => println!("max tension {:.1} N", s.max_tension),
+    }
     println!();
     println!(
         "{:>7} {:>10} {:>10} {:>10} {:>10} {:>10} {:>10} {:>21} {:>21} {:>21}",
@@ -342,6 +371,21 @@ fn print_table(s: &RunSummary) {
     }
 }
 
+/// A warning on stderr for every span whose largest tension of the run
+/// exceeds the conductor's rated strength.
+fn warn_above_rated_strength(s: &RunSummary) {
+    let Some(rts) = s.rated_strength else { return };
+    for (j, &t) in s.max_tension_per_span.iter().enumerate() {
+        if t > rts {
+            eprintln!(
+                "gallop: warning: span {}: the largest tension of the run {t:.1} N exceeds \
+                 the rated strength {rts} N",
+                j + 1
+            );
+        }
+    }
+}
+
 /// Runs `gallop run`.
 pub fn run(args: RunArgs) -> Result<()> {
     let section = Section::from_file(&args.case)?;
@@ -350,7 +394,11 @@ pub fn run(args: RunArgs) -> Result<()> {
             .clone()
             .or_else(|| section.output_file.as_ref().map(PathBuf::from)),
         args.plot.as_deref(),
+        &args.case,
     )?;
+    if let Some(dir) = &args.csv {
+        crate::output::check_output_dir(dir, "--csv")?;
+    }
     let mut transient = Transient::prepare(section)?;
     transient.bounded_monitors();
     let mut stepper = transient.stepper()?;
@@ -432,11 +480,14 @@ pub fn run(args: RunArgs) -> Result<()> {
         .as_ref()
         .and_then(|o| o.monitors.first().and_then(|m| m.time.last().copied()))
         .unwrap_or(0.0);
+    let rated_strength = transient.section.conductor.rated_strength;
     let summary = outcome.as_ref().map(|o| RunSummary {
         title: transient.section.title.clone(),
         monitors: o.summaries(),
-        max_tension: o.max_tension.iter().cloned().fold(0.0, f64::max),
+        max_tension: o.max_tension(),
         max_tension_per_span: o.max_tension.clone(),
+        max_tension_ratio: rated_strength.map(|r| o.max_tension() / r),
+        rated_strength,
         supports: o.reactions.clone(),
         steps: o.steps,
         dt: transient.solver.dt,
@@ -477,6 +528,7 @@ pub fn run(args: RunArgs) -> Result<()> {
         }
     }
     if let Some(s) = &summary {
+        warn_above_rated_strength(s);
         if args.json {
             let text = serde_json::to_string_pretty(s).map_err(|e| Error::Output(e.to_string()))?;
             println!("{text}");
@@ -484,12 +536,17 @@ pub fn run(args: RunArgs) -> Result<()> {
             print_table(s);
         }
     }
-    if let (Some(dir), Some(path), true) = (&args.plot, &out, complete) {
-        for p in output::plot::standard_set(path, dir)? {
-            if !args.json {
-                println!("wrote {}", p.display());
+    match (&args.plot, &out, complete) {
+        (Some(dir), Some(path), true) => {
+            for p in output::plot::standard_set(path, dir)? {
+                if !args.json {
+                    println!("wrote {}", p.display());
+                }
             }
         }
+        // The plots of an earlier run there no longer match results.h5.
+        (Some(dir), _, false) => output::plot::remove_standard_set(dir)?,
+        _ => {}
     }
     match failure {
         None => Ok(()),

@@ -277,7 +277,7 @@ pub fn run(args: StabilityArgs) -> Result<()> {
         )));
     }
     let section = Section::from_file(&args.case)?;
-    let out = super::output_paths(args.out.clone(), args.plot.as_deref())?;
+    let out = super::output_paths(args.out.clone(), args.plot.as_deref(), &args.case)?;
     let options = StabilityOptions {
         modes: args.modes as usize,
         basis: args.basis as usize,

@@ -132,9 +132,10 @@ pub fn run(args: SweepArgs) -> Result<()> {
     let grid = grid(&args, analysis == Analysis::Run)?;
     let section = Section::from_file(&args.case)?;
     let sweep = Sweep::new(section, grid, analysis, &args.case.display().to_string())?;
+    crate::output::check_not_input(&args.out, &args.case)?;
     check_table_path(&args.out)?;
     if let Some(dir) = &args.plot {
-        create_dir(dir)?;
+        crate::output::check_output_dir(dir, "--plot")?;
     }
     let cases = shard.cases(sweep.grid.len()).count();
     let stop = Arc::new(AtomicBool::new(false));
@@ -182,12 +183,27 @@ pub fn run(args: SweepArgs) -> Result<()> {
     if stop.load(Ordering::Relaxed) {
         return Err(Error::Interrupted);
     }
+    all_failed(failed, table.rows.len(), &args.out)
+}
+
+/// A sweep whose every case failed has no result: exit non-zero (the table
+/// still has each case's reason).
+fn all_failed(failed: usize, cases: usize, out: &Path) -> Result<()> {
+    if cases > 0 && failed == cases {
+        return Err(Error::RunFailed(format!(
+            "every case failed; the status column of {} gives each reason",
+            out.display()
+        )));
+    }
     Ok(())
 }
 
 /// Runs `gallop merge`.
 pub fn run_merge(args: MergeArgs) -> Result<()> {
     check_table_path(&args.out)?;
+    if let Some(dir) = &args.plot {
+        crate::output::check_output_dir(dir, "--plot")?;
+    }
     let tables = args
         .tables
         .iter()
@@ -203,10 +219,9 @@ pub fn run_merge(args: MergeArgs) -> Result<()> {
         args.out.display()
     );
     if let Some(dir) = &args.plot {
-        create_dir(dir)?;
         plots(&merged, dir)?;
     }
-    Ok(())
+    all_failed(count_failed(&merged), merged.rows.len(), &args.out)
 }
 
 fn check_table_path(path: &Path) -> Result<()> {
@@ -217,15 +232,6 @@ fn check_table_path(path: &Path) -> Result<()> {
             path.display()
         ))),
     }
-}
-
-fn create_dir(dir: &Path) -> Result<()> {
-    std::fs::create_dir_all(dir).map_err(|e| {
-        Error::Output(format!(
-            "{}: cannot create the plot directory: {e}",
-            dir.display()
-        ))
-    })
 }
 
 fn count_failed(table: &Table) -> usize {

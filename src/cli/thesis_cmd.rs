@@ -303,6 +303,9 @@ pub fn run_reduce(a: ReduceArgs) -> Result<()> {
     if a.span == 0 {
         return Err(Error::Usage("spans are numbered from 1".into()));
     }
+    if let Some(path) = &a.write_case {
+        crate::output::check_not_input(path, &a.case)?;
+    }
     let reduced = reduce::reduce_span(&section, a.span - 1)?;
     if let Some(path) = &a.write_case {
         // Duration and step are given to `gallop thesis segment`, not stored;
@@ -310,8 +313,7 @@ pub fn run_reduce(a: ReduceArgs) -> Result<()> {
         let text = reduced
             .segment_case(1.0, 1e-3, [0.0, WRITTEN_START_M])
             .to_toml();
-        std::fs::write(path, text)
-            .map_err(|e| Error::Output(format!("{}: cannot write: {e}", path.display())))?;
+        crate::output::write_text(path, &text)?;
     }
     print(&reduced, a.json)?;
     if let (Some(path), false) = (&a.write_case, a.json) {

@@ -220,6 +220,9 @@ impl Section {
             .map(|s| solver::Solver::from_tables(s, &case.initial, label))
             .transpose()?;
         let monitors = check.monitors(&case.monitors, span_count)?;
+        if case.output.file.as_deref().is_some_and(str::is_empty) {
+            return Err(check.invalid("output.file", "must name a file, got an empty path"));
+        }
 
         Ok(Self {
             title: case.title,

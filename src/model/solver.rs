@@ -5,6 +5,10 @@ use crate::error::CaseError;
 use crate::integrate::newmark::{LoadCoupling, DEFAULT_LOAD_TOLERANCE};
 use serde::Deserialize;
 
+/// Most time steps a run may take (10⁹: hours of stepping even for a single
+/// span); a larger count is a mistyped dt or duration.
+const MAX_STEPS: f64 = 1e9;
+
 /// Integration scheme names of the case file.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, serde::Serialize)]
 #[serde(rename_all = "lowercase")]
@@ -179,6 +183,30 @@ impl Solver {
                 format!("the step {dt} s is longer than the duration {duration} s"),
             ));
         }
+        // A whole number of steps, to round-off: a duration the steps do not
+        // fill would be silently shortened or lengthened.
+        let steps = duration / dt;
+        let whole = steps.round();
+        if (steps - whole).abs() > 1e-9 * whole {
+            return Err(invalid(
+                "solver.duration",
+                format!(
+                    "{duration} s is not a whole number of steps of dt = {dt} s ({steps:.4} \
+                     steps); take {} s or {} s",
+                    rounded(steps.floor() * dt),
+                    rounded(steps.ceil() * dt)
+                ),
+            ));
+        }
+        if whole > MAX_STEPS {
+            return Err(invalid(
+                "solver.dt",
+                format!(
+                    "{dt} s makes {whole:.3e} steps of the duration {duration} s; at most \
+                     {MAX_STEPS:e} are allowed"
+                ),
+            ));
+        }
         if s.output_every < 1 {
             return Err(invalid(
                 "solver.output_every",
@@ -309,8 +337,14 @@ impl Solver {
         })
     }
 
-    /// Number of steps to cover the duration.
+    /// Number of steps to cover the duration (a whole number of them, checked
+    /// at validation).
     pub fn steps(&self) -> usize {
         (self.duration / self.dt).round().max(1.0) as usize
     }
+}
+
+/// `x` to nine decimals, for a message (0.08 rather than 0.08000000000000002).
+fn rounded(x: f64) -> f64 {
+    (x * 1e9).round() / 1e9
 }

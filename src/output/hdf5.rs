@@ -4,8 +4,8 @@
 //! # Layout
 //!
 //! ```text
-//! /                 attrs: format, title, complete (1/0), status, last_time [s],
-//!                   steps_written, axes
+//! /                 attrs: format, title, complete (1/0), status, steps_written,
+//!                   axes; last_time [s] with a transient (0 before a step)
 //! /case             attrs: title, source, text (the case file)
 //! /case/parameters  attrs: one per parsed parameter
 //! /mesh             nodes [n × 3] m, elements [e × 2], node_span [n],
@@ -404,9 +404,14 @@ fn add_den_hartog(b: &mut FileBuilder, dh: &DenHartogData) {
 /// Writes `b` to `path` through the temporary sibling and a rename.
 fn write_atomically(b: FileBuilder, path: &Path) -> Result<()> {
     let tmp = temporary_path(path);
+    // Nothing half-written stays behind, not even under the temporary name.
+    let cleanup = |reason: String| {
+        let _ = std::fs::remove_file(&tmp);
+        output_error(path, reason)
+    };
     b.write(&tmp)
-        .map_err(|e| output_error(path, format!("cannot write {}: {e}", tmp.display())))?;
-    std::fs::rename(&tmp, path).map_err(|e| output_error(path, format!("cannot rename: {e}")))
+        .map_err(|e| cleanup(format!("cannot write {}: {e}", tmp.display())))?;
+    std::fs::rename(&tmp, path).map_err(|e| cleanup(format!("cannot rename: {e}")))
 }
 
 fn file_name(path: &Path) -> String {
@@ -432,7 +437,6 @@ pub fn write_results(path: &Path, header: &ResultsHeader) -> Result<WrittenFiles
     b.set_attr("complete", AttrValue::U8(1));
     b.set_attr("status", vstr("finished"));
     b.set_attr("steps_written", AttrValue::U64(0));
-    b.set_attr("last_time", AttrValue::F64(f64::NAN));
     write_atomically(b, path)?;
     let (xdmf, steps) = write_sidecar(path)?;
     Ok(WrittenFiles {
@@ -612,7 +616,8 @@ impl ResultWriter {
         b.set_attr("complete", AttrValue::U8(0));
         b.set_attr("status", vstr("running"));
         b.set_attr("steps_written", AttrValue::U64(0));
-        b.set_attr("last_time", AttrValue::F64(f64::NAN));
+        // 0 with no step written; NaN would read as a result.
+        b.set_attr("last_time", AttrValue::F64(0.0));
         add_transient(&mut b, chunk_steps, n, e, spans, setup);
         write_atomically(b, path)?;
         // A sidecar left by an earlier run would describe other steps.

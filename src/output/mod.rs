@@ -212,3 +212,61 @@ pub fn check_output_path(path: &Path) -> Result<(), Error> {
     std::fs::File::create(&tmp).map_err(|e| output_error(path, format!("cannot write: {e}")))?;
     std::fs::remove_file(&tmp).map_err(|e| output_error(&tmp, format!("cannot remove: {e}")))
 }
+
+/// Writes `text` to `path` through its temporary sibling and a rename: the
+/// path never holds part of the text, and a failure leaves no temporary
+/// file behind.
+///
+/// # Errors
+///
+/// [`Error::Output`] naming the path.
+pub fn write_text(path: &Path, text: &str) -> Result<(), Error> {
+    let tmp = temporary_path(path);
+    std::fs::write(&tmp, text)
+        .and_then(|()| std::fs::rename(&tmp, path))
+        .map_err(|e| {
+            let _ = std::fs::remove_file(&tmp);
+            output_error(path, format!("cannot write: {e}"))
+        })
+}
+
+/// Refuses an output path that is the input file `input` itself (a result
+/// written there would replace the case it came from).
+///
+/// # Errors
+///
+/// [`Error::Output`] naming both paths.
+pub fn check_not_input(path: &Path, input: &Path) -> Result<(), Error> {
+    match (std::fs::canonicalize(path), std::fs::canonicalize(input)) {
+        (Ok(a), Ok(b)) if a == b => Err(output_error(
+            path,
+            format!(
+                "is the input file {}; choose another output path",
+                input.display()
+            ),
+        )),
+        _ => Ok(()),
+    }
+}
+
+/// Creates the folder `dir` (for the option `option`) if needed and checks
+/// that a file can be written in it, before any work starts.
+///
+/// # Errors
+///
+/// [`Error::Output`] naming the option and the folder when it is a file, cannot
+/// be created or is not writable.
+pub fn check_output_dir(dir: &Path, option: &str) -> Result<(), Error> {
+    let fail = |reason: String| Error::Output(format!("{option} {}: {reason}", dir.display()));
+    if dir.as_os_str().is_empty() {
+        return Err(fail("empty folder name".into()));
+    }
+    if dir.exists() && !dir.is_dir() {
+        return Err(fail("is a file, not a folder".into()));
+    }
+    std::fs::create_dir_all(dir).map_err(|e| fail(format!("cannot create the folder: {e}")))?;
+    let probe = dir.join(".gallop-write-check.tmp");
+    std::fs::File::create(&probe).map_err(|e| fail(format!("cannot write in the folder: {e}")))?;
+    std::fs::remove_file(&probe)
+        .map_err(|e| fail(format!("cannot remove {}: {e}", probe.display())))
+}

@@ -53,18 +53,28 @@ fn render(path: &Path, fig: &impl Figure) -> Result<()> {
         .map(|e| e.to_string_lossy().to_ascii_lowercase())
         .unwrap_or_default();
     let size = fig.size();
+    // Drawn under a hidden name with the same extension (the backend picks
+    // the format by it) and renamed into place: a failure (a full disk)
+    // leaves no truncated plot under the final name.
+    let name = path.file_name().unwrap_or_default().to_string_lossy();
+    let tmp = path.with_file_name(format!(".{name}.partial.{ext}"));
     let drawn = match ext.as_str() {
         "png" => {
-            let root = BitMapBackend::new(path, size).into_drawing_area();
+            let root = BitMapBackend::new(&tmp, size).into_drawing_area();
             fig.draw(&root).and_then(|()| root.present().map_err(e2s))
         }
         "svg" => {
-            let root = SVGBackend::new(path, size).into_drawing_area();
+            let root = SVGBackend::new(&tmp, size).into_drawing_area();
             fig.draw(&root).and_then(|()| root.present().map_err(e2s))
         }
         _ => return Err(output_error(path, "plot files must end in .png or .svg")),
     };
-    drawn.map_err(|e| output_error(path, format!("cannot draw: {e}")))
+    drawn
+        .and_then(|()| std::fs::rename(&tmp, path).map_err(|e| e.to_string()))
+        .map_err(|e| {
+            let _ = std::fs::remove_file(&tmp);
+            output_error(path, format!("cannot draw: {e}"))
+        })
 }
 
 /// Least and largest finite value, widened by 5 % (or to ±1 around a
@@ -885,9 +895,30 @@ impl ModesPlot {
 /// [`crate::Error::Output`] naming the file if it lacks the data (a modes
 /// file has no orbit) or the plot cannot be written.
 pub fn from_file(h5: &Path, what: What, span: Option<usize>, out: &Path) -> Result<()> {
+    let transient = || -> Result<TransientRecord> {
+        let record = read_transient(h5)?;
+        let spans = record.span_tension_h.len();
+        if let Some(j) = span.filter(|&j| j >= spans) {
+            return Err(crate::Error::Usage(format!(
+                "--span {}: {} has {spans} span{}",
+                j + 1,
+                h5.display(),
+                if spans == 1 { "" } else { "s" }
+            )));
+        }
+        if !record.complete {
+            eprintln!(
+                "gallop: warning: {} is not a finished run ({}); the plot shows the {} steps written",
+                h5.display(),
+                record.status,
+                record.time.len()
+            );
+        }
+        Ok(record)
+    };
     match what {
-        What::Orbit => orbit(out, &OrbitPlot::from_record(&read_transient(h5)?, span)),
-        What::History => history(out, &HistoryPlot::from_record(&read_transient(h5)?, span)),
+        What::Orbit => orbit(out, &OrbitPlot::from_record(&transient()?, span)),
+        What::History => history(out, &HistoryPlot::from_record(&transient()?, span)),
         What::Modes => modes(out, &ModesPlot::from_record(&read_modes(h5)?)),
         What::Stability => {
             let (title, data) = read_stability(h5)?;
@@ -921,18 +952,45 @@ pub fn standard_set(h5: &Path, dir: &Path) -> Result<Vec<PathBuf>> {
     };
     if let Ok(r) = read_transient(h5) {
         if !r.monitors.is_empty() {
-            draw("orbit.png", What::Orbit)?;
+            draw(STANDARD_NAMES[0], What::Orbit)?;
         }
-        draw("history.png", What::History)?;
+        draw(STANDARD_NAMES[1], What::History)?;
     }
     if read_modes(h5).is_ok() {
-        draw("modes.png", What::Modes)?;
+        draw(STANDARD_NAMES[2], What::Modes)?;
     }
     if read_stability(h5).is_ok() {
-        draw("stability.png", What::Stability)?;
+        draw(STANDARD_NAMES[3], What::Stability)?;
     }
     if read_den_hartog(h5).is_ok() {
-        draw("den-hartog.png", What::DenHartog)?;
+        draw(STANDARD_NAMES[4], What::DenHartog)?;
     }
     Ok(written)
+}
+
+/// The file names [`standard_set`] writes.
+const STANDARD_NAMES: [&str; 5] = [
+    "orbit.png",
+    "history.png",
+    "modes.png",
+    "stability.png",
+    "den-hartog.png",
+];
+
+/// Removes from `dir` the plots [`standard_set`] writes, where present.
+///
+/// # Errors
+///
+/// [`crate::Error::Output`] naming a plot that exists but cannot be removed.
+pub fn remove_standard_set(dir: &Path) -> Result<()> {
+    for name in STANDARD_NAMES {
+        let path = dir.join(name);
+        match std::fs::remove_file(&path) {
+            Err(e) if e.kind() != std::io::ErrorKind::NotFound => {
+                return Err(output_error(&path, format!("cannot remove: {e}")))
+            }
+            _ => {}
+        }
+    }
+    Ok(())
 }

@@ -111,6 +111,8 @@ impl<'a> Sink<'a> {
 
     fn put(&mut self, text: &str) -> Result<()> {
         self.file.write_all(text.as_bytes()).map_err(|e| {
+            // The caller gives up on the sidecar: its temporary file goes.
+            let _ = std::fs::remove_file(&self.tmp);
             output_error(
                 self.path,
                 format!("cannot write {}: {e}", self.tmp.display()),
@@ -118,16 +120,16 @@ impl<'a> Sink<'a> {
         })
     }
 
-    fn finish(mut self) -> Result<()> {
-        self.file.flush().map_err(|e| {
-            output_error(
-                self.path,
-                format!("cannot write {}: {e}", self.tmp.display()),
-            )
-        })?;
-        drop(self.file);
-        std::fs::rename(&self.tmp, self.path)
-            .map_err(|e| output_error(self.path, format!("cannot rename: {e}")))
+    fn finish(self) -> Result<()> {
+        let Sink { path, tmp, file } = self;
+        // Closed before the rename; on any failure the temporary file goes.
+        let fail = |reason: String| {
+            let _ = std::fs::remove_file(&tmp);
+            output_error(path, reason)
+        };
+        file.into_inner()
+            .map_err(|e| fail(format!("cannot write {}: {}", tmp.display(), e.error())))?;
+        std::fs::rename(&tmp, path).map_err(|e| fail(format!("cannot rename: {e}")))
     }
 }
 

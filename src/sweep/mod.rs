@@ -98,11 +98,12 @@ impl Sweep {
                 base.require_aerodynamics("a stability sweep")?;
             }
         }
+        let case = format!("{case} (text {:016x})", text_digest(&base.source));
         Ok(Self {
             base,
             grid,
             analysis,
-            case: case.to_string(),
+            case,
         })
     }
 
@@ -232,7 +233,7 @@ fn run_case(section: Section) -> Result<Vec<Cell>, Error> {
         };
         amplitude(a).total_cmp(&amplitude(b))
     });
-    let max_tension = outcome.max_tension.iter().copied().fold(0.0, f64::max);
+    let max_tension = outcome.max_tension();
     let tail = [
         num(max_tension),
         num(outcome.steps as f64),
@@ -306,4 +307,12 @@ fn stability_case(
     let mut cells = onset.to_vec();
     cells.extend([num(least.min_damping_ratio), num(least.mode.index as f64)]);
     Ok(cells)
+}
+
+/// 64-bit FNV-1a of a case's text: shards of one sweep must come from the
+/// same text, not only from the same path (`gallop merge`).
+fn text_digest(text: &str) -> u64 {
+    text.bytes().fold(0xcbf2_9ce4_8422_2325, |h, b| {
+        (h ^ u64::from(b)).wrapping_mul(0x0000_0100_0000_01b3)
+    })
 }

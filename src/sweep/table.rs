@@ -101,14 +101,7 @@ impl Table {
     /// [`Error::Output`] naming the path.
     pub fn write(&self, path: &Path) -> Result<()> {
         match Format::of(path)? {
-            Format::Csv => {
-                let tmp = crate::output::temporary_path(path);
-                let fail = |e: std::io::Error| {
-                    Error::Output(format!("{}: cannot write: {e}", path.display()))
-                };
-                std::fs::write(&tmp, self.to_csv()).map_err(fail)?;
-                std::fs::rename(&tmp, path).map_err(fail)
-            }
+            Format::Csv => crate::output::write_text(path, &self.to_csv()),
             Format::Hdf5 => sweep_file::write(path, &self.hdf5_metadata(), &self.datasets()),
         }
     }

@@ -556,8 +556,7 @@ pub fn run_study(grid: &StudyGrid, fe_case: &Path, out: &Path) -> Result<StudyRe
         plots.extend(p);
     }
     let summary_csv = out.join("summary.csv");
-    std::fs::write(&summary_csv, csv(&rows))
-        .map_err(|e| Error::Output(format!("{}: cannot write: {e}", summary_csv.display())))?;
+    crate::output::write_text(&summary_csv, &csv(&rows))?;
     Ok(StudyReport {
         rows,
         summary_csv,

@@ -124,6 +124,11 @@ pub struct Outcome {
 }
 
 impl Outcome {
+    /// N, the largest end tension reached in any span.
+    pub fn max_tension(&self) -> f64 {
+        self.max_tension.iter().copied().fold(0.0, f64::max)
+    }
+
     /// Orbit metrics of every monitor.
     pub fn summaries(&self) -> Vec<MonitorSummary> {
         self.monitors
