@@ -431,3 +431,47 @@ fn tension_above_the_rated_strength_is_warned_about() {
         );
     }
 }
+
+/// `gallop plot` on a run that stopped early draws what was written and
+/// says so; a span the file does not have is refused.
+#[test]
+fn plots_of_an_unfinished_run_are_flagged_and_spans_checked() {
+    let (dir, path) = case("plot-flags", |t| {
+        t.replace(
+            "output_every = 5",
+            "output_every = 5\ndivergence_limit = 0.08",
+        )
+    });
+    let h5 = dir.join("results.h5");
+    let (code, _, _) = gallop(&["run", s(&path), "--out", s(&h5), "--quiet"]);
+    assert_eq!(code, 1);
+    let png = dir.join("orbit.png");
+    let (code, _, stderr) = gallop(&["plot", s(&h5), "--what", "orbit", "--out", s(&png)]);
+    assert_eq!(code, 0, "{stderr}");
+    assert!(
+        stderr.contains("warning") && stderr.contains("is not a finished run"),
+        "{stderr}"
+    );
+    assert!(png.exists());
+    let leftovers: Vec<_> = std::fs::read_dir(&dir)
+        .unwrap()
+        .filter_map(|e| e.ok())
+        .filter(|e| e.file_name().to_string_lossy().contains("partial"))
+        .collect();
+    assert!(leftovers.is_empty(), "{leftovers:?}");
+    let (code, _, stderr) = gallop(&[
+        "plot",
+        s(&h5),
+        "--what",
+        "history",
+        "--span",
+        "4",
+        "--out",
+        s(&png),
+    ]);
+    assert_eq!(code, 2, "{stderr}");
+    assert!(
+        stderr.contains("--span 4") && stderr.contains("has 3 spans"),
+        "{stderr}"
+    );
+}
