@@ -391,3 +391,35 @@ fn a_coefficient_table_that_is_not_there() {
         &["aero.table", "absent.toml", "coefficient table"],
     );
 }
+
+#[test]
+fn an_axial_stiffness_beyond_any_conductor() {
+    rejects(
+        &GOOD.replace("ea = 1.0e8", "ea = 1.0e14"),
+        2,
+        &["conductor.ea", "1e12"],
+    );
+}
+
+#[test]
+fn ice_spans_empty_or_repeated() {
+    rejects(
+        &GOOD.replace("spans = [2]", "spans = []"),
+        2,
+        &["ice.spans", "names no span"],
+    );
+    rejects(
+        &GOOD.replace("spans = [2]", "spans = [2, 2]"),
+        2,
+        &["ice.spans", "span 2 is listed twice"],
+    );
+}
+
+#[test]
+fn more_elements_than_a_section_may_have() {
+    rejects(
+        &GOOD.replace("elements_per_span = 100", "elements_per_span = 400000"),
+        2,
+        &["mesh.elements_per_span", "1200000", "at most 1000000"],
+    );
+}

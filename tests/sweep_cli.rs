@@ -360,7 +360,11 @@ fn stability_sweep_rows_are_the_scans_and_heat_maps_are_drawn() {
 fn bad_input_exits_2_and_names_the_cause() {
     let (dir, path) = case("bad", |t| t);
     let out = dir.join("t.csv");
-    let cases: [(&[&str], &str); 6] = [
+    let cases: [(&[&str], &str); 7] = [
+        (
+            &["--wind", "0:100:0.01", "--damping", "0:0.9:0.0001"],
+            "1000000 cases",
+        ),
         (&["--wind", "2:4:1", "--shard", "4/3"], "--shard"),
         (&["--wind", "2:4:1", "--shard", "x"], "--shard"),
         (&["--analysis", "stability", "--theta", "0:10:10"], "--wind"),

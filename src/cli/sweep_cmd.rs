@@ -91,8 +91,27 @@ fn grid(args: &SweepArgs, run: bool) -> Result<Grid> {
             axes.push((axis, parse_range(text, axis.option())?));
         }
     }
+    // Counted without overflow: each axis has at most 100,000 points.
+    let cases = axes
+        .iter()
+        .try_fold(1usize, |n, (_, v)| n.checked_mul(v.len()))
+        .filter(|&n| n <= MAX_CASES);
+    if cases.is_none() {
+        let sizes: Vec<String> = axes
+            .iter()
+            .map(|(a, v)| format!("{} {}", a.option(), v.len()))
+            .collect();
+        return Err(Error::Usage(format!(
+            "the grid ({}) has more than {MAX_CASES} cases; split it or coarsen a range",
+            sizes.join(" x ")
+        )));
+    }
     Ok(Grid::new(axes))
 }
+
+/// Cases a sweep may have: the whole table is held in memory, and a million
+/// cases are already days of runs.
+const MAX_CASES: usize = 1_000_000;
 
 /// Runs `gallop sweep`.
 pub fn run(args: SweepArgs) -> Result<()> {

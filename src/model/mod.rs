@@ -13,6 +13,14 @@ pub use case::MassKind;
 use case::{CaseFile, SupportKindName};
 use std::path::Path;
 
+/// N, the conductor axial stiffness from which a case is refused.
+const MAX_EA: f64 = 1e12;
+
+/// Elements a section may have in all (10⁶: 200 spans of 5,000). The modal
+/// solve of 900,000 elements asked for 1.5 GB in one block (audit of
+/// 2026-12-17); beyond this a case is more likely a typing error.
+const MAX_ELEMENTS: usize = 1_000_000;
+
 /// The bare conductor.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Conductor {
@@ -174,7 +182,18 @@ impl Section {
         let conductor = Conductor {
             diameter: check.positive("conductor.diameter", c.diameter)?,
             mass_per_length: check.positive("conductor.mass_per_length", c.mass_per_length)?,
-            ea: check.positive("conductor.ea", c.ea)?,
+            ea: check.positive("conductor.ea", c.ea).and_then(|ea| {
+                // A solid steel bar of 1 m² has EA = 2·10¹¹ N; far beyond a
+                // conductor, EA ruins the conditioning of the stretching terms.
+                if ea < MAX_EA {
+                    Ok(ea)
+                } else {
+                    Err(check.invalid(
+                        "conductor.ea",
+                        format!("{ea:e} N is beyond any conductor (must be below {MAX_EA:e} N)"),
+                    ))
+                }
+            })?,
             rated_strength: c
                 .rated_strength
                 .map(|v| check.positive("conductor.rated_strength", v))
@@ -202,6 +221,16 @@ impl Section {
             return Err(check.invalid(
                 "mesh.elements_per_span",
                 format!("must be an integer from 2 to 1000000, got {elements}"),
+            ));
+        }
+        let total = elements as usize * span_count;
+        if total > MAX_ELEMENTS {
+            return Err(check.invalid(
+                "mesh.elements_per_span",
+                format!(
+                    "{elements} elements in each of {span_count} spans make {total}; at most \
+                     {MAX_ELEMENTS} are allowed in a section"
+                ),
             ));
         }
         let damping_ratio = case.damping.ratio;
@@ -517,12 +546,21 @@ impl Checker<'_> {
         };
         let angle = self.finite("ice.angle_deg", ice.angle_deg)?.to_radians();
         let mut iced = vec![ice.spans.is_none(); span_count];
+        if ice.spans.as_ref().is_some_and(Vec::is_empty) {
+            return Err(self.invalid(
+                "ice.spans",
+                "names no span: list the iced spans, or leave the key out to ice them all",
+            ));
+        }
         for &k in ice.spans.iter().flatten() {
             if k < 1 || k as usize > span_count {
                 return Err(self.invalid(
                     "ice.spans",
                     format!("span {k} does not exist: spans are numbered 1 to {span_count}"),
                 ));
+            }
+            if iced[k as usize - 1] {
+                return Err(self.invalid("ice.spans", format!("span {k} is listed twice")));
             }
             iced[k as usize - 1] = true;
         }
