@@ -92,3 +92,46 @@ fn scale_custom_model_needs_its_size() {
     let length = v[0]["factors"]["length"].as_f64().unwrap();
     assert!((length - 0.5 / 300.0).abs() < 1e-12);
 }
+
+/// Options that only act with another one are refused without it, not
+/// ignored; values the models cannot take are refused, naming them.
+#[test]
+fn options_without_their_companion_or_out_of_range_are_refused() {
+    for (args, named) in [
+        (&["thesis", "rod", "--cd", "-1"][..], "--wind"),
+        (&["scale", "--diameter=-1"][..], "--span"),
+        (
+            &["thesis", "rod", "--wind", "5", "--dcl", "nan"][..],
+            "--dcl",
+        ),
+        (&["thesis", "segment", "--beta", "90"][..], "beta_deg"),
+        (&["thesis", "segment", "--beta", "-95"][..], "beta_deg"),
+    ] {
+        let (code, stdout, stderr) = gallop(args);
+        assert_eq!(code, 2, "{args:?}: {stderr}");
+        assert!(stdout.is_empty(), "{args:?}: {stdout}");
+        assert!(stderr.contains(named), "{args:?}: {stderr}");
+        assert!(!stderr.contains("panicked"), "{args:?}: {stderr}");
+    }
+}
+
+/// The iced half of the study needs the case's `[ice]`: refused before any
+/// case runs or any plot is drawn.
+#[test]
+fn study_without_ice_is_refused_before_any_work() {
+    let out = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("study-no-ice");
+    let _ = std::fs::remove_dir_all(&out);
+    let case = concat!(env!("CARGO_MANIFEST_DIR"), "/meshes/single-span-300m.toml");
+    let (code, _, stderr) = gallop(&[
+        "thesis",
+        "study",
+        "--out",
+        out.to_str().unwrap(),
+        "--case",
+        case,
+    ]);
+    assert_eq!(code, 2, "{stderr}");
+    assert!(stderr.contains("needs the case's [ice]"), "{stderr}");
+    let plots = std::fs::read_dir(out.join("plots")).map_or(0, |d| d.count());
+    assert_eq!(plots, 0, "no plot drawn");
+}

@@ -78,7 +78,7 @@ fn assemble_refuses_an_unwritable_directory_and_leaves_nothing() {
     assert_eq!(out.status.code(), Some(1));
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(
-        err.contains("output directory /nonexistent/gallop-out does not exist"),
+        err.contains("output folder /nonexistent/gallop-out does not exist"),
         "{err}"
     );
     // A file where the directory should be.

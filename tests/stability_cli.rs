@@ -225,3 +225,16 @@ fn result_file_and_plots() {
     }
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// Statics that fail at one speed of a scan (a wind no conductor survives)
+/// name that speed: the case is fine at the others.
+#[test]
+fn a_speed_the_statics_cannot_take_is_named() {
+    let (code, _, stderr) = gallop(&[CASE, "--wind", "0:1e6:1e5"]);
+    assert_eq!(code, 1, "{stderr}");
+    assert!(
+        stderr.contains("at the mean wind speed 100000 m/s")
+            && stderr.contains("strains the conductor"),
+        "{stderr}"
+    );
+}

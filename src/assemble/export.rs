@@ -92,8 +92,13 @@ pub fn write_dofs(out: &mut impl Write, model: &LinearModel) -> std::io::Result<
 /// [`Error::Output`] naming the file that could not be written.
 pub fn write_dir(model: &LinearModel, dir: &Path) -> Result<(), Error> {
     if !dir.is_dir() {
+        let why = if dir.exists() {
+            "is a file, not a folder"
+        } else {
+            "does not exist"
+        };
         return Err(Error::Output(format!(
-            "output directory {} does not exist",
+            "output folder {} {why}",
             dir.display()
         )));
     }

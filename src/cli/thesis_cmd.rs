@@ -22,19 +22,19 @@ pub enum ThesisCommand {
         #[arg(long)]
         wind: Option<f64>,
         /// Drag coefficient of the rod section (with --wind).
-        #[arg(long, default_value_t = 1.95)]
+        #[arg(long, default_value_t = 1.95, requires = "wind")]
         cd: f64,
         /// Lift coefficient of the rod section (with --wind).
-        #[arg(long, default_value_t = 0.45)]
+        #[arg(long, default_value_t = 0.45, requires = "wind")]
         cl: f64,
         /// 1/rad, slope dC_L/dα of the rod section (with --wind).
-        #[arg(long, default_value_t = 0.0)]
+        #[arg(long, default_value_t = 0.0, requires = "wind")]
         dcl: f64,
         /// Structural damping ratio of each translation (with --wind).
-        #[arg(long, default_value_t = 0.0)]
+        #[arg(long, default_value_t = 0.0, requires = "wind")]
         damping: f64,
         /// m, rod diameter (with --wind); default the 18.5 mm steel rod of Appendix II.
-        #[arg(long, default_value_t = 0.0185)]
+        #[arg(long, default_value_t = 0.0185, requires = "wind")]
         diameter: f64,
         /// Print JSON instead of a table.
         #[arg(long)]
@@ -126,31 +126,31 @@ pub struct ScaleArgs {
     #[arg(long, requires = "model_length")]
     span: Option<f64>,
     /// m, prototype conductor diameter.
-    #[arg(long, default_value_t = 0.03556)]
+    #[arg(long, default_value_t = 0.03556, requires = "span")]
     diameter: f64,
     /// kg/m, prototype mass per length.
-    #[arg(long, default_value_t = 2.375)]
+    #[arg(long, default_value_t = 2.375, requires = "span")]
     mass_per_length: f64,
     /// kg/m³, prototype material density.
-    #[arg(long, default_value_t = 2700.0)]
+    #[arg(long, default_value_t = 2700.0, requires = "span")]
     density: f64,
     /// rad/s, prototype horizontal natural frequency.
-    #[arg(long, default_value_t = 39.02)]
+    #[arg(long, default_value_t = 39.02, requires = "span")]
     omega_x: f64,
     /// rad/s, prototype vertical natural frequency.
-    #[arg(long, default_value_t = 39.02)]
+    #[arg(long, default_value_t = 39.02, requires = "span")]
     omega_y: f64,
     /// m, model length.
     #[arg(long)]
     model_length: Option<f64>,
     /// m, model diameter (or give --distortion).
-    #[arg(long, conflicts_with = "distortion")]
+    #[arg(long, conflicts_with = "distortion", requires = "span")]
     model_diameter: Option<f64>,
     /// Diameter distortion factor ϑ, D_model = ϑ Δ_l D_prototype.
-    #[arg(long)]
+    #[arg(long, requires = "span")]
     distortion: Option<f64>,
     /// kg/m³, model material density.
-    #[arg(long, default_value_t = scale::STEEL_DENSITY_KG_M3)]
+    #[arg(long, default_value_t = scale::STEEL_DENSITY_KG_M3, requires = "span")]
     model_density: f64,
     /// Print JSON instead of a table.
     #[arg(long)]
@@ -184,6 +184,9 @@ pub fn run(command: ThesisCommand) -> Result<()> {
             match wind {
                 None => print(&modes, json),
                 Some(speed) => {
+                    if !dcl.is_finite() {
+                        return Err(Error::Usage(format!("--dcl {dcl}: must be finite")));
+                    }
                     let mut coefficients =
                         QuasiSteadyCoefficients::constant(1.25, diameter, cd, cl)?;
                     coefficients.dcl_dalpha = dcl;

@@ -187,7 +187,8 @@ impl Stability {
         section.require_aerodynamics("a stability scan")?;
         let section = with_speed(&section, reference_speed);
         let lengths = statics::reference_lengths(&section)?;
-        let state = statics::solve_with(&section, &lengths, &statics::span_loads(&section))?;
+        let state = statics::solve_with(&section, &lengths, &statics::span_loads(&section))
+            .map_err(|e| at_speed(e, reference_speed))?;
         let model = LinearModel::new(&section, &state);
         let n = model.dof_count();
         if options.modes == 0 || options.modes > n || options.basis < options.modes {
@@ -236,7 +237,8 @@ impl Stability {
         Error,
     > {
         let section = with_speed(&self.section, speed);
-        let state = statics::solve_with(&section, &self.lengths, &statics::span_loads(&section))?;
+        let state = statics::solve_with(&section, &self.lengths, &statics::span_loads(&section))
+            .map_err(|e| at_speed(e, speed))?;
         let mut model = self.model.clone();
         model.refill(&section, &state);
         let load = AeroLoad::new(&section, &state, &model.mesh).expect("aero and wind checked");
@@ -484,4 +486,14 @@ pub fn stability_map(
             Stability::prepare(s, speeds[0], options)?.scan(speeds)
         })
         .collect()
+}
+/// A statics failure at one wind speed of a scan, saying which speed: the
+/// case itself may be fine at the others.
+fn at_speed(e: Error, speed: f64) -> Error {
+    match e {
+        Error::Solve(e) => {
+            SolveError::Impossible(format!("at the mean wind speed {speed} m/s: {e}")).into()
+        }
+        other => other,
+    }
 }

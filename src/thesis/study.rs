@@ -507,6 +507,13 @@ pub fn run_study(grid: &StudyGrid, fe_case: &Path, out: &Path) -> Result<StudyRe
     let start = std::time::Instant::now();
     grid.validate()?;
     let base = Section::from_file(fe_case)?;
+    // Checked before any case runs, not when the first iced case does.
+    if grid.coefficients.contains(&CoefficientSet::Iced) && base.ice.is_none() {
+        return Err(Error::Usage(format!(
+            "{}: the iced study needs the case's [ice]",
+            base.label
+        )));
+    }
     let plots_dir = out.join("plots");
     std::fs::create_dir_all(&plots_dir)
         .map_err(|e| Error::Output(format!("{}: cannot create: {e}", plots_dir.display())))?;
