@@ -104,8 +104,6 @@ fn options_without_their_companion_or_out_of_range_are_refused() {
             &["thesis", "rod", "--wind", "5", "--dcl", "nan"][..],
             "--dcl",
         ),
-        (&["thesis", "segment", "--beta", "90"][..], "beta_deg"),
-        (&["thesis", "segment", "--beta", "-95"][..], "beta_deg"),
     ] {
         let (code, stdout, stderr) = gallop(args);
         assert_eq!(code, 2, "{args:?}: {stderr}");

@@ -189,14 +189,6 @@ impl SegmentParams {
         non_negative("wind_speed_m_s", self.wind_speed_m_s)?;
         finite("theta_deg", self.theta_deg)?;
         finite("beta_deg", self.beta_deg)?;
-        if self.beta_deg.abs() >= 90.0 {
-            // As `wind.incidence_deg` of a case: the wind must blow across.
-            return Err(ThesisError::Invalid {
-                key: "beta_deg",
-                value: self.beta_deg,
-                reason: "must lie strictly between -90 and 90 degrees".into(),
-            });
-        }
         if !(0.0..1.0).contains(&self.damping_ratio) {
             return Err(ThesisError::Invalid {
                 key: "damping_ratio",
