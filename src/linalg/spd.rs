@@ -189,7 +189,12 @@ impl SpdSolver {
             }
         };
         match &mut self.factor {
-            Factor::Blocks(blocks) => each_column(&mut |x| blocks.solve_in_place(x)),
+            Factor::Blocks(blocks) => each_column(&mut |x| {
+                super::wide(
+                    #[inline(always)]
+                    || blocks.solve_in_place(x),
+                )
+            }),
             Factor::Band(band) => each_column(&mut |x| band.solve_in_place(x)),
             Factor::Bordered(bordered) => each_column(&mut |x| bordered.solve_in_place(x)),
             Factor::Sparse {
@@ -218,8 +223,14 @@ impl SpdSolver {
 struct Blocks {
     /// Row i's partner, i itself for a 1 × 1 block.
     partner: Vec<usize>,
-    /// Per row, its row of the block's inverse: on itself and its partner.
-    inverse: Vec<[f64; 2]>,
+    /// Per row, the diagonal entry of its block's inverse.
+    own: Vec<f64>,
+    /// The 2 × 2 blocks (i < j) with the off-diagonal entry of their inverse.
+    pairs: Vec<(usize, usize, f64)>,
+    /// The runs of consecutive 1 × 1 rows: the solve scales them in
+    /// loops that vectorise (a lumped mass has few 2 × 2 blocks, at the
+    /// suspension clamps).
+    singles: Vec<std::ops::Range<usize>>,
     /// Per row, its block's determinant (the entry of a 1 × 1 block).
     determinant: Vec<f64>,
 }
@@ -249,24 +260,31 @@ impl Blocks {
         if !(0..n).all(mutual) {
             return None;
         }
-        let (mut inverse, mut determinant) = (vec![[0.0; 2]; n], vec![0.0; n]);
+        let (mut own, mut determinant) = (vec![0.0; n], vec![0.0; n]);
+        let (mut pairs, mut singles) = (Vec::new(), Vec::<std::ops::Range<usize>>::new());
         for i in 0..n {
             let j = partner[i];
-            let d = if i == j {
-                diagonal[i]
-            } else {
-                diagonal[i] * diagonal[j] - coupling[i] * coupling[i]
-            };
+            if i == j {
+                determinant[i] = diagonal[i];
+                own[i] = 1.0 / diagonal[i];
+                match singles.last_mut() {
+                    Some(run) if run.end == i => run.end = i + 1,
+                    _ => singles.push(i..i + 1),
+                }
+                continue;
+            }
+            let d = diagonal[i] * diagonal[j] - coupling[i] * coupling[i];
             determinant[i] = d;
-            inverse[i] = if i == j {
-                [1.0 / d, 0.0]
-            } else {
-                [diagonal[j] / d, -coupling[i] / d]
-            };
+            own[i] = diagonal[j] / d;
+            if i < j {
+                pairs.push((i, j, -coupling[i] / d));
+            }
         }
         Some(Self {
             partner,
-            inverse,
+            own,
+            pairs,
+            singles,
             determinant,
         })
     }
@@ -275,21 +293,23 @@ impl Blocks {
     /// entries and its determinant positive and finite.
     fn is_positive_definite(&self) -> bool {
         let positive = |x: f64| x > 0.0 && x.is_finite();
-        (0..self.partner.len())
-            .all(|i| positive(self.determinant[i]) && positive(self.inverse[i][0]))
+        (0..self.partner.len()).all(|i| positive(self.determinant[i]) && positive(self.own[i]))
     }
 
+    #[inline(always)]
     fn solve_in_place(&self, x: &mut [f64]) {
-        for i in 0..x.len() {
-            let j = self.partner[i];
-            let [own, other] = self.inverse[i];
-            if j == i {
-                x[i] *= own;
-            } else if j > i {
-                let (xi, xj) = (x[i], x[j]);
-                x[i] = own * xi + other * xj;
-                x[j] = self.inverse[j][0] * xj + other * xi;
-            }
+        assert_eq!(x.len(), self.own.len());
+        for &(i, j, other) in &self.pairs {
+            let (xi, xj) = (x[i], x[j]);
+            x[i] = self.own[i] * xi + other * xj;
+            x[j] = self.own[j] * xj + other * xi;
+        }
+        for run in &self.singles {
+            let own = &self.own[run.clone()];
+            x[run.clone()]
+                .iter_mut()
+                .zip(own)
+                .for_each(|(x, a)| *x *= a);
         }
     }
 }
