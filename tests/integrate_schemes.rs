@@ -324,3 +324,48 @@ fn state_dependent_load_is_iterated_to_the_implicit_solution() {
         "{measured} vs {expected}"
     );
 }
+
+/// A load that turns NaN at its third call: each scheme stops with
+/// [`IntegrateError::Diverged`] at that step, instead of stepping on.
+struct PoisonedLoad {
+    calls: usize,
+}
+
+impl Forcing for PoisonedLoad {
+    fn force(&mut self, _: f64, _: &[f64], _: &[f64], f: &mut [f64]) {
+        self.calls += 1;
+        let value = if self.calls >= 3 { f64::NAN } else { 0.0 };
+        f.fill(value);
+    }
+}
+
+#[test]
+fn a_non_finite_state_stops_every_scheme() {
+    use gallop::integrate::newmark::LoadCoupling;
+    let (structure, k, m) = string(20, 0.0, 0.0);
+    let (_, phi) = modes(&k, &m);
+    let phi: DVector<f64> = phi.column(0).into();
+    let diverged = |result: &Result<(), IntegrateError>| {
+        matches!(result, Err(IntegrateError::Diverged { .. }))
+    };
+    let mut rk4 = Rk4::new(structure.clone(), 1e-3).unwrap();
+    let (mut state, mut load) = (start(&phi), PoisonedLoad { calls: 0 });
+    // RK4 calls the load four times a step: NaN in the first step's third stage.
+    assert!(diverged(&rk4.step(&mut state, &mut load)));
+    for coupling in [LoadCoupling::Explicit, LoadCoupling::default()] {
+        let mut newmark =
+            Newmark::new(structure.clone(), NewmarkParams::AVERAGE_ACCELERATION, 1e-2).unwrap();
+        newmark.load = coupling;
+        let (mut state, mut load) = (start(&phi), PoisonedLoad { calls: 0 });
+        let mut steps = 0;
+        let stopped = loop {
+            steps += 1;
+            let result = newmark.step(&mut state, &mut load);
+            if result.is_err() || steps == 10 {
+                break result;
+            }
+        };
+        assert!(diverged(&stopped), "{coupling:?}: {stopped:?}");
+        assert!(steps <= 2, "{coupling:?}: stopped only at step {steps}");
+    }
+}

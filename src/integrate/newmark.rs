@@ -295,14 +295,14 @@ impl Newmark {
                     self.solver.solve_vec(&mut self.rhs);
                     self.passes += 1;
                     let Some(tolerance) = tolerance else {
-                        self.accept(state);
-                        return self.finish(state, forcing, t1);
+                        let finite = self.accept(state);
+                        return self.finish(state, forcing, t1, finite);
                     };
                     let scale;
                     (increment, scale) = increment_and_scale(&self.rhs, &state.q);
-                    self.accept(state);
+                    let finite = self.accept(state);
                     if increment <= tolerance * scale + self.absolute_tolerance {
-                        return self.finish(state, forcing, t1);
+                        return self.finish(state, forcing, t1, finite);
                     }
                 }
                 Err(IntegrateError::NoConvergence {
@@ -316,18 +316,24 @@ impl Newmark {
     }
 
     /// Takes the solve in `rhs` as the new q₁ (by swapping the buffers: `rhs`
-    /// is rewritten by the next pass), with v₁ and a₁ from it in one pass.
+    /// is rewritten by the next pass), with v₁ and a₁ from it in one pass;
+    /// returns whether q₁ and v₁ are finite.
     #[inline(always)]
-    fn accept(&mut self, state: &mut State) {
+    fn accept(&mut self, state: &mut State) -> bool {
         let [c0, c1, c2, c3, c4, c5] = self.c;
         std::mem::swap(&mut self.rhs, &mut state.q);
         let old = self.q_old.iter().zip(&self.v_old).zip(&self.a_old);
         let new = state.v.iter_mut().zip(state.a.iter_mut());
+        // Whether q and v are finite, in the same pass (a non-short-circuit
+        // `&` keeps it vectorised).
+        let mut finite = true;
         for ((&q, ((&q0, &v0), &a0)), (v1, a1)) in state.q.iter().zip(old).zip(new) {
             let dq = q - q0;
             *a1 = c0 * dq - c2 * v0 - c3 * a0;
             *v1 = c1 * dq - c4 * v0 - c5 * a0;
+            finite &= q.is_finite() & v1.is_finite();
         }
+        finite
     }
 
     #[inline(always)]
@@ -336,9 +342,10 @@ impl Newmark {
         state: &mut State,
         forcing: &mut F,
         t1: f64,
+        finite: bool,
     ) -> Result<(), IntegrateError> {
         state.t = t1;
-        if !state.is_finite() {
+        if !finite {
             return Err(IntegrateError::Diverged {
                 t: t1,
                 cause: "the state became non-finite".into(),

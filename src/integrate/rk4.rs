@@ -115,6 +115,9 @@ impl Rk4 {
                 let sixth = h / 6.0;
                 let [q1, q2, q3, q4] = &self.kq;
                 let [v1, v2, v3, v4] = &self.kv;
+                // Whether the new state is finite, in the same passes (a
+                // non-short-circuit `&` keeps them vectorised).
+                let mut finite = true;
                 for (x, [k1, k2, k3, k4]) in [
                     (&mut state.q, [q1, q2, q3, q4]),
                     (&mut state.v, [v1, v2, v3, v4]),
@@ -122,10 +125,11 @@ impl Rk4 {
                     let slopes = k1.iter().zip(k2.iter()).zip(k3.iter()).zip(k4.iter());
                     for (x, (((k1, k2), k3), k4)) in x.iter_mut().zip(slopes) {
                         *x += sixth * (k1 + 2.0 * (k2 + k3) + k4);
+                        finite &= x.is_finite();
                     }
                 }
                 state.t = t + h;
-                if state.is_finite() {
+                if finite {
                     Ok(())
                 } else {
                     Err(IntegrateError::Diverged {
