@@ -17,6 +17,23 @@ fn case(name: &str, edit: impl Fn(String) -> String) -> (PathBuf, PathBuf) {
     })
 }
 
+/// The shortened case with a 0.08 m divergence limit, which its galloping
+/// crosses well before 60 s: the run stops early.
+fn diverging_case(name: &str) -> (PathBuf, PathBuf) {
+    case(name, |t| {
+        t.replace(
+            "output_every = 5",
+            "output_every = 5\ndivergence_limit = 0.08",
+        )
+    })
+}
+
+/// `gallop run CASE --out H5 --csv DIR --quiet`: (exit code, stderr).
+fn run_to(case: &Path, h5: &Path, csv: &Path) -> (i32, String) {
+    let (code, _, stderr) = gallop(&["run", s(case), "--out", s(h5), "--csv", s(csv), "--quiet"]);
+    (code, stderr)
+}
+
 /// The numbers of the last row of a CSV file's text.
 fn last_row(text: &str) -> Vec<f64> {
     let line = text.lines().last().unwrap();
@@ -204,23 +221,10 @@ fn json_summary_and_result_files_agree() {
 
 #[test]
 fn a_diverging_run_stops_and_marks_its_files_incomplete() {
-    let (dir, path) = case("diverge", |t| {
-        t.replace(
-            "output_every = 5",
-            "output_every = 5\ndivergence_limit = 0.08",
-        )
-    });
+    let (dir, path) = diverging_case("diverge");
     let h5 = dir.join("results.h5");
     let csv = dir.join("csv");
-    let (code, _, stderr) = gallop(&[
-        "run",
-        s(&path),
-        "--out",
-        s(&h5),
-        "--csv",
-        s(&csv),
-        "--quiet",
-    ]);
+    let (code, stderr) = run_to(&path, &h5, &csv);
     assert_eq!(code, 1, "{stderr}");
     assert!(
         stderr.contains("diverged at t =") && stderr.contains("divergence_limit"),
@@ -334,15 +338,7 @@ fn outputs_replace_neither_the_case_nor_an_earlier_result() {
     let before = std::fs::read(&h5).unwrap();
     let file = dir.join("a-file");
     std::fs::write(&file, "not a folder").unwrap();
-    let (code, _, stderr) = gallop(&[
-        "run",
-        s(&path),
-        "--out",
-        s(&h5),
-        "--csv",
-        s(&file),
-        "--quiet",
-    ]);
+    let (code, stderr) = run_to(&path, &h5, &file);
     assert_eq!(code, 1, "{stderr}");
     assert!(
         stderr.contains("--csv") && stderr.contains("not a folder"),
@@ -363,12 +359,7 @@ fn a_failed_run_leaves_no_earlier_result_beside_its_own() {
     let (dir, good) = case("stale-good", |t| {
         t.replace("duration = 60.0", "duration = 4.0")
     });
-    let (_, bad) = case("stale-bad", |t| {
-        t.replace(
-            "output_every = 5",
-            "output_every = 5\ndivergence_limit = 0.08",
-        )
-    });
+    let (_, bad) = diverging_case("stale-bad");
     let (csv, plots) = (dir.join("csv"), dir.join("plots"));
     let run = |case: &Path| {
         gallop(&[
@@ -436,12 +427,7 @@ fn tension_above_the_rated_strength_is_warned_about() {
 /// says so; a span the file does not have is refused.
 #[test]
 fn plots_of_an_unfinished_run_are_flagged_and_spans_checked() {
-    let (dir, path) = case("plot-flags", |t| {
-        t.replace(
-            "output_every = 5",
-            "output_every = 5\ndivergence_limit = 0.08",
-        )
-    });
+    let (dir, path) = diverging_case("plot-flags");
     let h5 = dir.join("results.h5");
     let (code, _, _) = gallop(&["run", s(&path), "--out", s(&h5), "--quiet"]);
     assert_eq!(code, 1);
