@@ -133,3 +133,55 @@ fn study_without_ice_is_refused_before_any_work() {
     let plots = std::fs::read_dir(out.join("plots")).map_or(0, |d| d.count());
     assert_eq!(plots, 0, "no plot drawn");
 }
+
+/// A segment case file's errors name the file and its own keys (the
+/// model's parameter names are not the file's), with the line for a
+/// malformed value.
+#[test]
+fn segment_case_errors_name_the_file_and_its_keys() {
+    let dir = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("segment-case-keys");
+    std::fs::create_dir_all(&dir).unwrap();
+    let written = dir.join("segment.toml");
+    let case = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/meshes/three-span-section.toml"
+    );
+    let (code, _, stderr) = gallop(&["reduce", case, "--write-case", written.to_str().unwrap()]);
+    assert_eq!(code, 0, "{stderr}");
+    let text = std::fs::read_to_string(&written).unwrap();
+    let edit = |key: &str, value: &str| -> String {
+        text.lines()
+            .map(|l| {
+                if l.starts_with(&format!("{key} = ")) {
+                    format!("{key} = {value}")
+                } else {
+                    l.to_string()
+                }
+            })
+            .collect::<Vec<_>>()
+            .join("\n")
+    };
+    for (key, value, needles) in [
+        ("mass_y", "0.0", &["segment.mass_y", "positive"][..]),
+        (
+            "damping_ratio_x",
+            "-0.1",
+            &["segment.damping_ratio_x", "[0, 1)"][..],
+        ),
+        ("air_density", "-1.0", &["segment.air_density"][..]),
+        (
+            "initial",
+            "[0.0, 0.0, 0.0]",
+            &["at line", "initial", "length 4"][..],
+        ),
+    ] {
+        let bad = dir.join(format!("bad-{key}.toml"));
+        std::fs::write(&bad, edit(key, value)).unwrap();
+        let (code, _, stderr) = gallop(&["thesis", "segment", "--case", bad.to_str().unwrap()]);
+        assert_eq!(code, 2, "{key}: {stderr}");
+        assert!(stderr.contains(bad.to_str().unwrap()), "{key}: {stderr}");
+        for n in needles {
+            assert!(stderr.contains(n), "{key}: lacks {n}: {stderr}");
+        }
+    }
+}

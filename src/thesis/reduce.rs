@@ -522,6 +522,58 @@ struct SegmentTable {
     initial: [f64; 4],
 }
 
+impl SegmentTable {
+    /// Every key in range, named as in the file (the model's own checks
+    /// use its parameter names, which the file does not show).
+    fn validate(&self, label: &str) -> Result<(), CaseError> {
+        let invalid = |key: &str, value: f64, rule: &str| CaseError::Invalid {
+            path: label.to_string(),
+            key: format!("segment.{key}"),
+            reason: format!("must be {rule}, got {value}"),
+        };
+        let check = |key: &str, value: f64, rule: &str, ok: fn(f64) -> bool| {
+            if ok(value) {
+                Ok(())
+            } else {
+                Err(invalid(key, value, rule))
+            }
+        };
+        let positive = |x: f64| x.is_finite() && x > 0.0;
+        let ratio = |x: f64| (0.0..1.0).contains(&x);
+        check("wind_speed", self.wind_speed, "finite and ≥ 0", |x| {
+            x.is_finite() && x >= 0.0
+        })?;
+        for (key, value) in [
+            ("incidence_deg", self.incidence_deg),
+            ("theta_deg", self.theta_deg),
+            ("coupling_xy", self.coupling_xy),
+            ("coupling_yx", self.coupling_yx),
+        ] {
+            check(key, value, "finite", f64::is_finite)?;
+        }
+        for (key, value) in [
+            ("air_density", self.air_density),
+            ("diameter", self.diameter),
+            ("omega_x", self.omega_x),
+            ("omega_y", self.omega_y),
+            ("mass_x", self.mass_x),
+            ("mass_y", self.mass_y),
+        ] {
+            check(key, value, "positive and finite", positive)?;
+        }
+        for (key, value) in [
+            ("damping_ratio_x", self.damping_ratio_x),
+            ("damping_ratio_y", self.damping_ratio_y),
+        ] {
+            check(key, value, "in [0, 1)", ratio)?;
+        }
+        for (k, &value) in self.initial.iter().enumerate() {
+            check(&format!("initial[{k}]"), value, "finite", f64::is_finite)?;
+        }
+        Ok(())
+    }
+}
+
 fn default_air_density() -> f64 {
     crate::aero::wind::DEFAULT_AIR_DENSITY
 }
@@ -584,10 +636,11 @@ impl SegmentCase {
         })?;
         let file: SegmentCaseFile = toml::from_str(&text).map_err(|e| CaseError::Parse {
             path: label.clone(),
-            message: e.message().trim_end().replace('\n', " "),
+            message: e.to_string().trim_end().replace('\n', " "),
         })?;
         let coefficients = file.aero.validate(&label)?;
         let s = file.segment;
+        s.validate(&label)?;
         let params = SegmentParams {
             wind_speed_m_s: s.wind_speed,
             theta_deg: s.theta_deg,
