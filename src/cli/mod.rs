@@ -154,6 +154,8 @@ fn plot(
     if span == Some(0) {
         return Err(Error::Usage("--span counts spans from 1".into()));
     }
+    crate::output::check_not_input(out, file)?;
+    crate::output::check_output_path(out)?;
     crate::output::plot::from_file(file, what, span.map(|k| k - 1), out)
 }
 
