@@ -165,6 +165,21 @@ impl Basis<'_> {
     }
 }
 
+/// An n × cap matrix of zeros, or an error saying how much memory the
+/// basis needs when it cannot be had (faer's `Mat::zeros` would abort).
+fn zeros_or_refuse(n: usize, cap: usize) -> Result<Mat<f64>, SolveError> {
+    let mut m = Mat::new();
+    m.try_reserve(n, cap).map_err(|_| {
+        SolveError::Impossible(format!(
+            "the Lanczos basis of {cap} vectors of {n} DOFs needs {:.1} GB, which cannot \
+             be allocated: fewer elements or a smaller basis",
+            (n * cap * 8) as f64 / 1e9
+        ))
+    })?;
+    m.resize_with(n, cap, |_, _| 0.0);
+    Ok(m)
+}
+
 /// The `count` largest eigenvalues θ of Op = (K − σM)⁻¹ M, descending, with
 /// M-orthonormal eigenvectors (n × count).
 ///
@@ -192,8 +207,8 @@ pub fn largest(
     let cap = (max_blocks + 1) * b;
     let mut basis = Basis {
         mass,
-        q: Mat::zeros(n, cap),
-        mq: Mat::zeros(n, cap),
+        q: zeros_or_refuse(n, cap)?,
+        mq: zeros_or_refuse(n, cap)?,
         coeff: Mat::zeros(cap, b),
         random: Random(0x9e37_79b9_7f4a_7c15),
     };
