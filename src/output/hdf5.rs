@@ -414,6 +414,16 @@ fn write_atomically(b: FileBuilder, path: &Path) -> Result<()> {
     std::fs::rename(&tmp, path).map_err(|e| cleanup(format!("cannot rename: {e}")))
 }
 
+/// `results.h5` → `results.incomplete.h5`, as the CSV files of a run that
+/// stopped early are named.
+fn incomplete_path(path: &Path) -> PathBuf {
+    let stem = path.file_stem().unwrap_or_default().to_string_lossy();
+    match path.extension() {
+        Some(ext) => path.with_file_name(format!("{stem}.incomplete.{}", ext.to_string_lossy())),
+        None => path.with_file_name(format!("{stem}.incomplete")),
+    }
+}
+
 fn file_name(path: &Path) -> String {
     path.file_name()
         .map(|s| s.to_string_lossy().into_owned())
@@ -874,7 +884,16 @@ impl ResultWriter {
             file.close()
                 .map_err(|e| output_error(&path, format!("cannot close: {e}")))
         })();
-        result?;
+        if let Err(e) = result {
+            // A file whose status could not be written (a full disk) would
+            // still say "running": moved off its name, it cannot pass for a
+            // run in progress, nor for a finished one.
+            let moved = incomplete_path(&path);
+            return Err(match std::fs::rename(&path, &moved) {
+                Ok(()) => Error::Output(format!("{e}; the file is left as {}", moved.display())),
+                Err(_) => e,
+            });
+        }
         let (xdmf, steps) = write_sidecar(&path)?;
         Ok(WrittenFiles {
             hdf5: path,
