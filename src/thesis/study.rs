@@ -289,12 +289,7 @@ fn fe_section(base: &Section, cell: &Cell, duration: f64) -> Result<Section> {
     match cell.coefficients {
         CoefficientSet::Bare => s.ice = None,
         CoefficientSet::Iced => {
-            let ice = s.ice.as_mut().ok_or_else(|| {
-                Error::Usage(format!(
-                    "{}: the iced study needs the case's [ice]",
-                    base.label
-                ))
-            })?;
+            let ice = s.ice.as_mut().expect("run_study checks the [ice] first");
             ice.angle = cell.theta_deg.to_radians();
         }
     }
