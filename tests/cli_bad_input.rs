@@ -195,10 +195,13 @@ fn tension_keys_not_exactly_one() {
 
 #[test]
 fn unstretched_length_shorter_than_the_chord() {
+    // 340 m against a chord of 350.02 m: 2.9 % of stretch to reach it. A
+    // length at most the chord by less than 2 % is a taut span
+    // (tests/statics_taut.rs).
     rejects(
         &GOOD.replace(
             "horizontal = 25000.0",
-            "unstretched_length = [281.0, 349.0, 241.0]",
+            "unstretched_length = [281.0, 340.0, 241.0]",
         ),
         2,
         &["tension.unstretched_length[2]", "chord"],

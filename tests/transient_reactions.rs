@@ -292,7 +292,7 @@ fn balance(mass: MassKind) {
     let mut sink = Balance {
         map: NodalMap::new(&mesh),
         velocity: vec![[0.0; 3]; mesh.nodes.len()],
-        load: t.load.clone(),
+        load: t.load.clone().expect("the case has wind"),
         strings,
         mesh,
         reactions: [0.0; 3],
@@ -322,7 +322,7 @@ fn balance(mass: MassKind) {
         );
     }
     let alpha = t.model.rayleigh.alpha;
-    let dt = t.solver.dt;
+    let dt = t.dt;
     let balance = |k: usize| -> Vec3 {
         let (r, f, p) = (sink.sum_r[k], sink.aero[k], sink.conductor[k]);
         [0, 1, 2].map(|c| r[c] - statics[c] - f[c] + alpha * p[c])

@@ -17,7 +17,9 @@ use std::sync::Arc;
 /// Options of `gallop run`.
 #[derive(Debug, clap::Args)]
 pub struct RunArgs {
-    /// Case file (TOML) with [aero], [wind] and [solver] tables.
+    /// Case file (TOML) with a [solver] table, and [aero] and [wind] for the
+    /// aerodynamic load (without both: free vibration, structural damping
+    /// only). Without `[solver] dt` the step is chosen and printed.
     case: PathBuf,
     /// Print the summary as JSON (SI units).
     #[arg(long)]
@@ -61,6 +63,10 @@ struct RunSummary {
     steps: usize,
     /// s.
     dt: f64,
+    /// How `dt` was chosen when `[solver] dt` is left out; `null` when given.
+    dt_choice: Option<crate::transient::StepChoice>,
+    /// No `[wind]` and `[aero]`: no aerodynamic load, structural damping only.
+    free_vibration: bool,
     scheme: &'static str,
     /// Mean load-and-solve passes per step of the load iteration (Newmark,
     /// HHT); `null` for RK4.
@@ -262,6 +268,28 @@ impl CsvSink {
     }
 }
 
+/// How a left-out `[solver] dt` was chosen, in one line.
+fn step_choice_line(c: &crate::transient::StepChoice) -> String {
+    let accuracy = format!(
+        "{} steps per period of mode {} ({:.4} Hz): {:.6e} s",
+        crate::transient::time_step::STEPS_PER_PERIOD,
+        c.mode,
+        c.frequency,
+        c.accuracy
+    );
+    let rule = match c.stability {
+        Some(limit) if c.limited_by_stability() => {
+            format!("RK4's stability limit {limit:.6e} s (below {accuracy})")
+        }
+        Some(limit) => format!("{accuracy} (RK4's stability limit {limit:.6e} s)"),
+        None => accuracy,
+    };
+    format!(
+        "solver.dt left out: dt = {:.6e} s, from {rule}, fitted to the duration",
+        c.dt
+    )
+}
+
 fn print_table(s: &RunSummary) {
     println!("{}", s.title);
     println!(
@@ -272,6 +300,12 @@ fn print_table(s: &RunSummary) {
         s.time,
         if s.complete { "" } else { " (stopped early)" }
     );
+    if let Some(c) = &s.dt_choice {
+        println!("{}", step_choice_line(c));
+    }
+    if s.free_vibration {
+        println!("free vibration: no [wind] and [aero], structural damping only");
+    }
     match (s.load_passes_per_step, s.load_tolerance) {
         (Some(passes), Some(tolerance)) => {
             println!("load iteration: {passes:.2} passes per step (load_tolerance {tolerance:e})")
@@ -555,7 +589,9 @@ pub fn run(args: RunArgs) -> Result<()> {
         rated_strength,
         supports: o.reactions.clone(),
         steps: o.steps,
-        dt: transient.solver.dt,
+        dt: transient.dt,
+        dt_choice: transient.step_choice,
+        free_vibration: transient.load.is_none(),
         scheme: transient.solver.scheme.name(),
         load_passes_per_step: o
             .load_passes

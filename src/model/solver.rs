@@ -7,7 +7,7 @@ use serde::Deserialize;
 
 /// Most time steps a run may take (10⁹: hours of stepping even for a single
 /// span); a larger count is a mistyped dt or duration.
-const MAX_STEPS: f64 = 1e9;
+pub const MAX_STEPS: f64 = 1e9;
 
 /// Integration scheme names of the case file.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, serde::Serialize)]
@@ -32,8 +32,8 @@ pub enum AeroLoadName {
 pub struct SolverTable {
     #[serde(default = "SolverTable::default_scheme")]
     pub scheme: SchemeName,
-    /// s, fixed time step.
-    pub dt: f64,
+    /// s, fixed time step; chosen by the run when left out.
+    pub dt: Option<f64>,
     /// s, simulated time.
     pub duration: f64,
     /// Steps between stored samples (monitors, result files).
@@ -137,8 +137,9 @@ impl Scheme {
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct Solver {
     pub scheme: Scheme,
-    /// s.
-    pub dt: f64,
+    /// s, the fixed step of `[solver] dt`; `None` when left out: the run
+    /// chooses it ([`crate::transient::time_step`]).
+    pub dt: Option<f64>,
     /// s.
     pub duration: f64,
     pub output_every: usize,
@@ -175,37 +176,10 @@ impl Solver {
                 ))
             }
         };
-        let dt = positive("solver.dt", s.dt)?;
+        let dt = s.dt.map(|dt| positive("solver.dt", dt)).transpose()?;
         let duration = positive("solver.duration", s.duration)?;
-        if dt > duration {
-            return Err(invalid(
-                "solver.dt",
-                format!("the step {dt} s is longer than the duration {duration} s"),
-            ));
-        }
-        // A whole number of steps, to round-off: a duration the steps do not
-        // fill would be silently shortened or lengthened.
-        let steps = duration / dt;
-        let whole = steps.round();
-        if (steps - whole).abs() > 1e-9 * whole {
-            return Err(invalid(
-                "solver.duration",
-                format!(
-                    "{duration} s is not a whole number of steps of dt = {dt} s ({steps:.4} \
-                     steps); take {} s or {} s",
-                    rounded(steps.floor() * dt),
-                    rounded(steps.ceil() * dt)
-                ),
-            ));
-        }
-        if whole > MAX_STEPS {
-            return Err(invalid(
-                "solver.dt",
-                format!(
-                    "{dt} s makes {whole:.3e} steps of the duration {duration} s; at most \
-                     {MAX_STEPS:e} are allowed"
-                ),
-            ));
+        if let Some(dt) = dt {
+            check_steps(dt, duration, &invalid)?;
         }
         if s.output_every < 1 {
             return Err(invalid(
@@ -336,12 +310,46 @@ impl Solver {
             initial_mode,
         })
     }
+}
 
-    /// Number of steps to cover the duration (a whole number of them, checked
-    /// at validation).
-    pub fn steps(&self) -> usize {
-        (self.duration / self.dt).round().max(1.0) as usize
+/// Refuses a given step longer than the duration, one that does not divide
+/// it into a whole number of steps (to round-off: a duration the steps do
+/// not fill would be silently shortened or lengthened), or one that makes
+/// more than [`MAX_STEPS`].
+fn check_steps(
+    dt: f64,
+    duration: f64,
+    invalid: &impl Fn(&str, String) -> CaseError,
+) -> Result<(), CaseError> {
+    if dt > duration {
+        return Err(invalid(
+            "solver.dt",
+            format!("the step {dt} s is longer than the duration {duration} s"),
+        ));
     }
+    let steps = duration / dt;
+    let whole = steps.round();
+    if (steps - whole).abs() > 1e-9 * whole {
+        return Err(invalid(
+            "solver.duration",
+            format!(
+                "{duration} s is not a whole number of steps of dt = {dt} s ({steps:.4} \
+                 steps); take {} s or {} s",
+                rounded(steps.floor() * dt),
+                rounded(steps.ceil() * dt)
+            ),
+        ));
+    }
+    if whole > MAX_STEPS {
+        return Err(invalid(
+            "solver.dt",
+            format!(
+                "{dt} s makes {whole:.3e} steps of the duration {duration} s; at most \
+                 {MAX_STEPS:e} are allowed"
+            ),
+        ));
+    }
+    Ok(())
 }
 
 /// `x` to nine decimals, for a message (0.08 rather than 0.08000000000000002).

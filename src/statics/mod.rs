@@ -136,8 +136,9 @@ pub struct StaticState {
 /// state: bare conductor, suspension strings vertical.
 ///
 /// # Errors
-/// [`CaseError`] for lengths shorter than the chord, [`SolveError`] if a
-/// catenary solve fails.
+/// [`CaseError`] for lengths so much shorter than the chord that stretching
+/// them to it would strain the conductor beyond [`MAX_ELASTIC_STRAIN`];
+/// [`SolveError`] if a catenary solve fails.
 pub fn reference_lengths(section: &Section) -> Result<Vec<f64>, Error> {
     let geometry = |j: usize| {
         let (a, b) = (&section.supports[j], &section.supports[j + 1]);
@@ -167,14 +168,22 @@ pub fn reference_lengths(section: &Section) -> Result<Vec<f64>, Error> {
             first.with_sag(*sag, &name(0))?.horizontal
         }
         TensionTarget::UnstretchedLengths(lengths) => {
+            // A length at most the chord is a taut span, hanging by its
+            // elastic stretch alone (the elastic catenary solves it), unless
+            // the stretch to the chord already exceeds what a conductor takes.
             for (j, &l0) in lengths.iter().enumerate() {
                 let chord = geometry(j).chord();
-                if l0 <= chord {
+                let strain = (chord - l0) / l0;
+                if strain > MAX_ELASTIC_STRAIN {
                     return Err(CaseError::Invalid {
                         path: section.label.clone(),
                         key: format!("tension.unstretched_length[{}]", j + 1),
                         reason: format!(
-                            "{l0} m is not longer than the chord {chord:.6} m between the attachments"
+                            "{l0} m is shorter than the chord {chord:.6} m between the attachments \
+                             by {:.3} %: stretched to the chord the conductor would be strained \
+                             beyond the {} % any conductor survives",
+                            100.0 * strain,
+                            100.0 * MAX_ELASTIC_STRAIN
                         ),
                     }
                     .into());

@@ -223,7 +223,7 @@ fn run_case(section: Section) -> Result<Vec<Cell>, Error> {
     if let Some(failure) = outcome.failure {
         return Err(failure.into());
     }
-    let dt = transient.solver.dt;
+    let dt = transient.dt;
     // The mid-spans only (the first monitors): `[[monitor]]` points stay out
     // of the table.
     let spans = transient.model.mesh.spans.len();

@@ -797,7 +797,7 @@ pub fn check_linear(
             gamma: 0.5,
             beta: 0.25,
         },
-        dt: dt_s,
+        dt: Some(dt_s),
         duration: duration_s,
         output_every: 1,
         divergence_limit: None,

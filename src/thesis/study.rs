@@ -298,7 +298,7 @@ fn fe_section(base: &Section, cell: &Cell, duration: f64) -> Result<Section> {
             gamma: 0.5,
             beta: 0.25,
         },
-        dt: FE_DT_S,
+        dt: Some(FE_DT_S),
         duration,
         output_every: 1,
         divergence_limit: None,

@@ -184,7 +184,9 @@ pub fn case_parameters(section: &Section) -> Vec<(String, ParamValue)> {
     ];
     if let Some(s) = &section.solver {
         p.push(("solver.scheme".into(), Text(s.scheme.name().into())));
-        p.push(("solver.dt".into(), Number(s.dt)));
+        if let Some(dt) = s.dt {
+            p.push(("solver.dt".into(), Number(dt)));
+        }
         p.push(("solver.duration".into(), Number(s.duration)));
     }
     if let Some(w) = &section.wind {

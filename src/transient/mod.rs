@@ -5,8 +5,13 @@
 //!
 //! The pipeline ([`Transient::prepare`] then [`Transient::run`]):
 //! case → statics (weight, ice, mean wind) → mesh and matrices → lowest
-//! modes (Rayleigh damping anchors, initial mode shape) → aerodynamic load →
-//! RK4 / Newmark / HHT steps, each output sample handed to a [`Sink`].
+//! modes (Rayleigh damping anchors, initial mode shape, the step when
+//! `[solver] dt` is left out: [`time_step`]) → aerodynamic load → RK4 /
+//! Newmark / HHT steps, each output sample handed to a [`Sink`].
+//!
+//! A case without `[wind]` and `[aero]` runs as free vibration: no
+//! aerodynamic load ([`Transient::load`] is `None`), structural damping
+//! only; nothing aerodynamic is evaluated per step.
 
 pub mod aero_load;
 pub mod envelope;
@@ -14,18 +19,20 @@ pub mod export;
 pub mod monitor;
 pub mod peaks;
 pub mod reaction;
+pub mod time_step;
 
 pub use aero_load::AeroLoad;
 pub use envelope::{Envelope, SpanEnvelope, WindowEnvelope};
 pub use monitor::Monitor;
 pub use peaks::{ReactionPeaks, ReactionRecord, ReactionSummary, SettledPeaks};
 pub use reaction::{Accelerations, SupportReactions};
+pub use time_step::StepChoice;
 
 use crate::assemble::LinearModel;
 use crate::error::{CaseError, Error, IntegrateError};
 use crate::integrate::newmark::{Newmark, NewmarkParams};
 use crate::integrate::rk4::Rk4;
-use crate::integrate::{Forcing, State, Structure};
+use crate::integrate::{stability, FreeVibration, State, Structure};
 use crate::mesh::{DofKind, Mesh};
 use crate::modal::{self, ModalOptions, Modes};
 use crate::model::solver::{InitialKind, Scheme, Solver};
@@ -88,7 +95,13 @@ pub struct Transient {
     pub state: StaticState,
     pub model: LinearModel,
     pub modes: Modes,
-    pub load: AeroLoad,
+    /// The aerodynamic load; `None` without `[wind]` and `[aero]` (free
+    /// vibration).
+    pub load: Option<AeroLoad>,
+    /// s, the step of the run: `[solver] dt`, or the one chosen.
+    pub dt: f64,
+    /// How the step was chosen; `None` when the case gives `[solver] dt`.
+    pub step_choice: Option<StepChoice>,
     /// s, history the monitors keep; `None` (the default): all of it.
     pub monitor_window: Option<f64>,
 }
@@ -122,7 +135,7 @@ pub struct Outcome {
     pub max_tension: Vec<f64>,
     pub steps: usize,
     /// Load-and-solve passes of Newmark's or HHT's load iteration over
-    /// the run; `None` for RK4.
+    /// the run; `None` for RK4 and for free vibration (no load to iterate).
     pub load_passes: Option<u64>,
     /// Why the run stopped early, if it did.
     pub failure: Option<IntegrateError>,
@@ -173,14 +186,13 @@ impl Stepper {
         }
     }
 
-    fn step<F: Forcing>(
-        &mut self,
-        state: &mut State,
-        forcing: &mut F,
-    ) -> Result<(), IntegrateError> {
-        match self {
-            Stepper::Rk4(s) => s.step(state, forcing),
-            Stepper::Newmark(s) => s.step(state, forcing),
+    /// One step under the aerodynamic `load`, or free (no load).
+    fn step(&mut self, state: &mut State, load: Option<&mut AeroLoad>) -> Result<(), IntegrateError> {
+        match (self, load) {
+            (Stepper::Rk4(s), Some(load)) => s.step(state, load),
+            (Stepper::Newmark(s), Some(load)) => s.step(state, load),
+            (Stepper::Rk4(s), None) => s.step(state, &mut FreeVibration),
+            (Stepper::Newmark(s), None) => s.step(state, &mut FreeVibration),
         }
     }
 }
@@ -236,28 +248,63 @@ pub fn half_sine(mesh: &Mesh, amplitude: f64) -> Vec<f64> {
     q
 }
 
+/// The step of a run whose `[solver] dt` is left out: from the highest of
+/// `modes` and, for RK4, the stability limit of `model` (the estimate
+/// [`Rk4::new`] checks the step against).
+fn choose_step(
+    section: &Section,
+    solver: &Solver,
+    model: &LinearModel,
+    modes: &Modes,
+) -> Result<StepChoice, Error> {
+    let rk4 = match solver.scheme {
+        Scheme::Rk4 => {
+            let structure = model.structure();
+            let mut mass = structure.mass_solver()?;
+            Some(stability::rk4_limit(&structure, &mut mass)?)
+        }
+        Scheme::Newmark { .. } | Scheme::Hht { .. } => None,
+    };
+    Ok(time_step::choose(modes, rk4, solver.duration, &section.label)?)
+}
+
 impl Transient {
     /// Solves the statics, assembles the model, computes the modes and
     /// builds the aerodynamic load.
     ///
+    /// Without `[wind]` and `[aero]` the run is free vibration; without
+    /// `[solver] dt` the step is chosen ([`time_step::choose`]).
+    ///
     /// # Errors
-    /// [`CaseError`] if `[solver]`, `[aero]` or `[wind]` is missing; any
-    /// statics or modal failure.
+    /// [`CaseError`] if `[solver]` is missing, or one of `[aero]` and
+    /// `[wind]` without the other; any statics or modal failure.
     pub fn prepare(section: Section) -> Result<Self, Error> {
         let solver = section.solver.clone().ok_or_else(|| {
             section.missing(
                 "solver",
-                "a transient run needs a [solver] table (dt, duration)",
+                "a transient run needs a [solver] table (duration, and dt or not)",
             )
         })?;
-        section.require_aerodynamics("a transient run")?;
+        if section.wind.is_some() || section.aero.is_some() {
+            section.require_aerodynamics(
+                "a transient run with an aerodynamic load (leave out both [wind] and [aero] \
+                 for free vibration)",
+            )?;
+        }
         let state = statics::solve(&section)?;
         check_initial_amplitude(&section, &solver, &state)?;
         let mut model = LinearModel::new(&section, &state);
         let count = MODES.min(model.dof_count());
         let modes = modal::solve(&model, &ModalOptions::new(count))?;
         model.set_damping(modal::rayleigh_for(&modes, section.damping_ratio));
-        let load = AeroLoad::new(&section, &state, &model.mesh).expect("aero and wind are present");
+        let load = AeroLoad::new(&section, &state, &model.mesh);
+        let (dt, step_choice) = match solver.dt {
+            Some(dt) => (dt, None),
+            None => {
+                let choice = choose_step(&section, &solver, &model, &modes)?;
+                (choice.dt, Some(choice))
+            }
+        };
         if solver.initial == InitialKind::Mode && solver.initial_mode >= modes.modes.len() {
             return Err(CaseError::Invalid {
                 path: section.label.clone(),
@@ -277,8 +324,16 @@ impl Transient {
             model,
             modes,
             load,
+            dt,
+            step_choice,
             monitor_window: None,
         })
+    }
+
+    /// Number of steps to cover the duration (a whole number of them, checked
+    /// at validation or so chosen).
+    pub fn steps(&self) -> usize {
+        (self.solver.duration / self.dt).round().max(1.0) as usize
     }
 
     /// Makes the monitors keep only the latest [`WINDOW_PERIODS`] periods of
@@ -343,7 +398,7 @@ impl Transient {
     /// ([`MIN_STEPS_PER_PERIOD`]); a factorisation failure.
     pub fn stepper(&self) -> Result<Stepper, Error> {
         let structure = self.model.structure();
-        let dt = self.solver.dt;
+        let dt = self.dt;
         Ok(match self.solver.scheme {
             Scheme::Rk4 => Stepper::Rk4(Box::new(Rk4::new(structure, dt)?)),
             Scheme::Newmark { gamma, beta } => {
@@ -414,7 +469,7 @@ impl Transient {
         sink: &mut dyn Sink,
         mut progress: impl FnMut(f64),
     ) -> Result<Outcome, Error> {
-        let sample_time = self.solver.dt * self.solver.output_every as f64;
+        let sample_time = self.dt * self.solver.output_every as f64;
         let window = self
             .monitor_window
             .map(|w| (w / sample_time).ceil() as usize + 1);
@@ -466,21 +521,28 @@ impl Transient {
             }
         };
         let limit = self.divergence_limit();
-        let steps = self.solver.steps();
+        let steps = self.steps();
         let every = self.solver.output_every;
         // The monitors, the envelope and the sink are the sampler's own; the
         // load is lent by the time loop between steps.
-        let mut record = |state: &State, h: &[f64], load: &mut AeroLoad| {
+        let mut record = |state: &State, h: &[f64], load: Option<&mut AeroLoad>| {
             for m in monitors.iter_mut() {
                 m.record(state.t, &state.q);
             }
             envelope.record(state.t, &state.q);
             // The acceleration of the equation of motion at the sample, and
-            // the load's share at the support nodes from the same evaluation.
-            let a = accelerations.solve(load, state.t, &state.q, &state.v);
-            for (l, &k) in support_loads.iter_mut().zip(&support_nodes) {
-                *l = load.nodal_load(k);
-            }
+            // the load's share at the support nodes from the same evaluation
+            // (none in free vibration).
+            let a = match load {
+                Some(load) => {
+                    let a = accelerations.solve(load, state.t, &state.q, &state.v);
+                    for (l, &k) in support_loads.iter_mut().zip(&support_nodes) {
+                        *l = load.nodal_load(k);
+                    }
+                    a
+                }
+                None => accelerations.solve(&mut FreeVibration, state.t, &state.q, &state.v),
+            };
             reactions.dynamic_into(
                 &state.q,
                 &state.v,
@@ -495,11 +557,11 @@ impl Transient {
             sink.sample(state.t, &state.q, &state.v, h)
         };
         tension(&state.q, &mut h, &mut max_tension);
-        record(&state, &h, &mut self.load)?;
+        record(&state, &h, self.load.as_mut())?;
         let mut failure = None;
         let mut done = 0;
         for step in 1..=steps {
-            if let Err(e) = stepper.step(&mut state, &mut self.load) {
+            if let Err(e) = stepper.step(&mut state, self.load.as_mut()) {
                 failure = Some(e);
                 break;
             }
@@ -517,7 +579,7 @@ impl Transient {
             }
             if step % every == 0 || step == steps {
                 tension(&state.q, &mut h, &mut max_tension);
-                record(&state, &h, &mut self.load)?;
+                record(&state, &h, self.load.as_mut())?;
                 progress(state.t);
             }
         }
@@ -530,7 +592,7 @@ impl Transient {
             envelope,
             max_tension,
             steps: done,
-            load_passes: stepper.load_passes(),
+            load_passes: stepper.load_passes().filter(|_| self.load.is_some()),
             failure,
         })
     }
