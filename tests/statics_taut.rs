@@ -9,9 +9,13 @@
 //! height equation (h falls as V grows), then H from the span equation (l
 //! grows with H).
 
-use gallop::modal::{self, ModalOptions};
+use gallop::assemble::LinearModel;
+use gallop::mesh::Family;
+use gallop::modal::{self, ModalOptions, Symmetry};
 use gallop::model::Section;
+use gallop::stability::{Stability, StabilityOptions};
 use gallop::statics;
+use gallop::transient::{Discard, Transient};
 
 /// Drake ACSR (as meshes/single-span-300m.toml): kg/m, N.
 const MASS: f64 = 1.628;
@@ -97,6 +101,76 @@ elements_per_span = 100
 
 fn relative(a: f64, b: f64) -> f64 {
     ((a - b) / b).abs()
+}
+
+/// The first root above π of Irvine's equation for the symmetric in-plane
+/// modes of a level span, tan(ω̄/2) = ω̄/2 − (4/λ²)(ω̄/2)³ with
+/// ω̄ = ω l / √(H/m) (Irvine 1981, §3.3), by bisection on (π, 3π).
+fn irvine_symmetric(lambda_sq: f64) -> f64 {
+    let f = |w: f64| {
+        let x = 0.5 * w;
+        // sin − cos · (x − 4x³/λ²), free of tan's poles.
+        x.sin() - x.cos() * (x - 4.0 * x * x * x / lambda_sq)
+    };
+    // f changes sign once on (π, 3π) for λ² > 0 (Irvine's Fig. 3.5).
+    let (lo, hi) = (std::f64::consts::PI + 1e-9, 3.0 * std::f64::consts::PI - 1e-9);
+    let rising = f(hi) > f(lo);
+    bisect(f, lo, hi, rising)
+}
+
+/// Goal: on a level span 0.1 m shorter than its chord (H = 35.6 kN,
+/// λ² = 16.6), the computed first out-of-plane mode is the taut string's
+/// (1/2l)√(H/m) and the first in-plane symmetric mode Irvine's root for the
+/// span's λ², each within 1e-3 (100 elements, the flat-sag theory;
+/// measured 4.0e-4 and 1.3e-5); a stability scan
+/// of the bare conductor (C_D = 1, no lift: aerodynamic damping only) finds
+/// every mode stable; a free-vibration run with the step left out (RK4)
+/// completes and swings at mid-span.
+#[test]
+fn a_taut_span_has_the_taut_string_modes_and_runs() {
+    let (span, l0) = (300.0, 299.9);
+    let text = case(span, 0.0, l0);
+    let section = Section::from_toml(&text, "taut").unwrap();
+    let state = statics::solve(&section).unwrap();
+    let cat = state.spans[0].catenary;
+    let model = LinearModel::new(&section, &state);
+    let modes = modal::solve(&model, &ModalOptions::new(10)).unwrap();
+    let first = |family: Family, symmetry: Symmetry| {
+        (modes.modes.iter())
+            .find(|m| (m.family, m.symmetry) == (family, symmetry))
+            .unwrap()
+    };
+    let celerity = (cat.horizontal / MASS).sqrt();
+    let string = celerity / (2.0 * span);
+    let out = first(Family::OutOfPlane, Symmetry::Symmetric).frequency;
+    let lambda_sq = cat.lambda_sq();
+    let irvine = irvine_symmetric(lambda_sq) * celerity / span / std::f64::consts::TAU;
+    let sym = first(Family::InPlane, Symmetry::Symmetric).frequency;
+    println!(
+        "H {:.1} N, λ² {lambda_sq:.4}: out-of-plane {out:.6} Hz vs {string:.6}; in-plane \
+         symmetric {sym:.6} Hz vs {irvine:.6}",
+        cat.horizontal
+    );
+    assert!(relative(out, string) < 1e-3);
+    assert!(relative(sym, irvine) < 1e-3);
+
+    let windy = format!("{text}[aero]\ncd = 1.0\ncl = 0.0\n[wind]\nspeed = 10.0\n");
+    let windy = Section::from_toml(&windy, "taut, bare in wind").unwrap();
+    let scan = Stability::prepare(windy, 0.0, StabilityOptions::default())
+        .unwrap()
+        .scan(&[0.0, 10.0, 20.0])
+        .unwrap();
+    for b in &scan.branches {
+        assert!(b.onset_speed.is_none() && b.min_damping_ratio > 0.0, "mode {}", b.mode.index);
+    }
+
+    let run = format!("{text}[solver]\nscheme = \"rk4\"\nduration = 10.0\n");
+    let mut t = Transient::prepare(Section::from_toml(&run, "taut run").unwrap()).unwrap();
+    assert!(t.step_choice.is_some());
+    let outcome = t.run(&mut Discard, |_| ()).unwrap();
+    assert!(outcome.failure.is_none());
+    let swing = (outcome.monitors[0].vertical.iter()).fold(0.0f64, |a, z| a.max(z.abs()));
+    assert!(swing > 1e-3, "the half-sine start moves the mid-span ({swing} m)");
 }
 
 /// Goal: H, V and the mid-chord sag of a level span exactly at its chord,
