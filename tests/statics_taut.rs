@@ -113,7 +113,10 @@ fn irvine_symmetric(lambda_sq: f64) -> f64 {
         x.sin() - x.cos() * (x - 4.0 * x * x * x / lambda_sq)
     };
     // f changes sign once on (π, 3π) for λ² > 0 (Irvine's Fig. 3.5).
-    let (lo, hi) = (std::f64::consts::PI + 1e-9, 3.0 * std::f64::consts::PI - 1e-9);
+    let (lo, hi) = (
+        std::f64::consts::PI + 1e-9,
+        3.0 * std::f64::consts::PI - 1e-9,
+    );
     let rising = f(hi) > f(lo);
     bisect(f, lo, hi, rising)
 }
@@ -161,7 +164,11 @@ fn a_taut_span_has_the_taut_string_modes_and_runs() {
         .scan(&[0.0, 10.0, 20.0])
         .unwrap();
     for b in &scan.branches {
-        assert!(b.onset_speed.is_none() && b.min_damping_ratio > 0.0, "mode {}", b.mode.index);
+        assert!(
+            b.onset_speed.is_none() && b.min_damping_ratio > 0.0,
+            "mode {}",
+            b.mode.index
+        );
     }
 
     let run = format!("{text}[solver]\nscheme = \"rk4\"\nduration = 10.0\n");
@@ -170,7 +177,10 @@ fn a_taut_span_has_the_taut_string_modes_and_runs() {
     let outcome = t.run(&mut Discard, |_| ()).unwrap();
     assert!(outcome.failure.is_none());
     let swing = (outcome.monitors[0].vertical.iter()).fold(0.0f64, |a, z| a.max(z.abs()));
-    assert!(swing > 1e-3, "the half-sine start moves the mid-span ({swing} m)");
+    assert!(
+        swing > 1e-3,
+        "the half-sine start moves the mid-span ({swing} m)"
+    );
 }
 
 /// Goal: H, V and the mid-chord sag of a level span exactly at its chord,
@@ -189,13 +199,21 @@ fn taut_spans_match_the_elastic_catenary() {
         let (h, v) = closed_form(span, rise, l0);
         let sag = closed_form_sag(span, rise, l0);
         let what = format!("span {span} m, rise {rise} m, L0 = chord − {shortfall} m");
-        assert!(relative(cat.horizontal, h) < 1e-6, "{what}: H {} vs {h}", cat.horizontal);
+        assert!(
+            relative(cat.horizontal, h) < 1e-6,
+            "{what}: H {} vs {h}",
+            cat.horizontal
+        );
         assert!(
             (cat.vertical_left - v).abs() < 1e-6 * v.abs().max(1e-6 * h),
             "{what}: V {} vs {v}",
             cat.vertical_left
         );
-        assert!(relative(state.spans[0].sag(), sag) < 1e-6, "{what}: sag {} vs {sag}", state.spans[0].sag());
+        assert!(
+            relative(state.spans[0].sag(), sag) < 1e-6,
+            "{what}: sag {} vs {sag}",
+            state.spans[0].sag()
+        );
         // A taut span is stretched beyond its chord: H L0 / EA exceeds the
         // shortfall.
         assert!(cat.stretched_length() > chord, "{what}");

@@ -7,6 +7,7 @@
 //! Irvine & Caughey 1974); a linear mode of damping ratio ζ decays as
 //! e^{−ζωt}; Newton's second law for the conductor.
 
+use gallop::error::Error;
 use gallop::integrate::stability;
 use gallop::mesh::Family;
 use gallop::modal::Symmetry;
@@ -14,7 +15,6 @@ use gallop::model::Section;
 use gallop::transient::export::NodalMap;
 use gallop::transient::time_step::STEPS_PER_PERIOD;
 use gallop::transient::{Discard, Sink, Transient};
-use gallop::error::Error;
 
 type Vec3 = [f64; 3];
 
@@ -84,7 +84,7 @@ fn slope(points: &[(f64, f64)]) -> f64 {
 fn a_released_span_swings_at_the_taut_string_frequency_and_decays_at_its_damping() {
     let mut t = prepared("scheme = \"newmark\"\nduration = 90.0");
     assert!(t.load.is_none(), "no [wind] and [aero]: free vibration");
-    let mode = t.modes.modes[0].clone();
+    let mode = t.modes.modes[0];
     assert_eq!(mode.family, Family::OutOfPlane);
     let outcome = t.run(&mut Discard, |_| ()).unwrap();
     assert!(outcome.failure.is_none());
@@ -172,7 +172,11 @@ fn reactions_balance_weight_and_momentum_in_free_vibration() {
     let mesh = t.model.mesh.clone();
     let mut sink = Balance {
         map: NodalMap::new(&mesh),
-        elements: mesh.elements.iter().map(|e| (e.nodes, e.cable.mass)).collect(),
+        elements: mesh
+            .elements
+            .iter()
+            .map(|e| (e.nodes, e.cable.mass))
+            .collect(),
         velocity: vec![[0.0; 3]; mesh.nodes.len()],
         reactions: [0.0; 3],
         sum_r: Vec::new(),
@@ -219,9 +223,7 @@ fn a_left_out_step_follows_the_documented_rule() {
         let mut t = prepared(&format!("scheme = \"{scheme}\"\nduration = {duration}"));
         let choice = t.step_choice.expect("dt left out");
         assert_eq!(t.dt, choice.dt);
-        let highest = (t.modes.modes.iter())
-            .map(|m| m.omega)
-            .fold(0.0, f64::max);
+        let highest = (t.modes.modes.iter()).map(|m| m.omega).fold(0.0, f64::max);
         let accuracy = std::f64::consts::TAU / highest / STEPS_PER_PERIOD as f64;
         let longest = if scheme == "rk4" {
             let structure = t.model.structure();
@@ -237,7 +239,10 @@ fn a_left_out_step_follows_the_documented_rule() {
         let steps = duration / t.dt;
         assert!((steps - steps.round()).abs() < 1e-9, "{steps} steps");
         assert!(t.dt <= longest, "{} s above {longest} s", t.dt);
-        assert!(duration / (steps.round() - 1.0) > longest, "not the fewest steps");
+        assert!(
+            duration / (steps.round() - 1.0) > longest,
+            "not the fewest steps"
+        );
         let auto = t.run(&mut Discard, |_| ()).unwrap();
         assert!(auto.failure.is_none(), "{scheme} at the chosen step");
         assert_eq!(auto.steps, steps.round() as usize);
@@ -277,7 +282,11 @@ fn the_cli_runs_free_vibration_and_prints_the_chosen_step() {
     let path = case.to_str().unwrap();
     let out = run(&["run", path, "--quiet"]);
     let stdout = String::from_utf8_lossy(&out.stdout);
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     assert!(stdout.contains("solver.dt left out: dt = "), "{stdout}");
     assert!(stdout.contains("free vibration"), "{stdout}");
     let out = run(&["run", path, "--json"]);
@@ -294,6 +303,9 @@ fn the_cli_runs_free_vibration_and_prints_the_chosen_step() {
     let out = run(&["run", path]);
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert_eq!(out.status.code(), Some(2), "{stderr}");
-    assert!(stderr.contains("wind") && stderr.contains("free vibration"), "{stderr}");
+    assert!(
+        stderr.contains("wind") && stderr.contains("free vibration"),
+        "{stderr}"
+    );
     std::fs::remove_dir_all(&dir).unwrap();
 }

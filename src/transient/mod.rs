@@ -187,7 +187,11 @@ impl Stepper {
     }
 
     /// One step under the aerodynamic `load`, or free (no load).
-    fn step(&mut self, state: &mut State, load: Option<&mut AeroLoad>) -> Result<(), IntegrateError> {
+    fn step(
+        &mut self,
+        state: &mut State,
+        load: Option<&mut AeroLoad>,
+    ) -> Result<(), IntegrateError> {
         match (self, load) {
             (Stepper::Rk4(s), Some(load)) => s.step(state, load),
             (Stepper::Newmark(s), Some(load)) => s.step(state, load),
@@ -265,7 +269,12 @@ fn choose_step(
         }
         Scheme::Newmark { .. } | Scheme::Hht { .. } => None,
     };
-    Ok(time_step::choose(modes, rk4, solver.duration, &section.label)?)
+    Ok(time_step::choose(
+        modes,
+        rk4,
+        solver.duration,
+        &section.label,
+    )?)
 }
 
 impl Transient {
