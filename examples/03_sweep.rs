@@ -19,6 +19,7 @@ use std::sync::atomic::AtomicBool;
 fn main() -> Result<(), gallop::Error> {
     let case = std::path::Path::new("meshes/three-span-section.toml");
     let mut section = gallop::model::Section::from_file(case)?;
+    let title = section.title.clone();
     section.elements_per_span = 30;
     if let Some(solver) = section.solver.as_mut() {
         solver.duration = 60.0;
@@ -84,7 +85,7 @@ fn main() -> Result<(), gallop::Error> {
     let dir = std::env::temp_dir().join("gallop-example-03");
     std::fs::create_dir_all(&dir).map_err(|e| gallop::Error::Output(e.to_string()))?;
     table.write(&dir.join("sweep.csv"))?;
-    for (stem, map) in heat_maps(table) {
+    for (stem, map) in heat_maps(table, &title) {
         let path = dir.join(format!("{stem}.png"));
         heat_map(&path, &map)?;
         println!("wrote {}", path.display());

@@ -86,6 +86,10 @@ pub struct OrbitMetrics {
     pub growth_rate: f64,
     /// Number of full cycles analysed.
     pub cycles: usize,
+    /// s, first and last time of the cycles analysed (the settled window
+    /// the plots draw); not in the JSON summary.
+    #[serde(skip)]
+    pub window: [f64; 2],
 }
 
 /// Metrics of the last `cycles` full cycles of the orbit sampled at times `t`
@@ -177,6 +181,7 @@ pub fn orbit_metrics(t: &[f64], y: &[f64], z: &[f64], cycles: usize) -> Option<O
         state,
         growth_rate,
         cycles: used,
+        window: [start.0, end.0],
     })
 }
 

@@ -472,13 +472,22 @@ fn a_failed_run_leaves_no_earlier_result_beside_its_own() {
     };
     assert_eq!(run(&good), 0);
     assert!(csv.join("monitors.csv").exists() && plots.join("envelope.png").exists());
+    assert!(!plots.join(".gallop-plot-source.h5").exists());
     assert_eq!(run(&bad), 1);
     assert!(csv.join("monitors.incomplete.csv").exists());
     assert!(!csv.join("monitors.csv").exists());
     for name in ["orbit.png", "history.png", "envelope.png"] {
         assert!(!plots.join(name).exists(), "{name}");
     }
-    assert!(!read_transient(&plots.join("results.h5")).unwrap().complete);
+    // Without --out the results behind the plots are temporary: a failed
+    // run leaves none in the plot folder either.
+    let left: Vec<_> = std::fs::read_dir(&plots)
+        .unwrap()
+        .filter_map(|e| e.ok())
+        .map(|e| e.file_name().to_string_lossy().into_owned())
+        .filter(|n| n.ends_with(".h5") || n.ends_with(".xdmf"))
+        .collect();
+    assert!(left.is_empty(), "{left:?}");
     assert_eq!(run(&good), 0);
     assert!(csv.join("monitors.csv").exists());
     assert!(!csv.join("monitors.incomplete.csv").exists());

@@ -113,3 +113,36 @@ pub fn onset_speed(
         4.0 * mass_per_length * damping_ratio * omega / (-air_density * diameter * coefficient)
     })
 }
+
+/// The intervals of `x` where the sampled curve `y(x)` is negative, each end
+/// where the straight line between two samples crosses zero (a range still
+/// open at the last sample ends there): the unstable angles of a stored Den
+/// Hartog chart (`y` = dC_L/dα + C_D against α), or the speeds where a
+/// stored stability scan's damping ratio is negative. Samples past the
+/// shorter slice are ignored; `x` ascending.
+pub fn negative_intervals(x: &[f64], y: &[f64]) -> Vec<(f64, f64)> {
+    let n = x.len().min(y.len());
+    let crossing = |i: usize| {
+        if y[i - 1] == y[i] {
+            x[i]
+        } else {
+            x[i - 1] + (x[i] - x[i - 1]) * y[i - 1] / (y[i - 1] - y[i])
+        }
+    };
+    let mut out = Vec::new();
+    let mut start: Option<f64> = None;
+    for i in 0..n {
+        if y[i] < 0.0 && start.is_none() {
+            start = Some(if i == 0 { x[0] } else { crossing(i) });
+        }
+        if y[i] >= 0.0 {
+            if let Some(s) = start.take() {
+                out.push((s, crossing(i)));
+            }
+        }
+    }
+    if let Some(s) = start {
+        out.push((s, x[n - 1]));
+    }
+    out
+}

@@ -24,7 +24,9 @@ pub mod table;
 pub mod wind;
 
 pub use coefficients::{Coefficients, Curve};
-pub use den_hartog::{den_hartog_coefficient, onset_speed, unstable_ranges, AngleRange};
+pub use den_hartog::{
+    den_hartog_coefficient, negative_intervals, onset_speed, unstable_ranges, AngleRange,
+};
 pub use forces::QuasiSteady;
 pub use section::{span_aerodynamics, SpanAero};
 pub use table::{AeroTable, WindTable};

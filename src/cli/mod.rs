@@ -123,8 +123,43 @@ pub const EXIT_BAD_INPUT: u8 = 2;
 /// Exit code for a run that failed (no convergence, output error).
 pub const EXIT_FAILED: u8 = 1;
 
+/// The results file `--plot DIR` draws from when no `--out` is given:
+/// hidden in DIR and removed once the plots are drawn, since a run's file
+/// holds every node at every step (100 MB for the shipped case).
+const PLOT_SOURCE: &str = ".gallop-plot-source.h5";
+
+/// Removes the temporary results file (and its XDMF sidecar) of
+/// [`output_paths`] when `out` is it.
+///
+/// # Errors
+/// [`Error::Output`] naming a file that exists but cannot be removed.
+fn remove_plot_source(
+    out: Option<&std::path::Path>,
+    plot: Option<&std::path::Path>,
+) -> Result<(), Error> {
+    let (Some(out), Some(dir)) = (out, plot) else {
+        return Ok(());
+    };
+    if out != dir.join(PLOT_SOURCE) {
+        return Ok(());
+    }
+    for path in [out.to_path_buf(), crate::output::xdmf::sidecar_path(out)] {
+        match std::fs::remove_file(&path) {
+            Err(e) if e.kind() != std::io::ErrorKind::NotFound => {
+                return Err(Error::Output(format!(
+                    "{}: cannot remove: {e}",
+                    path.display()
+                )))
+            }
+            _ => {}
+        }
+    }
+    Ok(())
+}
+
 /// The HDF5 result path of a command with `--out` and `--plot DIR` (which
-/// writes `DIR/results.h5` when no `--out` is given), checked writable and
+/// draws from a temporary `DIR/.gallop-plot-source.h5` when no `--out` is
+/// given, see [`remove_plot_source`]), checked writable and
 /// with the plot folder created, before any work starts; never the case
 /// file `case` itself.
 ///
@@ -135,7 +170,7 @@ fn output_paths(
     plot: Option<&std::path::Path>,
     case: &std::path::Path,
 ) -> Result<Option<std::path::PathBuf>, Error> {
-    let out = out.or_else(|| plot.map(|d| d.join("results.h5")));
+    let out = out.or_else(|| plot.map(|d| d.join(PLOT_SOURCE)));
     if let Some(dir) = plot {
         crate::output::check_output_dir(dir, "--plot")?;
     }
@@ -159,7 +194,30 @@ fn plot(
     }
     crate::output::check_not_input(out, file)?;
     crate::output::check_output_path(out)?;
-    crate::output::plot::from_file(file, what, span.map(|k| k - 1), out)
+    use crate::output::plot::PlotError;
+    let drawn = crate::output::plot::from_file(file, what, span.map(|k| k - 1), out).map_err(
+        |e| match e {
+            PlotError::NoSuchSpan { file, span, spans } => Error::Usage(format!(
+                "--span {}: {} has {spans} span{}",
+                span + 1,
+                file.display(),
+                if spans == 1 { "" } else { "s" }
+            )),
+            PlotError::WholeLineOnly { what } => Error::Usage(format!(
+                "--span applies to orbit and history plots; the {what} plot shows the whole line"
+            )),
+            PlotError::Other(e) => e,
+        },
+    )?;
+    if let Some(u) = drawn.unfinished {
+        eprintln!(
+            "gallop: warning: {} is not a finished run ({}); the plot shows the {} steps written",
+            file.display(),
+            u.status,
+            u.steps
+        );
+    }
+    Ok(())
 }
 
 /// Runs the parsed command; returns the process exit code.

@@ -30,7 +30,13 @@ pub struct RunArgs {
     /// `[output] file`.
     #[arg(long, value_name = "FILE.h5")]
     out: Option<PathBuf>,
-    /// Write the standard plots (orbit, histories, modes) into this directory.
+    /// Write the standard plots into this directory: orbit.png (the settled
+    /// orbits with their fitted ellipses), history.png (displacements and
+    /// added tension against time), envelope.png (every node's extremes
+    /// along the line) and modes.png. Without --out (or `[output] file`)
+    /// the results file they are drawn from is written there as a hidden
+    /// temporary file and removed after; it needs room for every node at
+    /// every step (about 100 MB for the shipped case).
     #[arg(long, value_name = "DIR")]
     plot: Option<PathBuf>,
     /// No progress bar.
@@ -613,6 +619,7 @@ pub fn run(args: RunArgs) -> Result<()> {
         (Some(dir), _, false) => output::plot::remove_standard_set(dir)?,
         _ => {}
     }
+    super::remove_plot_source(out.as_deref(), args.plot.as_deref())?;
     match failure {
         None => Ok(()),
         Some(reason) => Err(Error::RunFailed(reason)),

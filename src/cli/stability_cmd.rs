@@ -40,7 +40,8 @@ pub struct StabilityArgs {
     /// HDF5 result file: mesh, statics, modes, damping ratios, Den Hartog.
     #[arg(long, value_name = "FILE.h5")]
     out: Option<PathBuf>,
-    /// Write the stability, Den Hartog and modes plots into this directory.
+    /// Write the stability, Den Hartog and modes plots into this directory
+    /// (without --out, from a temporary results file there, removed after).
     #[arg(long, value_name = "DIR")]
     plot: Option<PathBuf>,
 }
@@ -362,5 +363,6 @@ pub fn run(args: StabilityArgs) -> Result<()> {
             }
         }
     }
+    super::remove_plot_source(out.as_deref(), args.plot.as_deref())?;
     Ok(())
 }

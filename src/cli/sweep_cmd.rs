@@ -259,9 +259,20 @@ fn count_failed(table: &Table) -> usize {
     })
 }
 
+/// The title of the case a table comes from (its `title` key), else the
+/// case file's name: a merge may run where the case file is not.
+fn case_title(table: &Table) -> String {
+    let case = &table.identity.case;
+    std::fs::read_to_string(case)
+        .ok()
+        .and_then(|text| text.parse::<toml::Table>().ok())
+        .and_then(|t| t.get("title")?.as_str().map(str::to_string))
+        .unwrap_or_else(|| format!("sweep of {case}"))
+}
+
 /// The heat maps of a table, written as PNG and SVG into `dir`.
 fn plots(table: &Table, dir: &Path) -> Result<()> {
-    let maps = crate::sweep::heat_maps(table);
+    let maps = crate::sweep::heat_maps(table, &case_title(table));
     if maps.is_empty() {
         eprintln!("no heat map: it needs two swept parameters with several values each");
     }

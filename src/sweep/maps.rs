@@ -40,9 +40,10 @@ const STABILITY_MAPS: [Quantity; 1] = [Quantity {
     largest: false,
 }];
 
-/// The maps of `table` with their file stems; none when fewer than two
-/// swept parameters take more than one value.
-pub fn heat_maps(table: &Table) -> Vec<(String, HeatMap)> {
+/// The maps of `table` with their file stems, titled `title` (the case's
+/// title); none when fewer than two swept parameters take more than one
+/// value.
+pub fn heat_maps(table: &Table, title: &str) -> Vec<(String, HeatMap)> {
     let swept: Vec<(Axis, Vec<f64>)> = table
         .columns
         .iter()
@@ -88,7 +89,7 @@ pub fn heat_maps(table: &Table) -> Vec<(String, HeatMap)> {
                 );
             }
             let map = HeatMap {
-                title: format!("sweep of {}", table.identity.case),
+                title: title.to_string(),
                 quantity,
                 x_label: ax.label().into(),
                 y_label: ay.label().into(),
