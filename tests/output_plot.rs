@@ -5,7 +5,8 @@ mod output_common;
 use output_common as common;
 
 use gallop::output::plot::{
-    self, DenHartogPlot, EnvelopePlot, HistoryPlot, ModesPlot, OrbitPlot, StabilityPlot,
+    self, chord_offset, DenHartogPlot, EnvelopePlot, HistoryPanel, HistoryPlot, ModesPlot,
+    OrbitPlot, OrbitView, StabilityPlot,
 };
 use gallop::output::{read_modes, read_transient, write_results, ResultWriter};
 use std::path::{Path, PathBuf};
@@ -75,10 +76,11 @@ fn transient_file_named(name: &str) -> PathBuf {
 #[test]
 fn orbit_and_history_from_a_results_file() {
     let r = read_transient(&transient_file()).expect("read");
-    let orbit = OrbitPlot::from_record(&r, None);
-    assert_eq!(orbit.monitors.len(), 3);
+    let h = common::header();
+    let orbit = OrbitPlot::from_record(&r, &h.mesh.node_span, None, 5);
+    assert_eq!(orbit.views.len(), 3);
     plot::orbit(&out("orbit.png"), &orbit).expect("png");
-    check_png(&out("orbit.png"), (900, 900));
+    check_png(&out("orbit.png"), (1520, 830));
     plot::orbit(&out("orbit.svg"), &orbit).expect("svg");
     check_svg(
         &out("orbit.svg"),
@@ -87,23 +89,128 @@ fn orbit_and_history_from_a_results_file() {
             "vertical displacement z [m]",
             "Synthetic three-span line",
             "mid-span 2",
+            "fitted ellipse",
+            "sag 8.00 m",
         ],
     );
     let history = HistoryPlot::from_record(&r, None);
-    assert_eq!(history.displacement.len(), 6);
-    assert_eq!(history.tension.len(), 3);
+    let counts: Vec<usize> = history.panels.iter().map(|p| p.series.len()).collect();
+    assert_eq!(counts, [3, 3, 3]);
     plot::history(&out("history.png"), &history).expect("png");
-    check_png(&out("history.png"), (1000, 900));
+    check_png(&out("history.png"), (1260, 900));
     plot::history(&out("history.svg"), &history).expect("svg");
     check_svg(
         &out("history.svg"),
         &[
             "time t [s]",
-            "displacement [m]",
-            "horizontal tension H [N]",
+            "vertical displacement z [m]",
+            "horizontal displacement y [m]",
+            "added tension h [N]",
             "span 3",
         ],
     );
+}
+
+/// A harmonic orbit y + i z = c + R(φ)(a cos ωt + i b sin ωt): the fitted
+/// ellipse has semi-axes a and b, tilt φ and centre c (the covariance of a
+/// harmonic orbit, `gallop::orbit`), its outline lies on that ellipse, and
+/// the window is the last 5 full cycles from the upward crossings of the
+/// major-axis signal, a cos ωt = 0 rising: ωt = 3π/2 + 2πk.
+#[test]
+fn the_orbit_view_fits_the_ellipse_of_its_last_cycles() {
+    let (a, b, phi, c) = (2.0, 0.5, 30f64.to_radians(), [0.3, -0.2]);
+    let omega = 2.0;
+    let dt = 0.005;
+    let period = std::f64::consts::TAU / omega;
+    let t: Vec<f64> = (0..=(20.3 * period / dt) as usize)
+        .map(|k| k as f64 * dt)
+        .collect();
+    let (y, z): (Vec<f64>, Vec<f64>) = t
+        .iter()
+        .map(|&t| {
+            let (u, v) = (a * (omega * t).cos(), b * (omega * t).sin());
+            (
+                c[0] + u * phi.cos() - v * phi.sin(),
+                c[1] + u * phi.sin() + v * phi.cos(),
+            )
+        })
+        .unzip();
+    let view = OrbitView::new("synthetic", &t, &y, &z, 5);
+    let e = view.ellipse.expect("an ellipse");
+    assert!((e.semi_axes[0] - a).abs() < 0.01 * a, "{e:?}");
+    assert!((e.semi_axes[1] - b).abs() < 0.01 * b, "{e:?}");
+    assert!((e.tilt_deg - 30.0).abs() < 0.1, "{e:?}");
+    assert!(
+        (e.centre[0] - c[0]).abs() < 0.01 && (e.centre[1] - c[1]).abs() < 0.01,
+        "{e:?}"
+    );
+    let (s, co) = e.tilt_deg.to_radians().sin_cos();
+    for (py, pz) in e.outline(36) {
+        let (dy, dz) = (py - e.centre[0], pz - e.centre[1]);
+        let (along, across) = (dy * co + dz * s, -dy * s + dz * co);
+        let r = (along / e.semi_axes[0]).powi(2) + (across / e.semi_axes[1]).powi(2);
+        assert!((r - 1.0).abs() < 1e-9, "{r}");
+    }
+    // Rising crossings before the end at 20.3 periods: the last at k = 19
+    // (a cos ωt rises through 0 at ωt = 3π/2 + 2πk).
+    let crossing = |k: f64| (1.5 * std::f64::consts::PI + std::f64::consts::TAU * k) / omega;
+    let [start, end] = view.window.expect("a window");
+    // Crossings of the signal less its mean over the record's second half,
+    // which is not whole cycles: within two samples.
+    assert!((start - crossing(14.0)).abs() < 2.0 * dt, "{start}");
+    assert!((end - crossing(19.0)).abs() < 2.0 * dt, "{end}");
+    let before = t.iter().filter(|&&s| s < start).count();
+    assert_eq!(view.start_up.len(), before);
+    assert_eq!(
+        view.settled.len(),
+        t.iter().filter(|&&s| s >= start && s <= end).count()
+    );
+    assert_eq!(view.settled[0], (y[before], z[before]));
+    // Under two cycles: no window, everything is "settled", nothing fitted.
+    let short = OrbitView::new("short", &t[..300], &y[..300], &z[..300], 5);
+    assert_eq!(
+        (short.window, short.ellipse, short.settled.len()),
+        (None, None, 300)
+    );
+}
+
+/// The chord of the synthetic line (supports at z = 30 m, parabolic sag of
+/// 8 m, `output_common::header`) is 8 m straight above every mid-span node.
+#[test]
+fn the_chord_is_the_sag_above_the_monitor() {
+    let h = common::header();
+    let (nodes, spans) = (&h.mesh.nodes, &h.mesh.node_span);
+    for m in common::setup().monitors {
+        let c = chord_offset(nodes, spans, m.node, m.span).expect("a chord");
+        assert!(
+            c[0].abs() < 1e-12 && (c[1] - 8.0).abs() < 1e-9,
+            "{m:?}: {c:?}"
+        );
+    }
+    // A quarter span in: sag 4·8·¼·¾ = 6 m.
+    let quarter = common::ELEMENTS_PER_SPAN + common::ELEMENTS_PER_SPAN / 4;
+    let c = chord_offset(nodes, spans, quarter, 1).expect("a chord");
+    assert!((c[1] - 6.0).abs() < 1e-9, "{c:?}");
+    assert_eq!(chord_offset(nodes, &[], 10, 0), None);
+}
+
+/// A panel keeps the MOST_SERIES series of the largest peak-to-peak, in
+/// their order, and counts the others.
+#[test]
+fn a_history_panel_keeps_its_largest_series() {
+    let series: Vec<(String, Vec<f64>)> = (0..7)
+        .map(|k| {
+            (
+                format!("s{k}"),
+                vec![0.0, [3.0, 1.0, 7.0, 2.0, 9.0, 0.5, 4.0][k]],
+            )
+        })
+        .collect();
+    let p = HistoryPanel::largest("q", "q [m]", series);
+    let kept: Vec<&str> = p.series.iter().map(|s| s.0.as_str()).collect();
+    assert_eq!(kept, ["s0", "s2", "s4", "s6"]);
+    assert_eq!(p.left_out, 3);
+    assert_eq!(HistoryPlot::MOST_SERIES, 4);
 }
 
 /// Goal: the envelope of a results file is each node's smallest and largest
@@ -164,7 +271,7 @@ fn modes_stability_den_hartog() {
         lowest.modes[7].label
     );
     plot::modes(&out("modes.png"), &modes).expect("png");
-    check_png(&out("modes.png"), (1000, 900));
+    check_png(&out("modes.png"), (1260, 900));
     plot::modes(&out("modes.svg"), &modes).expect("svg");
     check_svg(
         &out("modes.svg"),
@@ -180,12 +287,26 @@ fn modes_stability_den_hartog() {
         title: h.case.title.clone(),
         data: h.stability.clone().unwrap(),
     };
+    // Mode 1: ζ = 0.01 − 0.0015 j at U = 2j m/s is zero at U = 40/3 m/s;
+    // mode 2 stays damped. Both start at 0.01 or less and end within
+    // ±0.005: no zoom.
+    let onsets = st.onsets();
+    assert_eq!(onsets.len(), 1, "{onsets:?}");
+    assert_eq!(onsets[0].mode, 0);
+    assert!((onsets[0].speed - 40.0 / 3.0).abs() < 1e-12, "{onsets:?}");
+    assert_eq!(onsets[0].until, None);
+    assert_eq!(st.zoom(), None);
     plot::stability(&out("stability.png"), &st).expect("png");
-    check_png(&out("stability.png"), (1000, 700));
+    check_png(&out("stability.png"), (1320, 700));
     plot::stability(&out("stability.svg"), &st).expect("svg");
     check_svg(
         &out("stability.svg"),
-        &["mean wind speed U [m/s]", "damping ratio"],
+        &[
+            "mean wind speed U [m/s]",
+            "damping ratio",
+            "mode 1: 13.33 m/s",
+            "onset",
+        ],
     );
 
     let dh = DenHartogPlot {
@@ -203,9 +324,11 @@ fn modes_stability_den_hartog() {
     plot::den_hartog(&out("den_hartog.png"), &dh).expect("png");
     check_png(&out("den_hartog.png"), (1000, 700));
     plot::den_hartog(&out("den_hartog.svg"), &dh).expect("svg");
+    // Each shaded range is labelled with its ends.
+    let label = format!("{:.1}..{:.1}°", first.0, first.1);
     check_svg(
         &out("den_hartog.svg"),
-        &["angle of attack", "dC_L/dα + C_D", "Den Hartog"],
+        &["angle of attack", "dC_L/dα + C_D", "Den Hartog", &label],
     );
 }
 
@@ -213,7 +336,13 @@ fn modes_stability_den_hartog() {
 fn bad_extension_and_directory_are_errors() {
     let p = OrbitPlot {
         title: "t".into(),
-        monitors: vec![("a".into(), vec![0.0, 1.0], vec![0.0, 1.0])],
+        views: vec![OrbitView::new(
+            "a",
+            &[0.0, 1.0],
+            &[0.0, 1.0],
+            &[0.0, 1.0],
+            5,
+        )],
     };
     let e = plot::orbit(&out("orbit.jpg"), &p).unwrap_err();
     assert!(e.to_string().contains("orbit.jpg"), "{e}");
@@ -260,4 +389,67 @@ fn plots_from_files_and_the_standard_set() {
         plot::from_file(&modes_only, "orbit".parse().unwrap(), None, &out("x.png")).unwrap_err();
     assert!(e.to_string().contains("no transient"), "{e}");
     assert!("spectrum".parse::<plot::What>().is_err());
+    // One span asked of a whole-line plot, or a span the file lacks: typed
+    // errors for the CLI to phrase.
+    let e = plot::from_file(&h5, plot::What::Envelope, Some(0), &out("e.png")).unwrap_err();
+    assert!(
+        matches!(e, plot::PlotError::WholeLineOnly { what: "envelope" }),
+        "{e}"
+    );
+    let e = plot::from_file(&h5, plot::What::History, Some(3), &out("h.png")).unwrap_err();
+    assert!(
+        matches!(
+            e,
+            plot::PlotError::NoSuchSpan {
+                span: 3,
+                spans: 3,
+                ..
+            }
+        ),
+        "{e}"
+    );
+}
+
+/// The onsets the stability plot marks are the scan's: the same modes, each
+/// within one scan step of the onset the scan refines (the shipped case
+/// over 0..8 m/s by 0.5 m/s: modes 7, 11 and 15 of the README's table, from
+/// 2.32, 4.28 and 5.71 m/s).
+#[test]
+fn the_stability_plot_marks_the_scans_onsets() {
+    use gallop::stability::{Stability, StabilityOptions};
+    let case = Path::new("meshes/three-span-section.toml");
+    let section = gallop::model::Section::from_file(case).expect("case");
+    let step = 0.5;
+    let speeds: Vec<f64> = (0..=16).map(|j| step * j as f64).collect();
+    let analysis = Stability::prepare(section, 0.0, StabilityOptions::default()).expect("prepare");
+    let scan = analysis.scan(&speeds).expect("scan");
+    let plot = StabilityPlot {
+        title: String::new(),
+        data: gallop::output::StabilityData {
+            wind_speed: speeds.clone(),
+            labels: (scan.branches.iter())
+                .map(|b| format!("mode {}", b.mode.index))
+                .collect(),
+            damping_ratio: scan
+                .branches
+                .iter()
+                .map(|b| b.damping_ratio.clone())
+                .collect(),
+        },
+    };
+    let marked: Vec<(usize, f64)> = plot.onsets().iter().map(|o| (o.mode, o.speed)).collect();
+    let refined: Vec<(usize, f64)> = (scan.branches.iter().enumerate())
+        .filter_map(|(k, b)| b.onset_speed.map(|u| (k, u)))
+        .collect();
+    assert_eq!(
+        marked.iter().map(|m| m.0).collect::<Vec<_>>(),
+        refined.iter().map(|r| r.0).collect::<Vec<_>>(),
+        "{marked:?} vs {refined:?}"
+    );
+    assert_eq!(refined.len(), 3, "{refined:?}");
+    for ((_, m), (_, r)) in marked.iter().zip(&refined) {
+        assert!((m - r).abs() < step, "marked {m} m/s, refined {r} m/s");
+    }
+    plot::stability(&out("stability_scan.svg"), &plot).expect("svg");
+    check_svg(&out("stability_scan.svg"), &["mode 7: 2.3", "mode 11: 4.2"]);
 }

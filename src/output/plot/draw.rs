@@ -383,7 +383,11 @@ pub(super) fn legend<DB: DrawingBackend>(
     let font = (FONT, 15).into_font();
     for (k, e) in entries.iter().enumerate() {
         let y = 60 + ROW * k as i32;
-        let style = e.stroke.style();
+        let style = Stroke {
+            width: e.stroke.width.max(2),
+            ..e.stroke
+        }
+        .style();
         if e.dot {
             strip
                 .draw(&Circle::new((16, y), 5, style.filled()))
@@ -414,7 +418,30 @@ pub(super) struct Panel {
     pub y_desc: String,
     pub x: (f64, f64),
     pub y: (f64, f64),
+    /// Drawn in this order, the last on top.
     pub lines: Vec<Line>,
+    /// Beside the chart, top down.
+    pub legend: Vec<Entry>,
+}
+
+impl Panel {
+    /// A panel whose legend lists its labelled `lines` in their order.
+    pub(super) fn new(
+        title: String,
+        desc: (&str, &str),
+        ranges: ((f64, f64), (f64, f64)),
+        lines: Vec<Line>,
+    ) -> Self {
+        Panel {
+            title,
+            x_desc: desc.0.to_string(),
+            y_desc: desc.1.to_string(),
+            x: ranges.0,
+            y: ranges.1,
+            legend: entries(&lines),
+            lines,
+        }
+    }
 }
 
 /// Draws `panels` top to bottom on a white `root`, each with its legend on
@@ -426,7 +453,7 @@ pub(super) fn stacked<DB: DrawingBackend>(
     root.fill(&WHITE).map_err(e2s)?;
     let areas = root.split_evenly((panels.len().max(1), 1));
     for (area, p) in areas.iter().zip(panels) {
-        let inner = beside_legend(area, &entries(&p.lines))?;
+        let inner = beside_legend(area, &p.legend)?;
         let f = Frame {
             title: &p.title,
             x_desc: &p.x_desc,

@@ -70,10 +70,10 @@ impl Figure for EnvelopePlot {
         let xr = bounds(self.x.iter().copied());
         let [t0, t1] = self.time;
         let views = [
-            ("vertical", "vertical z [m] (up +)", &self.z, ["up", "down"]),
+            ("vertical", "vertical displacement z [m] (up +)", &self.z, ["up", "down"]),
             (
                 "horizontal",
-                "horizontal y [m] (downwind +)",
+                "horizontal displacement y [m] (downwind +)",
                 &self.y,
                 ["downwind", "upwind"],
             ),
@@ -81,16 +81,14 @@ impl Figure for EnvelopePlot {
         let panels: Vec<Panel> = (views.into_iter())
             .map(|(what, unit, ranges, names)| {
                 let side = |i: usize| ranges.iter().map(|r| r[i]).collect::<Vec<f64>>();
-                Panel {
-                    title: caption(
+                Panel::new(
+                    caption(
                         &self.title,
                         &format!("{what} envelope, t = {t0:.2} .. {t1:.2} s"),
                     ),
-                    x_desc: "position along the line x [m]".into(),
-                    y_desc: unit.into(),
-                    x: xr,
-                    y: bounds(ranges.iter().flatten().copied().chain([0.0])),
-                    lines: [(1, 0), (0, 1)]
+                    ("position along the line x [m]", unit),
+                    (xr, bounds(ranges.iter().flatten().copied().chain([0.0]))),
+                    [(1, 0), (0, 1)]
                         .into_iter()
                         .map(|(i, k)| Line {
                             label: format!("{} ({})", ["smallest", "largest"][i], names[k]),
@@ -99,7 +97,7 @@ impl Figure for EnvelopePlot {
                                 .dashed([Dash::Solid, Dash::Long][k]),
                         })
                         .collect(),
-                }
+                )
             })
             .collect();
         stacked(root, &panels)

@@ -64,12 +64,12 @@ impl HistoryPlot {
             panels: vec![
                 HistoryPanel::largest(
                     "vertical displacement",
-                    "vertical z [m] (up +)",
+                    "vertical displacement z [m] (up +)",
                     component(2),
                 ),
                 HistoryPanel::largest(
                     "horizontal displacement",
-                    "horizontal y [m] (downwind +)",
+                    "horizontal displacement y [m] (downwind +)",
                     component(1),
                 ),
                 HistoryPanel::largest(
@@ -86,17 +86,7 @@ impl HistoryPanel {
     /// The panel of the [`HistoryPlot::MOST_SERIES`] `series` of the largest
     /// peak-to-peak, in their order.
     pub fn largest(quantity: &str, axis: &str, series: Vec<(String, Vec<f64>)>) -> Self {
-        let range = |v: &[f64]| {
-            let (lo, hi) = (v.iter().filter(|x| x.is_finite()))
-                .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &x| {
-                    (a.min(x), b.max(x))
-                });
-            if hi >= lo {
-                hi - lo
-            } else {
-                0.0
-            }
-        };
+        let range = |v: &[f64]| value_range(v.iter().copied());
         let mut order: Vec<usize> = (0..series.len()).collect();
         order.sort_by(|&a, &b| range(&series[b].1).total_cmp(&range(&series[a].1)));
         order.truncate(HistoryPlot::MOST_SERIES);
@@ -110,6 +100,47 @@ impl HistoryPanel {
             left_out,
         }
     }
+}
+
+impl HistoryPanel {
+    /// Samples above which a series is drawn solid and thin: a dash
+    /// pattern on a signal that turns within a dash only breaks it up.
+    const DENSE: usize = 1500;
+
+    /// The lines of the panel, each in its own colour (and dash while
+    /// sparse).
+    fn lines(&self, time: &[f64]) -> Vec<Line> {
+        (self.series.iter().enumerate())
+            .map(|(i, (label, v))| {
+                let points = points(time, v);
+                let stroke = if points.len() > Self::DENSE {
+                    Stroke::solid(Stroke::nth(i).colour, 1)
+                } else {
+                    Stroke::nth(i)
+                };
+                Line {
+                    label: label.clone(),
+                    points,
+                    stroke,
+                }
+            })
+            .collect()
+    }
+}
+
+/// Largest minus least finite value, 0 without one.
+fn value_range(values: impl Iterator<Item = f64>) -> f64 {
+    let (lo, hi) = values
+        .filter(|v| v.is_finite())
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
+            (a.min(v), b.max(v))
+        });
+    (hi - lo).max(0.0)
+}
+
+/// The range of a line's values.
+fn spread(l: &Line) -> f64 {
+    value_range(l.points.iter().map(|p| p.1))
 }
 
 impl Figure for HistoryPlot {
@@ -132,20 +163,15 @@ impl Figure for HistoryPlot {
                         p.series.len() + p.left_out
                     );
                 }
-                Panel {
-                    title: caption(&self.title, &what),
-                    x_desc: "time t [s]".into(),
-                    y_desc: p.axis.clone(),
-                    x: t,
-                    y: bounds(p.series.iter().flat_map(|s| s.1.iter().copied())),
-                    lines: (p.series.iter().enumerate())
-                        .map(|(i, (label, v))| Line {
-                            label: label.clone(),
-                            points: points(&self.time, v),
-                            stroke: Stroke::nth(i),
-                        })
-                        .collect(),
-                }
+                let mut panel = Panel::new(
+                    caption(&self.title, &what),
+                    ("time t [s]", &p.axis),
+                    (t, bounds(p.series.iter().flat_map(|s| s.1.iter().copied()))),
+                    p.lines(&self.time),
+                );
+                // The largest first, under the others; the legend in order.
+                panel.lines.sort_by(|a, b| spread(b).total_cmp(&spread(a)));
+                panel
             })
             .collect();
         stacked(root, &panels)

@@ -89,19 +89,22 @@ impl Figure for ModesPlot {
             ),
         ];
         let panels: Vec<Panel> = (views.iter())
-            .map(|(what, unit, component)| Panel {
-                title: caption(&self.title, what),
-                x_desc: "position along the line x [m]".into(),
-                y_desc: unit.clone(),
-                x: xr,
-                y: bounds(self.modes.iter().flat_map(|m| component(m).iter().copied())),
-                lines: (self.modes.iter().enumerate())
-                    .map(|(i, m)| Line {
-                        label: m.label.clone(),
-                        points: points(&self.x, component(m)),
-                        stroke: Stroke::nth(i),
-                    })
-                    .collect(),
+            .map(|(what, unit, component)| {
+                Panel::new(
+                    caption(&self.title, what),
+                    ("position along the line x [m]", unit),
+                    (
+                        xr,
+                        bounds(self.modes.iter().flat_map(|m| component(m).iter().copied())),
+                    ),
+                    (self.modes.iter().enumerate())
+                        .map(|(i, m)| Line {
+                            label: m.label.clone(),
+                            points: points(&self.x, component(m)),
+                            stroke: Stroke::nth(i),
+                        })
+                        .collect(),
+                )
             })
             .collect();
         stacked(root, &panels)

@@ -61,6 +61,9 @@ pub struct OrbitView {
     /// record of fewer than two cycles.
     pub window: Option<[f64; 2]>,
     pub ellipse: Option<FittedEllipse>,
+    /// Whether the orbit still grows over the window, and its growth rate
+    /// σ (1/s), as the run reports them.
+    pub state: Option<(crate::orbit::OrbitState, f64)>,
     /// m, (y, z) of the span's chord at the monitor's x, from its static
     /// position: the sag in the plane across the line.
     pub chord: Option<[f64; 2]>,
@@ -96,6 +99,7 @@ impl OrbitView {
                 semi_axes: [0.5 * m.ellipse.major, 0.5 * m.ellipse.minor],
                 tilt_deg: m.ellipse.tilt_deg,
             }),
+            state: metrics.map(|m| (m.state, m.growth_rate)),
             settled,
             window,
             chord: None,
@@ -137,8 +141,9 @@ pub struct OrbitPlot {
 impl OrbitPlot {
     /// Panels side by side in a row, at most this many.
     const COLUMNS: usize = 3;
-    /// px, a panel's size.
-    const PANEL: (u32, u32) = (470, 620);
+    /// px, a panel's size, and the height of the notes under its chart.
+    const PANEL: (u32, u32) = (420, 780);
+    const NOTES: u32 = 90;
     /// A chord farther than this many orbit extents is marked, not drawn to
     /// scale (the orbit would shrink to a dot).
     const CHORD_REACH: f64 = 4.0;
@@ -232,10 +237,12 @@ impl Figure for OrbitPlot {
         let (panels, strip) = root.split_horizontally(w - super::draw::LEGEND_WIDTH);
         let (y, z, to_scale) = self.extents();
         let (rows, columns) = self.grid();
-        let areas = panels.split_evenly((rows, columns));
+        let areas: Vec<_> = (panels.split_evenly((rows, columns)).iter())
+            .map(|a| a.split_vertically(Self::PANEL.1 - Self::NOTES))
+            .collect();
         // One scale for all: the equal-axes ranges of the first panel.
         let (yr, zr) = match areas.first() {
-            Some(a) => equal_axes(a, "", y, z)?,
+            Some((a, _)) => equal_axes(a, "", y, z)?,
             None => (y, z),
         };
         for (area, view) in areas.iter().zip(&self.views) {
@@ -246,7 +253,7 @@ impl Figure for OrbitPlot {
                 "start-up (before the window)",
                 Stroke::solid(ORBIT, 1).faded(0.7),
             ),
-            Entry::line("settled window (the metrics')", Stroke::solid(ORBIT, 2)),
+            Entry::line("last cycles (the metrics' window)", Stroke::solid(ORBIT, 2)),
             Entry::line("fitted ellipse", Stroke::solid(BLACK, 2).dashed(Dash::Long)),
             Entry::dot("static position", BLACK),
             Entry::dot("chord (sag for scale)", CHORD),
@@ -255,9 +262,9 @@ impl Figure for OrbitPlot {
     }
 }
 
-/// Draws one monitor's panel on the shared ranges.
+/// Draws one monitor's chart on the shared ranges and its notes below.
 fn draw_view<DB: DrawingBackend>(
-    area: &DrawingArea<DB, Shift>,
+    (area, below): &(DrawingArea<DB, Shift>, DrawingArea<DB, Shift>),
     v: &OrbitView,
     (yr, zr): ((f64, f64), (f64, f64)),
     to_scale: bool,
@@ -268,8 +275,8 @@ fn draw_view<DB: DrawingBackend>(
     };
     let f = Frame {
         title: &title,
-        x_desc: "horizontal y [m] (downwind +)",
-        y_desc: "vertical z [m] (up +)",
+        x_desc: "horizontal displacement y [m] (downwind +)",
+        y_desc: "vertical displacement z [m] (up +)",
         x: yr,
         y: zr,
     };
@@ -305,6 +312,9 @@ fn draw_view<DB: DrawingBackend>(
             e.tilt_deg
         ));
     }
+    if let Some((state, sigma)) = v.state {
+        notes.push(format!("{} (growth rate {sigma:.2e} 1/s)", state.name()));
+    }
     if let Some(ch) = v.chord {
         let sag = ch[0].hypot(ch[1]);
         notes.push(format!("sag {sag:.2} m (static to chord)"));
@@ -321,16 +331,15 @@ fn draw_view<DB: DrawingBackend>(
             notes.push("chord off the frame, above".to_string());
         }
     }
-    // Notes in the top-left corner, a line each, offset in pixels.
-    c.draw_series(notes.iter().enumerate().map(|(i, n)| {
-        EmptyElement::at((yr.0, zr.1))
-            + Text::new(
+    for (i, n) in notes.iter().enumerate() {
+        below
+            .draw(&Text::new(
                 n.clone(),
-                (8, 6 + 19 * i as i32),
+                (90, 4 + 20 * i as i32),
                 font.clone().color(&BLACK),
-            )
-    }))
-    .map_err(e2s)?;
+            ))
+            .map_err(e2s)?;
+    }
     Ok(())
 }
 

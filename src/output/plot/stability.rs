@@ -10,6 +10,7 @@ use crate::error::Result;
 use crate::output::{DenHartogData, StabilityData};
 use plotters::coord::Shift;
 use plotters::prelude::*;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
 use std::path::Path;
 
 /// Where a mode of a stored scan loses its damping.
@@ -239,15 +240,18 @@ impl Figure for DenHartogPlot {
             y: yr,
         };
         let mut c = chart(root, &f, &lines, &ranges)?;
-        // Each shaded range's ends, at its top left, stepped down by turns.
+        // Each shaded range's ends at its top, inside the frame: from its
+        // left edge in the left half, from its right edge in the right half.
+        let middle = 0.5 * (f.x.0 + f.x.1);
         let font = (FONT, 14).into_font().color(&BLACK);
-        c.draw_series(ranges.iter().enumerate().map(|(i, (s, e))| {
-            EmptyElement::at((*s, yr.1))
-                + Text::new(
-                    format!("{s:.1}..{e:.1}°"),
-                    (3, 4 + 17 * (i % 2) as i32),
-                    font.clone(),
-                )
+        c.draw_series(ranges.iter().map(|&(s, e)| {
+            let text = format!("{s:.1}..{e:.1}°");
+            if 0.5 * (s + e) < middle {
+                EmptyElement::at((s, yr.1)) + Text::new(text, (3, 4), font.clone())
+            } else {
+                let right = font.clone().pos(Pos::new(HPos::Right, VPos::Top));
+                EmptyElement::at((e, yr.1)) + Text::new(text, (-3, 4), right)
+            }
         }))
         .map(drop)
         .map_err(e2s)
