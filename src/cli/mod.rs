@@ -125,7 +125,7 @@ pub const EXIT_FAILED: u8 = 1;
 
 /// The results file `--plot DIR` draws from when no `--out` is given:
 /// hidden in DIR and removed once the plots are drawn, since a run's file
-/// holds every node at every step (100 MB for the shipped case).
+/// holds every node at every step (38 MB for the shipped case).
 const PLOT_SOURCE: &str = ".gallop-plot-source.h5";
 
 /// Removes the temporary results file (and its XDMF sidecar) of

@@ -36,7 +36,7 @@ pub struct RunArgs {
     /// along the line) and modes.png. Without --out (or `[output] file`)
     /// the results file they are drawn from is written there as a hidden
     /// temporary file and removed after; it needs room for every node at
-    /// every step (about 100 MB for the shipped case).
+    /// every step (38 MB for the shipped case).
     #[arg(long, value_name = "DIR")]
     plot: Option<PathBuf>,
     /// No progress bar.

@@ -197,7 +197,7 @@ pub fn run(args: SweepArgs) -> Result<()> {
         args.out.display()
     );
     if let Some(dir) = &args.plot {
-        plots(&table, dir)?;
+        plots(&table, dir, &sweep.base.title)?;
     }
     if stop.load(Ordering::Relaxed) {
         return Err(Error::Interrupted);
@@ -238,7 +238,7 @@ pub fn run_merge(args: MergeArgs) -> Result<()> {
         args.out.display()
     );
     if let Some(dir) = &args.plot {
-        plots(&merged, dir)?;
+        plots(&merged, dir, &case_title(&merged))?;
     }
     all_failed(count_failed(&merged), merged.rows.len(), &args.out)
 }
@@ -259,20 +259,25 @@ fn count_failed(table: &Table) -> usize {
     })
 }
 
-/// The title of the case a table comes from (its `title` key), else the
-/// case file's name: a merge may run where the case file is not.
+/// The title of the case a merged table comes from (the `title` key of the
+/// case file it names, `path (text digest)`), else the case file's path: a
+/// merge may run where the case file is not.
 fn case_title(table: &Table) -> String {
     let case = &table.identity.case;
-    std::fs::read_to_string(case)
+    let path = case
+        .rsplit_once(" (text ")
+        .map_or(case.as_str(), |(p, _)| p);
+    std::fs::read_to_string(path)
         .ok()
         .and_then(|text| text.parse::<toml::Table>().ok())
         .and_then(|t| t.get("title")?.as_str().map(str::to_string))
-        .unwrap_or_else(|| format!("sweep of {case}"))
+        .unwrap_or_else(|| format!("sweep of {path}"))
 }
 
-/// The heat maps of a table, written as PNG and SVG into `dir`.
-fn plots(table: &Table, dir: &Path) -> Result<()> {
-    let maps = crate::sweep::heat_maps(table, &case_title(table));
+/// The heat maps of a table, written as PNG and SVG into `dir`, titled
+/// `title` (the case's).
+fn plots(table: &Table, dir: &Path, title: &str) -> Result<()> {
+    let maps = crate::sweep::heat_maps(table, title);
     if maps.is_empty() {
         eprintln!("no heat map: it needs two swept parameters with several values each");
     }

@@ -70,7 +70,12 @@ impl Figure for EnvelopePlot {
         let xr = bounds(self.x.iter().copied());
         let [t0, t1] = self.time;
         let views = [
-            ("vertical", "vertical displacement z [m] (up +)", &self.z, ["up", "down"]),
+            (
+                "vertical",
+                "vertical displacement z [m] (up +)",
+                &self.z,
+                ["up", "down"],
+            ),
             (
                 "horizontal",
                 "horizontal displacement y [m] (downwind +)",

@@ -56,16 +56,14 @@ fn text_colour(fill: RGBColor) -> RGBColor {
     }
 }
 
-/// `v` with three significant digits, plain (no exponent) from 0.001 up.
-pub fn cell_text(v: f64) -> String {
-    let a = v.abs();
-    if a == 0.0 {
-        "0".into()
-    } else if !(1e-3..1e5).contains(&a) {
-        format!("{v:.2e}")
+/// Decimals that write the largest magnitude `largest` with three
+/// significant digits; every cell of a map gets as many, so that a value
+/// far below the largest reads as the zero it nearly is.
+pub fn cell_decimals(largest: f64) -> usize {
+    if largest > 0.0 && largest.is_finite() {
+        (2 - largest.log10().floor() as i32).clamp(0, 6) as usize
     } else {
-        let decimals = (2 - a.log10().floor() as i32).max(0) as usize;
-        format!("{v:.decimals$}")
+        0
     }
 }
 
@@ -103,12 +101,15 @@ impl Figure for HeatMap {
         // Cells drawn on their indices, one unit each (a grid need not be
         // evenly spaced), and labelled with the grid values.
         let (nx, ny) = (self.x.len(), self.y.len());
+        // Grid values as the user wrote them (f64's shortest form).
         let on_grid = |v: &[f64], i: f64| {
             let k = i.round();
             ((i - k).abs() < 1e-9 && k >= 0.0 && (k as usize) < v.len())
-                .then(|| cell_text(v[k as usize]))
+                .then(|| v[k as usize].to_string())
                 .unwrap_or_default()
         };
+        let decimals = cell_decimals(lo.abs().max(hi.abs()));
+        let fixed = move |v: f64| format!("{v:.decimals$}");
         let mut c = ChartBuilder::on(&main)
             .caption(caption(&self.title, &what), (FONT, 19))
             .margin(16)
@@ -154,7 +155,7 @@ impl Figure for HeatMap {
                     .enumerate()
                     .map(|(k, (v, fill))| {
                         let (ix, iy) = (k % nx, k / nx);
-                        let text = v.map_or("–".to_string(), cell_text);
+                        let text = v.map_or("–".to_string(), fixed);
                         let style = (FONT, size)
                             .into_font()
                             .color(&text_colour(*fill))
@@ -174,7 +175,7 @@ impl Figure for HeatMap {
         b.configure_mesh()
             .disable_x_axis()
             .disable_mesh()
-            .y_label_formatter(&|v| cell_text(*v))
+            .y_label_formatter(&|v| fixed(*v))
             .label_style((FONT, 14))
             .draw()
             .map_err(e2s)?;

@@ -23,7 +23,7 @@ mod orbit;
 mod stability;
 
 pub use envelope::{envelope, EnvelopePlot};
-pub use heat_map::{cell_text, heat_map, HeatMap};
+pub use heat_map::{cell_decimals, heat_map, HeatMap};
 pub use history::{history, HistoryPanel, HistoryPlot, ADDED_TENSION};
 pub use modes::{modes, ModeCurve, ModesPlot};
 pub use orbit::{
