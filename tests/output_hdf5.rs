@@ -302,3 +302,46 @@ fn bad_steps_are_refused_without_panicking() {
     let e = ResultWriter::create(&out("bad_header.h5"), &h, &common::setup()).unwrap_err();
     assert!(e.to_string().contains("node spans"), "{e}");
 }
+
+/// Chunks never pass the largest dimension the HDF5 library reads from an
+/// hdf5-pure file (65 535, see `MAX_CHUNK_VALUES`), hold whole steps while
+/// those fit, and otherwise split a step into chunks of at most 32 Ki values
+/// that line up with the steps whenever the row has a divisor to allow it.
+#[test]
+fn chunks_stay_below_the_dimension_the_hdf5_library_reads() {
+    use gallop::output::hdf5::{chunk_values, CHUNK_VALUES, MAX_CHUNK_VALUES};
+    assert_eq!(chunk_values(3 * 61, 179), 3 * 61 * 179);
+    assert_eq!(chunk_values(65_535, 1), 65_535);
+    // 3 × 21 847 nodes: three chunks of one node's worth each.
+    assert_eq!(chunk_values(65_541, 1), 21_847);
+    // 3 × 65 539 (a prime): no divisor from 7 to 14, so ⌈row / 7⌉.
+    assert_eq!(chunk_values(196_617, 1), 28_089);
+    for row in (1..400_000).step_by(997) {
+        let steps = (CHUNK_VALUES / row).max(1);
+        let c = chunk_values(row, steps);
+        assert!(c <= MAX_CHUNK_VALUES, "row {row}: chunk {c}");
+        if row * steps <= MAX_CHUNK_VALUES {
+            assert_eq!(c, row * steps, "row {row}");
+        } else {
+            // Between half and all of the 32 Ki aimed at, so a step is at
+            // most 2 k0 chunks.
+            let k0 = row.div_ceil(CHUNK_VALUES);
+            assert!(
+                c <= CHUNK_VALUES && 2 * k0 * c >= row,
+                "row {row}: chunk {c}"
+            );
+        }
+    }
+    // The file says what the rule says.
+    let (path, w) = run("chunks.h5", 3);
+    let steps = w.chunk_steps();
+    w.finish(&[]).expect("finish");
+    let n = common::header().mesh.nodes.len();
+    let file = File::open(&path).unwrap();
+    let chunk = file
+        .dataset("transient/displacement")
+        .unwrap()
+        .chunk_shape()
+        .unwrap();
+    assert_eq!(chunk, Some(vec![(3 * n * steps) as u64]));
+}

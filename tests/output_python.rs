@@ -148,6 +148,53 @@ fn h5py_and_meshio_read_a_modes_file() {
     );
 }
 
+/// A mesh whose per-step fields pass 65 535 values (the largest chunk
+/// dimension the HDF5 library reads from an hdf5-pure file, see
+/// `gallop::output::hdf5::MAX_CHUNK_VALUES`): 65 539 nodes, so 196 617
+/// displacement and velocity values per step, split into chunks that do not
+/// line up with the steps (196 617 = 3 × 65 539 has no divisor from 7 to 14),
+/// and 65 538 element tensions, three chunks of 21 846 per step. h5py reads
+/// every dataset and every value checked; before the fix it could not open
+/// `displacement`, `velocity` or `element_tension_h` at all.
+#[test]
+fn h5py_opens_every_field_of_a_large_mesh() {
+    if !python_ready() {
+        return;
+    }
+    let per_span = 21_846;
+    let path = out("large.h5");
+    let h = common::header_with(per_span);
+    let n = h.mesh.nodes.len();
+    let e = h.mesh.elements.len();
+    assert!(3 * n > 0xFFFF && e > 0xFFFF, "{n} nodes, {e} elements");
+    let mut w = ResultWriter::create(&path, &h, &common::setup_with(per_span)).expect("create");
+    let steps = 3;
+    for i in 0..steps {
+        let t = common::time(i);
+        let (u, v, th, m) = common::step(&h, t);
+        w.append(t, &u, &v, &th, &m, &[]).expect("append");
+    }
+    w.finish(&[]).expect("finish");
+    let samples: Vec<_> = [(0, 0), (1, n / 2), (2, n - 2), (2, 12_345)]
+        .iter()
+        .map(|&(i, node)| {
+            let (u, v, _, _) = common::step(&h, common::time(i));
+            json!({"step": i, "node": node, "displacement": u[node], "velocity": v[node]})
+        })
+        .collect();
+    check(
+        &path,
+        json!({
+            "complete": true,
+            "nodes": n,
+            "elements": e,
+            "steps": steps,
+            "samples": samples,
+            "span_tension_h": [{"step": 2, "values": common::step(&h, common::time(2)).2}],
+        }),
+    );
+}
+
 /// ParaView itself (5.11, `apt-get install paraview`, ~440 MB, so not in
 /// the default test run): its XDMF3 reader opens the transient sidecar and
 /// sees the polyline, the steps and the arrays.

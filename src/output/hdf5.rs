@@ -29,15 +29,17 @@
 //! the per-step fields of `/transient` are stored as rank-1 datasets holding
 //! the row-major `[t][n][3]` array flattened, with its trailing shape in the
 //! attribute `row_shape` (`[n, 3]`): `ds[()].reshape(-1, *ds.attrs["row_shape"])`
-//! in h5py. They are chunked by whole steps and deflate-compressed.
+//! in h5py. They are deflate-compressed and chunked by whole steps, a step
+//! wider than [`MAX_CHUNK_VALUES`] in several chunks ([`chunk_values`]).
 //!
 //! # Streaming, atomicity, incomplete runs
 //!
 //! [`ResultWriter::create`] builds everything but the transient under
 //! `results.h5.tmp` and renames it into place, so the final path only ever
 //! holds a file that opens. The file then says `complete = 0` and
-//! `status = "running"`. Steps are buffered a chunk at a time (at most
-//! [`CHUNK_VALUES`] values per field, whatever the run length) and appended
+//! `status = "running"`. Steps are buffered a chunk at a time (as many
+//! steps as fit in [`CHUNK_VALUES`] values of the widest field, at least one,
+//! whatever the run length) and appended
 //! in place; each flush also updates `last_time` and `steps_written`. The
 //! `time` dataset is appended last and is the authority: a reader takes
 //! `len(time)` steps. [`ResultWriter::finish`] sets `complete = 1`;
@@ -65,10 +67,41 @@ use std::path::{Path, PathBuf};
 /// Identifies the layout above; bumped when it changes incompatibly.
 pub const FORMAT: &str = "gallop-results-1";
 
-/// Upper bound on the values of one field a chunk holds (and the writer
-/// buffers): 32 Ki values, 256 KiB. A chunk always holds whole steps, at
-/// least one (so a mesh of more than 10 922 nodes gets one-step chunks).
+/// Values of one field a chunk aims at: 32 Ki values, 256 KiB. Chunks hold
+/// whole steps, as many as fit in this ([`chunk_values`] has the rule for a
+/// step wider than it), and the writer buffers that many steps.
 pub const CHUNK_VALUES: usize = 32 * 1024;
+
+/// The largest chunk dimension a file may have: 2¹⁶ − 1 values.
+///
+/// hdf5-pure 0.47 writes the dimensions of a chunked layout message (version
+/// 4; `serialize_v4_extensible_array` and its two siblings in
+/// `chunked_write.rs`) in 1, 2 or 4 bytes, so 4 from 65 536 on. The HDF5
+/// library recomputes that width on opening as the fewest bytes that hold the
+/// largest dimension (`H5D__chunk_set_sizes` in `H5Dchunk.c`: 3 bytes from
+/// 65 536 to 2²⁴ − 1) and refuses a dataset whose stored width differs: h5py
+/// and ParaView then fail with "stored chunk dimension encoding length does
+/// not match value calculated from chunk dimensions". Widths agree only up
+/// to 65 535 (and from 2²⁴, far too large a chunk), so chunks stay below.
+pub const MAX_CHUNK_VALUES: usize = 0xFFFF;
+
+/// Values per chunk of a rank-1 per-step field with `row` values per step,
+/// written `chunk_steps` steps at a time: those steps whole when they fit in
+/// [`MAX_CHUNK_VALUES`]. A wider step (`chunk_steps` is then 1) is split into
+/// `k` equal chunks of at most [`CHUNK_VALUES`], `k` a divisor of `row` between
+/// the fewest chunks `k0` and `2 k0`, so that every step starts a chunk; a
+/// `row` without such a divisor gets chunks of `⌈row / k0⌉`, and each step's
+/// append then re-encodes the partial chunk it starts in.
+pub fn chunk_values(row: usize, chunk_steps: usize) -> usize {
+    let whole = (row * chunk_steps).max(1);
+    if whole <= MAX_CHUNK_VALUES {
+        return whole;
+    }
+    let k0 = row.div_ceil(CHUNK_VALUES);
+    (k0..=2 * k0)
+        .find(|k| row % k == 0)
+        .map_or(row.div_ceil(k0), |k| row / k)
+}
 
 const DEFLATE_LEVEL: u32 = 4;
 const AXES: &str = "x along the line from the first tower, y horizontal across (downwind +), z up";
@@ -595,7 +628,11 @@ impl ResultWriter {
             return Err(invalid(path, "metrics_after is not finite".to_string()));
         }
         // Whole steps per chunk, sized by the widest field.
-        let chunk_steps = (CHUNK_VALUES / (3 * n.max(m).max(1))).max(1);
+        let widest = [3 * n, 3 * m, e, spans, 3 * setup.supports]
+            .into_iter()
+            .max()
+            .unwrap_or(1);
+        let chunk_steps = (CHUNK_VALUES / widest.max(1)).max(1);
         let mut b = FileBuilder::new();
         add_header(&mut b, header);
         b.set_attr("complete", AttrValue::U8(0));
@@ -917,7 +954,7 @@ fn appendable(
     ds.with_f64_data(&[])
         .with_shape(&[0])
         .with_maxshape(&[MaxExtent::Unlimited])
-        .with_chunks(&[as_u64((row * chunk_steps).max(1))])
+        .with_chunks(&[as_u64(chunk_values(row, chunk_steps))])
         .with_shuffle()
         .with_deflate(DEFLATE_LEVEL);
     describe(ds, units, description);

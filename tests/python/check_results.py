@@ -48,6 +48,7 @@ def field(ds):
 
 
 def check_units(f):
+    """Every dataset opens, reads whole and has str units and description."""
     count = 0
 
     def visit(name, obj):
@@ -56,6 +57,7 @@ def check_units(f):
             for key in ("units", "description"):
                 value = obj.attrs.get(key)
                 expect(isinstance(value, str) and value, f"/{name}: attribute {key} is {value!r}, not a str")
+            expect(obj[()].shape == obj.shape, f"/{name}: read {obj[()].shape}, shape {obj.shape}")
             count += 1
 
     f.visititems(visit)
