@@ -209,7 +209,7 @@ fn json_summary_and_result_files_agree() {
         "steps": record.time.len(),
         "final_time": 60.0,
         "modes": 20,
-        "span_tension_h": [{"step": record.time.len() - 1, "values": &last[1..]}],
+        "span_added_tension": [{"step": record.time.len() - 1, "values": &last[1..]}],
         "monitors": record.monitors.iter().map(|m| serde_json::json!({"label": m.label})).collect::<Vec<_>>(),
         "xdmf": true
     });

@@ -345,3 +345,39 @@ fn chunks_stay_below_the_dimension_the_hdf5_library_reads() {
         .unwrap();
     assert_eq!(chunk, Some(vec![(3 * n * steps) as u64]));
 }
+
+/// `/modes/shapes` holds mass-normalised shapes (φᵀ M φ = 1, M in kg), so
+/// its unit is kg^-1/2: the lowest out-of-plane mode of a shallow level span
+/// is the taut string's sin(πx/L), whose mass-normalised amplitude is
+/// √(2 / (m L)) (∫ m A² sin²(πx/L) dx = 1; e.g. Clough & Penzien, Dynamics of
+/// Structures, mode-shape normalisation). The 300 m Drake span (m = 1.628
+/// kg/m, sag 1.9 m) matches it to 2e-4, the arc being 0.03 % longer than L.
+#[test]
+fn mode_shapes_are_mass_normalised_in_kg_to_the_minus_half() {
+    let case = concat!(env!("CARGO_MANIFEST_DIR"), "/meshes/single-span-300m.toml");
+    let path = out("drake_modes.h5");
+    let o = std::process::Command::new(env!("CARGO_BIN_EXE_gallop"))
+        .args(["modes", case, "--count", "1", "--out"])
+        .arg(&path)
+        .output()
+        .expect("gallop runs");
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let file = File::open(&path).expect("open");
+    let shapes = file.dataset("modes/shapes").expect("shapes");
+    let units = shapes.attrs().expect("attrs");
+    assert_eq!(attr_str(units.get("units")), "kg^-1/2");
+    let family = read_modes(&path).expect("modes").modes.family;
+    assert_eq!(family[0], "out-of-plane symmetric");
+    let peak = shapes
+        .read_f64()
+        .expect("read")
+        .chunks_exact(3)
+        .map(|p| p[1].abs())
+        .fold(0.0, f64::max);
+    let (m, l): (f64, f64) = (1.628, 300.0);
+    let string = (2.0 / (m * l)).sqrt();
+    assert!(
+        (peak / string - 1.0).abs() < 5e-4,
+        "peak {peak} kg^-1/2, taut string {string}"
+    );
+}

@@ -60,7 +60,9 @@ fn h5py_and_meshio_read_a_transient() {
     }
     let path = out("transient.h5");
     let h = common::header();
-    let setup = common::setup();
+    let mut setup = common::setup();
+    // Labels are UTF-8: h5py's asstr() must give this back as it is.
+    setup.monitors[2].label = "mi-portée 3 (près du pylône)".to_string();
     let mut w = ResultWriter::create(&path, &h, &setup).expect("create");
     let steps = 400;
     for i in 0..steps {
@@ -107,7 +109,7 @@ fn h5py_and_meshio_read_a_transient() {
             "final_time": common::time(steps - 1),
             "modes": 3,
             "samples": samples,
-            "span_tension_h": tensions,
+            "span_added_tension": tensions,
             "monitors": monitors,
         }),
     );
@@ -155,7 +157,7 @@ fn h5py_and_meshio_read_a_modes_file() {
 /// line up with the steps (196 617 = 3 × 65 539 has no divisor from 7 to 14),
 /// and 65 538 element tensions, three chunks of 21 846 per step. h5py reads
 /// every dataset and every value checked; before the fix it could not open
-/// `displacement`, `velocity` or `element_tension_h` at all.
+/// `displacement`, `velocity` or the element tensions at all.
 #[test]
 fn h5py_opens_every_field_of_a_large_mesh() {
     if !python_ready() {
@@ -190,7 +192,7 @@ fn h5py_opens_every_field_of_a_large_mesh() {
             "elements": e,
             "steps": steps,
             "samples": samples,
-            "span_tension_h": [{"step": 2, "values": common::step(&h, common::time(2)).2}],
+            "span_added_tension": [{"step": 2, "values": common::step(&h, common::time(2)).2}],
         }),
     );
 }

@@ -12,11 +12,12 @@
 //!                   element_span [e], dof_map [n × d] (attr `columns`)
 //! /static           one 1-D dataset per static series (span tensions, sags, …)
 //! /modes            omega [m] rad/s, frequency [m] Hz, family [m],
-//!                   shapes [m × n × 3] m
+//!                   shapes [m × n × 3] kg^-1/2 (mass-normalised)
 //! /stability        wind_speed [j] m/s, damping_ratio [k × j], label [k]
 //! /aero             alpha [a] rad, den_hartog [a]
 //! /transient        time [t] s; displacement, velocity [t × n × 3];
-//!                   span_tension_h [t × spans]; element_tension_h [t × e];
+//!                   span_added_tension [t × spans];
+//!                   element_added_tension [t × e];
 //!                   monitors/{label, node, span, displacement [t × m × 3]};
 //!                   monitors/orbit/{y_min, y_max, z_min, z_max,
 //!                   y_peak_to_peak, z_peak_to_peak} [m];
@@ -64,8 +65,16 @@ use hdf5_pure::{
 };
 use std::path::{Path, PathBuf};
 
-/// Identifies the layout above; bumped when it changes incompatibly.
-pub const FORMAT: &str = "gallop-results-1";
+/// Identifies the layout above; bumped when it changes incompatibly (2: the
+/// span tension datasets renamed `*_added_tension`, as they hold h*).
+pub const FORMAT: &str = "gallop-results-2";
+
+/// The added chord tension h* of each span, per step.
+const SPAN_ADDED_TENSION: &str = "transient/span_added_tension";
+/// The same per element.
+const ELEMENT_ADDED_TENSION: &str = "transient/element_added_tension";
+/// Where format 1 kept [`SPAN_ADDED_TENSION`] (read still).
+const SPAN_TENSION_FORMAT_1: &str = "transient/span_tension_h";
 
 /// Values of one field a chunk aims at: 32 Ki values, 256 KiB. Chunks hold
 /// whole steps, as many as fit in this ([`chunk_values`] has the rule for a
@@ -390,8 +399,9 @@ fn add_modes(b: &mut FileBuilder, md: &ModesData, n: usize) {
         "shapes",
         &shapes,
         &[k, n, 3],
-        "m",
-        "mode shapes [mode × node × (x, y, z)]",
+        "kg^-1/2",
+        "mode shapes [mode × node × (x, y, z)], mass-normalised (φᵀ M φ = 1 with M in kg, \
+         so per unit modal coordinate of 1 kg^1/2·m)",
     );
     b.add_group(g.finish());
 }
@@ -551,8 +561,8 @@ struct Pending {
     time: Vec<f64>,
     displacement: Vec<f64>,
     velocity: Vec<f64>,
-    span_tension_h: Vec<f64>,
-    element_tension_h: Vec<f64>,
+    span_added_tension: Vec<f64>,
+    element_added_tension: Vec<f64>,
     monitors: Vec<f64>,
     support_reaction: Vec<f64>,
 }
@@ -562,8 +572,8 @@ impl Pending {
         self.time.clear();
         self.displacement.clear();
         self.velocity.clear();
-        self.span_tension_h.clear();
-        self.element_tension_h.clear();
+        self.span_added_tension.clear();
+        self.element_added_tension.clear();
         self.monitors.clear();
         self.support_reaction.clear();
     }
@@ -683,7 +693,7 @@ impl ResultWriter {
 
     /// Records one output step. `displacement` and `velocity` (m, m/s) are
     /// relative to the static state, one entry per node; `span_tension_h`
-    /// (N) has one entry per span; `monitors` (m) one displacement per
+    /// (N, the added chord tension h*, not the total) has one entry per span; `monitors` (m) one displacement per
     /// monitor of the [`TransientSetup`]; `support_reaction` (N, global
     /// (x, y, z)) one per support of the setup (none for a setup without
     /// supports).
@@ -746,8 +756,8 @@ impl ResultWriter {
         p.time.push(t);
         p.displacement.extend(displacement.iter().flatten());
         p.velocity.extend(velocity.iter().flatten());
-        p.span_tension_h.extend_from_slice(span_tension_h);
-        p.element_tension_h.extend(
+        p.span_added_tension.extend_from_slice(span_tension_h);
+        p.element_added_tension.extend(
             self.element_span
                 .iter()
                 .map(|&s| span_tension_h.get(s).copied().unwrap_or(f64::NAN)),
@@ -780,8 +790,8 @@ impl ResultWriter {
         let mut fields: Vec<(&str, &[f64])> = vec![
             ("transient/displacement", &p.displacement),
             ("transient/velocity", &p.velocity),
-            ("transient/span_tension_h", &p.span_tension_h),
-            ("transient/element_tension_h", &p.element_tension_h),
+            (SPAN_ADDED_TENSION, &p.span_added_tension),
+            (ELEMENT_ADDED_TENSION, &p.element_added_tension),
         ];
         if self.monitors > 0 {
             fields.push(("transient/monitors/displacement", &p.monitors));
@@ -941,6 +951,11 @@ fn write_orbits(file: &File, path: &Path, orbits: &[Extremes]) -> Result<()> {
     Ok(())
 }
 
+/// The last component of a dataset path.
+fn leaf(path: &str) -> &str {
+    path.rsplit('/').next().unwrap_or(path)
+}
+
 fn appendable(
     g: &mut GroupBuilder,
     name: &str,
@@ -998,19 +1013,22 @@ fn add_transient(
     );
     appendable(
         &mut g,
-        "span_tension_h",
+        leaf(SPAN_ADDED_TENSION),
         &[spans],
         chunk_steps,
         "N",
-        "horizontal tension of each span, [step × span] flattened row-major",
+        "h*, the tension the motion adds to the static tension of each span (chord \
+         component, uniform along the span; the static tension is under /static), \
+         [step × span] flattened row-major",
     );
     appendable(
         &mut g,
-        "element_tension_h",
+        leaf(ELEMENT_ADDED_TENSION),
         &[e],
         chunk_steps,
         "N",
-        "horizontal tension of the span of each element, [step × element] flattened row-major",
+        "h* of the span of each element (as span_added_tension, one value per element \
+         for ParaView), [step × element] flattened row-major",
     );
     if setup.supports > 0 {
         appendable(
@@ -1155,7 +1173,8 @@ pub struct TransientRecord {
     pub nodes: usize,
     /// m, node coordinates at the static state.
     pub mesh_nodes: Vec<[f64; 3]>,
-    /// N, `span_tension_h[span][step]`.
+    /// N, the added chord tension h* (`/transient/span_added_tension`),
+    /// `span_tension_h[span][step]`.
     pub span_tension_h: Vec<Vec<f64>>,
     pub monitors: Vec<MonitorRecord>,
     /// N, `support_reaction[support][step]` (x, y, z); empty if the file
@@ -1183,7 +1202,11 @@ pub fn read_transient(path: &Path) -> Result<TransientRecord> {
     let steps = time.len();
     let mesh_nodes = to3(&read_f64_in(&file, path, "mesh/nodes")?);
     let nodes = mesh_nodes.len();
-    let th = read_f64_in(&file, path, "transient/span_tension_h")?;
+    let th = if has(&file, SPAN_ADDED_TENSION) {
+        read_f64_in(&file, path, SPAN_ADDED_TENSION)?
+    } else {
+        read_f64_in(&file, path, SPAN_TENSION_FORMAT_1)?
+    };
     let spans = shape_in(&file, path, "mesh/element_span")
         .and_then(|_| read_i64_in(&file, path, "mesh/element_span"))?
         .iter()

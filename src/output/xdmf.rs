@@ -140,8 +140,8 @@ const HEAD: &str = r#"<?xml version="1.0" encoding="utf-8"?>
 const TAIL: &str = "    </Grid>\n  </Domain>\n</Xdmf>\n";
 
 /// Writes the sidecar of a transient: per step, displacement and velocity
-/// (node vectors, m and m/s, from the static state) and the horizontal
-/// tension of each element's span (cell scalar, N).
+/// (node vectors, m and m/s, from the static state) and the added chord
+/// tension h* of each element's span (cell scalar `added_tension`, N).
 ///
 /// # Errors
 ///
@@ -179,13 +179,13 @@ pub fn write_transient(path: &Path, t: &XdmfTransient) -> Result<()> {
             out.push_str("        </Attribute>\n");
         }
         out.push_str(
-            r#"        <Attribute Name="tension_h" AttributeType="Scalar" Center="Cell">"#,
+            r#"        <Attribute Name="added_tension" AttributeType="Scalar" Center="Cell">"#,
         );
         out.push('\n');
         slab(
             &mut out,
             &h5,
-            "/transient/element_tension_h",
+            "/transient/element_added_tension",
             [&[i * e], &[1], &[e], &[steps * e]],
             &e.to_string(),
         );

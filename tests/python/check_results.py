@@ -99,12 +99,12 @@ def check_xdmf(xdmf, f, summary):
             time = f["transient/time"][()]
             expect(reader.num_steps == len(time), f"XDMF has {reader.num_steps} steps, the file {len(time)}")
             disp = field(f["transient/displacement"])
-            tens = field(f["transient/element_tension_h"])
+            tens = field(f["transient/element_added_tension"])
             for k in sorted({0, len(time) // 2, len(time) - 1}):
                 t, point_data, cell_data = reader.read_data(k)
                 close(t, time[k], f"XDMF time of step {k}")
                 close(point_data["displacement"], disp[k], f"XDMF displacement of step {k}")
-                close(cell_data["tension_h"][0], tens[k], f"XDMF tension of step {k}")
+                close(cell_data["added_tension"][0], tens[k], f"XDMF tension of step {k}")
             return reader.num_steps
         shapes = f["modes/shapes"][()]
         expect(reader.num_steps == shapes.shape[0], "XDMF modes: one grid per mode")
@@ -120,7 +120,7 @@ def main():
     path = pathlib.Path(sys.argv[1])
     summary = json.loads(pathlib.Path(sys.argv[2]).read_text())
     with h5py.File(path, "r") as f:
-        expect(f.attrs["format"] == "gallop-results-1", f"format {f.attrs.get('format')!r}")
+        expect(f.attrs["format"] == "gallop-results-2", f"format {f.attrs.get('format')!r}")
         datasets = check_units(f)
         if "title" in summary:
             expect(f.attrs["title"] == summary["title"], f"title {f.attrs['title']!r}")
@@ -143,6 +143,7 @@ def main():
             close(f["modes/frequency"][()], f["modes/omega"][()] / (2 * math.pi), "/modes/frequency")
             expect(f["modes/omega"].attrs["units"] == "rad/s", "/modes/omega units")
             expect(f["modes/frequency"].attrs["units"] == "Hz", "/modes/frequency units")
+            expect(f["modes/shapes"].attrs["units"] == "kg^-1/2", "/modes/shapes units (mass-normalised)")
 
         steps = None
         if "transient" in f:
@@ -157,11 +158,11 @@ def main():
             disp = field(tr["displacement"])
             vel = field(tr["velocity"])
             spans = summary.get("spans", int(f["mesh/element_span"][()].max()) + 1)
-            th = field(tr["span_tension_h"])
+            th = field(tr["span_added_tension"])
             expect(disp.shape == (steps, n, 3), f"displacement shape {disp.shape}")
             expect(vel.shape == (steps, n, 3), f"velocity shape {vel.shape}")
-            expect(th.shape == (steps, spans), f"span_tension_h shape {th.shape}")
-            for name, unit in (("displacement", "m"), ("velocity", "m/s"), ("span_tension_h", "N")):
+            expect(th.shape == (steps, spans), f"span_added_tension shape {th.shape}")
+            for name, unit in (("displacement", "m"), ("velocity", "m/s"), ("span_added_tension", "N")):
                 expect(tr[name].attrs["units"] == unit, f"{name} units {tr[name].attrs['units']!r}")
             if "steps" in summary:
                 expect(steps == summary["steps"], f"{steps} steps, expected {summary['steps']}")
@@ -171,7 +172,7 @@ def main():
                 close(disp[s["step"], s["node"]], s["displacement"], f"displacement at {s}")
                 if "velocity" in s:
                     close(vel[s["step"], s["node"]], s["velocity"], f"velocity at {s}")
-            for s in summary.get("span_tension_h", []):
+            for s in summary.get("span_added_tension", []):
                 close(th[s["step"]], s["values"], f"span tension at step {s['step']}")
             if "support_reaction" in tr:
                 sr = field(tr["support_reaction"])
@@ -181,7 +182,12 @@ def main():
                 expect(bool(np.all(np.isfinite(sr))), "support_reaction not finite")
             if summary.get("monitors"):
                 mon = tr["monitors"]
-                labels = [x.decode() if isinstance(x, bytes) else x for x in mon["label"][()]]
+                # h5py reads string datasets as bytes by design; UTF-8
+                # variable-length ones decode with asstr().
+                info = h5py.check_string_dtype(mon["label"].dtype)
+                expect(info is not None and info.encoding == "utf-8" and info.length is None,
+                       f"monitor labels are {info}, not UTF-8 variable-length strings")
+                labels = list(mon["label"].asstr()[()])
                 md = field(mon["displacement"])
                 expect(md.shape == (steps, len(labels), 3), f"monitor displacement shape {md.shape}")
                 for i, m in enumerate(summary["monitors"]):

@@ -59,9 +59,9 @@ def main():
         shown.Opacity = 0.3
         line = Show(warp, view)
         line.LineWidth = 3.0
-        if "tension_h" in reader.CellData.keys():
-            ColorBy(line, ("CELLS", "tension_h"))
-            GetColorTransferFunction("tension_h")
+        if "added_tension" in reader.CellData.keys():
+            ColorBy(line, ("CELLS", "added_tension"))
+            GetColorTransferFunction("added_tension")
         else:
             ColorBy(line, ("POINTS", vector, "Magnitude"))
         line.SetScalarBarVisibility(view, True)
