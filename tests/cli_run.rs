@@ -211,7 +211,8 @@ fn json_summary_and_result_files_agree() {
         "modes": 20,
         "span_added_tension": [{"step": record.time.len() - 1, "values": &last[1..]}],
         "monitors": record.monitors.iter().map(|m| serde_json::json!({"label": m.label})).collect::<Vec<_>>(),
-        "xdmf": true
+        "xdmf": true,
+        "run_summary": v,
     });
     let json = dir.join("summary.json");
     std::fs::write(&json, summary.to_string()).unwrap();

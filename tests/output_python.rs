@@ -70,6 +70,8 @@ fn h5py_and_meshio_read_a_transient() {
         let (u, v, th, m) = common::step(&h, t);
         w.append(t, &u, &v, &th, &m, &[]).expect("append");
     }
+    let run_summary = summary_of_every_kind();
+    w.set_summary(&run_summary).expect("summary");
     w.finish(&[]).expect("finish");
     let samples: Vec<_> = [(0, 10), (179, 30), (399, 45)]
         .iter()
@@ -111,8 +113,35 @@ fn h5py_and_meshio_read_a_transient() {
             "samples": samples,
             "span_added_tension": tensions,
             "monitors": monitors,
+            "run_summary": run_summary,
         }),
     );
+}
+
+/// A summary with every kind of JSON value the mapping to HDF5 handles
+/// (docs/output.md): nested objects, arrays of objects and of arrays,
+/// numbers with nulls, strings, booleans, integers, nulls, empty arrays.
+fn summary_of_every_kind() -> serde_json::Value {
+    json!({
+        "title": "Synthetic — three spans",
+        "complete": true,
+        "steps": 400,
+        "big": u64::MAX,
+        "dt": 0.05,
+        "failure": null,
+        "max_tension_per_span": [26_000.5, 27_000.25, 28_000.125],
+        "ratios": [0.5, null, 1.5],
+        "kinds": ["dead-end", "suspension"],
+        "flags": [true, false],
+        "nothing": [],
+        "monitors": (0..11).map(|k| json!({
+            "label": format!("mid-span {k}"),
+            "position": [k as f64, 0.0, 30.0],
+            "settled": if k % 2 == 0 { json!({"from": 10.0, "p2p": [1.0, 2.0]}) } else { json!(null) },
+        })).collect::<Vec<_>>(),
+        "matrix": [[1, 2], [3, 4]],
+        "mixed": [1, "two", {"three": 3}, null],
+    })
 }
 
 #[test]
@@ -128,11 +157,14 @@ fn h5py_and_meshio_read_an_incomplete_transient() {
         let (u, v, th, m) = common::step(&h, t);
         w.append(t, &u, &v, &th, &m, &[]).expect("append");
     }
+    // An incomplete run keeps the summary it was given.
+    let run_summary = json!({"complete": false, "failure": "interrupted", "steps": 37});
+    w.set_summary(&run_summary).expect("summary");
     w.mark_incomplete("interrupted by the test").expect("mark");
     check(
         &path,
         json!({"complete": false, "nodes": h.mesh.nodes.len(), "steps": 37,
-               "final_time": common::time(36)}),
+               "final_time": common::time(36), "run_summary": run_summary}),
     );
 }
 

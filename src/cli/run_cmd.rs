@@ -577,7 +577,11 @@ pub fn run(args: RunArgs) -> Result<()> {
     if let Some(csv) = files.csv.take() {
         csv.close(complete)?;
     }
-    if let Some(writer) = files.h5.take() {
+    if let Some(mut writer) = files.h5.take() {
+        summary
+            .as_ref()
+            .map(|s| writer.set_summary(s))
+            .transpose()?;
         match (&failure, &summary) {
             (None, Some(s)) => {
                 let attrs = vec![

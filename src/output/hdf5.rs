@@ -48,6 +48,7 @@
 //! the reason in `status` and leaves `complete = 0`. A process that is killed
 //! outright keeps every step of the last flush, with `complete = 0`.
 
+mod summary;
 pub mod sweep_file;
 
 pub use sweep_file::SweepDataset;
@@ -63,6 +64,7 @@ use hdf5_pure::{
     AttrValue, DatasetBuilder, File, FileAccessProperties, FileBuilder, GroupBuilder, MaxExtent,
     SyncPolicy,
 };
+use serde::Serialize;
 use std::path::{Path, PathBuf};
 
 /// Identifies the layout above; bumped when it changes incompatibly (2: the
@@ -607,6 +609,8 @@ pub struct ResultWriter {
     metrics_after: f64,
     /// Running extremes of each monitor's motion.
     orbits: Vec<Extremes>,
+    /// The run's summary and its JSON text, for `/transient/summary`.
+    summary: Option<(serde_json::Value, String)>,
 }
 
 impl ResultWriter {
@@ -682,7 +686,26 @@ impl ResultWriter {
             last_appended: f64::NEG_INFINITY,
             metrics_after: setup.metrics_after,
             orbits: vec![Extremes::EMPTY; m],
+            summary: None,
         })
+    }
+
+    /// Keeps `summary` (any `Serialize` value: `gallop run` gives the summary
+    /// `--json` prints) to be stored under `/transient/summary` when the file
+    /// is closed ([`finish`](Self::finish), [`mark_incomplete`](Self::mark_incomplete)
+    /// or a drop), in the commit that sets `complete`: its JSON text as the
+    /// attribute `json`, and its members as groups and attributes (the
+    /// mapping is in docs/output.md). A second call replaces the first.
+    ///
+    /// # Errors
+    ///
+    /// [`Error::Output`] if the value does not serialise to JSON.
+    pub fn set_summary<S: Serialize + ?Sized>(&mut self, summary: &S) -> Result<()> {
+        let fail = |e: serde_json::Error| output_error(&self.path, format!("the summary: {e}"));
+        let text = serde_json::to_string_pretty(summary).map_err(fail)?;
+        let value = serde_json::to_value(summary).map_err(fail)?;
+        self.summary = Some((value, text));
+        Ok(())
     }
 
     /// Output steps buffered a chunk at a time (the writer's memory is this
@@ -853,13 +876,24 @@ impl ResultWriter {
             set("status", vstr(status))?;
             set("last_time", AttrValue::F64(self.last_written))?;
             set("steps_written", AttrValue::U64(as_u64(self.steps_written)))?;
-            if !summary.is_empty() {
-                let g = file
-                    .group("transient")
-                    .map_err(|e| output_error(&path, format!("/transient: {e}")))?;
-                for (key, value) in summary {
-                    g.set_attr(key, param_attr(value))
-                        .map_err(|e| output_error(&path, format!("attribute {key}: {e}")))?;
+            let g = file
+                .group("transient")
+                .map_err(|e| output_error(&path, format!("/transient: {e}")))?;
+            for (key, value) in summary {
+                g.set_attr(key, param_attr(value))
+                    .map_err(|e| output_error(&path, format!("attribute {key}: {e}")))?;
+            }
+            if let Some((value, text)) = &self.summary {
+                let fail =
+                    |e: hdf5_pure::Error| output_error(&path, format!("/transient/summary: {e}"));
+                let s = g.create_group("summary").map_err(fail)?;
+                s.set_attr("json", vstr(text)).map_err(fail)?;
+                match value {
+                    serde_json::Value::Object(members) => members
+                        .iter()
+                        .try_for_each(|(k, v)| summary::stage(&s, k, v))
+                        .map_err(fail)?,
+                    other => summary::stage(&s, "value", other).map_err(fail)?,
                 }
             }
             file.commit()
@@ -887,7 +921,9 @@ impl ResultWriter {
 
     /// Completes the run: flushes, stores the orbit metrics (extremes and
     /// peak-to-peak amplitudes of each monitor after `metrics_after`) and
-    /// `summary` (as attributes of `/transient`), sets `complete = 1` and
+    /// `summary` (as attributes of `/transient`; a richer summary goes to
+    /// `/transient/summary` through [`set_summary`](Self::set_summary)),
+    /// sets `complete = 1` and
     /// writes the XDMF sidecar.
     ///
     /// # Errors

@@ -64,6 +64,71 @@ def check_units(f):
     return count
 
 
+def array_kind(items):
+    """The kind of a JSON array stored as one attribute, or None (a group)."""
+    if any(isinstance(x, (int, float)) and not isinstance(x, bool) for x in items) and all(
+            x is None or (isinstance(x, (int, float)) and not isinstance(x, bool)) for x in items):
+        return "number"
+    if items and all(isinstance(x, str) for x in items):
+        return "string"
+    if items and all(isinstance(x, bool) for x in items):
+        return "bool"
+    return None
+
+
+def check_member(group, key, value, where):
+    """`group` holds the JSON `value` under `key` as docs/output.md maps it."""
+    key = key.replace("/", "_")
+    what = f"{where}/{key}"
+    if value is None:
+        expect(key not in group.attrs and key not in group, f"{what}: null must be absent")
+    elif isinstance(value, dict):
+        expect(isinstance(group.get(key), h5py.Group), f"{what}: not a group")
+        sub = group[key]
+        present = {k.replace("/", "_") for k, v in value.items() if v is not None}
+        held = set(sub.attrs) | set(sub)
+        expect(held == present, f"{what}: holds {sorted(held)}, the JSON {sorted(present)}")
+        for k, v in value.items():
+            check_member(sub, k, v, what)
+    elif isinstance(value, list) and array_kind(value) is None:
+        expect(isinstance(group.get(key), h5py.Group), f"{what}: not a group")
+        width = len(str(len(value) - 1)) if value else 1
+        expect(len(group[key]) + len(group[key].attrs) == sum(v is not None for v in value),
+               f"{what}: {len(group[key])} members for {len(value)} items")
+        for i, v in enumerate(value):
+            check_member(group[key], f"{i:0{width}d}", v, what)
+    else:
+        expect(key in group.attrs, f"{what}: no attribute")
+        got = group.attrs[key]
+        kind = array_kind(value) if isinstance(value, list) else None
+        if kind == "number":
+            want = np.array([np.nan if x is None else x for x in value], dtype=float)
+            expect(np.array_equal(np.asarray(got, dtype=float), want, equal_nan=True), f"{what}: {got} != {value}")
+        elif kind == "string":
+            expect([str(x) for x in got] == value and all(isinstance(x, str) for x in got), f"{what}: {got!r}")
+        elif kind == "bool":
+            expect([int(x) for x in got] == [int(x) for x in value], f"{what}: {got} != {value}")
+        elif isinstance(value, str):
+            expect(isinstance(got, str) and got == value, f"{what}: {got!r} != {value!r}")
+        elif isinstance(value, bool):
+            expect(int(got) == int(value), f"{what}: {got} != {value}")
+        elif isinstance(value, int):
+            expect(np.issubdtype(np.asarray(got).dtype, np.integer) and int(got) == value, f"{what}: {got!r} != {value}")
+        else:
+            expect(float(got) == value, f"{what}: {got!r} != {value}")
+
+
+def check_summary(f, expected):
+    """/transient/summary holds `expected`: as JSON text and as a tree."""
+    expect("summary" in f["transient"], "no /transient/summary")
+    g = f["transient/summary"]
+    expect(json.loads(g.attrs["json"]) == expected, "/transient/summary json != the run's summary")
+    for key, value in expected.items():
+        check_member(g, key, value, "/transient/summary")
+    present = {k for k, v in expected.items() if v is not None} | {"json"}
+    expect(set(g.attrs) | set(g) == present, f"/transient/summary holds {sorted(set(g.attrs) | set(g))}")
+
+
 class HyperSlabReader(meshio.xdmf.TimeSeriesReader):
     """meshio's TimeSeriesReader reads Format="HDF" items whole; gallop's
     sidecar addresses each step as a hyperslab of one dataset in the form
@@ -196,6 +261,9 @@ def main():
                     for key in ("y_peak_to_peak", "z_peak_to_peak"):
                         if key in m:
                             close(mon["orbit"][key][i], m[key], f"{m['label']} {key}", rel=1e-9)
+
+        if "run_summary" in summary:
+            check_summary(f, summary["run_summary"])
 
         xdmf = path.with_suffix(".xdmf")
         grids = check_xdmf(xdmf, f, summary) if xdmf.exists() else None
