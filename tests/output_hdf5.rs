@@ -302,3 +302,82 @@ fn bad_steps_are_refused_without_panicking() {
     let e = ResultWriter::create(&out("bad_header.h5"), &h, &common::setup()).unwrap_err();
     assert!(e.to_string().contains("node spans"), "{e}");
 }
+
+/// Chunks never pass the largest dimension the HDF5 library reads from an
+/// hdf5-pure file (65 535, see `MAX_CHUNK_VALUES`), hold whole steps while
+/// those fit, and otherwise split a step into chunks of at most 32 Ki values
+/// that line up with the steps whenever the row has a divisor to allow it.
+#[test]
+fn chunks_stay_below_the_dimension_the_hdf5_library_reads() {
+    use gallop::output::hdf5::{chunk_values, CHUNK_VALUES, MAX_CHUNK_VALUES};
+    assert_eq!(chunk_values(3 * 61, 179), 3 * 61 * 179);
+    assert_eq!(chunk_values(65_535, 1), 65_535);
+    // 3 × 21 847 nodes: three chunks of one node's worth each.
+    assert_eq!(chunk_values(65_541, 1), 21_847);
+    // 3 × 65 539 (a prime): no divisor from 7 to 14, so ⌈row / 7⌉.
+    assert_eq!(chunk_values(196_617, 1), 28_089);
+    for row in (1..400_000).step_by(997) {
+        let steps = (CHUNK_VALUES / row).max(1);
+        let c = chunk_values(row, steps);
+        assert!(c <= MAX_CHUNK_VALUES, "row {row}: chunk {c}");
+        if row * steps <= MAX_CHUNK_VALUES {
+            assert_eq!(c, row * steps, "row {row}");
+        } else {
+            // Between half and all of the 32 Ki aimed at, so a step is at
+            // most 2 k0 chunks.
+            let k0 = row.div_ceil(CHUNK_VALUES);
+            assert!(
+                c <= CHUNK_VALUES && 2 * k0 * c >= row,
+                "row {row}: chunk {c}"
+            );
+        }
+    }
+    // The file says what the rule says.
+    let (path, w) = run("chunks.h5", 3);
+    let steps = w.chunk_steps();
+    w.finish(&[]).expect("finish");
+    let n = common::header().mesh.nodes.len();
+    let file = File::open(&path).unwrap();
+    let chunk = file
+        .dataset("transient/displacement")
+        .unwrap()
+        .chunk_shape()
+        .unwrap();
+    assert_eq!(chunk, Some(vec![(3 * n * steps) as u64]));
+}
+
+/// `/modes/shapes` holds mass-normalised shapes (φᵀ M φ = 1, M in kg), so
+/// its unit is kg^-1/2: the lowest out-of-plane mode of a shallow level span
+/// is the taut string's sin(πx/L), whose mass-normalised amplitude is
+/// √(2 / (m L)) (∫ m A² sin²(πx/L) dx = 1; e.g. Clough & Penzien, Dynamics of
+/// Structures, mode-shape normalisation). The 300 m Drake span (m = 1.628
+/// kg/m, sag 1.9 m) matches it to 2e-4, the arc being 0.03 % longer than L.
+#[test]
+fn mode_shapes_are_mass_normalised_in_kg_to_the_minus_half() {
+    let case = concat!(env!("CARGO_MANIFEST_DIR"), "/meshes/single-span-300m.toml");
+    let path = out("drake_modes.h5");
+    let o = std::process::Command::new(env!("CARGO_BIN_EXE_gallop"))
+        .args(["modes", case, "--count", "1", "--out"])
+        .arg(&path)
+        .output()
+        .expect("gallop runs");
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let file = File::open(&path).expect("open");
+    let shapes = file.dataset("modes/shapes").expect("shapes");
+    let units = shapes.attrs().expect("attrs");
+    assert_eq!(attr_str(units.get("units")), "kg^-1/2");
+    let family = read_modes(&path).expect("modes").modes.family;
+    assert_eq!(family[0], "out-of-plane symmetric");
+    let peak = shapes
+        .read_f64()
+        .expect("read")
+        .chunks_exact(3)
+        .map(|p| p[1].abs())
+        .fold(0.0, f64::max);
+    let (m, l): (f64, f64) = (1.628, 300.0);
+    let string = (2.0 / (m * l)).sqrt();
+    assert!(
+        (peak / string - 1.0).abs() < 5e-4,
+        "peak {peak} kg^-1/2, taut string {string}"
+    );
+}

@@ -60,7 +60,9 @@ fn h5py_and_meshio_read_a_transient() {
     }
     let path = out("transient.h5");
     let h = common::header();
-    let setup = common::setup();
+    let mut setup = common::setup();
+    // Labels are UTF-8: h5py's asstr() must give this back as it is.
+    setup.monitors[2].label = "mi-portée 3 (près du pylône)".to_string();
     let mut w = ResultWriter::create(&path, &h, &setup).expect("create");
     let steps = 400;
     for i in 0..steps {
@@ -68,6 +70,8 @@ fn h5py_and_meshio_read_a_transient() {
         let (u, v, th, m) = common::step(&h, t);
         w.append(t, &u, &v, &th, &m, &[]).expect("append");
     }
+    let run_summary = summary_of_every_kind();
+    w.set_summary(&run_summary).expect("summary");
     w.finish(&[]).expect("finish");
     let samples: Vec<_> = [(0, 10), (179, 30), (399, 45)]
         .iter()
@@ -107,10 +111,37 @@ fn h5py_and_meshio_read_a_transient() {
             "final_time": common::time(steps - 1),
             "modes": 3,
             "samples": samples,
-            "span_tension_h": tensions,
+            "span_added_tension": tensions,
             "monitors": monitors,
+            "run_summary": run_summary,
         }),
     );
+}
+
+/// A summary with every kind of JSON value the mapping to HDF5 handles
+/// (docs/output.md): nested objects, arrays of objects and of arrays,
+/// numbers with nulls, strings, booleans, integers, nulls, empty arrays.
+fn summary_of_every_kind() -> serde_json::Value {
+    json!({
+        "title": "Synthetic — three spans",
+        "complete": true,
+        "steps": 400,
+        "big": u64::MAX,
+        "dt": 0.05,
+        "failure": null,
+        "max_tension_per_span": [26_000.5, 27_000.25, 28_000.125],
+        "ratios": [0.5, null, 1.5],
+        "kinds": ["dead-end", "suspension"],
+        "flags": [true, false],
+        "nothing": [],
+        "monitors": (0..11).map(|k| json!({
+            "label": format!("mid-span {k}"),
+            "position": [k as f64, 0.0, 30.0],
+            "settled": if k % 2 == 0 { json!({"from": 10.0, "p2p": [1.0, 2.0]}) } else { json!(null) },
+        })).collect::<Vec<_>>(),
+        "matrix": [[1, 2], [3, 4]],
+        "mixed": [1, "two", {"three": 3}, null],
+    })
 }
 
 #[test]
@@ -126,11 +157,14 @@ fn h5py_and_meshio_read_an_incomplete_transient() {
         let (u, v, th, m) = common::step(&h, t);
         w.append(t, &u, &v, &th, &m, &[]).expect("append");
     }
+    // An incomplete run keeps the summary it was given.
+    let run_summary = json!({"complete": false, "failure": "interrupted", "steps": 37});
+    w.set_summary(&run_summary).expect("summary");
     w.mark_incomplete("interrupted by the test").expect("mark");
     check(
         &path,
         json!({"complete": false, "nodes": h.mesh.nodes.len(), "steps": 37,
-               "final_time": common::time(36)}),
+               "final_time": common::time(36), "run_summary": run_summary}),
     );
 }
 
@@ -145,6 +179,53 @@ fn h5py_and_meshio_read_a_modes_file() {
     check(
         &path,
         json!({"title": h.case.title, "complete": true, "nodes": h.mesh.nodes.len(), "modes": 3}),
+    );
+}
+
+/// A mesh whose per-step fields pass 65 535 values (the largest chunk
+/// dimension the HDF5 library reads from an hdf5-pure file, see
+/// `gallop::output::hdf5::MAX_CHUNK_VALUES`): 65 539 nodes, so 196 617
+/// displacement and velocity values per step, split into chunks that do not
+/// line up with the steps (196 617 = 3 × 65 539 has no divisor from 7 to 14),
+/// and 65 538 element tensions, three chunks of 21 846 per step. h5py reads
+/// every dataset and every value checked; before the fix it could not open
+/// `displacement`, `velocity` or the element tensions at all.
+#[test]
+fn h5py_opens_every_field_of_a_large_mesh() {
+    if !python_ready() {
+        return;
+    }
+    let per_span = 21_846;
+    let path = out("large.h5");
+    let h = common::header_with(per_span);
+    let n = h.mesh.nodes.len();
+    let e = h.mesh.elements.len();
+    assert!(3 * n > 0xFFFF && e > 0xFFFF, "{n} nodes, {e} elements");
+    let mut w = ResultWriter::create(&path, &h, &common::setup_with(per_span)).expect("create");
+    let steps = 3;
+    for i in 0..steps {
+        let t = common::time(i);
+        let (u, v, th, m) = common::step(&h, t);
+        w.append(t, &u, &v, &th, &m, &[]).expect("append");
+    }
+    w.finish(&[]).expect("finish");
+    let samples: Vec<_> = [(0, 0), (1, n / 2), (2, n - 2), (2, 12_345)]
+        .iter()
+        .map(|&(i, node)| {
+            let (u, v, _, _) = common::step(&h, common::time(i));
+            json!({"step": i, "node": node, "displacement": u[node], "velocity": v[node]})
+        })
+        .collect();
+    check(
+        &path,
+        json!({
+            "complete": true,
+            "nodes": n,
+            "elements": e,
+            "steps": steps,
+            "samples": samples,
+            "span_added_tension": [{"step": 2, "values": common::step(&h, common::time(2)).2}],
+        }),
     );
 }
 

@@ -12,11 +12,12 @@
 //!                   element_span [e], dof_map [n × d] (attr `columns`)
 //! /static           one 1-D dataset per static series (span tensions, sags, …)
 //! /modes            omega [m] rad/s, frequency [m] Hz, family [m],
-//!                   shapes [m × n × 3] m
+//!                   shapes [m × n × 3] kg^-1/2 (mass-normalised)
 //! /stability        wind_speed [j] m/s, damping_ratio [k × j], label [k]
 //! /aero             alpha [a] rad, den_hartog [a]
 //! /transient        time [t] s; displacement, velocity [t × n × 3];
-//!                   span_tension_h [t × spans]; element_tension_h [t × e];
+//!                   span_added_tension [t × spans];
+//!                   element_added_tension [t × e];
 //!                   monitors/{label, node, span, displacement [t × m × 3]};
 //!                   monitors/orbit/{y_min, y_max, z_min, z_max,
 //!                   y_peak_to_peak, z_peak_to_peak} [m];
@@ -29,15 +30,17 @@
 //! the per-step fields of `/transient` are stored as rank-1 datasets holding
 //! the row-major `[t][n][3]` array flattened, with its trailing shape in the
 //! attribute `row_shape` (`[n, 3]`): `ds[()].reshape(-1, *ds.attrs["row_shape"])`
-//! in h5py. They are chunked by whole steps and deflate-compressed.
+//! in h5py. They are deflate-compressed and chunked by whole steps, a step
+//! wider than [`MAX_CHUNK_VALUES`] in several chunks ([`chunk_values`]).
 //!
 //! # Streaming, atomicity, incomplete runs
 //!
 //! [`ResultWriter::create`] builds everything but the transient under
 //! `results.h5.tmp` and renames it into place, so the final path only ever
 //! holds a file that opens. The file then says `complete = 0` and
-//! `status = "running"`. Steps are buffered a chunk at a time (at most
-//! [`CHUNK_VALUES`] values per field, whatever the run length) and appended
+//! `status = "running"`. Steps are buffered a chunk at a time (as many
+//! steps as fit in [`CHUNK_VALUES`] values of the widest field, at least one,
+//! whatever the run length) and appended
 //! in place; each flush also updates `last_time` and `steps_written`. The
 //! `time` dataset is appended last and is the authority: a reader takes
 //! `len(time)` steps. [`ResultWriter::finish`] sets `complete = 1`;
@@ -45,6 +48,7 @@
 //! the reason in `status` and leaves `complete = 0`. A process that is killed
 //! outright keeps every step of the last flush, with `complete = 0`.
 
+mod summary;
 pub mod sweep_file;
 
 pub use sweep_file::SweepDataset;
@@ -60,15 +64,55 @@ use hdf5_pure::{
     AttrValue, DatasetBuilder, File, FileAccessProperties, FileBuilder, GroupBuilder, MaxExtent,
     SyncPolicy,
 };
+use serde::Serialize;
 use std::path::{Path, PathBuf};
 
-/// Identifies the layout above; bumped when it changes incompatibly.
-pub const FORMAT: &str = "gallop-results-1";
+/// Identifies the layout above; bumped when it changes incompatibly (2: the
+/// span tension datasets renamed `*_added_tension`, as they hold h*).
+pub const FORMAT: &str = "gallop-results-2";
 
-/// Upper bound on the values of one field a chunk holds (and the writer
-/// buffers): 32 Ki values, 256 KiB. A chunk always holds whole steps, at
-/// least one (so a mesh of more than 10 922 nodes gets one-step chunks).
+/// The added chord tension h* of each span, per step.
+const SPAN_ADDED_TENSION: &str = "transient/span_added_tension";
+/// The same per element.
+const ELEMENT_ADDED_TENSION: &str = "transient/element_added_tension";
+/// Where format 1 kept [`SPAN_ADDED_TENSION`] (read still).
+const SPAN_TENSION_FORMAT_1: &str = "transient/span_tension_h";
+
+/// Values of one field a chunk aims at: 32 Ki values, 256 KiB. Chunks hold
+/// whole steps, as many as fit in this ([`chunk_values`] has the rule for a
+/// step wider than it), and the writer buffers that many steps.
 pub const CHUNK_VALUES: usize = 32 * 1024;
+
+/// The largest chunk dimension a file may have: 2¹⁶ − 1 values.
+///
+/// hdf5-pure 0.47 writes the dimensions of a chunked layout message (version
+/// 4; `serialize_v4_extensible_array` and its two siblings in
+/// `chunked_write.rs`) in 1, 2 or 4 bytes, so 4 from 65 536 on. The HDF5
+/// library recomputes that width on opening as the fewest bytes that hold the
+/// largest dimension (`H5D__chunk_set_sizes` in `H5Dchunk.c`: 3 bytes from
+/// 65 536 to 2²⁴ − 1) and refuses a dataset whose stored width differs: h5py
+/// and ParaView then fail with "stored chunk dimension encoding length does
+/// not match value calculated from chunk dimensions". Widths agree only up
+/// to 65 535 (and from 2²⁴, far too large a chunk), so chunks stay below.
+pub const MAX_CHUNK_VALUES: usize = 0xFFFF;
+
+/// Values per chunk of a rank-1 per-step field with `row` values per step,
+/// written `chunk_steps` steps at a time: those steps whole when they fit in
+/// [`MAX_CHUNK_VALUES`]. A wider step (`chunk_steps` is then 1) is split into
+/// `k` equal chunks of at most [`CHUNK_VALUES`], `k` a divisor of `row` between
+/// the fewest chunks `k0` and `2 k0`, so that every step starts a chunk; a
+/// `row` without such a divisor gets chunks of `⌈row / k0⌉`, and each step's
+/// append then re-encodes the partial chunk it starts in.
+pub fn chunk_values(row: usize, chunk_steps: usize) -> usize {
+    let whole = (row * chunk_steps).max(1);
+    if whole <= MAX_CHUNK_VALUES {
+        return whole;
+    }
+    let k0 = row.div_ceil(CHUNK_VALUES);
+    (k0..=2 * k0)
+        .find(|k| row % k == 0)
+        .map_or(row.div_ceil(k0), |k| row / k)
+}
 
 const DEFLATE_LEVEL: u32 = 4;
 const AXES: &str = "x along the line from the first tower, y horizontal across (downwind +), z up";
@@ -357,8 +401,9 @@ fn add_modes(b: &mut FileBuilder, md: &ModesData, n: usize) {
         "shapes",
         &shapes,
         &[k, n, 3],
-        "m",
-        "mode shapes [mode × node × (x, y, z)]",
+        "kg^-1/2",
+        "mode shapes [mode × node × (x, y, z)], mass-normalised (φᵀ M φ = 1 with M in kg, \
+         so per unit modal coordinate of 1 kg^1/2·m)",
     );
     b.add_group(g.finish());
 }
@@ -518,8 +563,8 @@ struct Pending {
     time: Vec<f64>,
     displacement: Vec<f64>,
     velocity: Vec<f64>,
-    span_tension_h: Vec<f64>,
-    element_tension_h: Vec<f64>,
+    span_added_tension: Vec<f64>,
+    element_added_tension: Vec<f64>,
     monitors: Vec<f64>,
     support_reaction: Vec<f64>,
 }
@@ -529,8 +574,8 @@ impl Pending {
         self.time.clear();
         self.displacement.clear();
         self.velocity.clear();
-        self.span_tension_h.clear();
-        self.element_tension_h.clear();
+        self.span_added_tension.clear();
+        self.element_added_tension.clear();
         self.monitors.clear();
         self.support_reaction.clear();
     }
@@ -564,6 +609,8 @@ pub struct ResultWriter {
     metrics_after: f64,
     /// Running extremes of each monitor's motion.
     orbits: Vec<Extremes>,
+    /// The run's summary and its JSON text, for `/transient/summary`.
+    summary: Option<(serde_json::Value, String)>,
 }
 
 impl ResultWriter {
@@ -595,7 +642,11 @@ impl ResultWriter {
             return Err(invalid(path, "metrics_after is not finite".to_string()));
         }
         // Whole steps per chunk, sized by the widest field.
-        let chunk_steps = (CHUNK_VALUES / (3 * n.max(m).max(1))).max(1);
+        let widest = [3 * n, 3 * m, e, spans, 3 * setup.supports]
+            .into_iter()
+            .max()
+            .unwrap_or(1);
+        let chunk_steps = (CHUNK_VALUES / widest.max(1)).max(1);
         let mut b = FileBuilder::new();
         add_header(&mut b, header);
         b.set_attr("complete", AttrValue::U8(0));
@@ -635,7 +686,26 @@ impl ResultWriter {
             last_appended: f64::NEG_INFINITY,
             metrics_after: setup.metrics_after,
             orbits: vec![Extremes::EMPTY; m],
+            summary: None,
         })
+    }
+
+    /// Keeps `summary` (any `Serialize` value: `gallop run` gives the summary
+    /// `--json` prints) to be stored under `/transient/summary` when the file
+    /// is closed ([`finish`](Self::finish), [`mark_incomplete`](Self::mark_incomplete)
+    /// or a drop), in the commit that sets `complete`: its JSON text as the
+    /// attribute `json`, and its members as groups and attributes (the
+    /// mapping is in docs/output.md). A second call replaces the first.
+    ///
+    /// # Errors
+    ///
+    /// [`Error::Output`] if the value does not serialise to JSON.
+    pub fn set_summary<S: Serialize + ?Sized>(&mut self, summary: &S) -> Result<()> {
+        let fail = |e: serde_json::Error| output_error(&self.path, format!("the summary: {e}"));
+        let text = serde_json::to_string_pretty(summary).map_err(fail)?;
+        let value = serde_json::to_value(summary).map_err(fail)?;
+        self.summary = Some((value, text));
+        Ok(())
     }
 
     /// Output steps buffered a chunk at a time (the writer's memory is this
@@ -646,7 +716,7 @@ impl ResultWriter {
 
     /// Records one output step. `displacement` and `velocity` (m, m/s) are
     /// relative to the static state, one entry per node; `span_tension_h`
-    /// (N) has one entry per span; `monitors` (m) one displacement per
+    /// (N, the added chord tension h*, not the total) has one entry per span; `monitors` (m) one displacement per
     /// monitor of the [`TransientSetup`]; `support_reaction` (N, global
     /// (x, y, z)) one per support of the setup (none for a setup without
     /// supports).
@@ -709,8 +779,8 @@ impl ResultWriter {
         p.time.push(t);
         p.displacement.extend(displacement.iter().flatten());
         p.velocity.extend(velocity.iter().flatten());
-        p.span_tension_h.extend_from_slice(span_tension_h);
-        p.element_tension_h.extend(
+        p.span_added_tension.extend_from_slice(span_tension_h);
+        p.element_added_tension.extend(
             self.element_span
                 .iter()
                 .map(|&s| span_tension_h.get(s).copied().unwrap_or(f64::NAN)),
@@ -743,8 +813,8 @@ impl ResultWriter {
         let mut fields: Vec<(&str, &[f64])> = vec![
             ("transient/displacement", &p.displacement),
             ("transient/velocity", &p.velocity),
-            ("transient/span_tension_h", &p.span_tension_h),
-            ("transient/element_tension_h", &p.element_tension_h),
+            (SPAN_ADDED_TENSION, &p.span_added_tension),
+            (ELEMENT_ADDED_TENSION, &p.element_added_tension),
         ];
         if self.monitors > 0 {
             fields.push(("transient/monitors/displacement", &p.monitors));
@@ -806,13 +876,24 @@ impl ResultWriter {
             set("status", vstr(status))?;
             set("last_time", AttrValue::F64(self.last_written))?;
             set("steps_written", AttrValue::U64(as_u64(self.steps_written)))?;
-            if !summary.is_empty() {
-                let g = file
-                    .group("transient")
-                    .map_err(|e| output_error(&path, format!("/transient: {e}")))?;
-                for (key, value) in summary {
-                    g.set_attr(key, param_attr(value))
-                        .map_err(|e| output_error(&path, format!("attribute {key}: {e}")))?;
+            let g = file
+                .group("transient")
+                .map_err(|e| output_error(&path, format!("/transient: {e}")))?;
+            for (key, value) in summary {
+                g.set_attr(key, param_attr(value))
+                    .map_err(|e| output_error(&path, format!("attribute {key}: {e}")))?;
+            }
+            if let Some((value, text)) = &self.summary {
+                let fail =
+                    |e: hdf5_pure::Error| output_error(&path, format!("/transient/summary: {e}"));
+                let s = g.create_group("summary").map_err(fail)?;
+                s.set_attr("json", vstr(text)).map_err(fail)?;
+                match value {
+                    serde_json::Value::Object(members) => members
+                        .iter()
+                        .try_for_each(|(k, v)| summary::stage(&s, k, v))
+                        .map_err(fail)?,
+                    other => summary::stage(&s, "value", other).map_err(fail)?,
                 }
             }
             file.commit()
@@ -840,7 +921,9 @@ impl ResultWriter {
 
     /// Completes the run: flushes, stores the orbit metrics (extremes and
     /// peak-to-peak amplitudes of each monitor after `metrics_after`) and
-    /// `summary` (as attributes of `/transient`), sets `complete = 1` and
+    /// `summary` (as attributes of `/transient`; a richer summary goes to
+    /// `/transient/summary` through [`set_summary`](Self::set_summary)),
+    /// sets `complete = 1` and
     /// writes the XDMF sidecar.
     ///
     /// # Errors
@@ -904,6 +987,11 @@ fn write_orbits(file: &File, path: &Path, orbits: &[Extremes]) -> Result<()> {
     Ok(())
 }
 
+/// The last component of a dataset path.
+fn leaf(path: &str) -> &str {
+    path.rsplit('/').next().unwrap_or(path)
+}
+
 fn appendable(
     g: &mut GroupBuilder,
     name: &str,
@@ -917,7 +1005,7 @@ fn appendable(
     ds.with_f64_data(&[])
         .with_shape(&[0])
         .with_maxshape(&[MaxExtent::Unlimited])
-        .with_chunks(&[as_u64((row * chunk_steps).max(1))])
+        .with_chunks(&[as_u64(chunk_values(row, chunk_steps))])
         .with_shuffle()
         .with_deflate(DEFLATE_LEVEL);
     describe(ds, units, description);
@@ -961,19 +1049,22 @@ fn add_transient(
     );
     appendable(
         &mut g,
-        "span_tension_h",
+        leaf(SPAN_ADDED_TENSION),
         &[spans],
         chunk_steps,
         "N",
-        "horizontal tension of each span, [step × span] flattened row-major",
+        "h*, the tension the motion adds to the static tension of each span (chord \
+         component, uniform along the span; the static tension is under /static), \
+         [step × span] flattened row-major",
     );
     appendable(
         &mut g,
-        "element_tension_h",
+        leaf(ELEMENT_ADDED_TENSION),
         &[e],
         chunk_steps,
         "N",
-        "horizontal tension of the span of each element, [step × element] flattened row-major",
+        "h* of the span of each element (as span_added_tension, one value per element \
+         for ParaView), [step × element] flattened row-major",
     );
     if setup.supports > 0 {
         appendable(
@@ -1118,7 +1209,8 @@ pub struct TransientRecord {
     pub nodes: usize,
     /// m, node coordinates at the static state.
     pub mesh_nodes: Vec<[f64; 3]>,
-    /// N, `span_tension_h[span][step]`.
+    /// N, the added chord tension h* (`/transient/span_added_tension`),
+    /// `span_tension_h[span][step]`.
     pub span_tension_h: Vec<Vec<f64>>,
     pub monitors: Vec<MonitorRecord>,
     /// N, `support_reaction[support][step]` (x, y, z); empty if the file
@@ -1146,7 +1238,11 @@ pub fn read_transient(path: &Path) -> Result<TransientRecord> {
     let steps = time.len();
     let mesh_nodes = to3(&read_f64_in(&file, path, "mesh/nodes")?);
     let nodes = mesh_nodes.len();
-    let th = read_f64_in(&file, path, "transient/span_tension_h")?;
+    let th = if has(&file, SPAN_ADDED_TENSION) {
+        read_f64_in(&file, path, SPAN_ADDED_TENSION)?
+    } else {
+        read_f64_in(&file, path, SPAN_TENSION_FORMAT_1)?
+    };
     let spans = shape_in(&file, path, "mesh/element_span")
         .and_then(|_| read_i64_in(&file, path, "mesh/element_span"))?
         .iter()

@@ -48,6 +48,7 @@ def field(ds):
 
 
 def check_units(f):
+    """Every dataset opens, reads whole and has str units and description."""
     count = 0
 
     def visit(name, obj):
@@ -56,10 +57,76 @@ def check_units(f):
             for key in ("units", "description"):
                 value = obj.attrs.get(key)
                 expect(isinstance(value, str) and value, f"/{name}: attribute {key} is {value!r}, not a str")
+            expect(obj[()].shape == obj.shape, f"/{name}: read {obj[()].shape}, shape {obj.shape}")
             count += 1
 
     f.visititems(visit)
     return count
+
+
+def array_kind(items):
+    """The kind of a JSON array stored as one attribute, or None (a group)."""
+    if any(isinstance(x, (int, float)) and not isinstance(x, bool) for x in items) and all(
+            x is None or (isinstance(x, (int, float)) and not isinstance(x, bool)) for x in items):
+        return "number"
+    if items and all(isinstance(x, str) for x in items):
+        return "string"
+    if items and all(isinstance(x, bool) for x in items):
+        return "bool"
+    return None
+
+
+def check_member(group, key, value, where):
+    """`group` holds the JSON `value` under `key` as docs/output.md maps it."""
+    key = key.replace("/", "_")
+    what = f"{where}/{key}"
+    if value is None:
+        expect(key not in group.attrs and key not in group, f"{what}: null must be absent")
+    elif isinstance(value, dict):
+        expect(isinstance(group.get(key), h5py.Group), f"{what}: not a group")
+        sub = group[key]
+        present = {k.replace("/", "_") for k, v in value.items() if v is not None}
+        held = set(sub.attrs) | set(sub)
+        expect(held == present, f"{what}: holds {sorted(held)}, the JSON {sorted(present)}")
+        for k, v in value.items():
+            check_member(sub, k, v, what)
+    elif isinstance(value, list) and array_kind(value) is None:
+        expect(isinstance(group.get(key), h5py.Group), f"{what}: not a group")
+        width = len(str(len(value) - 1)) if value else 1
+        expect(len(group[key]) + len(group[key].attrs) == sum(v is not None for v in value),
+               f"{what}: {len(group[key])} members for {len(value)} items")
+        for i, v in enumerate(value):
+            check_member(group[key], f"{i:0{width}d}", v, what)
+    else:
+        expect(key in group.attrs, f"{what}: no attribute")
+        got = group.attrs[key]
+        kind = array_kind(value) if isinstance(value, list) else None
+        if kind == "number":
+            want = np.array([np.nan if x is None else x for x in value], dtype=float)
+            expect(np.array_equal(np.asarray(got, dtype=float), want, equal_nan=True), f"{what}: {got} != {value}")
+        elif kind == "string":
+            expect([str(x) for x in got] == value and all(isinstance(x, str) for x in got), f"{what}: {got!r}")
+        elif kind == "bool":
+            expect([int(x) for x in got] == [int(x) for x in value], f"{what}: {got} != {value}")
+        elif isinstance(value, str):
+            expect(isinstance(got, str) and got == value, f"{what}: {got!r} != {value!r}")
+        elif isinstance(value, bool):
+            expect(int(got) == int(value), f"{what}: {got} != {value}")
+        elif isinstance(value, int):
+            expect(np.issubdtype(np.asarray(got).dtype, np.integer) and int(got) == value, f"{what}: {got!r} != {value}")
+        else:
+            expect(float(got) == value, f"{what}: {got!r} != {value}")
+
+
+def check_summary(f, expected):
+    """/transient/summary holds `expected`: as JSON text and as a tree."""
+    expect("summary" in f["transient"], "no /transient/summary")
+    g = f["transient/summary"]
+    expect(json.loads(g.attrs["json"]) == expected, "/transient/summary json != the run's summary")
+    for key, value in expected.items():
+        check_member(g, key, value, "/transient/summary")
+    present = {k for k, v in expected.items() if v is not None} | {"json"}
+    expect(set(g.attrs) | set(g) == present, f"/transient/summary holds {sorted(set(g.attrs) | set(g))}")
 
 
 class HyperSlabReader(meshio.xdmf.TimeSeriesReader):
@@ -97,12 +164,12 @@ def check_xdmf(xdmf, f, summary):
             time = f["transient/time"][()]
             expect(reader.num_steps == len(time), f"XDMF has {reader.num_steps} steps, the file {len(time)}")
             disp = field(f["transient/displacement"])
-            tens = field(f["transient/element_tension_h"])
+            tens = field(f["transient/element_added_tension"])
             for k in sorted({0, len(time) // 2, len(time) - 1}):
                 t, point_data, cell_data = reader.read_data(k)
                 close(t, time[k], f"XDMF time of step {k}")
                 close(point_data["displacement"], disp[k], f"XDMF displacement of step {k}")
-                close(cell_data["tension_h"][0], tens[k], f"XDMF tension of step {k}")
+                close(cell_data["added_tension"][0], tens[k], f"XDMF tension of step {k}")
             return reader.num_steps
         shapes = f["modes/shapes"][()]
         expect(reader.num_steps == shapes.shape[0], "XDMF modes: one grid per mode")
@@ -118,7 +185,7 @@ def main():
     path = pathlib.Path(sys.argv[1])
     summary = json.loads(pathlib.Path(sys.argv[2]).read_text())
     with h5py.File(path, "r") as f:
-        expect(f.attrs["format"] == "gallop-results-1", f"format {f.attrs.get('format')!r}")
+        expect(f.attrs["format"] == "gallop-results-2", f"format {f.attrs.get('format')!r}")
         datasets = check_units(f)
         if "title" in summary:
             expect(f.attrs["title"] == summary["title"], f"title {f.attrs['title']!r}")
@@ -141,6 +208,7 @@ def main():
             close(f["modes/frequency"][()], f["modes/omega"][()] / (2 * math.pi), "/modes/frequency")
             expect(f["modes/omega"].attrs["units"] == "rad/s", "/modes/omega units")
             expect(f["modes/frequency"].attrs["units"] == "Hz", "/modes/frequency units")
+            expect(f["modes/shapes"].attrs["units"] == "kg^-1/2", "/modes/shapes units (mass-normalised)")
 
         steps = None
         if "transient" in f:
@@ -155,11 +223,11 @@ def main():
             disp = field(tr["displacement"])
             vel = field(tr["velocity"])
             spans = summary.get("spans", int(f["mesh/element_span"][()].max()) + 1)
-            th = field(tr["span_tension_h"])
+            th = field(tr["span_added_tension"])
             expect(disp.shape == (steps, n, 3), f"displacement shape {disp.shape}")
             expect(vel.shape == (steps, n, 3), f"velocity shape {vel.shape}")
-            expect(th.shape == (steps, spans), f"span_tension_h shape {th.shape}")
-            for name, unit in (("displacement", "m"), ("velocity", "m/s"), ("span_tension_h", "N")):
+            expect(th.shape == (steps, spans), f"span_added_tension shape {th.shape}")
+            for name, unit in (("displacement", "m"), ("velocity", "m/s"), ("span_added_tension", "N")):
                 expect(tr[name].attrs["units"] == unit, f"{name} units {tr[name].attrs['units']!r}")
             if "steps" in summary:
                 expect(steps == summary["steps"], f"{steps} steps, expected {summary['steps']}")
@@ -169,7 +237,7 @@ def main():
                 close(disp[s["step"], s["node"]], s["displacement"], f"displacement at {s}")
                 if "velocity" in s:
                     close(vel[s["step"], s["node"]], s["velocity"], f"velocity at {s}")
-            for s in summary.get("span_tension_h", []):
+            for s in summary.get("span_added_tension", []):
                 close(th[s["step"]], s["values"], f"span tension at step {s['step']}")
             if "support_reaction" in tr:
                 sr = field(tr["support_reaction"])
@@ -179,7 +247,12 @@ def main():
                 expect(bool(np.all(np.isfinite(sr))), "support_reaction not finite")
             if summary.get("monitors"):
                 mon = tr["monitors"]
-                labels = [x.decode() if isinstance(x, bytes) else x for x in mon["label"][()]]
+                # h5py reads string datasets as bytes by design; UTF-8
+                # variable-length ones decode with asstr().
+                info = h5py.check_string_dtype(mon["label"].dtype)
+                expect(info is not None and info.encoding == "utf-8" and info.length is None,
+                       f"monitor labels are {info}, not UTF-8 variable-length strings")
+                labels = list(mon["label"].asstr()[()])
                 md = field(mon["displacement"])
                 expect(md.shape == (steps, len(labels), 3), f"monitor displacement shape {md.shape}")
                 for i, m in enumerate(summary["monitors"]):
@@ -188,6 +261,9 @@ def main():
                     for key in ("y_peak_to_peak", "z_peak_to_peak"):
                         if key in m:
                             close(mon["orbit"][key][i], m[key], f"{m['label']} {key}", rel=1e-9)
+
+        if "run_summary" in summary:
+            check_summary(f, summary["run_summary"])
 
         xdmf = path.with_suffix(".xdmf")
         grids = check_xdmf(xdmf, f, summary) if xdmf.exists() else None
