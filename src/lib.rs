@@ -27,5 +27,6 @@ pub mod statics;
 pub mod sweep;
 pub mod thesis;
 pub mod transient;
+pub mod validity;
 
 pub use error::{Error, Result};

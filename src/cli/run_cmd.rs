@@ -77,6 +77,8 @@ struct RunSummary {
     failure: Option<String>,
     /// Cycles the orbit metrics use.
     metric_cycles: usize,
+    /// Where the run left the range of the linear model (docs/validity.md).
+    validity: crate::validity::Validity,
 }
 
 /// Streams samples to the HDF5 writer and CSV files.
@@ -330,6 +332,7 @@ fn print_table(s: &RunSummary) {
         ),
         _ => println!("max tension {:.1} N", s.max_tension),
     }
+    print_validity(&s.validity);
     println!();
     println!(
         "{:>7} {:>10} {:>10} {:>10} {:>10} {:>10} {:>10} {:>21} {:>21} {:>21}",
@@ -432,6 +435,20 @@ fn print_envelopes(s: &RunSummary) {
         );
     }
     println!("(at x: along the line from the span's left support)");
+}
+
+/// One line: whether the run stayed in the linear model's range, and the
+/// guards it tripped (the warnings on stderr say where and when).
+fn print_validity(v: &crate::validity::Validity) {
+    if v.valid {
+        println!("validity: within the linear model's range (docs/validity.md)");
+    } else {
+        let names: Vec<&str> = v.tripped.iter().map(|g| g.name()).collect();
+        println!(
+            "validity: OUTSIDE the linear model's range: {} (warnings on stderr; docs/validity.md)",
+            names.join(", ")
+        );
+    }
 }
 
 /// A warning on stderr for every span whose largest tension of the run
@@ -573,6 +590,7 @@ pub fn run(args: RunArgs) -> Result<()> {
         complete,
         failure: failure.clone(),
         metric_cycles: METRIC_CYCLES,
+        validity: o.validity.clone(),
     });
     if let Some(csv) = files.csv.take() {
         csv.close(complete)?;
@@ -594,6 +612,9 @@ pub fn run(args: RunArgs) -> Result<()> {
     }
     if let Some(s) = &summary {
         warn_above_rated_strength(s);
+        for line in &s.validity.warnings {
+            eprintln!("gallop: warning: {line}");
+        }
         if args.json {
             let text = serde_json::to_string_pretty(s).map_err(|e| Error::Output(e.to_string()))?;
             println!("{text}");

@@ -135,6 +135,9 @@ struct Report {
     unstable_ranges_deg: Vec<[f64; 2]>,
     #[serde(skip_serializing_if = "Option::is_none")]
     map: Option<Vec<MapPoint>>,
+    /// The static state at every scanned speed and onset checked against
+    /// the linear model's range (docs/validity.md).
+    validity: crate::validity::ScanValidity,
 }
 
 fn mode_reports(scan: &Scan) -> Vec<ModeReport> {
@@ -292,6 +295,7 @@ pub fn run(args: StabilityArgs) -> Result<()> {
         .transpose()?;
     let analysis = Stability::prepare(section, speeds[0], options)?;
     let scan = analysis.scan(&speeds)?;
+    let validity = crate::validity::scan_validity(&analysis.section, &scan)?;
     let section = &analysis.section;
     let coefficients = section.aero.as_ref().expect("checked by prepare");
     let chart = den_hartog_chart(coefficients, CHART_SAMPLES);
@@ -333,6 +337,7 @@ pub fn run(args: StabilityArgs) -> Result<()> {
                 })
                 .collect()
         }),
+        validity,
     };
     if let Some(bad) = report
         .modes
@@ -347,6 +352,9 @@ pub fn run(args: StabilityArgs) -> Result<()> {
             criterion: chart.coefficient.clone(),
         };
         write_file(path, &args.case, &analysis, &scan, dh)?;
+    }
+    for line in &report.validity.warnings {
+        eprintln!("gallop: warning: {line}");
     }
     if args.json {
         let text =

@@ -196,6 +196,7 @@ pub fn run(args: SweepArgs) -> Result<()> {
         failed,
         args.out.display()
     );
+    warn_invalid(&table);
     if let Some(dir) = &args.plot {
         plots(&table, dir)?;
     }
@@ -254,9 +255,29 @@ fn check_table_path(path: &Path) -> Result<()> {
 }
 
 fn count_failed(table: &Table) -> usize {
+    count_status(table, |s| s == "failed")
+}
+
+/// Rows whose status `pick` accepts.
+fn count_status(table: &Table, pick: impl Fn(&str) -> bool) -> usize {
     table.column("status").map_or(0, |s| {
-        s.iter().filter(|c| **c != &Cell::Text("ok".into())).count()
+        s.iter()
+            .filter(|c| matches!(c, Cell::Text(t) if pick(t)))
+            .count()
     })
+}
+
+/// One warning on stderr if rows left the linear model's range (their
+/// `status` and `validity` columns say which guard and where).
+fn warn_invalid(table: &Table) {
+    let invalid = count_status(table, |s| s.starts_with("invalid:"));
+    if invalid > 0 {
+        eprintln!(
+            "gallop: warning: {invalid} of {} cases left the linear model's range (status \
+             invalid:..., where and when in the validity column; docs/validity.md)",
+            table.rows.len()
+        );
+    }
 }
 
 /// The heat maps of a table, written as PNG and SVG into `dir`.

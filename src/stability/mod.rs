@@ -145,7 +145,7 @@ pub struct Stability {
 }
 
 /// `section` with its mean wind at `speed` (m/s).
-fn with_speed(section: &Section, speed: f64) -> Section {
+pub(crate) fn with_speed(section: &Section, speed: f64) -> Section {
     let mut s = section.clone();
     if let Some(w) = s.wind.as_mut() {
         w.speed = speed;
@@ -198,7 +198,8 @@ impl Stability {
             ))
             .into());
         }
-        let basis = modal::solve(&model, &ModalOptions::new(options.basis.min(n)))?;
+        let basis = modal::solve(&model, &ModalOptions::new(options.basis.min(n)))
+            .map_err(|e| crate::validity::explain_uplift(&section, &state, e.into()))?;
         let mut mass_basis = Mat::<f64>::zeros(n, basis.shapes.ncols());
         sparse_dense_matmul(
             mass_basis.as_mut(),

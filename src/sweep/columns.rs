@@ -40,7 +40,12 @@ pub const CASE: ColumnInfo = info(
     "1",
     "0-based index of the case in the whole grid (the last axis varies fastest)",
 );
-pub const STATUS: ColumnInfo = info("status", Kind::Text, "-", "ok, or failed");
+pub const STATUS: ColumnInfo = info(
+    "status",
+    Kind::Text,
+    "-",
+    "ok; failed; or invalid: and the validity guards tripped, joined by + (docs/validity.md)",
+);
 pub const REASON: ColumnInfo = info(
     "reason",
     Kind::Text,
@@ -50,7 +55,7 @@ pub const REASON: ColumnInfo = info(
 
 /// Results of `--analysis run`: the mid-span orbit of the span with the
 /// largest vertical peak-to-peak amplitude, over the last cycles.
-pub const RUN: [ColumnInfo; 17] = [
+pub const RUN: [ColumnInfo; 20] = [
     info(
         "span",
         Kind::Num,
@@ -143,10 +148,31 @@ pub const RUN: [ColumnInfo; 17] = [
     ),
     info("steps", Kind::Num, "1", "time steps integrated"),
     info("time_s", Kind::Num, "s", "simulated time reached"),
+    VALIDITY,
+    info(
+        "peak_to_peak_over_sag",
+        Kind::Num,
+        "1",
+        "largest vertical peak-to-peak of any span's envelope over that span's sag",
+    ),
+    info(
+        "min_tension_n",
+        Kind::Num,
+        "N",
+        "least total tension of any element over the run (at or below 0: slack)",
+    ),
 ];
 
+/// Where a case left the linear model's range (docs/validity.md).
+const VALIDITY: ColumnInfo = info(
+    "validity",
+    Kind::Text,
+    "-",
+    "per tripped guard its first place and time (empty: within the linear model's range)",
+);
+
 /// Results of `--analysis stability` over the scanned wind speeds.
-pub const STABILITY: [ColumnInfo; 6] = [
+pub const STABILITY: [ColumnInfo; 7] = [
     info(
         "onset_speed_m_s",
         Kind::Num,
@@ -183,6 +209,7 @@ pub const STABILITY: [ColumnInfo; 6] = [
         "1",
         "1-based mode with that smallest damping ratio",
     ),
+    VALIDITY,
 ];
 
 /// The axis columns, in the units of the command line.

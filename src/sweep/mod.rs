@@ -10,7 +10,10 @@
 //! slice of the grid; [`table::merge`] joins the slices.
 //!
 //! A case that fails (a parameter the statics refuse, a diverging run) is a
-//! row with status `failed` and the reason; the sweep goes on.
+//! row with status `failed` and the reason; the sweep goes on. A case whose
+//! result leaves the linear model's range ([`crate::validity`]) has the
+//! status `invalid:` and the guards it tripped (`invalid:slack+uplift`), and
+//! says where in its `validity` column.
 
 pub mod columns;
 pub mod grid;
@@ -25,6 +28,7 @@ use crate::error::Error;
 use crate::model::Section;
 use crate::stability::{Stability, StabilityOptions};
 use crate::transient::{Discard, Transient};
+use crate::validity::{self, Guard, Validity};
 use columns::{ColumnInfo, CASE, REASON, RUN, STABILITY, STATUS};
 use rayon::prelude::*;
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -163,7 +167,7 @@ impl Sweep {
         }
     }
 
-    fn row(&self, case: usize, outcome: Result<Vec<Cell>, String>) -> Vec<Cell> {
+    fn row(&self, case: usize, outcome: Result<Evaluated, String>) -> Vec<Cell> {
         let mut row = vec![Cell::Int(case as i64)];
         row.extend(
             self.grid
@@ -173,9 +177,12 @@ impl Sweep {
         );
         let results = self.analysis.results();
         match outcome {
-            Ok(values) => {
+            Ok(Evaluated {
+                cells: values,
+                tripped,
+            }) => {
                 debug_assert_eq!(values.len(), results.len());
-                row.push(Cell::Text("ok".into()));
+                row.push(Cell::Text(Guard::status(&tripped)));
                 row.push(Cell::Text(String::new()));
                 row.extend(values);
             }
@@ -192,7 +199,7 @@ impl Sweep {
     }
 
     /// The result cells of case `index`.
-    fn evaluate(&self, index: usize) -> Result<Vec<Cell>, Error> {
+    fn evaluate(&self, index: usize) -> Result<Evaluated, Error> {
         let section = self.grid.case(&self.base, index)?;
         match &self.analysis {
             Analysis::Run => run_case(section),
@@ -207,6 +214,77 @@ impl Sweep {
     }
 }
 
+/// A case's result cells and the validity guards it tripped.
+#[derive(Debug)]
+struct Evaluated {
+    cells: Vec<Cell>,
+    tripped: Vec<Guard>,
+}
+
+/// The `validity` cell of a run: per tripped guard its first place and time
+/// (`slack span 1 t=118.10 s; uplift support 4 t=109.30 s`), empty when
+/// valid. No commas: the cell stays one unquoted CSV field.
+fn validity_cell(v: &Validity) -> Cell {
+    let mut parts = Vec::new();
+    let mut first = |guard: Guard, place: Option<(String, String)>| {
+        if let Some((place, what)) = place {
+            parts.push(format!("{} {place} {what}", guard.name()));
+        }
+    };
+    let earliest = |pick: &dyn Fn(&validity::SpanValidity) -> Option<f64>| {
+        (v.spans.iter())
+            .filter_map(|s| pick(s).map(|t| (s.span, t)))
+            .min_by(|a, b| a.1.total_cmp(&b.1))
+            .map(|(j, t)| (format!("span {j}"), format!("t={t:.2} s")))
+    };
+    first(Guard::Slack, earliest(&|s| s.slack_from));
+    first(
+        Guard::Uplift,
+        (v.strings.iter())
+            .filter_map(|s| s.compression_from.map(|t| (s.support, t)))
+            .min_by(|a, b| a.1.total_cmp(&b.1))
+            .map(|(i, t)| (format!("support {i}"), format!("t={t:.2} s"))),
+    );
+    let worst = |pick: &dyn Fn(&validity::SpanValidity) -> Option<f64>, limit: f64, above: bool| {
+        (v.spans.iter())
+            .filter_map(|s| pick(s).map(|x| (s.span, x)))
+            .filter(|&(_, x)| if above { x > limit } else { x < limit })
+            .max_by(|a, b| {
+                if above {
+                    a.1.total_cmp(&b.1)
+                } else {
+                    b.1.total_cmp(&a.1)
+                }
+            })
+    };
+    first(
+        Guard::Amplitude,
+        worst(
+            &|s| s.peak_to_peak_over_sag,
+            validity::MAX_PEAK_TO_PEAK_OVER_SAG,
+            true,
+        )
+        .map(|(j, r)| (format!("span {j}"), format!("ptp/sag={r:.2}"))),
+    );
+    first(Guard::Chord, earliest(&|s| s.chord_from));
+    first(
+        Guard::Mesh,
+        worst(
+            &|s| s.elements_per_loop,
+            validity::MIN_ELEMENTS_PER_LOOP,
+            false,
+        )
+        .map(|(j, e)| (format!("span {j}"), format!("elements/loop={e:.1}"))),
+    );
+    let samples = |s: &validity::SpanValidity| s.samples_per_period;
+    first(
+        Guard::Step,
+        worst(&samples, validity::MIN_SAMPLES_PER_PERIOD, false)
+            .map(|(j, n)| (format!("span {j}"), format!("samples/period={n:.1}"))),
+    );
+    Cell::Text(parts.join("; "))
+}
+
 fn num(x: f64) -> Cell {
     Cell::Num(Some(x).filter(|x| x.is_finite()))
 }
@@ -216,7 +294,7 @@ fn text(s: &str) -> Cell {
 }
 
 /// A transient; its failure (divergence, no convergence) fails the case.
-fn run_case(section: Section) -> Result<Vec<Cell>, Error> {
+fn run_case(section: Section) -> Result<Evaluated, Error> {
     let mut transient = Transient::prepare(section)?;
     transient.bounded_monitors();
     let outcome = transient.run(&mut Discard, |_| {})?;
@@ -250,6 +328,15 @@ fn run_case(section: Section) -> Result<Vec<Cell>, Error> {
         num(max_tension),
         num(outcome.steps as f64),
         num(outcome.steps as f64 * dt),
+        validity_cell(&outcome.validity),
+        Cell::Num(
+            (outcome.validity.spans.iter())
+                .filter_map(|s| s.peak_to_peak_over_sag)
+                .reduce(f64::max),
+        ),
+        num((outcome.validity.spans.iter())
+            .map(|s| s.min_tension.value)
+            .fold(f64::INFINITY, f64::min)),
     ];
     let orbit = largest
         .as_ref()
@@ -281,7 +368,10 @@ fn run_case(section: Section) -> Result<Vec<Cell>, Error> {
         }
     };
     cells.extend(tail);
-    Ok(cells)
+    Ok(Evaluated {
+        cells,
+        tripped: outcome.validity.tripped,
+    })
 }
 
 /// A stability scan: the first mode to gallop and the least damped one.
@@ -289,8 +379,10 @@ fn stability_case(
     section: Section,
     speeds: &[f64],
     options: StabilityOptions,
-) -> Result<Vec<Cell>, Error> {
-    let scan = Stability::prepare(section, speeds[0], options)?.scan(speeds)?;
+) -> Result<Evaluated, Error> {
+    let stability = Stability::prepare(section, speeds[0], options)?;
+    let scan = stability.scan(speeds)?;
+    let valid = validity::scan_validity(&stability.section, &scan)?;
     let first = scan
         .branches
         .iter()
@@ -318,7 +410,18 @@ fn stability_case(
     };
     let mut cells = onset.to_vec();
     cells.extend([num(least.min_damping_ratio), num(least.mode.index as f64)]);
-    Ok(cells)
+    let outside: Vec<String> = (valid.invalid_onsets.iter())
+        .map(|o| format!("uplift mode {} onset={:.2} m/s", o.mode, o.onset_speed))
+        .collect();
+    cells.push(text(&outside.join("; ")));
+    Ok(Evaluated {
+        cells,
+        tripped: if outside.is_empty() {
+            Vec::new()
+        } else {
+            vec![Guard::Uplift]
+        },
+    })
 }
 
 /// 64-bit FNV-1a of a case's text: shards of one sweep must come from the

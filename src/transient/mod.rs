@@ -32,6 +32,7 @@ use crate::model::solver::{InitialKind, Scheme, Solver};
 use crate::model::Section;
 use crate::orbit::OrbitMetrics;
 use crate::statics::{self, StaticState};
+use crate::validity::{RunTracker, Validity};
 use serde::Serialize;
 use std::sync::Arc;
 
@@ -126,6 +127,8 @@ pub struct Outcome {
     pub load_passes: Option<u64>,
     /// Why the run stopped early, if it did.
     pub failure: Option<IntegrateError>,
+    /// Where the run left the range of the linear model.
+    pub validity: Validity,
 }
 
 impl Outcome {
@@ -255,7 +258,8 @@ impl Transient {
         check_initial_amplitude(&section, &solver, &state)?;
         let mut model = LinearModel::new(&section, &state);
         let count = MODES.min(model.dof_count());
-        let modes = modal::solve(&model, &ModalOptions::new(count))?;
+        let modes = modal::solve(&model, &ModalOptions::new(count))
+            .map_err(|e| crate::validity::explain_uplift(&section, &state, e.into()))?;
         model.set_damping(modal::rayleigh_for(&modes, section.damping_ratio));
         let load = AeroLoad::new(&section, &state, &model.mesh).expect("aero and wind are present");
         if solver.initial == InitialKind::Mode && solver.initial_mode >= modes.modes.len() {
@@ -433,6 +437,7 @@ impl Transient {
         let mut support_loads = vec![[0.0; 3]; reactions.len()];
         let mut support_reactions = vec![[0.0; 3]; reactions.len()];
         let mut peaks = ReactionRecord::new(&reactions.kinds, &reactions.statics, window);
+        let mut guards = RunTracker::new(&self.section, &self.state, mesh);
         let left_supports = self.section.supports[..mesh.spans.len()].iter();
         let mut envelope = Envelope::new(
             mesh,
@@ -491,6 +496,7 @@ impl Transient {
             );
             reactions.add_static(&mut support_reactions);
             peaks.record(state.t, &support_reactions);
+            guards.record(state.t, &state.q, h, &support_reactions);
             sink.reactions(state.t, &support_reactions)?;
             sink.sample(state.t, &state.q, &state.v, h)
         };
@@ -524,6 +530,13 @@ impl Transient {
         if failure.is_none() {
             peaks.settle(&monitors, METRIC_CYCLES);
         }
+        let validity = guards.finish(
+            &self.section,
+            &self.solver,
+            &self.state,
+            &envelope,
+            &monitors,
+        );
         Ok(Outcome {
             monitors,
             reactions: peaks.summaries,
@@ -532,6 +545,7 @@ impl Transient {
             steps: done,
             load_passes: stepper.load_passes(),
             failure,
+            validity,
         })
     }
 }
