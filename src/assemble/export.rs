@@ -1,7 +1,9 @@
 //! Matrix Market and CSV dumps of a [`LinearModel`], for checks in scipy or
-//! MATLAB: `M.mtx`, `C.mtx`, `K_sparse.mtx` (coordinate, general, 1-based),
-//! `K_lowrank.mtx` (coordinate, n × r, the entries on each span's DOFs)
-//! and `dofs.csv`.
+//! MATLAB: `M.mtx`, `C.mtx` (the sparse part α M + β K_sparse of the
+//! damping), `K_sparse.mtx` (coordinate, general, 1-based), `K_lowrank.mtx`
+//! (coordinate, n × r, the entries on each span's DOFs), `C_modal.mtx`
+//! (the n × N factor W of the damping's modal term; C = C.mtx + β U Uᵀ +
+//! W Wᵀ, β in the comment lines) and `dofs.csv`.
 
 use super::LinearModel;
 use crate::error::Error;
@@ -11,11 +13,12 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 
 /// The files [`write_dir`] produces, in order.
-pub const FILES: [&str; 5] = [
+pub const FILES: [&str; 6] = [
     "M.mtx",
     "C.mtx",
     "K_sparse.mtx",
     "K_lowrank.mtx",
+    "C_modal.mtx",
     "dofs.csv",
 ];
 
@@ -103,6 +106,12 @@ pub fn write_dir(model: &LinearModel, dir: &Path) -> Result<(), Error> {
         )));
     }
     let n = model.dof_count();
+    let damping = &model.structural_damping;
+    let (alpha, beta) = (damping.rayleigh.alpha, damping.rayleigh.beta);
+    let modal_factor = damping.modal.as_ref().map_or_else(
+        || ColumnBlocks::zeros(n, &[]),
+        |m| ColumnBlocks::from_dense(m.factor.as_ref()),
+    );
     let temp = |name: &str| dir.join(format!(".{name}.partial"));
     let mut written: Vec<PathBuf> = Vec::with_capacity(FILES.len());
     let result = (|| -> Result<(), Error> {
@@ -122,8 +131,17 @@ pub fn write_dir(model: &LinearModel, dir: &Path) -> Result<(), Error> {
                     &mut out,
                     &model.damping,
                     &format!(
-                        "gallop Rayleigh damping C = {:e} M + {:e} K_sparse (N s/m)",
-                        model.rayleigh.alpha, model.rayleigh.beta
+                        "gallop damping, sparse part {alpha:e} M + {beta:e} K_sparse (N s/m); \
+                         C = C.mtx + {beta:e} U U^T + W W^T (W: C_modal.mtx)"
+                    ),
+                ),
+                "C_modal.mtx" => write_blocks(
+                    &mut out,
+                    &modal_factor,
+                    &format!(
+                        "gallop modal damping factor W = M Phi diag(sqrt(c)) (sqrt(kg/s)), rank {}; \
+                         C = C.mtx + {beta:e} U U^T + W W^T",
+                        modal_factor.ncols()
                     ),
                 ),
                 "K_sparse.mtx" => write_sparse(

@@ -2,20 +2,20 @@
 
 use crate::assemble::{export, LinearModel};
 use crate::error::Result;
-use crate::modal::{self, ModalOptions, DAMPING_ANCHOR_MODE};
+use crate::modal;
 use crate::model::Section;
 use crate::statics;
 use std::path::Path;
 
-/// Runs `gallop assemble`: statics, assembly, the lowest modes for the
-/// Rayleigh anchors, then the files into `out`.
+/// Runs `gallop assemble`: statics, assembly, the lowest modes and the
+/// structural damping a run applies, then the files into `out`.
 pub fn run(case: &Path, out: &Path) -> Result<()> {
     let section = Section::from_file(case)?;
     let state = statics::solve(&section)?;
     let mut model = LinearModel::new(&section, &state);
-    let count = DAMPING_ANCHOR_MODE.min(model.dof_count());
-    let modes = modal::solve(&model, &ModalOptions::new(count))?;
-    model.set_damping(modal::rayleigh_for(&modes, section.damping_ratio));
+    let runs = crate::transient::MODES.min(model.dof_count());
+    let (_, damping) = modal::with_damping(&model, &section, runs, 1)?;
+    model.set_damping(damping);
     export::write_dir(&model, out)?;
     println!(
         "{}: {} DOFs, {} stored entries per sparse matrix, rank {} span terms",
@@ -24,13 +24,15 @@ pub fn run(case: &Path, out: &Path) -> Result<()> {
         model.pattern.nnz(),
         model.lowrank.ncols()
     );
+    let d = &model.structural_damping;
     println!(
-        "Rayleigh damping C = {:.6e} M + {:.6e} K_sparse (ratio {} at {:.4} and {:.4} rad/s)",
-        model.rayleigh.alpha,
-        model.rayleigh.beta,
+        "damping C = C.mtx + beta U U^T + W W^T: alpha = {:.6e} 1/s, beta = {:.6e} s, W of rank {} \
+         (C_modal.mtx; ratio {} on the lowest {} modes)",
+        d.rayleigh.alpha,
+        d.rayleigh.beta,
+        d.modal_rank(),
         section.damping_ratio,
-        modes.modes[0].omega,
-        modes.modes[count - 1].omega
+        d.modes
     );
     for name in export::FILES {
         println!("wrote {}", out.join(name).display());

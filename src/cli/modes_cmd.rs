@@ -1,9 +1,10 @@
-//! `gallop modes`: the lowest natural modes of a section.
+//! `gallop modes`: the lowest natural modes of a section, with the damping
+//! ratio `gallop run` gives each of them.
 
 use crate::assemble::LinearModel;
 use crate::error::{Error, Result};
 use crate::mesh::Family;
-use crate::modal::{self, ModalOptions, Symmetry};
+use crate::modal::{self, Symmetry};
 use crate::model::Section;
 use crate::statics;
 use serde::Serialize;
@@ -19,6 +20,9 @@ struct ModeReport {
     symmetry: Symmetry,
     span: usize,
     modal_mass: f64,
+    /// Fraction of critical damping of the structural damping a run applies,
+    /// φᵀCφ / (2ω).
+    damping_ratio: f64,
 }
 
 #[derive(Debug, Serialize)]
@@ -43,12 +47,15 @@ pub fn run(case: &Path, count: usize, json: bool, out: Option<&Path>) -> Result<
             model.dof_count()
         )));
     }
-    let modes = modal::solve(&model, &ModalOptions::new(count))?;
+    let runs = crate::transient::MODES.min(model.dof_count());
+    let (modes, damping) = modal::with_damping(&model, &section, runs, count)?;
+    let modes = modes.truncated(count);
     let report = ModesReport {
         modes: modes
             .modes
             .iter()
-            .map(|m| ModeReport {
+            .enumerate()
+            .map(|(k, m)| ModeReport {
                 index: m.index,
                 omega: m.omega,
                 frequency: m.frequency,
@@ -56,13 +63,14 @@ pub fn run(case: &Path, count: usize, json: bool, out: Option<&Path>) -> Result<
                 symmetry: m.symmetry,
                 span: m.span + 1,
                 modal_mass: m.modal_mass,
+                damping_ratio: damping.ratio_of(&model, modes.shapes.col(k), m.omega),
             })
             .collect(),
     };
     if let Some(bad) = report
         .modes
         .iter()
-        .find(|m| !(m.omega.is_finite() && m.modal_mass.is_finite()))
+        .find(|m| !(m.omega.is_finite() && m.modal_mass.is_finite() && m.damping_ratio.is_finite()))
     {
         return Err(Error::Output(format!("mode {} is not finite", bad.index)));
     }
@@ -79,20 +87,40 @@ pub fn run(case: &Path, count: usize, json: bool, out: Option<&Path>) -> Result<
     }
     println!("{} ({} DOFs)", section.title, model.dof_count());
     println!(
-        "{:>4} {:>12} {:>10} {:>13} {:>14} {:>4} {:>14}",
-        "mode", "omega [rad/s]", "f [Hz]", "family", "symmetry", "span", "modal mass [kg]"
+        "{:>4} {:>12} {:>10} {:>13} {:>14} {:>4} {:>14} {:>9}",
+        "mode", "omega [rad/s]", "f [Hz]", "family", "symmetry", "span", "modal mass [kg]", "zeta [1]"
     );
     for m in &report.modes {
         println!(
-            "{:>4} {:>12.6} {:>10.6} {:>13} {:>14} {:>4} {:>14.3}",
+            "{:>4} {:>12.6} {:>10.6} {:>13} {:>14} {:>4} {:>14.3} {:>9.6}",
             m.index,
             m.omega,
             m.frequency,
             m.family.name(),
             m.symmetry.name(),
             m.span,
-            m.modal_mass
+            m.modal_mass,
+            m.damping_ratio
         );
     }
+    println!("zeta: {}", damping_note(&section, &damping));
     Ok(())
+}
+
+/// One line on the damping model behind the zeta column.
+fn damping_note(section: &Section, damping: &crate::assemble::Damping) -> String {
+    use crate::model::damping::DampingModel;
+    let ratio = section.damping_ratio;
+    match section.damping_model {
+        DampingModel::Rayleigh { anchors_hz: [a, b] } => format!(
+            "Rayleigh damping C = alpha M + beta K matched to {ratio} at {a} and {b} Hz \
+             (alpha = {:.6e} 1/s, beta = {:.6e} s)",
+            damping.rayleigh.alpha, damping.rayleigh.beta
+        ),
+        DampingModel::Modal { .. } => format!(
+            "modal damping, {ratio} on each of the lowest {} modes, growing as \
+             zeta omega / omega_N above them (damping.modes)",
+            damping.modes
+        ),
+    }
 }

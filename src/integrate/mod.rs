@@ -1,10 +1,13 @@
 //! Time integration of the linear structure under nonlinear loads:
 //!
-//! M a + C v + (K_sparse + U Uᵀ) q = F(t, q, v)
+//! M a + C v + (K_sparse + U Uᵀ) q = F(t, q, v),
+//! C = C_sparse + β U Uᵀ + W Wᵀ,
 //!
 //! with q the DOF displacements from the static state (m), v = q̇, a = q̈.
-//! M, C and K_sparse share one CSC pattern; U is the n × r factor of the
-//! spans' condensed stretching, column j on span j's DOFs. Two families of scheme:
+//! M, C_sparse and K_sparse share one CSC pattern; U is the n × r factor of
+//! the spans' condensed stretching, column j on span j's DOFs; W the dense
+//! n × N factor of the modal damping ([`crate::assemble::damping`]), applied
+//! as W (Wᵀ v) in 4 · n · N flops. Two families of scheme:
 //!
 //! - [`rk4::Rk4`]: classical fixed-step fourth-order Runge–Kutta on (q, v),
 //!   explicit; refuses a step above its stability limit
@@ -18,7 +21,7 @@ pub mod rk4;
 pub mod stability;
 
 use crate::error::SolveError;
-use crate::linalg::{shared_pattern_mul, ColumnBlocks, PackedProduct, SpdSolver};
+use crate::linalg::{shared_pattern_mul, ColumnBlocks, PackedProduct, RowBlock, SpdSolver};
 use faer::sparse::SymbolicSparseColMat;
 
 /// The linear structure: matrices on one shared pattern, values in CSC
@@ -30,12 +33,16 @@ pub struct Structure {
     pattern: SymbolicSparseColMat<usize>,
     /// kg.
     mass: Vec<f64>,
-    /// N·s/m.
+    /// N·s/m, the sparse part of C.
     damping: Vec<f64>,
     /// N/m, the banded part of K.
     stiffness: Vec<f64>,
     /// √(N/m), n × r: K = K_sparse + U Uᵀ.
     lowrank: ColumnBlocks,
+    /// s, β of the damping's span term β U Uᵀ.
+    span_damping: f64,
+    /// n × N, W of the damping's modal term W Wᵀ (N = 0: none).
+    modal: RowBlock,
     /// K_sparse and C packed for the product.
     stiffness_damping: PackedProduct<2>,
 }
@@ -50,14 +57,90 @@ impl Structure {
         lowrank: ColumnBlocks,
     ) -> Self {
         let stiffness_damping = PackedProduct::new(&pattern, [&stiffness, &damping]);
+        let n = pattern.ncols();
         Self {
             pattern,
             mass,
             damping,
             stiffness,
             lowrank,
+            span_damping: 0.0,
+            modal: RowBlock::empty(n),
             stiffness_damping,
         }
+    }
+
+    /// The same with the damping's low-rank terms: C = C_sparse +
+    /// `span_damping` U Uᵀ + W Wᵀ, W = `modal` (n × N).
+    ///
+    /// # Panics
+    /// If `modal` does not have n rows.
+    pub fn with_damping_terms(mut self, span_damping: f64, modal: RowBlock) -> Self {
+        assert_eq!(modal.nrows(), self.len());
+        self.span_damping = span_damping;
+        self.modal = modal;
+        self
+    }
+
+    /// s, β of the damping's span term β U Uᵀ.
+    pub fn span_damping(&self) -> f64 {
+        self.span_damping
+    }
+
+    /// W of the damping's modal term W Wᵀ.
+    pub fn modal_damping(&self) -> &RowBlock {
+        &self.modal
+    }
+
+    /// Length of the scratch of [`Self::internal_force`]: the spans r plus
+    /// the rank N of the modal term.
+    pub fn scratch_len(&self) -> usize {
+        self.lowrank.ncols() + self.modal.ncols()
+    }
+
+    /// out += sign · (U Uᵀ (q + β v) + W Wᵀ v): the low-rank terms of
+    /// C v + K q (of C v alone without `q`).
+    #[inline(always)]
+    fn add_low_rank(
+        &self,
+        sign: f64,
+        q: Option<&[f64]>,
+        v: &[f64],
+        scratch: &mut [f64],
+        out: &mut [f64],
+    ) {
+        let (span, modal) = scratch.split_at_mut(self.lowrank.ncols());
+        let beta = self.span_damping;
+        if q.is_some() || beta != 0.0 {
+            for (j, s) in span.iter_mut().enumerate() {
+                let stretch = q.map_or(0.0, |q| self.lowrank.col_dot(j, q));
+                let rate = if beta == 0.0 {
+                    0.0
+                } else {
+                    beta * self.lowrank.col_dot(j, v)
+                };
+                *s = sign * (stretch + rate);
+            }
+            self.lowrank.add_mul(span, out);
+        }
+        if !modal.is_empty() {
+            self.modal.tr_mul(v, modal);
+            self.modal.add_mul(sign, modal, out);
+        }
+    }
+
+    /// out += (β U Uᵀ + W Wᵀ) v, the low-rank part of C v; `scratch` has
+    /// length [`Self::scratch_len`].
+    #[inline(always)]
+    pub fn add_low_rank_damping(&self, v: &[f64], scratch: &mut [f64], out: &mut [f64]) {
+        self.add_low_rank(1.0, None, v, scratch, out);
+    }
+
+    /// out = C v (allocates: for set-up and checks, not for steps).
+    pub fn damping_force(&self, v: &[f64], out: &mut [f64]) {
+        let mut scratch = vec![0.0; self.scratch_len()];
+        shared_pattern_mul(&self.pattern, &[(&self.damping, v)], out);
+        self.add_low_rank_damping(v, &mut scratch, out);
     }
 
     /// The pattern all three matrices share.
@@ -115,24 +198,24 @@ impl Structure {
         self.len() == 0
     }
 
-    /// out = C v + K q; `scratch` has length r.
+    /// out = C v + K q; `scratch` has length [`Self::scratch_len`].
     pub fn internal_force(&self, q: &[f64], v: &[f64], scratch: &mut [f64], out: &mut [f64]) {
         crate::linalg::wide(
             #[inline(always)]
             || {
                 self.stiffness_damping.mul([q, v], out);
-                self.lowrank.add_outer_mul(q, scratch, out);
+                self.add_low_rank(1.0, Some(q), v, scratch, out);
             },
         )
     }
 
-    /// out −= C v + K q; `scratch` has length r.
+    /// out −= C v + K q; `scratch` has length [`Self::scratch_len`].
     pub fn sub_internal_force(&self, q: &[f64], v: &[f64], scratch: &mut [f64], out: &mut [f64]) {
         crate::linalg::wide(
             #[inline(always)]
             || {
                 self.stiffness_damping.sub_mul([q, v], out);
-                self.lowrank.sub_outer_mul(q, scratch, out);
+                self.add_low_rank(-1.0, Some(q), v, scratch, out);
             },
         )
     }

@@ -10,9 +10,12 @@
 //! no amplitude decay). HHT takes α ∈ (0, ⅓], γ = ½ + α, β = (1 + α)²/4:
 //! second order, unconditionally stable, damping the high modes.
 //!
-//! Solving for q₁ gives K_eff q₁ = rhs with
-//! K_eff = a₀ M + (1 − α)(a₁ C + K_sparse) + (1 − α) U Uᵀ,
-//! factorised once (bordered LDLᵀ with U). A load that depends on
+//! Solving for q₁ gives K_eff q₁ = rhs with, for C = C_sparse + β U Uᵀ +
+//! W Wᵀ ([`crate::assemble::damping`]),
+//! K_eff = a₀ M + (1 − α)(a₁ C_sparse + K_sparse) + (1 − α)(1 + a₁β) U Uᵀ
+//! + (1 − α) a₁ W Wᵀ,
+//! factorised once (bordered LDLᵀ with U; the dense W of the modal damping
+//! by Woodbury, [`LowRankSolver`]: 4 · n · N flops more per solve). A load that depends on
 //! the state (the aerodynamics) is iterated within the step by fixed point:
 //! F₁ is re-evaluated at the latest (q₁, v₁) and the linear solve repeated
 //! until the increment falls below the [`LoadCoupling::Implicit`] tolerance
@@ -26,7 +29,7 @@
 
 use super::{Forcing, State, Structure};
 use crate::error::IntegrateError;
-use crate::linalg::{wide, PackedProduct, SpdSolver};
+use crate::linalg::{wide, LowRankSolver, PackedProduct, SpdSolver};
 use std::sync::Arc;
 
 /// Parameters of the Newmark family.
@@ -93,7 +96,7 @@ pub struct Newmark {
     structure: Arc<Structure>,
     params: NewmarkParams,
     dt: f64,
-    solver: SpdSolver,
+    solver: LowRankSolver,
     /// M and C packed for the history terms.
     mass_damping: PackedProduct<2>,
     /// a0 .. a5 of the Newmark relations.
@@ -152,14 +155,16 @@ impl Newmark {
             })
             .collect();
         let mut u = structure.lowrank.clone();
-        u.scale(w.sqrt());
-        let solver = SpdSolver::new(
+        u.scale((w * (1.0 + c[1] * structure.span_damping)).sqrt());
+        let banded = SpdSolver::new(
             &structure.pattern,
             &values,
             &u,
             1,
             "the Newmark effective matrix",
         )?;
+        let modal = structure.modal_damping().scaled((w * c[1]).sqrt());
+        let solver = LowRankSolver::new(banded, modal)?;
         let n = structure.len();
         let zeros = || vec![0.0; n];
         Ok(Self {
@@ -183,7 +188,7 @@ impl Newmark {
             mq: zeros(),
             cq: zeros(),
             rhs: zeros(),
-            scratch: vec![0.0; structure.lowrank.ncols()],
+            scratch: vec![0.0; structure.scratch_len()],
             initialised: false,
             passes: 0,
             structure,
@@ -274,6 +279,8 @@ impl Newmark {
                 }
                 self.mass_damping
                     .mul([&self.mq, &self.cq], &mut self.history);
+                self.structure
+                    .add_low_rank_damping(&self.cq, &mut self.scratch, &mut self.history);
                 if alpha != 0.0 {
                     let old = self.force_old.iter().zip(&self.internal_old);
                     for (h, (f, r)) in self.history.iter_mut().zip(old) {

@@ -52,7 +52,7 @@ impl Rk4 {
             kq: [zeros(), zeros(), zeros(), zeros()],
             kv: [zeros(), zeros(), zeros(), zeros()],
             q: zeros(),
-            scratch: vec![0.0; structure.lowrank.ncols()],
+            scratch: vec![0.0; structure.scratch_len()],
             structure,
         })
     }

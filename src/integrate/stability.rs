@@ -88,7 +88,7 @@ pub fn rk4_limit(structure: &Structure, mass: &mut SpdSolver) -> Result<Rk4Limit
     let (omega_sq, x) = highest_eigenpair(structure, mass)?;
     let n = structure.len();
     let (mut cx, mut mx) = (vec![0.0; n], vec![0.0; n]);
-    shared_pattern_mul(&structure.pattern, &[(&structure.damping, &x)], &mut cx);
+    structure.damping_force(&x, &mut cx);
     shared_pattern_mul(&structure.pattern, &[(&structure.mass, &x)], &mut mx);
     let c = dot(&x, &cx) / dot(&x, &mx);
     let omega = omega_sq.sqrt();

@@ -1,20 +1,25 @@
 //! Linear algebra shared by the modal solver and the integrators: products
 //! with matrices that share one CSC pattern, the span factor U stored by
 //! column blocks, and the SPD solve with the low-rank update U Uᵀ through
-//! the bordered matrix [[A, U], [Uᵀ, −I]].
+//! the bordered matrix [[A, U], [Uᵀ, −I]]; the dense rank-r block of the
+//! modal damping ([`RowBlock`]) and the solve with it ([`LowRankSolver`]).
 
 pub mod banded;
 pub mod bordered;
 pub mod column_blocks;
 pub mod packed;
 pub mod profile;
+pub mod row_block;
 pub mod simd_state;
 pub mod spd;
+pub mod woodbury;
 
 pub use column_blocks::ColumnBlocks;
 pub use packed::PackedProduct;
+pub use row_block::RowBlock;
 pub use simd_state::{clear_upper_state, wide};
 pub use spd::SpdSolver;
+pub use woodbury::LowRankSolver;
 
 use faer::sparse::SymbolicSparseColMat;
 

@@ -18,7 +18,10 @@ pub mod operator;
 pub use lanczos::{LanczosInfo, LanczosOptions};
 pub use operator::ShiftInvert;
 
-use crate::assemble::{LinearModel, Rayleigh};
+use crate::assemble::{Damping, LinearModel, Rayleigh};
+use crate::error::Error;
+use crate::model::damping::DampingModel;
+use crate::model::Section;
 use crate::error::SolveError;
 use crate::mesh::Family;
 use faer::Mat;
@@ -29,8 +32,6 @@ pub const DENSE_LIMIT: usize = 200;
 /// Relative margin below the highest eigenvalue found at which the Sturm
 /// check counts eigenvalues (well above Lanczos's relative error ~1e-12).
 const STURM_MARGIN: f64 = 1e-8;
-/// Modes counted for the damping anchors: the lowest and the 20th.
-pub const DAMPING_ANCHOR_MODE: usize = 20;
 
 /// Symmetry of a mode in its dominant span.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
@@ -256,13 +257,74 @@ fn sparse_lowest(
     }
 }
 
-/// Rayleigh damping matched to `ratio` at the lowest mode and at mode
-/// [`DAMPING_ANCHOR_MODE`] (or the highest of `modes` if fewer).
+/// The structural damping of ratio `ratio` and model `model` on `linear`
+/// with its modes `modes`: for [`DampingModel::Modal`], `ratio` on each of
+/// the lowest `count` of them ([`Damping::modal`]); for
+/// [`DampingModel::Rayleigh`], matched at its anchors (`modes` unused).
 ///
 /// # Panics
-/// If `modes` is empty.
-pub fn rayleigh_for(modes: &Modes, ratio: f64) -> Rayleigh {
-    let first = modes.modes[0].omega;
-    let last = modes.modes[modes.modes.len().min(DAMPING_ANCHOR_MODE) - 1].omega;
-    Rayleigh::matched(ratio, first, last)
+/// For the modal model, if `count` is 0 or more than the modes computed.
+pub fn damping_for(
+    linear: &LinearModel,
+    modes: &Modes,
+    ratio: f64,
+    model: &DampingModel,
+    count: usize,
+) -> Damping {
+    match *model {
+        DampingModel::Rayleigh { anchors_hz: [a, b] } => {
+            let tau = std::f64::consts::TAU;
+            Damping::rayleigh(Rayleigh::matched(ratio, tau * a, tau * b))
+        }
+        DampingModel::Modal { .. } => {
+            assert!(count >= 1 && count <= modes.modes.len());
+            let omegas: Vec<f64> = modes.modes[..count].iter().map(|m| m.omega).collect();
+            Damping::modal(linear, modes.shapes.as_ref(), &omegas, ratio)
+        }
+    }
+}
+
+/// The lowest `wanted` modes (or more) of `model` and the structural
+/// damping of `section` as an analysis that computes `computed` modes
+/// applies it (`damping.modes`, else all `computed`, at least
+/// [`crate::assemble::damping::MIN_DAMPED_MODES`]).
+///
+/// # Errors
+/// [`crate::error::CaseError`] naming `damping.modes` if it exceeds the
+/// DOFs; the modal solver's errors.
+pub fn with_damping(
+    model: &LinearModel,
+    section: &Section,
+    computed: usize,
+    wanted: usize,
+) -> Result<(Modes, Damping), Error> {
+    let n = model.dof_count();
+    let damped = section
+        .damping_model
+        .damped_modes(computed.min(n), n, &section.label)?;
+    let modes = solve(model, &ModalOptions::new(wanted.max(damped).max(1).min(n)))?;
+    let damping = damping_for(
+        model,
+        &modes,
+        section.damping_ratio,
+        &section.damping_model,
+        damped,
+    );
+    Ok((modes, damping))
+}
+
+impl Modes {
+    /// The lowest `count` of these modes.
+    ///
+    /// # Panics
+    /// If there are fewer.
+    pub fn truncated(&self, count: usize) -> Modes {
+        assert!(count <= self.modes.len());
+        Modes {
+            modes: self.modes[..count].to_vec(),
+            shapes: self.shapes.subcols(0, count).to_owned(),
+            eigenvalues: self.eigenvalues[..count].to_vec(),
+            info: self.info.clone(),
+        }
+    }
 }

@@ -178,13 +178,19 @@ impl Default for MeshTable {
     }
 }
 
-/// `[damping]`: structural damping.
+/// `[damping]`: structural damping ([`super::damping`] validates it).
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct DampingTable {
-    /// Fraction of critical damping of every mode.
+    /// Fraction of critical damping of every damped mode.
     #[serde(default = "DampingTable::default_ratio")]
     pub ratio: f64,
+    /// `"modal"` (the default) or `"rayleigh"`.
+    pub model: Option<String>,
+    /// Modes damped at exactly `ratio` (model = "modal").
+    pub modes: Option<i64>,
+    /// Hz, the two frequencies of the Rayleigh match (model = "rayleigh").
+    pub anchors_hz: Option<Vec<f64>>,
 }
 
 impl DampingTable {
@@ -197,6 +203,9 @@ impl Default for DampingTable {
     fn default() -> Self {
         Self {
             ratio: Self::default_ratio(),
+            model: None,
+            modes: None,
+            anchors_hz: None,
         }
     }
 }

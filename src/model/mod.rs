@@ -5,6 +5,7 @@
 //! support, y horizontal across it (downwind positive), z up.
 
 pub mod case;
+pub mod damping;
 pub mod solver;
 
 use crate::aero::{Coefficients, Wind};
@@ -119,8 +120,10 @@ pub struct Section {
     pub elements_per_span: usize,
     /// The element mass matrix (`mesh.mass`).
     pub mass: MassKind,
-    /// Fraction of critical damping.
+    /// Fraction of critical damping (`damping.ratio`).
     pub damping_ratio: f64,
+    /// How that ratio is applied (`damping.model`).
+    pub damping_model: damping::DampingModel,
     /// Aerodynamic coefficients of the section (iced if `ice` is set).
     pub aero: Option<Coefficients>,
     /// The steady mean wind.
@@ -240,6 +243,7 @@ impl Section {
                 format!("must be in [0, 1), got {damping_ratio}"),
             ));
         }
+        let damping_model = damping::validate(&case.damping, label)?;
 
         let aero = case.aero.as_ref().map(|a| a.validate(label)).transpose()?;
         let wind = case.wind.as_ref().map(|w| w.validate(label)).transpose()?;
@@ -263,6 +267,7 @@ impl Section {
             elements_per_span: elements as usize,
             mass: case.mesh.mass,
             damping_ratio,
+            damping_model,
             aero,
             wind,
             solver,

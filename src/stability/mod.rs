@@ -7,8 +7,11 @@
 //!
 //! M q̈ + (C + C_a(U)) q̇ + (K_sparse + U Uᵀ) q = 0,
 //!
-//! C the Rayleigh damping of the case (matched at modes 1 and 20 of the
-//! state, as `gallop run` does) and C_a(U) (N·s/m) the exact linearisation
+//! C the structural damping of the case (`[damping]`: by default the
+//! case's ratio on every one of the lowest N modes of the state, N the
+//! basis size, [`crate::assemble::damping`]; built from each state's Ritz
+//! modes as `gallop run` builds it from the modes of its own state) and
+//! C_a(U) (N·s/m) the exact linearisation
 //! of the transient's aerodynamic load about zero velocity
 //! ([`aero_damping`]): per node the velocity Jacobian of the quasi-steady
 //! force in its span's frame, spread by the consistent element weights. At
@@ -47,14 +50,15 @@ pub mod track;
 
 pub use chart::{den_hartog_chart, DenHartogChart};
 pub use damping::aero_damping;
-pub use reduced::{damping_ratio, Reduced, Spectrum};
+pub use reduced::{damping_ratio, Reduced, Spectrum, StructuralDamping};
 
 use crate::aero::{den_hartog_coefficient, onset_speed, span_aerodynamics};
-use crate::assemble::{LinearModel, Rayleigh};
+use crate::assemble::{Damping, LinearModel};
 use crate::error::{Error, SolveError};
 use crate::linalg::SpdSolver;
 use crate::mesh::Family;
 use crate::modal::{self, ModalOptions, Mode, Modes};
+use crate::model::damping::DampingModel;
 use crate::model::Section;
 use crate::statics::{self, StaticState};
 use crate::transient::AeroLoad;
@@ -68,8 +72,8 @@ use rayon::prelude::*;
 pub struct StabilityOptions {
     /// Modes followed and reported (the lowest, by reference frequency).
     pub modes: usize,
-    /// Undamped modes in the projection basis (at least `modes`; clamped to
-    /// the DOF count).
+    /// Undamped modes in the projection basis (at least `modes` and the
+    /// case's `damping.modes`; clamped to the DOF count).
     pub basis: usize,
     /// m/s, width to which an onset bracket is refined.
     pub tolerance: f64,
@@ -137,6 +141,10 @@ pub struct Stability {
     pub model: LinearModel,
     /// The undamped modes of the basis, M-orthonormal at the reference state.
     pub basis: Modes,
+    /// The structural damping at the reference state.
+    pub damping: Damping,
+    /// The structural damping of the projected system at every state.
+    pub structural: StructuralDamping,
     pub options: StabilityOptions,
     lengths: Vec<f64>,
     /// n × N, M Φ at the reference state: maps shapes to reference
@@ -198,7 +206,21 @@ impl Stability {
             ))
             .into());
         }
-        let basis = modal::solve(&model, &ModalOptions::new(options.basis.min(n)))?;
+        let damped = section
+            .damping_model
+            .damped_modes(options.basis.min(n), n, &section.label)?;
+        let size = options.basis.max(damped).min(n);
+        let basis = modal::solve(&model, &ModalOptions::new(size))?;
+        let ratio = section.damping_ratio;
+        let damping =
+            modal::damping_for(&model, &basis, ratio, &section.damping_model, damped);
+        let structural = match section.damping_model {
+            DampingModel::Rayleigh { .. } => StructuralDamping::Rayleigh(damping.rayleigh),
+            DampingModel::Modal { .. } => StructuralDamping::Modal {
+                ratio,
+                modes: damped,
+            },
+        };
         let mut mass_basis = Mat::<f64>::zeros(n, basis.shapes.ncols());
         sparse_dense_matmul(
             mass_basis.as_mut(),
@@ -215,6 +237,8 @@ impl Stability {
             state,
             model,
             basis,
+            damping,
+            structural,
             options,
             lengths,
         })
@@ -288,7 +312,7 @@ impl Stability {
         let (model, _, ca) = self.model_at(speed)?;
         let basis = self.basis_at(&model)?;
         let reduced = Reduced::new(&model, ca.as_ref(), basis.as_ref());
-        let mut spectrum = reduced::solve(&reduced, self.section.damping_ratio, speed)?;
+        let mut spectrum = reduced::solve(&reduced, self.structural, speed)?;
         // η_ref = (MΦ)ᵀ Z η, for the real and imaginary parts.
         let mut g = Mat::<f64>::zeros(basis.ncols(), basis.ncols());
         matmul(
@@ -323,11 +347,6 @@ impl Stability {
         Ok(damping_ratio(s.eigenvalues[j]))
     }
 
-    /// The Rayleigh damping of the reference state (modes 1 and 20 of the
-    /// basis), as `gallop run` sets it.
-    pub fn reference_rayleigh(&self) -> Rayleigh {
-        modal::rayleigh_for(&self.basis, self.section.damping_ratio)
-    }
 
     /// m/s, the closed-form 1-DOF onset of `mode` with damping ratio
     /// `ratio`, for an in-plane mode: mass, diameter and coefficient of its
@@ -374,7 +393,6 @@ impl Stability {
             .collect::<Result<_, _>>()?;
         let count = self.options.modes;
         let size = self.basis.shapes.ncols();
-        let rayleigh = self.reference_rayleigh();
         let mut previous: Vec<Vec<c64>> = (0..count)
             .map(|k| {
                 (0..size)
@@ -386,9 +404,7 @@ impl Stability {
             .map(|k| {
                 let mode = self.basis.modes[k];
                 let phi = self.basis.shapes.col(k);
-                let stretch = self.model.lowrank.tr_mul_dense(phi.as_mat());
-                let sparse_part = mode.omega.powi(2) - stretch.squared_norm_l2();
-                let ratio = (rayleigh.alpha + rayleigh.beta * sparse_part) / (2.0 * mode.omega);
+                let ratio = self.damping.ratio_of(&self.model, phi, mode.omega);
                 Branch {
                     mode,
                     structural_damping_ratio: ratio,

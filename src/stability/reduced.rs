@@ -7,11 +7,12 @@
 //! With M_r = L Lᵀ and ξ = Lᵀ η the first-order form is
 //! ẋ = A x, A = [[0, I], [−L⁻¹K_rL⁻ᵀ, −L⁻¹C_rL⁻ᵀ]], solved densely (faer).
 //! C_r is full: the aerodynamic coupling between in-plane and out-of-plane
-//! modes is kept, not only its diagonal.
+//! modes is kept, not only its diagonal. The structural part of C is built
+//! at each state from that state's Ritz modes, as `gallop run` builds it
+//! from the modes of its own static state ([`StructuralDamping`]).
 
 use crate::assemble::{LinearModel, Rayleigh};
 use crate::error::SolveError;
-use crate::modal::DAMPING_ANCHOR_MODE;
 use faer::diag::Diag;
 use faer::dyn_stack::{MemBuffer, MemStack};
 use faer::linalg::evd::{evd_real, evd_scratch, ComputeEigenvectors};
@@ -44,8 +45,6 @@ fn project_sparse(a: SparseColMatRef<'_, usize, f64>, phi: MatRef<'_, f64>) -> M
 pub struct Reduced {
     /// M_r = ΦᵀMΦ (the identity for M-orthonormal modes at their own state).
     pub mass: Mat<f64>,
-    /// N/m: Φᵀ K_sparse Φ.
-    pub stiffness_sparse: Mat<f64>,
     /// N/m: K_r, the span terms included.
     pub stiffness: Mat<f64>,
     /// N·s/m: Φᵀ C_a Φ.
@@ -60,9 +59,8 @@ impl Reduced {
         aero: SparseColMatRef<'_, usize, f64>,
         basis: MatRef<'_, f64>,
     ) -> Self {
-        let stiffness_sparse = project_sparse(model.stiffness.as_ref(), basis);
+        let mut stiffness = project_sparse(model.stiffness.as_ref(), basis);
         let u_phi = model.lowrank.tr_mul_dense(basis);
-        let mut stiffness = stiffness_sparse.clone();
         matmul(
             stiffness.as_mut(),
             Accum::Add,
@@ -73,7 +71,6 @@ impl Reduced {
         );
         Self {
             mass: project_sparse(model.mass.as_ref(), basis),
-            stiffness_sparse,
             stiffness,
             aero: project_sparse(aero, basis),
         }
@@ -103,10 +100,9 @@ pub struct Spectrum {
     /// in the basis it was solved on (see [`crate::stability::Stability::spectrum`]
     /// for the reference coordinates), unit Euclidean norm.
     pub shapes: Mat<c64>,
-    /// The structural damping used: matched to the case's ratio at the
-    /// Ritz frequencies of modes 1 and [`DAMPING_ANCHOR_MODE`] of this state,
-    /// as `gallop run` matches it at its own static state.
-    pub rayleigh: Rayleigh,
+    /// The structural damping ratio of each undamped Ritz mode of this
+    /// state (ascending frequency), as [`StructuralDamping`] sets it.
+    pub structural_ratios: Vec<f64>,
     /// rad/s, the undamped Ritz frequencies of this state, ascending.
     pub undamped: Vec<f64>,
 }
@@ -122,13 +118,28 @@ pub fn damping_ratio(lambda: c64) -> f64 {
     }
 }
 
+/// The structural damping of the projected system (`[damping]`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum StructuralDamping {
+    /// C = α M + β K.
+    Rayleigh(Rayleigh),
+    /// `ratio` on each of the lowest `modes` Ritz modes of the state and
+    /// ζ ω / ω_N above them, as [`crate::assemble::Damping::modal`] builds
+    /// it on the finite-element model.
+    Modal { ratio: f64, modes: usize },
+}
+
 /// Solves the reduced system of `reduced` at wind speed `speed` (m/s) with
-/// Rayleigh damping of ratio `ratio` matched at this state's Ritz modes.
+/// the structural damping `damping`.
 ///
 /// # Errors
 /// [`SolveError::Impossible`] if M_r or K_r is not positive definite or the
 /// dense eigensolver fails.
-pub fn solve(reduced: &Reduced, ratio: f64, speed: f64) -> Result<Spectrum, SolveError> {
+pub fn solve(
+    reduced: &Reduced,
+    damping: StructuralDamping,
+    speed: f64,
+) -> Result<Spectrum, SolveError> {
     let n = reduced.len();
     let fail = |what: &str| SolveError::Impossible(format!("stability at U = {speed} m/s: {what}"));
     let llt = reduced
@@ -155,16 +166,41 @@ pub fn solve(reduced: &Reduced, ratio: f64, speed: f64) -> Result<Spectrum, Solv
             "the projected stiffness matrix is not positive definite",
         ));
     }
-    let anchor = undamped[DAMPING_ANCHOR_MODE.min(n) - 1];
-    let rayleigh = Rayleigh::matched(ratio, undamped[0], anchor);
-    let mut c = reduced.aero.clone();
+    // Per Ritz mode, 2 ζ_i ω_i: the structural damping is diagonal in the
+    // Ritz modes V of L⁻¹ K_r L⁻ᵀ, C_s = V diag(2 ζ_i ω_i) Vᵀ (both models
+    // are classical).
+    let modal_damping: Vec<f64> = match damping {
+        StructuralDamping::Rayleigh(r) => undamped
+            .iter()
+            .map(|&w| 2.0 * w * r.ratio_at(w))
+            .collect(),
+        StructuralDamping::Modal { ratio, modes } => {
+            let top = undamped[modes.clamp(1, n) - 1];
+            let beta = 2.0 * ratio / top;
+            (0..n)
+                .map(|i| {
+                    let w = undamped[i];
+                    if i < modes {
+                        2.0 * ratio * w
+                    } else {
+                        beta * w * w
+                    }
+                })
+                .collect()
+        }
+    };
+    let structural_ratios: Vec<f64> = (0..n)
+        .map(|i| modal_damping[i] / (2.0 * undamped[i]))
+        .collect();
+    let v = evd.U();
+    let mut c = congruence(&reduced.aero);
     for j in 0..n {
         for i in 0..n {
-            c[(i, j)] += rayleigh.alpha * reduced.mass[(i, j)]
-                + rayleigh.beta * reduced.stiffness_sparse[(i, j)];
+            c[(i, j)] += (0..n)
+                .map(|m| v[(i, m)] * modal_damping[m] * v[(j, m)])
+                .sum::<f64>();
         }
     }
-    let c = congruence(&c);
     let mut a = Mat::<f64>::zeros(2 * n, 2 * n);
     for i in 0..n {
         a[(i, n + i)] = 1.0;
@@ -231,7 +267,7 @@ pub fn solve(reduced: &Reduced, ratio: f64, speed: f64) -> Result<Spectrum, Solv
         speed,
         eigenvalues,
         shapes,
-        rayleigh,
+        structural_ratios,
         undamped,
     })
 }

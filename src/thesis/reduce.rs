@@ -49,7 +49,7 @@ use crate::error::{CaseError, Error, Result};
 use crate::integrate::Forcing;
 use crate::linalg::shared_pattern_mul;
 use crate::mesh::Family;
-use crate::modal::{self, ModalOptions, Symmetry};
+use crate::modal::{self, Symmetry};
 use crate::model::solver::{InitialKind, Scheme, Solver};
 use crate::model::Section;
 use crate::orbit::{orbit_metrics, OrbitMetrics};
@@ -92,7 +92,7 @@ pub struct ReducedMode {
     pub effective_length_m: f64,
     /// kg/m, generalised mass over effective length.
     pub mass_per_length_kg_m: f64,
-    /// Fraction of critical damping, from the Rayleigh matrix.
+    /// Fraction of critical damping, φᵀCφ / (2ωφᵀMφ) of the structural damping.
     pub damping_ratio: f64,
 }
 
@@ -217,8 +217,9 @@ fn prepare(section: &Section, span: usize) -> Result<Prepared> {
     }
     let state = statics::solve(section)?;
     let mut model = LinearModel::new(section, &state);
-    let modes = modal::solve(&model, &ModalOptions::new(MODES.min(model.dof_count())))?;
-    model.set_damping(modal::rayleigh_for(&modes, section.damping_ratio));
+    let count = MODES.min(model.dof_count());
+    let (modes, damping) = modal::with_damping(&model, section, count, count)?;
+    model.set_damping(damping);
     let load = AeroLoad::new(section, &state, &model.mesh).ok_or_else(|| missing("aero"))?;
     Ok(Prepared {
         model,
@@ -304,7 +305,11 @@ pub fn reduce_span(section: &Section, span: usize) -> Result<ReducedSpan> {
             generalised_mass_kg: mass,
             effective_length_m: length,
             mass_per_length_kg_m: mass / length,
-            damping_ratio: quadratic(&p.model, &p.model.damping, q) / (2.0 * mode.omega * mass),
+            damping_ratio: (p.model.structural_damping).ratio_of(
+                &p.model,
+                faer::ColRef::from_slice(q),
+                mode.omega,
+            ),
         }
     };
     let horizontal = reduced_mode(ih, &qh, lengths[0], ch[mid]);

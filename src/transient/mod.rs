@@ -5,7 +5,7 @@
 //!
 //! The pipeline ([`Transient::prepare`] then [`Transient::run`]):
 //! case → statics (weight, ice, mean wind) → mesh and matrices → lowest
-//! modes (Rayleigh damping anchors, initial mode shape) → aerodynamic load →
+//! modes (structural damping, initial mode shape) → aerodynamic load →
 //! RK4 / Newmark / HHT steps, each output sample handed to a [`Sink`].
 
 pub mod aero_load;
@@ -27,7 +27,7 @@ use crate::integrate::newmark::{Newmark, NewmarkParams};
 use crate::integrate::rk4::Rk4;
 use crate::integrate::{Forcing, State, Structure};
 use crate::mesh::{DofKind, Mesh};
-use crate::modal::{self, ModalOptions, Modes};
+use crate::modal::{self, Modes};
 use crate::model::solver::{InitialKind, Scheme, Solver};
 use crate::model::Section;
 use crate::orbit::OrbitMetrics;
@@ -35,8 +35,9 @@ use crate::statics::{self, StaticState};
 use serde::Serialize;
 use std::sync::Arc;
 
-/// Modes computed for the damping anchors and the initial shape.
-const MODES: usize = 20;
+/// Modes a run computes, for its damping, the initial shape and the step
+/// checks (more if `damping.modes` asks for more).
+pub const MODES: usize = 20;
 /// Cycles the orbit metrics are taken over.
 pub const METRIC_CYCLES: usize = 5;
 
@@ -255,8 +256,8 @@ impl Transient {
         check_initial_amplitude(&section, &solver, &state)?;
         let mut model = LinearModel::new(&section, &state);
         let count = MODES.min(model.dof_count());
-        let modes = modal::solve(&model, &ModalOptions::new(count))?;
-        model.set_damping(modal::rayleigh_for(&modes, section.damping_ratio));
+        let (modes, damping) = modal::with_damping(&model, &section, count, count)?;
+        model.set_damping(damping);
         let load = AeroLoad::new(&section, &state, &model.mesh).expect("aero and wind are present");
         if solver.initial == InitialKind::Mode && solver.initial_mode >= modes.modes.len() {
             return Err(CaseError::Invalid {
@@ -368,6 +369,7 @@ impl Transient {
             .modes
             .modes
             .iter()
+            .take(MODES)
             .enumerate()
             .max_by(|a, b| a.1.omega.total_cmp(&b.1.omega))
         {

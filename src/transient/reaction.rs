@@ -11,14 +11,19 @@
 //! to the support node s (other node o), in the element's components on its
 //! span's (e_n, e_y), c_k the components of node k's displacement:
 //!
-//!   g = (T/l)(c_s − c_o) + α (mΔL0/12)(5 ċ_s + ċ_o) + β (T/l)(ċ_s − ċ_o)
-//!       + (mΔL0/12)(5 c̈_s + c̈_o)
+//!   g = (T/l)(c_s − c_o) + β (T/l)(ċ_s − ċ_o) + (mΔL0/12)(5 c̈_s + c̈_o)
+//!       + (mΔL0/12)(5 u_s + u_o)
 //!
-//! (with the lumped mass (mΔL0/12)(6 ċ_s) and (mΔL0/12)(6 c̈_s)),
+//! (with the lumped mass (mΔL0/12)(6 u_s) and (mΔL0/12)(6 c̈_s)),
 //!
-//! the row of K_e q + C_e v + M_e a at node s (C = α M + β K_sparse); the
-//! element pushes the node with −(g_n e_n + g_y e_y). The span's additional
-//! chord tension h* pulls the left end with h* (e_c + s_1 e_n) and the right
+//! the row of K_e q + C_e v + M_e a at node s for the damping
+//! C = α M + β (K_sparse + U Uᵀ) + M Φ diag(c) Φᵀ M
+//! ([`crate::assemble::damping`]): its mass-proportional parts act as M
+//! times the velocity field u = α v + Φ diag(c) Φᵀ M v, a damping to ground
+//! like α M (the modal term is M times a filtered velocity); the element
+//! pushes the node with −(g_n e_n + g_y e_y). The span's additional chord
+//! tension h* + β ḣ* (elastic and the span term's damping) pulls the left
+//! end with h* (e_c + s_1 e_n) and the right
 //! end with −h* (e_c + s_N e_n), s_1, s_N the slopes of the end elements
 //! relative to the chord: the tension increment along the end element. The
 //! aerodynamic load's consistent share at the node acts on it as well. A
@@ -26,9 +31,13 @@
 //! hinged at the crossarm) carries it plus its weight less its inertia,
 //! −m_s a_clamp / 2 (the string's centre moves half as much as the clamp).
 //! Each adjoining span's longitudinal inertia pushes the node with
-//! −(m L0 / 6)(2 ü*_s + ü*_o + α (2 u̇*_s + u̇*_o)) e_c (its row of M and of
-//! α M; lumped −(m L0 / 2)(ü*_s + α u̇*_s) e_c), u* the chord-wise motion of
-//! this end s and the other o.
+//! −(m L0 / 6)(2 (ü*_s + u*_s) + ü*_o + u*_o) e_c (its row of M times the
+//! acceleration and u; lumped −(m L0 / 2)(ü*_s + u*_s) e_c), u* the
+//! chord-wise components of this end s and the other o.
+//!
+//! The modal term's share is linear in the modal velocities η̇ = Φᵀ M v:
+//! per support and mode a fixed force, set up once, so a sample costs
+//! 2 · n · N flops for it.
 //!
 //! Linearised: the element tension's change of direction (geometric
 //! stiffness), the tension increment uniform along the chord (the
@@ -37,7 +46,9 @@
 //! directions.
 
 use crate::assemble::pattern::longitudinal_weights;
-use crate::assemble::{LinearModel, Rayleigh};
+use crate::assemble::LinearModel;
+use crate::linalg::ColumnBlocks;
+use faer::Mat;
 use crate::element::Cable;
 use crate::integrate::{Forcing, Structure};
 use crate::linalg::SpdSolver;
@@ -74,23 +85,29 @@ impl ElementEnd {
         c
     }
 
-    /// N, the force the element exerts on the support node.
-    fn force(&self, rayleigh: Rayleigh, q: &[f64], v: &[f64], a: &[f64]) -> Vec3 {
+    /// N, the force the element exerts on the support node through its
+    /// stiffness and β times it (the damping's stiffness-proportional part);
+    /// its mass rows are [`SupportTerms::mass_rows`].
+    fn stiffness_force(&self, beta: f64, q: &[f64], v: &[f64]) -> Vec3 {
         let (s, o) = (self.end, 1 - self.end);
-        let (k, m) = (self.cable.stiffness, self.cable.mass / 12.0);
-        let pattern = self.cable.mass_pattern();
-        let (own, other) = (m * pattern[s][s], m * pattern[s][o]);
+        let k = self.cable.stiffness;
         let (qs, qo) = (self.components(s, q), self.components(o, q));
         let (vs, vo) = (self.components(s, v), self.components(o, v));
-        let (as_, ao) = (self.components(s, a), self.components(o, a));
         let [en, ey] = self.axes;
-        let g = [0, 1].map(|c| {
-            k * (qs[c] - qo[c])
-                + rayleigh.alpha * (own * vs[c] + other * vo[c])
-                + rayleigh.beta * k * (vs[c] - vo[c])
-                + own * as_[c]
-                + other * ao[c]
-        });
+        let g = [0, 1].map(|c| k * (qs[c] - qo[c]) + beta * k * (vs[c] - vo[c]));
+        [0, 1, 2].map(|i| -(g[0] * en[i] + g[1] * ey[i]))
+    }
+
+    /// N, minus the element's mass row at the support node times `x`, in
+    /// global components.
+    fn mass_row(&self, x: &[f64]) -> Vec3 {
+        let (s, o) = (self.end, 1 - self.end);
+        let m = self.cable.mass / 12.0;
+        let pattern = self.cable.mass_pattern();
+        let (own, other) = (m * pattern[s][s], m * pattern[s][o]);
+        let (xs, xo) = (self.components(s, x), self.components(o, x));
+        let [en, ey] = self.axes;
+        let g = [0, 1].map(|c| own * xs[c] + other * xo[c]);
         [0, 1, 2].map(|i| -(g[0] * en[i] + g[1] * ey[i]))
     }
 }
@@ -111,15 +128,14 @@ struct LongitudinalEnd {
 
 impl LongitudinalEnd {
     /// N, the force on the support node: minus the end's row of the
-    /// consistent longitudinal mass (and its share α M of C) times the
-    /// chord-wise motion, along the chord.
-    fn force(&self, alpha: f64, v: &[f64], a: &[f64]) -> Vec3 {
-        let chordwise = |end: &[(Option<usize>, f64); 2], x: &[f64]| -> f64 {
+    /// consistent longitudinal mass times the chord-wise components of `x`
+    /// (an acceleration, or the damping's velocity field u), along the chord.
+    fn mass_row(&self, x: &[f64]) -> Vec3 {
+        let chordwise = |end: &[(Option<usize>, f64); 2]| -> f64 {
             end.iter().filter_map(|(d, c)| d.map(|d| c * x[d])).sum()
         };
         let [own, other] = self.mass;
-        let row = |x: &[f64]| own * chordwise(&self.own, x) + other * chordwise(&self.other, x);
-        let g = row(a) + alpha * row(v);
+        let g = own * chordwise(&self.own) + other * chordwise(&self.other);
         self.chord.map(|c| -g * c)
     }
 }
@@ -138,6 +154,21 @@ struct SupportTerms {
     string_mass: f64,
     /// The clamp's DOFs and their directions (none at a dead-end).
     clamp: Vec<(usize, Vec3)>,
+    /// N per unit of (Wᵀ v)_i, per column i of the modal damping's W =
+    /// M Φ diag(√c): the mass rows above times √c_i φ_i.
+    modal: Vec<Vec3>,
+}
+
+impl SupportTerms {
+    /// N, minus the mass rows of the elements and spans meeting here times
+    /// the field `x` (an acceleration, or the damping's velocity field).
+    fn mass_rows(&self, x: &[f64]) -> Vec3 {
+        let elements = self.elements.iter().map(|e| e.mass_row(x));
+        let longitudinal = self.longitudinal.iter().map(|l| l.mass_row(x));
+        elements.chain(longitudinal).fold([0.0; 3], |r, f| {
+            [r[0] + f[0], r[1] + f[1], r[2] + f[2]]
+        })
+    }
 }
 
 /// The reactions of every support of a model, allocation-free per sample.
@@ -148,7 +179,14 @@ pub struct SupportReactions {
     pub statics: Vec<Vec3>,
     /// `"dead-end"` or `"suspension"`, per support.
     pub kinds: Vec<&'static str>,
-    rayleigh: Rayleigh,
+    /// 1/s and s, α and β of the damping.
+    alpha: f64,
+    beta: f64,
+    /// The span factor U and, per span, √(EA/L_e): h*_j = √(EA/L_e) U_jᵀ q.
+    lowrank: ColumnBlocks,
+    stretch_scale: Vec<f64>,
+    /// W of the modal damping (n × N, by columns).
+    modal: Mat<f64>,
 }
 
 impl SupportReactions {
@@ -234,15 +272,40 @@ impl SupportReactions {
                 stretch,
                 string_mass,
                 clamp,
+                modal: Vec::new(),
             });
             statics.push(pull);
             kinds.push(kind);
         }
+        let damping = &model.structural_damping;
+        let modal = match &damping.modal {
+            Some(term) => {
+                for s in &mut supports {
+                    s.modal = (0..term.coefficients.len())
+                        .map(|i| {
+                            let c = term.coefficients[i].sqrt();
+                            let field: Vec<f64> = term.shapes.col(i).iter().map(|x| c * x).collect();
+                            s.mass_rows(&field)
+                        })
+                        .collect();
+                }
+                term.factor.clone()
+            }
+            None => Mat::zeros(model.dof_count(), 0),
+        };
         Self {
             supports,
             statics,
             kinds,
-            rayleigh: model.rayleigh,
+            alpha: damping.rayleigh.alpha,
+            beta: damping.rayleigh.beta,
+            lowrank: model.lowrank.clone(),
+            stretch_scale: mesh
+                .spans
+                .iter()
+                .map(|s| (s.ea / s.effective_length).sqrt())
+                .collect(),
+            modal,
         }
     }
 
@@ -263,9 +326,10 @@ impl SupportReactions {
 
     /// Writes the dynamic reaction (N) of every support into `out` for DOF
     /// displacements `q` (m), velocities `v` (m/s), accelerations `a`
-    /// (m/s²), additional chord tensions `h` (N, per span) and the external
-    /// loads on the conductor at each support node `loads` (N, global; the
-    /// aerodynamic load's consistent share there).
+    /// (m/s²), additional chord tensions `h` (N, per span, elastic: the
+    /// damping's share β ḣ* is added here) and the external loads on the
+    /// conductor at each support node `loads` (N, global; the aerodynamic
+    /// load's consistent share there). Allocates nothing.
     ///
     /// # Panics
     /// If `loads` or `out` do not have one entry per support.
@@ -281,21 +345,37 @@ impl SupportReactions {
         assert!(loads.len() == self.len() && out.len() == self.len());
         for ((s, r), load) in self.supports.iter().zip(out.iter_mut()).zip(loads) {
             *r = *load;
-            let elements = s.elements.iter().map(|e| e.force(self.rayleigh, q, v, a));
-            let longitudinal = (s.longitudinal.iter()).map(|l| l.force(self.rayleigh.alpha, v, a));
-            for f in elements.chain(longitudinal) {
+            let elements = (s.elements.iter()).map(|e| e.stiffness_force(self.beta, q, v));
+            let rows = [s.mass_rows(a), s.mass_rows(v).map(|f| self.alpha * f)];
+            for f in elements.chain(rows) {
                 for c in 0..3 {
                     r[c] += f[c];
                 }
             }
             for &(j, dir) in &s.stretch {
+                let rate = if self.beta == 0.0 {
+                    0.0
+                } else {
+                    self.beta * self.stretch_scale[j] * self.lowrank.col_dot(j, v)
+                };
                 for c in 0..3 {
-                    r[c] += h[j] * dir[c];
+                    r[c] += (h[j] + rate) * dir[c];
                 }
             }
             for &(d, dir) in &s.clamp {
                 for c in 0..3 {
                     r[c] -= 0.5 * s.string_mass * a[d] * dir[c];
+                }
+            }
+        }
+        // The modal damping's share: per mode, a fixed force per unit of
+        // (Wᵀ v)_i.
+        for i in 0..self.modal.ncols() {
+            let column = self.modal.col(i).try_as_col_major().expect("contiguous column");
+            let rate: f64 = column.as_slice().iter().zip(v).map(|(w, v)| w * v).sum();
+            for (s, r) in self.supports.iter().zip(out.iter_mut()) {
+                for c in 0..3 {
+                    r[c] += rate * s.modal[i][c];
                 }
             }
         }
@@ -346,7 +426,7 @@ impl Accelerations {
             mass,
             force: vec![0.0; n],
             internal: vec![0.0; n],
-            scratch: vec![0.0; structure.lowrank().ncols()],
+            scratch: vec![0.0; structure.scratch_len()],
             a: vec![0.0; n],
             structure,
         })
