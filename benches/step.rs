@@ -8,12 +8,15 @@
 //! stepping one state, so it measures the galloping orbit the line settles
 //! on. The model is built without its modes (fixed Rayleigh coefficients,
 //! those of the shipped three-span case), so that 1000 spans fit in bench
-//! time; damping does not change the cost of a step.
+//! time; up to 100 spans each scheme also runs with the default modal
+//! damping on the lowest 20 modes ("<scheme>-modal"), whose dense rank-20
+//! term W Wᵀ costs 4 · 20 · n flops per product and per Newmark solve.
 
 mod common;
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
-use gallop::assemble::{LinearModel, Rayleigh};
+use gallop::assemble::{Damping, LinearModel, Rayleigh};
+use gallop::modal::{self, ModalOptions};
 use gallop::integrate::newmark::{LoadCoupling, Newmark, NewmarkParams};
 use gallop::integrate::rk4::Rk4;
 use gallop::integrate::{Forcing, State};
@@ -31,7 +34,7 @@ fn bench_steps(c: &mut Criterion) {
         let state = statics::solve(&section).expect("statics");
         let mut model = LinearModel::new(&section, &state);
         // ζ = 0.005 at the three-span case's modes 1 and 20 (0.835, 4.27 rad/s).
-        model.set_damping(Rayleigh::matched(0.005, 0.835, 4.27));
+        model.set_damping(Damping::rayleigh(Rayleigh::matched(0.005, 0.835, 4.27)));
         let mut load = AeroLoad::new(&section, &state, &model.mesh).expect("aero");
         let nodes = model.mesh.nodes.len() as u64;
         let mut start = State::at_rest(model.dof_count());
@@ -47,7 +50,7 @@ fn bench_steps(c: &mut Criterion) {
         let mut lumped_section = section.clone();
         lumped_section.mass = MassKind::Lumped;
         let mut lumped = LinearModel::new(&lumped_section, &state);
-        lumped.set_damping(Rayleigh::matched(0.005, 0.835, 4.27));
+        lumped.set_damping(Damping::rayleigh(Rayleigh::matched(0.005, 0.835, 4.27)));
         let mut rk4 = Rk4::new(lumped.structure(), 1e-3).expect("RK4 below its limit");
         let mut s = start.clone();
         group.bench_function(BenchmarkId::new("rk4-lumped", spans), |b| {
@@ -55,7 +58,7 @@ fn bench_steps(c: &mut Criterion) {
         });
         let implicit = LoadCoupling::default();
         let explicit = LoadCoupling::Explicit;
-        for (name, params, coupling) in [
+        let schemes = [
             ("newmark", NewmarkParams::AVERAGE_ACCELERATION, implicit),
             ("hht", NewmarkParams::hht(0.1), implicit),
             (
@@ -64,11 +67,32 @@ fn bench_steps(c: &mut Criterion) {
                 explicit,
             ),
             ("hht-explicit", NewmarkParams::hht(0.1), explicit),
-        ] {
+        ];
+        for (name, params, coupling) in schemes {
             let mut scheme = Newmark::new(model.structure(), params, 0.02).expect("K_eff");
             scheme.load = coupling;
             let mut s = start.clone();
             group.bench_function(BenchmarkId::new(name, spans), |b| {
+                b.iter(|| scheme.step(black_box(&mut s), &mut load).expect("step"))
+            });
+        }
+        if spans > 100 {
+            continue;
+        }
+        // The default modal damping: 0.005 on each of the lowest 20 modes.
+        let modes = modal::solve(&model, &ModalOptions::new(20)).expect("modes");
+        let omegas: Vec<f64> = modes.modes.iter().map(|m| m.omega).collect();
+        model.set_damping(Damping::modal(&model, modes.shapes.as_ref(), &omegas, 0.005));
+        let mut rk4 = Rk4::new(model.structure(), 1e-3).expect("RK4 below its limit");
+        let mut s = start.clone();
+        group.bench_function(BenchmarkId::new("rk4-modal", spans), |b| {
+            b.iter(|| rk4.step(black_box(&mut s), &mut load).expect("step"))
+        });
+        for (name, params, coupling) in schemes {
+            let mut scheme = Newmark::new(model.structure(), params, 0.02).expect("K_eff");
+            scheme.load = coupling;
+            let mut s = start.clone();
+            group.bench_function(BenchmarkId::new(format!("{name}-modal"), spans), |b| {
                 b.iter(|| scheme.step(black_box(&mut s), &mut load).expect("step"))
             });
         }
@@ -89,7 +113,7 @@ fn bench_step_parts(c: &mut Criterion) {
         let section = common::line_section(spans);
         let state = statics::solve(&section).expect("statics");
         let mut model = LinearModel::new(&section, &state);
-        model.set_damping(Rayleigh::matched(0.005, 0.835, 4.27));
+        model.set_damping(Damping::rayleigh(Rayleigh::matched(0.005, 0.835, 4.27)));
         let mut load = AeroLoad::new(&section, &state, &model.mesh).expect("aero");
         group.throughput(Throughput::Elements(model.mesh.nodes.len() as u64));
         let structure = model.structure();
@@ -100,7 +124,7 @@ fn bench_step_parts(c: &mut Criterion) {
         group.bench_function(BenchmarkId::new("aero-load", spans), |b| {
             b.iter(|| load.force(0.0, black_box(&q), &v, &mut out))
         });
-        let mut scratch = vec![0.0; structure.lowrank().ncols()];
+        let mut scratch = vec![0.0; structure.scratch_len()];
         group.bench_function(BenchmarkId::new("internal-force", spans), |b| {
             b.iter(|| structure.internal_force(black_box(&q), &v, &mut scratch, &mut out))
         });

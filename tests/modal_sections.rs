@@ -19,7 +19,7 @@
 
 mod modal_support;
 
-use gallop::assemble::LinearModel;
+use gallop::assemble::{Damping, LinearModel};
 use gallop::mesh::Family;
 use gallop::modal::{self, Method, ModalOptions, Modes, Symmetry};
 use modal_support::*;
@@ -265,17 +265,19 @@ fn matrices_are_symmetric_with_one_span_term_per_span() {
             }
         }
     }
-    // Damping: after Rayleigh matching, a mode whose stiffness is all in
-    // K_sparse (out-of-plane) at an anchor frequency gets the case's ratio.
+    // Damping (modal model, the default): every one of the lowest 20 modes,
+    // in-plane symmetric ones (stiffness partly in U Uᵀ) included, gets
+    // exactly the case's ratio, φᵀCφ / 2ω with the whole dense C.
     let mut model = model;
     let modes = solve(&model, 20, Method::Auto);
-    model.set_damping(modal::rayleigh_for(&modes, 0.005));
-    let c = model.damping.to_dense();
-    let first = &modes.modes[0];
-    assert_eq!(first.family, Family::OutOfPlane);
-    let phi = modes.shapes.col(0);
-    let zeta = (phi.transpose() * &c * phi) / (2.0 * first.omega);
-    assert!((zeta / 0.005 - 1.0).abs() < 1e-9, "ζ₁ = {zeta}");
+    let omegas: Vec<f64> = modes.modes.iter().map(|m| m.omega).collect();
+    model.set_damping(Damping::modal(&model, modes.shapes.as_ref(), &omegas, 0.005));
+    let c = modal::dense::dense_damping(&model);
+    for (k, mode) in modes.modes.iter().enumerate() {
+        let phi = modes.shapes.col(k);
+        let zeta = (phi.transpose() * &c * phi) / (2.0 * mode.omega);
+        assert!((zeta / 0.005 - 1.0).abs() < 1e-9, "ζ{} = {zeta}", k + 1);
+    }
 }
 
 #[test]
@@ -394,16 +396,17 @@ fn a_blown_span_vibrates_as_its_windless_twin_turned_about_the_chord() {
 fn the_integrators_structure_applies_the_full_stiffness_and_damping() {
     let mut model = shipped_three_span(20);
     let modes = solve(&model, 10, Method::Auto);
-    model.set_damping(modal::rayleigh_for(&modes, 0.005));
+    let omegas: Vec<f64> = modes.modes.iter().map(|m| m.omega).collect();
+    model.set_damping(Damping::modal(&model, modes.shapes.as_ref(), &omegas, 0.005));
     let structure = model.structure();
     let n = model.dof_count();
     let q: Vec<f64> = (0..n).map(|i| ((i * 7 % 11) as f64 - 5.0) * 1e-3).collect();
     let v: Vec<f64> = (0..n).map(|i| ((i * 3 % 5) as f64 - 2.0) * 1e-2).collect();
     let mut out = vec![0.0; n];
-    let mut scratch = vec![0.0; model.lowrank.ncols()];
+    let mut scratch = vec![0.0; structure.scratch_len()];
     structure.internal_force(&q, &v, &mut scratch, &mut out);
     let (k, _) = modal::dense::dense_matrices(&model);
-    let c = model.damping.to_dense();
+    let c = modal::dense::dense_damping(&model);
     let qm = faer::Mat::from_fn(n, 1, |i, _| q[i]);
     let vm = faer::Mat::from_fn(n, 1, |i, _| v[i]);
     let expected = &k * &qm + &c * &vm;

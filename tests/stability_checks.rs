@@ -2,7 +2,8 @@
 //! - C_a is the linearisation of the transient's aerodynamic load (central
 //!   differences of `AeroLoad::force`);
 //! - with C_a = 0 (no wind) the eigen damping ratios are the structural
-//!   ones, φᵀCφ / (2ω), and exactly the case's ratio at the Rayleigh anchors;
+//!   ones, φᵀCφ / (2ω): the case's ratio for every mode of the modal model,
+//!   α/2ω + βω/2 for Rayleigh;
 //! - a table with dC_L/dα + C_D > 0 everywhere gives no onset;
 //! - the projected eigenproblem against the full dense 2n × 2n state-space
 //!   eigenproblem of (M, C + C_a, K) on a small model: exact with a complete
@@ -14,7 +15,9 @@ mod stability_support;
 use faer::linalg::solvers::Solve;
 use faer::{c64, Mat};
 use gallop::integrate::Forcing;
-use gallop::modal::dense::dense_matrices;
+use gallop::modal::dense::{dense_damping, dense_matrices};
+use gallop::modal;
+use gallop::model::damping::DampingModel;
 use gallop::model::Section;
 use gallop::stability::{damping_ratio, den_hartog_chart, Stability, StabilityOptions};
 use gallop::transient::AeroLoad;
@@ -71,52 +74,39 @@ fn aero_damping_is_the_linearisation_of_the_transient_load() {
     );
 }
 
+/// Reference: a classical damping matrix (Caughey & O'Kelly 1965) leaves
+/// the undamped modes uncoupled, each with the eigenvalues
+/// −ζω ± iω√(1 − ζ²), so ζ = −Re λ / |λ| is its own ratio. Goal: without
+/// wind, every followed mode of the three-span section has the case's ratio
+/// to 1e-9 under the modal model, in-plane symmetric modes included; under
+/// `model = "rayleigh"` every mode has α/2ω + βω/2 (β on the whole K).
 #[test]
 fn without_wind_the_eigen_damping_is_the_structural_damping() {
     let analysis = Stability::prepare(three_spans(100), 0.0, options(20, 60)).unwrap();
     let scan = analysis.scan(&[0.0]).unwrap();
-    let rayleigh = analysis.reference_rayleigh();
-    let (mut decoupled, mut anchors) = (0, 0);
     for b in &scan.branches {
         let zeta = b.damping_ratio[0];
-        let k = b.mode.index - 1;
-        let u = analysis.model.lowrank.to_dense();
-        let stretch: f64 = (0..u.ncols())
-            .map(|j| {
-                let u = u.col(j);
-                let phi = analysis.basis.shapes.col(k);
-                (0..u.nrows()).map(|i| u[i] * phi[i]).sum::<f64>().powi(2)
-            })
-            .sum();
-        if stretch < 1e-20 * b.mode.omega.powi(2) {
-            // No span stretch (out-of-plane, antisymmetric in-plane): C is
-            // diagonal on the mode, ζ is Rayleigh's α/2ω + βω/2 exactly.
-            let expected = rayleigh.ratio_at(b.mode.omega);
-            assert!(
-                (zeta - expected).abs() < 1e-9 * expected,
-                "mode {}: eigen ζ {zeta}, Rayleigh {expected}",
-                b.mode.index
-            );
-            decoupled += 1;
-        } else {
-            // The span terms make ΦᵀCΦ slightly non-diagonal
-            // (β (UᵀΦ)ᵢ(UᵀΦ)ⱼ): φᵀCφ / 2ω is then the first-order value,
-            // 2.6e-6 off for the closest pair here (modes 15–17, 1 % apart).
-            assert!(
-                (zeta - b.structural_damping_ratio).abs() < 1e-5 * zeta,
-                "mode {}: eigen ζ {zeta}, φᵀCφ/2ω {}",
-                b.mode.index,
-                b.structural_damping_ratio
-            );
-        }
-        // Modes 1 and 20 are the Rayleigh anchors: the case's 0.5 %.
-        if b.mode.index == 1 || b.mode.index == 20 {
-            assert!((zeta - 0.005).abs() < 1e-9, "mode {}: {zeta}", b.mode.index);
-            anchors += 1;
-        }
+        assert!((zeta - 0.005).abs() < 1e-9, "mode {}: {zeta}", b.mode.index);
+        assert!((b.structural_damping_ratio - 0.005).abs() < 1e-9);
     }
-    assert_eq!(anchors, 2);
-    assert!(decoupled >= 10, "{decoupled} modes without stretch");
+    let mut section = three_spans(100);
+    section.damping_model = DampingModel::Rayleigh {
+        anchors_hz: [0.15, 0.6],
+    };
+    let analysis = Stability::prepare(section, 0.0, options(20, 60)).unwrap();
+    let scan = analysis.scan(&[0.0]).unwrap();
+    let rayleigh = analysis.damping.rayleigh;
+    for b in &scan.branches {
+        let (zeta, expected) = (b.damping_ratio[0], rayleigh.ratio_at(b.mode.omega));
+        assert!(
+            (zeta - expected).abs() < 1e-9 * expected,
+            "mode {}: eigen ζ {zeta}, Rayleigh {expected}",
+            b.mode.index
+        );
+        assert!((b.structural_damping_ratio - expected).abs() < 1e-9 * expected);
+    }
+    // Between the anchors (0.94 and 3.8 rad/s) Rayleigh gives less.
+    assert!(scan.branches.iter().any(|b| b.damping_ratio[0] < 0.004));
 }
 
 #[test]
@@ -168,10 +158,15 @@ fn projected_vs_full(basis: usize, modes: usize, reference: f64, speed: f64) -> 
     let scan = analysis.scan(&speeds).unwrap();
     let last = speeds.len() - 1;
     let spectrum = analysis.spectrum(speed).unwrap();
-    let (model, _, ca) = analysis.model_at(speed).unwrap();
+    let (mut model, _, ca) = analysis.model_at(speed).unwrap();
     let (k, m) = dense_matrices(&model);
-    let r = spectrum.rayleigh;
-    let c = model.mass.to_dense() * r.alpha + model.stiffness.to_dense() * r.beta + ca.to_dense();
+    // The structural damping built from this state's own modes, as the
+    // projection builds it from its Ritz modes.
+    let size = analysis.basis.modes.len();
+    let (_, damping) = modal::with_damping(&model, &analysis.section, size, size).unwrap();
+    model.set_damping(damping);
+    assert_eq!(spectrum.structural_ratios.len(), size);
+    let c = dense_damping(&model) + ca.to_dense();
     let full = full_eigenvalues(&m, &c, &k);
     let (mut worst, mut worst_zeta) = (0.0f64, 0.0f64);
     for b in &scan.branches {

@@ -32,20 +32,22 @@ fn first_in_plane_mode_onset_matches_the_closed_form_within_one_percent() {
         .iter()
         .find(|b| b.mode.family == Family::InPlane)
         .unwrap();
-    let mass = 1.628 + 0.5;
-    let closed = 4.0 * mass * first.structural_damping_ratio * first.mode.omega
-        / (-RHO * DIAMETER * (-2.0 + 1.0));
+    // The case's ζ, not the model's own: the closed form is independent of
+    // the damping the scan builds.
+    let (mass, zeta) = (1.628 + 0.5, 0.005);
+    let closed = 4.0 * mass * zeta * first.mode.omega / (-RHO * DIAMETER * (-2.0 + 1.0));
     let fe = first.onset_speed.expect("the in-plane mode gallops");
     assert!(
         ((fe - closed) / closed).abs() < 0.01,
         "FE onset {fe} m/s, closed form {closed} m/s"
     );
-    // The scan's own closed form is the same formula, with the slope of the
-    // periodic spline through the 5° sine table (exact −2 to about 1e-6).
+    // The scan's closed-form column (its own coefficient from the spline
+    // through the 5° table, its mode's structural ratio) against the FE
+    // onset it is printed beside.
     let reported = first.closed_form_onset.unwrap();
     assert!(
-        ((reported - closed) / closed).abs() < 1e-5,
-        "{reported} vs {closed}"
+        ((reported - fe) / fe).abs() < 0.01,
+        "closed-form column {reported} vs FE onset {fe} m/s"
     );
     // Out-of-plane modes take 2·½ρDU C_D of drag damping: never unstable.
     for b in scan

@@ -14,6 +14,8 @@ use gallop::mesh::{Family, Mesh};
 use gallop::modal::{self, ModalOptions, Symmetry};
 use gallop::model::{MassKind, Section, SupportKind};
 use gallop::statics;
+use gallop::assemble::ModalTerm;
+use gallop::linalg::shared_pattern_mul;
 use gallop::transient::export::NodalMap;
 use gallop::transient::{Accelerations, AeroLoad, Sink, SupportReactions, Transient};
 use std::path::Path;
@@ -159,11 +161,19 @@ fn a_level_dead_end_span_carries_half_its_weight_at_each_end() {
 
 /// Per sample: Σ R, the dynamic aerodynamic force and the momentum of the
 /// conductor and of the strings, each from its own definition (not from the
-/// reaction code).
+/// reaction code), and the conductor's momentum of the damping's velocity
+/// field u = α v + Φ diag(c) Φᵀ M v (its mass-proportional parts, a force
+/// to ground: M u).
 struct Balance {
     mesh: Mesh,
     map: NodalMap,
     load: AeroLoad,
+    /// M (CSC values on `pattern`), the damping's α and modal term.
+    pattern: faer::sparse::SymbolicSparseColMat<usize>,
+    mass: Vec<f64>,
+    alpha: f64,
+    modal: Option<ModalTerm>,
+    ground: Vec<Vec3>,
     /// Clamp node and mass (kg) of every string.
     strings: Vec<(usize, f64)>,
     velocity: Vec<Vec3>,
@@ -187,14 +197,25 @@ impl Sink for Balance {
     }
 
     fn sample(&mut self, _: f64, _: &[f64], v: &[f64], _: &[f64]) -> Result<(), Error> {
+        let mut u: Vec<f64> = v.iter().map(|x| self.alpha * x).collect();
+        if let Some(term) = &self.modal {
+            let mut mv = vec![0.0; v.len()];
+            shared_pattern_mul(&self.pattern, &[(&self.mass, v)], &mut mv);
+            for (i, c) in term.coefficients.iter().enumerate() {
+                let phi = term.shapes.col(i);
+                let rate: f64 = (0..v.len()).map(|d| phi[d] * mv[d]).sum();
+                for (d, x) in u.iter_mut().enumerate() {
+                    *x += c * rate * phi[d];
+                }
+            }
+        }
+        self.map.nodal_into(&u, &mut self.velocity);
+        let ground = self.conductor_momentum(&u);
+        self.ground.push(ground);
         self.map.nodal_into(v, &mut self.velocity);
-        let (mut f, mut p, mut ps) = ([0.0; 3], [0.0; 3], [0.0; 3]);
+        let (mut f, mut ps) = ([0.0; 3], [0.0; 3]);
         // The aerodynamic force densities are linear along each element, in
-        // the frame (e_y, e_n) of the element's span. The conductor's momentum is
-        // ∫ m v ds: of the components normal to the chord (e_n, e_y) for
-        // velocities linear between nodes, and of the chord-wise component
-        // linear between the span's ends (the stretching is uniform along
-        // the chord): m L0 (u̇*_a + u̇*_b)/2 along e_c per span.
+        // the frame (e_y, e_n) of the element's span.
         let density = |span: usize, k: usize| {
             let [fy, fz] = self.load.density(span, k, v);
             let (ey, en) = (
@@ -204,28 +225,13 @@ impl Sink for Balance {
             [0, 1, 2].map(|c| fy * ey[c] + fz * en[c])
         };
         for e in &self.mesh.elements {
-            let span = &self.mesh.spans[e.span];
-            let transverse = |k: usize| {
-                let u = self.velocity[k];
-                let dot = |d: Vec3| u[0] * d[0] + u[1] * d[1] + u[2] * d[2];
-                let (n, y) = (dot(span.in_plane), dot(span.out_of_plane));
-                [0, 1, 2].map(|c| n * span.in_plane[c] + y * span.out_of_plane[c])
-            };
             let [a, b] = e.nodes;
             let (na, nb) = (&self.mesh.nodes[a], &self.mesh.nodes[b]);
             let l = norm([nb.x - na.x, nb.y - na.y, nb.z - na.z]);
             add(&mut f, 0.5 * l, density(e.span, a));
             add(&mut f, 0.5 * l, density(e.span, b));
-            add(&mut p, 0.5 * e.cable.mass, transverse(a));
-            add(&mut p, 0.5 * e.cable.mass, transverse(b));
         }
-        for span in &self.mesh.spans {
-            let chordwise = |end: &[(Option<usize>, f64); 2]| -> f64 {
-                end.iter().filter_map(|(d, c)| d.map(|d| c * v[d])).sum()
-            };
-            let mean = 0.5 * (chordwise(&span.ends[0]) + chordwise(&span.ends[1]));
-            add(&mut p, span.mass * mean, span.chord);
-        }
+        let p = self.conductor_momentum(v);
         // A rigid string's centre moves half as fast as its clamp.
         for &(node, mass) in &self.strings {
             add(&mut ps, 0.5 * mass, self.velocity[node]);
@@ -238,12 +244,46 @@ impl Sink for Balance {
     }
 }
 
+impl Balance {
+    /// ∫ m x ds of the conductor for a velocity-like DOF field `x` (the
+    /// nodal map of `x` must be in `self.velocity`): of the components
+    /// normal to the chord (e_n, e_y) linear between nodes, and of the
+    /// chord-wise component linear between the span's ends (the stretching
+    /// is uniform along the chord): m L0 (x*_a + x*_b)/2 along e_c per span.
+    fn conductor_momentum(&self, x: &[f64]) -> Vec3 {
+        let mut p = [0.0; 3];
+        for e in &self.mesh.elements {
+            let span = &self.mesh.spans[e.span];
+            let transverse = |k: usize| {
+                let u = self.velocity[k];
+                let dot = |d: Vec3| u[0] * d[0] + u[1] * d[1] + u[2] * d[2];
+                let (n, y) = (dot(span.in_plane), dot(span.out_of_plane));
+                [0, 1, 2].map(|c| n * span.in_plane[c] + y * span.out_of_plane[c])
+            };
+            let [a, b] = e.nodes;
+            add(&mut p, 0.5 * e.cable.mass, transverse(a));
+            add(&mut p, 0.5 * e.cable.mass, transverse(b));
+        }
+        for span in &self.mesh.spans {
+            let chordwise = |end: &[(Option<usize>, f64); 2]| -> f64 {
+                end.iter().filter_map(|(d, c)| d.map(|d| c * x[d])).sum()
+            };
+            let mean = 0.5 * (chordwise(&span.ends[0]) + chordwise(&span.ends[1]));
+            add(&mut p, span.mass * mean, span.chord);
+        }
+        p
+    }
+}
+
 /// Reference: Newton's second law for the whole system (conductor, ice,
-/// strings): Σ_supports R = W + F_aero − dP/dt − α P_c, R the force on the
+/// strings): Σ_supports R = W + F_aero − dP/dt − P_c(u), R the force on the
 /// supports, W the weight, F_aero the mean plus the dynamic aerodynamic
-/// force, P the momentum of conductor and strings, α P_c the
-/// mass-proportional Rayleigh damping of the conductor (a force to ground,
-/// not through the supports; the strings' share of C acts on their rotation).
+/// force, P the momentum of conductor and strings, P_c(u) the conductor's
+/// momentum of the damping's velocity field u = α v + Φ diag(c) Φᵀ M v: the
+/// mass-proportional parts of the damping (α M and the modal term M Φ
+/// diag(c) Φᵀ M), a force to ground, not through the supports; the strings'
+/// share of C acts on their rotation. The stiffness-proportional part β K,
+/// span term included, is internal and reaches the supports.
 ///
 /// Goal: the galloping three-span section (Newmark average acceleration,
 /// every step sampled, started from a 0.5 m half-sine) balances at every
@@ -295,6 +335,11 @@ fn balance(mass: MassKind) {
         load: t.load.clone(),
         strings,
         mesh,
+        pattern: t.model.pattern.symbolic().clone(),
+        mass: t.model.mass.val().to_vec(),
+        alpha: t.model.structural_damping.rayleigh.alpha,
+        modal: t.model.structural_damping.modal.clone(),
+        ground: Vec::new(),
         reactions: [0.0; 3],
         sum_r: Vec::new(),
         aero: Vec::new(),
@@ -321,11 +366,12 @@ fn balance(mass: MassKind) {
             "static {static_sum:?} vs loads {statics:?}"
         );
     }
-    let alpha = t.model.rayleigh.alpha;
+    // The modal model's term is there to be balanced.
+    assert!(sink.modal.is_some());
     let dt = t.solver.dt;
     let balance = |k: usize| -> Vec3 {
-        let (r, f, p) = (sink.sum_r[k], sink.aero[k], sink.conductor[k]);
-        [0, 1, 2].map(|c| r[c] - statics[c] - f[c] + alpha * p[c])
+        let (r, f, g) = (sink.sum_r[k], sink.aero[k], sink.ground[k]);
+        [0, 1, 2].map(|c| r[c] - statics[c] - f[c] + g[c])
     };
     let momentum = |k: usize| {
         let (p, s) = (sink.conductor[k], sink.string_momentum[k]);

@@ -79,3 +79,30 @@ pub fn lowest(model: &LinearModel, count: usize) -> Result<(Vec<f64>, Mat<f64>),
         .collect();
     Ok((lambda, phi))
 }
+
+/// A dense copy of the whole structural damping C = C_sparse + β U Uᵀ + W Wᵀ
+/// ([`crate::assemble::damping`]), for small models and checks.
+pub fn dense_damping(model: &LinearModel) -> Mat<f64> {
+    let mut c = model.damping.to_dense();
+    let u = model.lowrank.to_dense();
+    let d = &model.structural_damping;
+    matmul(
+        c.as_mut(),
+        Accum::Add,
+        u.as_ref(),
+        u.transpose(),
+        d.rayleigh.beta,
+        Par::Seq,
+    );
+    if let Some(m) = &d.modal {
+        matmul(
+            c.as_mut(),
+            Accum::Add,
+            m.factor.as_ref(),
+            m.factor.transpose(),
+            1.0,
+            Par::Seq,
+        );
+    }
+    c
+}
