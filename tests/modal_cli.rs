@@ -64,12 +64,21 @@ fn assemble_writes_matrix_market_files_that_agree_with_each_other() {
         .collect();
     assert_eq!(columns.len(), size[2]);
     assert!(columns.windows(2).all(|c| c[0] <= c[1]) && columns[0] == 1);
+    // W of the modal damping: n × 19 (the lowest 20 modes at the case's
+    // ratio, the 20th needing no correction), dense.
+    let w = read("C_modal.mtx");
+    let mut lines = w.lines().filter(|l| !l.starts_with('%'));
+    let size: Vec<usize> = (lines.next().unwrap().split(' '))
+        .map(|x| x.parse().unwrap())
+        .collect();
+    assert_eq!(&size[..2], &[n, 19]);
+    assert_eq!(lines.count(), size[2]);
     // No temporary left behind.
     let names: Vec<_> = std::fs::read_dir(&dir)
         .unwrap()
         .map(|e| e.unwrap().file_name())
         .collect();
-    assert_eq!(names.len(), 5, "{names:?}");
+    assert_eq!(names.len(), 6, "{names:?}");
 }
 
 #[test]
@@ -101,6 +110,11 @@ fn modes_prints_json_with_the_issue_fields() {
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     let modes = v["modes"].as_array().unwrap();
     assert_eq!(modes.len(), 6);
+    // The case's ratio on each of them (the modal damping model).
+    for m in modes {
+        let zeta = m["damping_ratio"].as_f64().unwrap();
+        assert!((zeta - 0.005).abs() < 1e-9, "{m}");
+    }
     let mut last = 0.0;
     for (i, m) in modes.iter().enumerate() {
         assert_eq!(m["index"].as_u64().unwrap() as usize, i + 1);

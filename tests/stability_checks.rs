@@ -105,8 +105,9 @@ fn without_wind_the_eigen_damping_is_the_structural_damping() {
         );
         assert!((b.structural_damping_ratio - expected).abs() < 1e-9 * expected);
     }
-    // Between the anchors (0.94 and 3.8 rad/s) Rayleigh gives less.
-    assert!(scan.branches.iter().any(|b| b.damping_ratio[0] < 0.004));
+    // Between the anchors (0.94 and 3.8 rad/s) Rayleigh gives less, down to
+    // 0.8 ζ at their geometric mean.
+    assert!(scan.branches.iter().any(|b| b.damping_ratio[0] < 0.0045));
 }
 
 #[test]

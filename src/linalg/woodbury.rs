@@ -102,7 +102,7 @@ mod tests {
     #[test]
     fn solves_with_the_dense_low_rank_update() {
         // A tridiagonal SPD A of 40 rows and a dense rank-3 W.
-        let n = 40;
+        let n: usize = 40;
         let (mut col_ptr, mut rows, mut values) = (vec![0], Vec::new(), Vec::new());
         for j in 0..n {
             for i in j.saturating_sub(1)..(j + 2).min(n) {
