@@ -124,11 +124,15 @@ fn json_report_has_the_documented_shape() {
         let onset = &m["onset_speed"];
         assert!(onset.is_null() || (0.0..=10.0).contains(&onset.as_f64().unwrap()));
     }
-    // The iced span's in-plane modes gallop: mode 7 (1.76 rad/s) first.
+    // The iced span's in-plane modes gallop: mode 7 (1.76 rad/s) first,
+    // measured at 3.17 m/s with the case's 0.5 % on the mode (2.32 m/s with
+    // the Rayleigh damping of before issue 19, 0.37 % on it), near its
+    // 1-DOF Den Hartog onset (3.09 m/s).
     let seventh = &modes[6];
     assert_eq!(seventh["family"], "in-plane");
+    assert!((seventh["structural_damping_ratio"].as_f64().unwrap() - 0.005).abs() < 1e-9);
     let onset = seventh["onset_speed"].as_f64().unwrap();
-    assert!(onset > 1.5 && onset < 3.0, "{onset}");
+    assert!(onset > 2.5 && onset < 4.0, "{onset}");
     assert!(seventh["min_damping_ratio"].as_f64().unwrap() < 0.0);
     // Out-of-plane modes do not.
     assert!(modes
