@@ -16,11 +16,11 @@ mod common;
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
 use gallop::assemble::{Damping, LinearModel, Rayleigh};
-use gallop::modal::{self, ModalOptions};
 use gallop::integrate::newmark::{LoadCoupling, Newmark, NewmarkParams};
 use gallop::integrate::rk4::Rk4;
 use gallop::integrate::{Forcing, State};
 use gallop::linalg::SpdSolver;
+use gallop::modal::{self, ModalOptions};
 use gallop::model::MassKind;
 use gallop::statics;
 use gallop::transient::{half_sine, AeroLoad};
@@ -82,7 +82,12 @@ fn bench_steps(c: &mut Criterion) {
         // The default modal damping: 0.005 on each of the lowest 20 modes.
         let modes = modal::solve(&model, &ModalOptions::new(20)).expect("modes");
         let omegas: Vec<f64> = modes.modes.iter().map(|m| m.omega).collect();
-        model.set_damping(Damping::modal(&model, modes.shapes.as_ref(), &omegas, 0.005));
+        model.set_damping(Damping::modal(
+            &model,
+            modes.shapes.as_ref(),
+            &omegas,
+            0.005,
+        ));
         let mut rk4 = Rk4::new(model.structure(), 1e-3).expect("RK4 below its limit");
         let mut s = start.clone();
         group.bench_function(BenchmarkId::new("rk4-modal", spans), |b| {

@@ -97,7 +97,10 @@ fn complex_eigenvalues_give_each_of_the_lowest_ten_modes_the_stated_ratio() {
         .iter()
         .filter(|m| m.family == Family::InPlane && m.symmetry == Symmetry::Symmetric)
         .count();
-    assert!(symmetric_in_plane >= 2, "{symmetric_in_plane} in-plane symmetric modes");
+    assert!(
+        symmetric_in_plane >= 2,
+        "{symmetric_in_plane} in-plane symmetric modes"
+    );
     for m in &modes.modes {
         let zeta = ratio_near(&eigenvalues, m.omega);
         assert!(
@@ -111,7 +114,11 @@ fn complex_eigenvalues_give_each_of_the_lowest_ten_modes_the_stated_ratio() {
     let anchors_hz = [0.15, 0.6];
     let (section, model, modes) = three_spans(DampingModel::Rayleigh { anchors_hz });
     let eigenvalues = state_space_eigenvalues(&model);
-    let (a, b, z) = (TAU * anchors_hz[0], TAU * anchors_hz[1], section.damping_ratio);
+    let (a, b, z) = (
+        TAU * anchors_hz[0],
+        TAU * anchors_hz[1],
+        section.damping_ratio,
+    );
     let (alpha, beta) = (2.0 * z * a * b / (a + b), 2.0 * z / (a + b));
     for m in &modes.modes {
         let expected = alpha / (2.0 * m.omega) + beta * m.omega / 2.0;
@@ -151,13 +158,26 @@ fn decrement_ratio(eta: &[f64]) -> f64 {
 /// `periods` periods at `steps` steps per period, by Newmark average
 /// acceleration (no numerical damping; its decay-rate error is of order
 /// (ω dt)²/12, 1e-4 at 200 steps) or by RK4 at `dt`.
-fn free_decay(model: &LinearModel, modes: &modal::Modes, index: usize, rk4: Option<f64>) -> Vec<f64> {
+fn free_decay(
+    model: &LinearModel,
+    modes: &modal::Modes,
+    index: usize,
+    rk4: Option<f64>,
+) -> Vec<f64> {
     let n = model.dof_count();
     let shape: Vec<f64> = (0..n).map(|i| modes.shapes[(i, index)]).collect();
     let mut m_phi = vec![0.0; n];
-    shared_pattern_mul(model.pattern.symbolic(), &[(model.mass.val(), &shape)], &mut m_phi);
+    shared_pattern_mul(
+        model.pattern.symbolic(),
+        &[(model.mass.val(), &shape)],
+        &mut m_phi,
+    );
     let mut state = State::at_rest(n);
-    state.q.iter_mut().zip(&shape).for_each(|(q, s)| *q = 0.1 * s);
+    state
+        .q
+        .iter_mut()
+        .zip(&shape)
+        .for_each(|(q, s)| *q = 0.1 * s);
     let period = TAU / modes.modes[index].omega;
     let eta = |q: &[f64]| q.iter().zip(&m_phi).map(|(a, b)| a * b).sum::<f64>();
     let mut record = vec![eta(&state.q)];
@@ -193,7 +213,10 @@ fn free_decay_of_each_of_the_lowest_ten_modes_gives_the_stated_ratio() {
     let zeta = section.damping_ratio;
     for (k, m) in modes.modes.iter().enumerate() {
         let measured = decrement_ratio(&free_decay(&model, &modes, k, None));
-        eprintln!("mode {} {:?} {:?}: ζ = {measured:.6}", m.index, m.family, m.symmetry);
+        eprintln!(
+            "mode {} {:?} {:?}: ζ = {measured:.6}",
+            m.index, m.family, m.symmetry
+        );
         assert!(
             (measured / zeta - 1.0).abs() < 0.01,
             "mode {} ({:?} {:?}): decrement ζ = {measured}",
@@ -272,4 +295,41 @@ fn a_transients_growth_rate_matches_the_linear_theory_with_the_cases_ratio() {
         ((measured - predicted) / predicted).abs() < 0.02,
         "growth {measured} 1/s, predicted {predicted} 1/s"
     );
+}
+
+/// Goal: a bad `[damping]` key exits with code 2 and a message naming it
+/// (`gallop modes`), before any solve; a count above the DOFs names
+/// `damping.modes` too.
+#[test]
+fn bad_damping_keys_exit_2_naming_the_key() {
+    let base = level_span(&sine_lift(1.0, -2.0), 4, ZETA, 0.0, 1.0);
+    let dir = std::env::temp_dir().join(format!("gallop-damping-keys-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    for (extra, key) in [
+        ("model = \"viscous\"\n", "damping.model"),
+        ("modes = 0\n", "damping.modes"),
+        ("modes = 40\n", "damping.modes"),
+        ("anchors_hz = [0.1, 0.5]\n", "damping.anchors_hz"),
+        ("model = \"rayleigh\"\n", "damping.anchors_hz"),
+        (
+            "model = \"rayleigh\"\nanchors_hz = [0.5, 0.1]\n",
+            "damping.anchors_hz",
+        ),
+        (
+            "model = \"rayleigh\"\nanchors_hz = [0.1, 0.5]\nmodes = 3\n",
+            "damping.modes",
+        ),
+    ] {
+        let text = base.replace("[damping]\n", &format!("[damping]\n{extra}"));
+        let case = dir.join("case.toml");
+        std::fs::write(&case, text).unwrap();
+        let out = std::process::Command::new(env!("CARGO_BIN_EXE_gallop"))
+            .args(["modes", case.to_str().unwrap(), "--count", "2"])
+            .output()
+            .unwrap();
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{extra}: {err}");
+        assert!(err.contains(key), "{extra}: {err}");
+    }
+    let _ = std::fs::remove_dir_all(&dir);
 }

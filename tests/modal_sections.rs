@@ -271,7 +271,12 @@ fn matrices_are_symmetric_with_one_span_term_per_span() {
     let mut model = model;
     let modes = solve(&model, 20, Method::Auto);
     let omegas: Vec<f64> = modes.modes.iter().map(|m| m.omega).collect();
-    model.set_damping(Damping::modal(&model, modes.shapes.as_ref(), &omegas, 0.005));
+    model.set_damping(Damping::modal(
+        &model,
+        modes.shapes.as_ref(),
+        &omegas,
+        0.005,
+    ));
     let c = modal::dense::dense_damping(&model);
     for (k, mode) in modes.modes.iter().enumerate() {
         let phi = modes.shapes.col(k);
@@ -397,7 +402,12 @@ fn the_integrators_structure_applies_the_full_stiffness_and_damping() {
     let mut model = shipped_three_span(20);
     let modes = solve(&model, 10, Method::Auto);
     let omegas: Vec<f64> = modes.modes.iter().map(|m| m.omega).collect();
-    model.set_damping(Damping::modal(&model, modes.shapes.as_ref(), &omegas, 0.005));
+    model.set_damping(Damping::modal(
+        &model,
+        modes.shapes.as_ref(),
+        &omegas,
+        0.005,
+    ));
     let structure = model.structure();
     let n = model.dof_count();
     let q: Vec<f64> = (0..n).map(|i| ((i * 7 % 11) as f64 - 5.0) * 1e-3).collect();

@@ -7,15 +7,15 @@
 //! a level span's symmetric modes for the free vibration.
 
 use gallop::assemble::LinearModel;
+use gallop::assemble::ModalTerm;
 use gallop::error::Error;
 use gallop::integrate::newmark::{Newmark, NewmarkParams};
 use gallop::integrate::{FreeVibration, State};
+use gallop::linalg::shared_pattern_mul;
 use gallop::mesh::{Family, Mesh};
 use gallop::modal::{self, ModalOptions, Symmetry};
 use gallop::model::{MassKind, Section, SupportKind};
 use gallop::statics;
-use gallop::assemble::ModalTerm;
-use gallop::linalg::shared_pattern_mul;
 use gallop::transient::export::NodalMap;
 use gallop::transient::{Accelerations, AeroLoad, Sink, SupportReactions, Transient};
 use std::path::Path;

@@ -178,8 +178,8 @@ impl Damping {
             (0..phi.nrows()).map(|i| phi[i] * y[(i, 0)]).sum::<f64>()
         };
         let mass = quadratic(&model.mass);
-        let stiffness =
-            quadratic(&model.stiffness) + model.lowrank.tr_mul_dense(phi.as_mat()).squared_norm_l2();
+        let stiffness = quadratic(&model.stiffness)
+            + model.lowrank.tr_mul_dense(phi.as_mat()).squared_norm_l2();
         let modal = self.modal.as_ref().map_or(0.0, |m| {
             (m.factor.transpose() * phi.as_mat()).squared_norm_l2()
         });

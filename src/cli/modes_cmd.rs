@@ -88,7 +88,14 @@ pub fn run(case: &Path, count: usize, json: bool, out: Option<&Path>) -> Result<
     println!("{} ({} DOFs)", section.title, model.dof_count());
     println!(
         "{:>4} {:>12} {:>10} {:>13} {:>14} {:>4} {:>14} {:>9}",
-        "mode", "omega [rad/s]", "f [Hz]", "family", "symmetry", "span", "modal mass [kg]", "zeta [1]"
+        "mode",
+        "omega [rad/s]",
+        "f [Hz]",
+        "family",
+        "symmetry",
+        "span",
+        "modal mass [kg]",
+        "zeta [1]"
     );
     for m in &report.modes {
         println!(

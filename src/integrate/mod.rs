@@ -153,7 +153,8 @@ impl Structure {
         &self.mass
     }
 
-    /// N·s/m, C's values in the pattern's CSC order.
+    /// N·s/m, the values of C's sparse part in the pattern's CSC order
+    /// (the low-rank terms: [`Self::span_damping`], [`Self::modal_damping`]).
     pub fn damping(&self) -> &[f64] {
         &self.damping
     }

@@ -99,7 +99,12 @@ impl RowBlock {
 #[inline(always)]
 fn dot4(a: &[f64], b: &[f64]) -> f64 {
     let (a4, b4) = (a.chunks_exact(4), b.chunks_exact(4));
-    let tail: f64 = a4.remainder().iter().zip(b4.remainder()).map(|(x, y)| x * y).sum();
+    let tail: f64 = a4
+        .remainder()
+        .iter()
+        .zip(b4.remainder())
+        .map(|(x, y)| x * y)
+        .sum();
     let mut sums = [0.0; 4];
     for (x, y) in a4.zip(b4) {
         for c in 0..4 {

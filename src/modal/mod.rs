@@ -20,10 +20,10 @@ pub use operator::ShiftInvert;
 
 use crate::assemble::{Damping, LinearModel, Rayleigh};
 use crate::error::Error;
-use crate::model::damping::DampingModel;
-use crate::model::Section;
 use crate::error::SolveError;
 use crate::mesh::Family;
+use crate::model::damping::DampingModel;
+use crate::model::Section;
 use faer::Mat;
 use serde::Serialize;
 

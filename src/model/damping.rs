@@ -116,9 +116,7 @@ pub fn validate(table: &DampingTable, label: &str) -> Result<DampingModel, CaseE
                 }
                 _ => Err(invalid(
                     "damping.anchors_hz",
-                    format!(
-                        "must be two finite frequencies 0 < f_a <= f_b in Hz, got {anchors:?}"
-                    ),
+                    format!("must be two finite frequencies 0 < f_a <= f_b in Hz, got {anchors:?}"),
                 )),
             }
         }
@@ -168,11 +166,28 @@ mod tests {
         );
         assert_eq!(key(table(Some("viscous"), None, None)), "damping.model");
         assert_eq!(key(table(None, Some(0), None)), "damping.modes");
-        assert_eq!(key(table(None, None, Some(vec![0.1, 0.2]))), "damping.anchors_hz");
-        assert_eq!(key(table(Some("rayleigh"), None, None)), "damping.anchors_hz");
-        assert_eq!(key(table(Some("rayleigh"), Some(3), Some(vec![0.1, 0.2]))), "damping.modes");
-        for bad in [vec![0.2, 0.1], vec![0.0, 0.1], vec![0.1], vec![0.1, f64::NAN]] {
-            assert_eq!(key(table(Some("rayleigh"), None, Some(bad))), "damping.anchors_hz");
+        assert_eq!(
+            key(table(None, None, Some(vec![0.1, 0.2]))),
+            "damping.anchors_hz"
+        );
+        assert_eq!(
+            key(table(Some("rayleigh"), None, None)),
+            "damping.anchors_hz"
+        );
+        assert_eq!(
+            key(table(Some("rayleigh"), Some(3), Some(vec![0.1, 0.2]))),
+            "damping.modes"
+        );
+        for bad in [
+            vec![0.2, 0.1],
+            vec![0.0, 0.1],
+            vec![0.1],
+            vec![0.1, f64::NAN],
+        ] {
+            assert_eq!(
+                key(table(Some("rayleigh"), None, Some(bad))),
+                "damping.anchors_hz"
+            );
         }
     }
 }

@@ -212,8 +212,7 @@ impl Stability {
         let size = options.basis.max(damped).min(n);
         let basis = modal::solve(&model, &ModalOptions::new(size))?;
         let ratio = section.damping_ratio;
-        let damping =
-            modal::damping_for(&model, &basis, ratio, &section.damping_model, damped);
+        let damping = modal::damping_for(&model, &basis, ratio, &section.damping_model, damped);
         let structural = match section.damping_model {
             DampingModel::Rayleigh { .. } => StructuralDamping::Rayleigh(damping.rayleigh),
             DampingModel::Modal { .. } => StructuralDamping::Modal {
@@ -346,7 +345,6 @@ impl Stability {
         let (j, _) = track::assign(&[shape.to_vec()], s.shapes.as_ref())[0];
         Ok(damping_ratio(s.eigenvalues[j]))
     }
-
 
     /// m/s, the closed-form 1-DOF onset of `mode` with damping ratio
     /// `ratio`, for an in-plane mode: mass, diameter and coefficient of its

@@ -170,10 +170,9 @@ pub fn solve(
     // Ritz modes V of L⁻¹ K_r L⁻ᵀ, C_s = V diag(2 ζ_i ω_i) Vᵀ (both models
     // are classical).
     let modal_damping: Vec<f64> = match damping {
-        StructuralDamping::Rayleigh(r) => undamped
-            .iter()
-            .map(|&w| 2.0 * w * r.ratio_at(w))
-            .collect(),
+        StructuralDamping::Rayleigh(r) => {
+            undamped.iter().map(|&w| 2.0 * w * r.ratio_at(w)).collect()
+        }
         StructuralDamping::Modal { ratio, modes } => {
             let top = undamped[modes.clamp(1, n) - 1];
             let beta = 2.0 * ratio / top;

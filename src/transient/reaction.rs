@@ -47,14 +47,14 @@
 
 use crate::assemble::pattern::longitudinal_weights;
 use crate::assemble::LinearModel;
-use crate::linalg::ColumnBlocks;
-use faer::Mat;
 use crate::element::Cable;
 use crate::integrate::{Forcing, Structure};
+use crate::linalg::ColumnBlocks;
 use crate::linalg::SpdSolver;
 use crate::mesh::DofKind;
 use crate::model::{Section, SupportKind};
 use crate::statics::StaticState;
+use faer::Mat;
 use std::sync::Arc;
 
 type Vec3 = [f64; 3];
@@ -165,9 +165,9 @@ impl SupportTerms {
     fn mass_rows(&self, x: &[f64]) -> Vec3 {
         let elements = self.elements.iter().map(|e| e.mass_row(x));
         let longitudinal = self.longitudinal.iter().map(|l| l.mass_row(x));
-        elements.chain(longitudinal).fold([0.0; 3], |r, f| {
-            [r[0] + f[0], r[1] + f[1], r[2] + f[2]]
-        })
+        elements
+            .chain(longitudinal)
+            .fold([0.0; 3], |r, f| [r[0] + f[0], r[1] + f[1], r[2] + f[2]])
     }
 }
 
@@ -284,7 +284,8 @@ impl SupportReactions {
                     s.modal = (0..term.coefficients.len())
                         .map(|i| {
                             let c = term.coefficients[i].sqrt();
-                            let field: Vec<f64> = term.shapes.col(i).iter().map(|x| c * x).collect();
+                            let field: Vec<f64> =
+                                term.shapes.col(i).iter().map(|x| c * x).collect();
                             s.mass_rows(&field)
                         })
                         .collect();
@@ -371,7 +372,11 @@ impl SupportReactions {
         // The modal damping's share: per mode, a fixed force per unit of
         // (Wᵀ v)_i.
         for i in 0..self.modal.ncols() {
-            let column = self.modal.col(i).try_as_col_major().expect("contiguous column");
+            let column = self
+                .modal
+                .col(i)
+                .try_as_col_major()
+                .expect("contiguous column");
             let rate: f64 = column.as_slice().iter().zip(v).map(|(w, v)| w * v).sum();
             for (s, r) in self.supports.iter().zip(out.iter_mut()) {
                 for c in 0..3 {
