@@ -21,6 +21,7 @@ use gallop::integrate::rk4::Rk4;
 use gallop::integrate::{Forcing, State};
 use gallop::linalg::SpdSolver;
 use gallop::modal::{self, ModalOptions};
+use gallop::model::damping::DampingModel;
 use gallop::model::MassKind;
 use gallop::statics;
 use gallop::transient::{half_sine, AeroLoad};
@@ -81,13 +82,9 @@ fn bench_steps(c: &mut Criterion) {
         }
         // The default modal damping: 0.005 on each of the lowest 20 modes.
         let modes = modal::solve(&model, &ModalOptions::new(20)).expect("modes");
-        let omegas: Vec<f64> = modes.modes.iter().map(|m| m.omega).collect();
-        model.set_damping(Damping::modal(
-            &model,
-            modes.shapes.as_ref(),
-            &omegas,
-            0.005,
-        ));
+        let count = modes.modes.len();
+        let modal_model = DampingModel::default();
+        model.set_damping(modal::damping_for(&model, &modes, 0.005, &modal_model, count));
         let mut rk4 = Rk4::new(model.structure(), 1e-3).expect("RK4 below its limit");
         let mut s = start.clone();
         group.bench_function(BenchmarkId::new("rk4-modal", spans), |b| {

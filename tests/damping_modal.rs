@@ -15,7 +15,7 @@
 
 mod stability_support;
 
-use faer::{c64, Mat};
+use faer::c64;
 use gallop::assemble::LinearModel;
 use gallop::integrate::newmark::{Newmark, NewmarkParams};
 use gallop::integrate::rk4::Rk4;
@@ -30,7 +30,7 @@ use gallop::orbit::orbit_metrics;
 use gallop::stability::{Stability, StabilityOptions};
 use gallop::statics;
 use gallop::transient::{Discard, Transient};
-use stability_support::{level_span, sine_lift, DIAMETER, RHO};
+use stability_support::{full_eigenvalues, level_span, sine_lift, DIAMETER, RHO};
 use std::f64::consts::TAU;
 
 /// The shipped three-span section (unequal spans, ice on span 2, strings)
@@ -52,20 +52,7 @@ fn three_spans(damping: DampingModel) -> (Section, LinearModel, modal::Modes) {
 /// The eigenvalues of the dense first-order system of (M, C, K).
 fn state_space_eigenvalues(model: &LinearModel) -> Vec<c64> {
     let (k, m) = modal::dense::dense_matrices(model);
-    let c = modal::dense::dense_damping(model);
-    let n = m.nrows();
-    let lu = m.partial_piv_lu();
-    use faer::linalg::solvers::Solve;
-    let (minv_k, minv_c) = (lu.solve(&k), lu.solve(&c));
-    let mut a = Mat::<f64>::zeros(2 * n, 2 * n);
-    for i in 0..n {
-        a[(i, n + i)] = 1.0;
-        for j in 0..n {
-            a[(n + i, j)] = -minv_k[(i, j)];
-            a[(n + i, n + j)] = -minv_c[(i, j)];
-        }
-    }
-    a.eigenvalues().unwrap()
+    full_eigenvalues(&m, &modal::dense::dense_damping(model), &k)
 }
 
 /// ζ = −Re λ / |λ| of the eigenvalue nearest to i ω.

@@ -19,7 +19,8 @@
 
 mod modal_support;
 
-use gallop::assemble::{Damping, LinearModel};
+use gallop::assemble::LinearModel;
+use gallop::model::damping::DampingModel;
 use gallop::mesh::Family;
 use gallop::modal::{self, Method, ModalOptions, Modes, Symmetry};
 use modal_support::*;
@@ -270,13 +271,9 @@ fn matrices_are_symmetric_with_one_span_term_per_span() {
     // exactly the case's ratio, φᵀCφ / 2ω with the whole dense C.
     let mut model = model;
     let modes = solve(&model, 20, Method::Auto);
-    let omegas: Vec<f64> = modes.modes.iter().map(|m| m.omega).collect();
-    model.set_damping(Damping::modal(
-        &model,
-        modes.shapes.as_ref(),
-        &omegas,
-        0.005,
-    ));
+    let count = modes.modes.len();
+    let modal_model = DampingModel::default();
+    model.set_damping(modal::damping_for(&model, &modes, 0.005, &modal_model, count));
     let c = modal::dense::dense_damping(&model);
     for (k, mode) in modes.modes.iter().enumerate() {
         let phi = modes.shapes.col(k);
@@ -401,13 +398,9 @@ fn a_blown_span_vibrates_as_its_windless_twin_turned_about_the_chord() {
 fn the_integrators_structure_applies_the_full_stiffness_and_damping() {
     let mut model = shipped_three_span(20);
     let modes = solve(&model, 10, Method::Auto);
-    let omegas: Vec<f64> = modes.modes.iter().map(|m| m.omega).collect();
-    model.set_damping(Damping::modal(
-        &model,
-        modes.shapes.as_ref(),
-        &omegas,
-        0.005,
-    ));
+    let count = modes.modes.len();
+    let modal_model = DampingModel::default();
+    model.set_damping(modal::damping_for(&model, &modes, 0.005, &modal_model, count));
     let structure = model.structure();
     let n = model.dof_count();
     let q: Vec<f64> = (0..n).map(|i| ((i * 7 % 11) as f64 - 5.0) * 1e-3).collect();

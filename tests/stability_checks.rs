@@ -21,7 +21,7 @@ use gallop::model::damping::DampingModel;
 use gallop::model::Section;
 use gallop::stability::{damping_ratio, den_hartog_chart, Stability, StabilityOptions};
 use gallop::transient::AeroLoad;
-use stability_support::{level_span, sine_lift};
+use stability_support::{full_eigenvalues, level_span, sine_lift};
 
 const THREE_SPANS: &str = include_str!("../meshes/three-span-section.toml");
 
@@ -127,23 +127,6 @@ fn a_table_stable_at_every_angle_never_gallops() {
         // The wind only adds damping: ζ never drops below its no-wind value.
         assert!(b.min_damping_ratio >= b.damping_ratio[0] - 1e-12);
     }
-}
-
-/// The 2n eigenvalues of the full first-order system of (M, C, K).
-fn full_eigenvalues(m: &Mat<f64>, c: &Mat<f64>, k: &Mat<f64>) -> Vec<c64> {
-    let n = m.nrows();
-    let lu = m.partial_piv_lu();
-    let minv_k = lu.solve(k);
-    let minv_c = lu.solve(c);
-    let mut a = Mat::<f64>::zeros(2 * n, 2 * n);
-    for i in 0..n {
-        a[(i, n + i)] = 1.0;
-        for j in 0..n {
-            a[(n + i, j)] = -minv_k[(i, j)];
-            a[(n + i, n + j)] = -minv_c[(i, j)];
-        }
-    }
-    a.eigenvalues().unwrap()
 }
 
 /// Largest distance, relative to |λ|, from each projected eigenvalue of the

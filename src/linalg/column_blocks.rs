@@ -103,18 +103,7 @@ impl ColumnBlocks {
         debug_assert_eq!(x.len(), self.nrows);
         let col = self.col(j);
         let x = &x[self.start[j]..self.start[j] + col.len()];
-        // Four partial sums, so that the reduction vectorises.
-        let (col4, x4) = (col.chunks_exact(4), x.chunks_exact(4));
-        let tail: f64 = (col4.remainder().iter().zip(x4.remainder()))
-            .map(|(u, x)| u * x)
-            .sum();
-        let mut sums = [0.0; 4];
-        for (u, x) in col4.zip(x4) {
-            for c in 0..4 {
-                sums[c] += u[c] * x[c];
-            }
-        }
-        (sums[0] + sums[1]) + (sums[2] + sums[3]) + tail
+        super::row_block::dot4(col, x)
     }
 
     /// out = Uᵀ x (length r).

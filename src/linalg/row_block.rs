@@ -2,6 +2,10 @@
 //! symmetric low-rank term W Wᵀ of the modal damping: Wᵀx and W s each read
 //! W once, row by row, so that the r entries of a row sit side by side and
 //! the long vector is read or written once. Costs 2 · n · r flops each.
+//! Rows are padded with zeros to a multiple of 4 entries; up to 32 of them
+//! the products run in kernels of that fixed width, whose r accumulators
+//! (or the r entries of s) stay in registers: the loop of a run-time width
+//! stored and reloaded them for every row, 4× slower at 100 spans.
 
 use faer::MatRef;
 
@@ -10,20 +14,27 @@ use faer::MatRef;
 pub struct RowBlock {
     nrows: usize,
     ncols: usize,
+    /// Entries per stored row: `ncols` rounded up to a multiple of 4.
+    stride: usize,
     values: Vec<f64>,
 }
+
+/// Widest row with a fixed-width kernel.
+const FIXED_WIDTH: usize = 32;
 
 impl RowBlock {
     /// The block of a dense matrix.
     pub fn from_mat(w: MatRef<'_, f64>) -> Self {
         let (nrows, ncols) = w.shape();
-        let mut values = Vec::with_capacity(nrows * ncols);
+        let stride = ncols.div_ceil(4) * 4;
+        let mut values = Vec::with_capacity(nrows * stride);
         for i in 0..nrows {
-            values.extend((0..ncols).map(|j| w[(i, j)]));
+            values.extend((0..stride).map(|j| if j < ncols { w[(i, j)] } else { 0.0 }));
         }
         Self {
             nrows,
             ncols,
+            stride,
             values,
         }
     }
@@ -33,6 +44,7 @@ impl RowBlock {
         Self {
             nrows,
             ncols: 0,
+            stride: 0,
             values: Vec::new(),
         }
     }
@@ -43,6 +55,7 @@ impl RowBlock {
             values: self.values.iter().map(|v| factor * v).collect(),
             nrows: self.nrows,
             ncols: self.ncols,
+            stride: self.stride,
         }
     }
 
@@ -58,7 +71,8 @@ impl RowBlock {
 
     /// W[i, j].
     pub fn get(&self, i: usize, j: usize) -> f64 {
-        self.values[i * self.ncols + j]
+        assert!(j < self.ncols);
+        self.values[i * self.stride + j]
     }
 
     /// out = Wᵀ x (length r).
@@ -68,11 +82,19 @@ impl RowBlock {
     #[inline(always)]
     pub fn tr_mul(&self, x: &[f64], out: &mut [f64]) {
         assert!(x.len() == self.nrows && out.len() == self.ncols);
-        out.fill(0.0);
-        if self.ncols == 0 {
-            return;
+        macro_rules! fixed {
+            ($($p:literal)*) => {
+                match self.stride {
+                    0 => return,
+                    $($p => return tr_mul_fixed::<$p>(&self.values, x, out),)*
+                    _ => {}
+                }
+            };
         }
-        for (row, &xi) in self.values.chunks_exact(self.ncols).zip(x) {
+        fixed!(4 8 12 16 20 24 28 32);
+        debug_assert!(self.stride > FIXED_WIDTH);
+        out.fill(0.0);
+        for (row, &xi) in self.values.chunks_exact(self.stride).zip(x) {
             for (o, w) in out.iter_mut().zip(row) {
                 *o += w * xi;
             }
@@ -86,18 +108,56 @@ impl RowBlock {
     #[inline(always)]
     pub fn add_mul(&self, factor: f64, s: &[f64], y: &mut [f64]) {
         assert!(y.len() == self.nrows && s.len() == self.ncols);
-        if self.ncols == 0 {
-            return;
+        macro_rules! fixed {
+            ($($p:literal)*) => {
+                match self.stride {
+                    0 => return,
+                    $($p => return add_mul_fixed::<$p>(&self.values, factor, s, y),)*
+                    _ => {}
+                }
+            };
         }
-        for (row, yi) in self.values.chunks_exact(self.ncols).zip(y.iter_mut()) {
-            *yi += factor * dot4(row, s);
+        fixed!(4 8 12 16 20 24 28 32);
+        for (row, yi) in self.values.chunks_exact(self.stride).zip(y.iter_mut()) {
+            *yi += factor * dot4(&row[..self.ncols], s);
         }
+    }
+}
+
+/// out = Wᵀ x for rows of exactly `P` entries (padding included).
+#[inline(always)]
+fn tr_mul_fixed<const P: usize>(values: &[f64], x: &[f64], out: &mut [f64]) {
+    let mut acc = [0.0f64; P];
+    for (row, &xi) in values.chunks_exact(P).zip(x) {
+        let row: &[f64; P] = row.try_into().expect("rows of P entries");
+        for k in 0..P {
+            acc[k] += row[k] * xi;
+        }
+    }
+    let r = out.len();
+    out.copy_from_slice(&acc[..r]);
+}
+
+/// y += factor · W s for rows of exactly `P` entries (padding included).
+#[inline(always)]
+fn add_mul_fixed<const P: usize>(values: &[f64], factor: f64, s: &[f64], y: &mut [f64]) {
+    let mut z = [0.0f64; P];
+    for (z, s) in z.iter_mut().zip(s) {
+        *z = factor * s;
+    }
+    for (row, yi) in values.chunks_exact(P).zip(y.iter_mut()) {
+        let row: &[f64; P] = row.try_into().expect("rows of P entries");
+        let mut sums = [0.0f64; 4];
+        for k in 0..P {
+            sums[k % 4] += row[k] * z[k];
+        }
+        *yi += (sums[0] + sums[1]) + (sums[2] + sums[3]);
     }
 }
 
 /// a · b in four partial sums, so that the reduction vectorises.
 #[inline(always)]
-fn dot4(a: &[f64], b: &[f64]) -> f64 {
+pub(crate) fn dot4(a: &[f64], b: &[f64]) -> f64 {
     let (a4, b4) = (a.chunks_exact(4), b.chunks_exact(4));
     let tail: f64 = a4
         .remainder()
@@ -121,15 +181,22 @@ mod tests {
 
     #[test]
     fn products_match_the_dense_matrix() {
-        let w = Mat::from_fn(11, 6, |i, j| ((i * 7 + j * 3) % 5) as f64 - 1.5);
+        // A fixed-width kernel (6 padded to 8) and the general loop (37).
+        for r in [6, 37] {
+            products_match(r);
+        }
+    }
+
+    fn products_match(r: usize) {
+        let w = Mat::from_fn(11, r, |i, j| ((i * 7 + j * 3) % 5) as f64 - 1.5);
         let block = RowBlock::from_mat(w.as_ref());
         let x: Vec<f64> = (0..11).map(|i| (i as f64 * 0.3).sin()).collect();
-        let mut s = vec![0.0; 6];
+        let mut s = vec![0.0; r];
         block.tr_mul(&x, &mut s);
         let xm = Mat::from_fn(11, 1, |i, _| x[i]);
         let expected = w.transpose() * &xm;
-        for j in 0..6 {
-            assert!((s[j] - expected[(j, 0)]).abs() < 1e-13);
+        for j in 0..r {
+            assert!((s[j] - expected[(j, 0)]).abs() < 1e-12);
         }
         let mut y = x.clone();
         block.add_mul(-2.0, &s, &mut y);

@@ -44,3 +44,21 @@ pub fn sine_lift(drag: f64, slope: f64) -> String {
         list(&|a| slope * a.sin())
     )
 }
+
+/// The 2n eigenvalues of the full first-order system of (M, C, K).
+pub fn full_eigenvalues(m: &faer::Mat<f64>, c: &faer::Mat<f64>, k: &faer::Mat<f64>) -> Vec<faer::c64> {
+    let n = m.nrows();
+    use faer::linalg::solvers::Solve;
+    let lu = m.partial_piv_lu();
+    let minv_k = lu.solve(k);
+    let minv_c = lu.solve(c);
+    let mut a = faer::Mat::<f64>::zeros(2 * n, 2 * n);
+    for i in 0..n {
+        a[(i, n + i)] = 1.0;
+        for j in 0..n {
+            a[(n + i, j)] = -minv_k[(i, j)];
+            a[(n + i, n + j)] = -minv_c[(i, j)];
+        }
+    }
+    a.eigenvalues().unwrap()
+}
