@@ -5,7 +5,7 @@
 //!
 //! The pipeline ([`Transient::prepare`] then [`Transient::run`]):
 //! case → statics (weight, ice, mean wind) → mesh and matrices → lowest
-//! modes (Rayleigh damping anchors, initial mode shape, the step when
+//! modes (structural damping, initial mode shape, the step when
 //! `[solver] dt` is left out: [`time_step`]) → aerodynamic load → RK4 /
 //! Newmark / HHT steps, each output sample handed to a [`Sink`].
 //!
@@ -34,7 +34,7 @@ use crate::integrate::newmark::{Newmark, NewmarkParams};
 use crate::integrate::rk4::Rk4;
 use crate::integrate::{stability, FreeVibration, State, Structure};
 use crate::mesh::{DofKind, Mesh};
-use crate::modal::{self, ModalOptions, Modes};
+use crate::modal::{self, Modes};
 use crate::model::solver::{InitialKind, Scheme, Solver};
 use crate::model::Section;
 use crate::orbit::OrbitMetrics;
@@ -43,8 +43,9 @@ use crate::validity::{RunTracker, Validity};
 use serde::Serialize;
 use std::sync::Arc;
 
-/// Modes computed for the damping anchors and the initial shape.
-const MODES: usize = 20;
+/// Modes a run computes, for its damping, the initial shape and the step
+/// checks (more if `damping.modes` asks for more).
+pub const MODES: usize = 20;
 /// Cycles the orbit metrics are taken over.
 pub const METRIC_CYCLES: usize = 5;
 
@@ -307,9 +308,9 @@ impl Transient {
         check_initial_amplitude(&section, &solver, &state)?;
         let mut model = LinearModel::new(&section, &state);
         let count = MODES.min(model.dof_count());
-        let modes = modal::solve(&model, &ModalOptions::new(count))
-            .map_err(|e| crate::validity::explain_uplift(&section, &state, e.into()))?;
-        model.set_damping(modal::rayleigh_for(&modes, section.damping_ratio));
+        let (modes, damping) = modal::with_damping(&model, &section, count, count)
+            .map_err(|e| crate::validity::explain_uplift(&section, &state, e))?;
+        model.set_damping(damping);
         let load = AeroLoad::new(&section, &state, &model.mesh);
         let (dt, step_choice) = match solver.dt {
             Some(dt) => (dt, None),
@@ -436,6 +437,7 @@ impl Transient {
             .modes
             .modes
             .iter()
+            .take(MODES)
             .enumerate()
             .max_by(|a, b| a.1.omega.total_cmp(&b.1.omega))
         {
