@@ -34,7 +34,11 @@ amplitude = 0.1
 );
 
 fn prepared(solver: &str) -> Transient {
-    let text = format!("{CASE}[solver]\n{solver}\n");
+    prepared_from(CASE, solver)
+}
+
+fn prepared_from(case: &str, solver: &str) -> Transient {
+    let text = format!("{case}[solver]\n{solver}\n");
     Transient::prepare(Section::from_toml(&text, "free vibration").unwrap()).unwrap()
 }
 
@@ -156,14 +160,20 @@ impl Sink for Balance {
 
 /// Goal: without wind, the reactions balance the conductor's weight and
 /// its momentum, Σ R = W − dP/dt − α P (α P the mass-proportional Rayleigh
-/// damping, a force to ground), at every step to 1e-9 of the swing of Σ R,
+/// damping, a force to ground: the case is given Rayleigh damping, whose
+/// only force to ground this is), at every step to 1e-9 of the swing of Σ R,
 /// taken over each step with Newmark's own kinematics as in
 /// `tests/transient_reactions.rs`; started along the first in-plane
 /// symmetric mode (vertical, stretching the span), so both Σ R_y and
 /// Σ R_z move.
 #[test]
 fn reactions_balance_weight_and_momentum_in_free_vibration() {
-    let mut t = prepared("scheme = \"newmark\"\nduration = 20.0");
+    let rayleigh = CASE.replace(
+        "ratio = 0.01",
+        "ratio = 0.01\nmodel = \"rayleigh\"\nanchors_hz = [0.2, 2.0]",
+    );
+    let mut t = prepared_from(&rayleigh, "scheme = \"newmark\"\nduration = 20.0");
+    assert!(t.model.structural_damping.modal.is_none());
     let mode = (t.modes.modes.iter())
         .position(|m| (m.family, m.symmetry) == (Family::InPlane, Symmetry::Symmetric))
         .unwrap();
@@ -186,7 +196,7 @@ fn reactions_balance_weight_and_momentum_in_free_vibration() {
     assert!(outcome.failure.is_none());
     let span = t.state.spans[0];
     let weight = span.mass_per_length * t.section.gravity * span.catenary.unstretched_length;
-    let alpha = t.model.rayleigh.alpha;
+    let alpha = t.model.structural_damping.rayleigh.alpha;
     let (dt, (r, p)) = (t.dt, (&sink.sum_r, &sink.momentum));
     let range = (0..3)
         .map(|c| {

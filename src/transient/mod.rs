@@ -606,6 +606,7 @@ impl Transient {
         let validity = guards.finish(
             &self.section,
             &self.solver,
+            self.dt,
             &self.state,
             &envelope,
             &monitors,

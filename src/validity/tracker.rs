@@ -170,11 +170,12 @@ impl RunTracker {
     /// The validity of the run: the recorded extremes, with the amplitude
     /// and loops of each span's envelope over the sag of `state`, and the
     /// frequency of the fastest orbit among `monitors` of each span against
-    /// `solver`'s step and output interval.
+    /// the step `dt` (s) and `solver`'s output interval.
     pub fn finish(
         self,
         section: &Section,
         solver: &Solver,
+        dt: f64,
         state: &StaticState,
         envelope: &Envelope,
         monitors: &[Monitor],
@@ -194,7 +195,7 @@ impl RunTracker {
                     .map(|(_, f)| *f)
                     .fold(None, |a: Option<f64>, f| Some(a.map_or(f, |a| a.max(f))))
                     .filter(|_| moving.is_some());
-                let steps = fastest.map(|f| 1.0 / (f * solver.dt));
+                let steps = fastest.map(|f| 1.0 / (f * dt));
                 SpanValidity {
                     span: j + 1,
                     min_tension: s.min_tension,
