@@ -182,8 +182,16 @@ fn modes_stability_and_den_hartog_files() {
         "a modes file has no transient"
     );
     let xdmf = std::fs::read_to_string(written.xdmf.expect("sidecar")).unwrap();
-    assert_eq!(xdmf.matches("<Time Value=").count(), 3);
-    assert!(xdmf.contains("modes.h5:/modes/shapes"));
+    // One grid, a node vector per mode (the form meshio.read takes).
+    assert_eq!(xdmf.matches("<Grid ").count(), 1);
+    assert_eq!(xdmf.matches("<Time Value=").count(), 0);
+    for i in 1..=3 {
+        assert!(
+            xdmf.contains(&format!("modes.h5:/modes/shape_{i}<")),
+            "{xdmf}"
+        );
+        assert!(xdmf.contains(&format!(r#"Name="mode {i} ("#)), "{xdmf}");
+    }
 }
 
 #[test]
@@ -220,7 +228,9 @@ fn dropped_writer_marks_its_file_incomplete() {
 
 #[test]
 fn killed_run_keeps_the_flushed_steps() {
-    std::fs::write(out("killed.xdmf"), "stale").unwrap();
+    for stale in ["killed.xdmf", "killed.meshio.h5", "killed.meshio.xdmf"] {
+        std::fs::write(out(stale), "stale").unwrap();
+    }
     // `forget` skips every destructor, as a killed process would.
     let (path, w) = run("killed.h5", 400);
     let chunk = w.chunk_steps();
@@ -249,8 +259,11 @@ fn killed_run_keeps_the_flushed_steps() {
             });
         assert_eq!((z_max[k], z_p2p[k]), (hi, hi - lo), "monitor {k}");
     }
-    // The sidecar of an earlier run at this path is gone; rebuild it.
+    // The sidecar and meshio series of an earlier run at this path are
+    // gone; rebuild the sidecar.
     assert!(!path.with_extension("xdmf").exists());
+    assert!(!path.with_extension("meshio.h5").exists());
+    assert!(!path.with_extension("meshio.xdmf").exists());
     let (xdmf, steps) = write_sidecar(&path).expect("sidecar");
     assert_eq!(steps, flushed);
     let text = std::fs::read_to_string(xdmf.expect("a sidecar")).unwrap();

@@ -5,6 +5,7 @@
 mod output_common;
 use output_common as common;
 
+use gallop::output::hdf5::write_meshio_series;
 use gallop::output::{write_results, ResultWriter};
 use serde_json::json;
 use std::path::{Path, PathBuf};
@@ -73,6 +74,8 @@ fn h5py_and_meshio_read_a_transient() {
     let run_summary = summary_of_every_kind();
     w.set_summary(&run_summary).expect("summary");
     w.finish(&[]).expect("finish");
+    let (series, sidecar) = write_meshio_series(&path).expect("meshio series");
+    assert!(series.ends_with("transient.meshio.h5") && sidecar.ends_with("transient.meshio.xdmf"));
     let samples: Vec<_> = [(0, 10), (179, 30), (399, 45)]
         .iter()
         .map(|&(i, node)| {
@@ -114,6 +117,7 @@ fn h5py_and_meshio_read_a_transient() {
             "span_added_tension": tensions,
             "monitors": monitors,
             "run_summary": run_summary,
+            "meshio_series": true,
         }),
     );
 }

@@ -12,7 +12,9 @@
 //!                   element_span [e], dof_map [n × d] (attr `columns`)
 //! /static           one 1-D dataset per static series (span tensions, sags, …)
 //! /modes            omega [m] rad/s, frequency [m] Hz, family [m],
-//!                   shapes [m × n × 3] kg^-1/2 (mass-normalised)
+//!                   shapes [m × n × 3] kg^-1/2 (mass-normalised);
+//!                   shape_1 … shape_m [n × 3] (the same, in files without
+//!                   a transient)
 //! /stability        wind_speed [j] m/s, damping_ratio [k × j], label [k]
 //! /aero             alpha [a] rad, den_hartog [a]
 //! /transient        time [t] s; displacement, velocity [t × n × 3];
@@ -48,9 +50,11 @@
 //! the reason in `status` and leaves `complete = 0`. A process that is killed
 //! outright keeps every step of the last flush, with `complete = 0`.
 
+pub mod meshio;
 mod summary;
 pub mod sweep_file;
 
+pub use meshio::write_meshio_series;
 pub use sweep_file::SweepDataset;
 
 use super::xdmf::{self, XdmfModes, XdmfTransient};
@@ -110,7 +114,7 @@ pub fn chunk_values(row: usize, chunk_steps: usize) -> usize {
     }
     let k0 = row.div_ceil(CHUNK_VALUES);
     (k0..=2 * k0)
-        .find(|k| row % k == 0)
+        .find(|&k| row.is_multiple_of(k))
         .map_or(row.div_ceil(k0), |k| row / k)
 }
 
@@ -289,7 +293,9 @@ fn validate_header(path: &Path, h: &ResultsHeader) -> Result<()> {
     Ok(())
 }
 
-fn add_header(b: &mut FileBuilder, h: &ResultsHeader) {
+/// `each_mode`: also store each mode's shape whole (`/modes/shape_<i>`), the
+/// form meshio reads from the sidecar of a file without a transient.
+fn add_header(b: &mut FileBuilder, h: &ResultsHeader, each_mode: bool) {
     b.set_attr("format", vstr(FORMAT));
     b.set_attr("title", vstr(&h.case.title));
     b.set_attr("gallop_version", vstr(env!("CARGO_PKG_VERSION")));
@@ -371,7 +377,7 @@ fn add_header(b: &mut FileBuilder, h: &ResultsHeader) {
     b.add_group(statics.finish());
 
     if let Some(md) = &h.modes {
-        add_modes(b, md, n);
+        add_modes(b, md, n, each_mode);
     }
     if let Some(st) = &h.stability {
         add_stability(b, st);
@@ -381,7 +387,7 @@ fn add_header(b: &mut FileBuilder, h: &ResultsHeader) {
     }
 }
 
-fn add_modes(b: &mut FileBuilder, md: &ModesData, n: usize) {
+fn add_modes(b: &mut FileBuilder, md: &ModesData, n: usize, each_mode: bool) {
     let k = md.omega.len();
     let mut g = b.create_group("modes");
     f64_dataset(
@@ -405,6 +411,21 @@ fn add_modes(b: &mut FileBuilder, md: &ModesData, n: usize) {
         "mode shapes [mode × node × (x, y, z)], mass-normalised (φᵀ M φ = 1 with M in kg, \
          so per unit modal coordinate of 1 kg^1/2·m)",
     );
+    if each_mode {
+        for (i, shape) in md.shapes.iter().enumerate() {
+            f64_dataset(
+                &mut g,
+                &xdmf::mode_dataset(i),
+                &flatten3(shape),
+                &[n, 3],
+                "kg^-1/2",
+                &format!(
+                    "shape of mode {} [node × (x, y, z)], /modes/shapes[{i}] whole for the XDMF sidecar",
+                    i + 1
+                ),
+            );
+        }
+    }
     b.add_group(g.finish());
 }
 
@@ -489,7 +510,7 @@ fn file_name(path: &Path) -> String {
 pub fn write_results(path: &Path, header: &ResultsHeader) -> Result<WrittenFiles> {
     validate_header(path, header)?;
     let mut b = FileBuilder::new();
-    add_header(&mut b, header);
+    add_header(&mut b, header, true);
     b.set_attr("complete", AttrValue::U8(1));
     b.set_attr("status", vstr("finished"));
     b.set_attr("steps_written", AttrValue::U64(0));
@@ -648,7 +669,7 @@ impl ResultWriter {
             .unwrap_or(1);
         let chunk_steps = (CHUNK_VALUES / widest.max(1)).max(1);
         let mut b = FileBuilder::new();
-        add_header(&mut b, header);
+        add_header(&mut b, header, false);
         b.set_attr("complete", AttrValue::U8(0));
         b.set_attr("status", vstr("running"));
         b.set_attr("steps_written", AttrValue::U64(0));
@@ -656,15 +677,23 @@ impl ResultWriter {
         b.set_attr("last_time", AttrValue::F64(0.0));
         add_transient(&mut b, chunk_steps, n, e, spans, setup);
         write_atomically(b, path)?;
-        // A sidecar left by an earlier run would describe other steps.
-        match std::fs::remove_file(xdmf::sidecar_path(path)) {
-            Err(e) if e.kind() != std::io::ErrorKind::NotFound => {
-                return Err(output_error(
-                    path,
-                    format!("cannot remove the old sidecar: {e}"),
-                ))
+        // A sidecar or meshio series left by an earlier run would describe
+        // other steps.
+        let series = meshio::series_path(path);
+        for old in [
+            xdmf::sidecar_path(path),
+            xdmf::sidecar_path(&series),
+            series,
+        ] {
+            match std::fs::remove_file(&old) {
+                Err(e) if e.kind() != std::io::ErrorKind::NotFound => {
+                    return Err(output_error(
+                        path,
+                        format!("cannot remove the old {}: {e}", old.display()),
+                    ))
+                }
+                _ => {}
             }
-            _ => {}
         }
         let file = File::open_rw_with_options(
             path,

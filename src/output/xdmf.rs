@@ -1,14 +1,14 @@
 //! XDMF 3 sidecars that let ParaView (and meshio) open a results file: the
 //! conductor as a polyline mesh read from `/mesh`, with time series of
-//! node displacement and velocity and element tension, or one grid per mode
-//! shape.
+//! node displacement and velocity and element tension, or one grid with a
+//! node vector per mode shape (which `meshio.read` takes).
 //!
-//! The per-step data are hyperslabs into the HDF5 datasets, so the sidecar
-//! holds no numbers besides times and offsets. They are written in the
-//! `file:/path|start:stride:count:dims` form that ParaView's XDMF3 reader
-//! takes; meshio's `TimeSeriesReader` reads the mesh as it is but needs its
-//! `_read_data_item` extended for the hyperslabs (tests/python/check_results.py
-//! shows how). ParaView's XDMF3 reader needs
+//! The per-step data of a transient are hyperslabs into the HDF5 datasets,
+//! so the sidecar holds no numbers besides times and offsets. They are
+//! written in the `file:/path|start:stride:count:dims` form that ParaView's
+//! XDMF3 reader takes; meshio's `TimeSeriesReader` reads whole datasets only,
+//! which [`write_meshio_transient`] refers to in the per-step copy
+//! `crate::output::hdf5::write_meshio_series` makes. ParaView's XDMF3 reader needs
 //! `NodesPerElement="2"` on a `Polyline` topology (it aborts without it).
 //! Sidecars are written to a temporary name and renamed into place.
 
@@ -52,17 +52,17 @@ fn escape(s: &str) -> String {
         .replace('"', "&quot;")
 }
 
-fn mesh_grid(out: &mut String, h5: &str, nodes: usize, elements: usize) {
+/// Opens the uniform grid `name` and writes the line mesh into it.
+fn open_mesh_grid(out: &mut String, name: &str, h5: &str, nodes: usize, elements: usize) {
     let _ = write!(
         out,
-        r#"    <Grid Name="conductor" GridType="Uniform">
+        r#"    <Grid Name="{name}" GridType="Uniform">
       <Topology TopologyType="Polyline" NodesPerElement="2" NumberOfElements="{elements}">
         <DataItem Dimensions="{elements} 2" NumberType="Int" Precision="8" Format="HDF">{h5}:/mesh/elements</DataItem>
       </Topology>
       <Geometry GeometryType="XYZ">
         <DataItem Dimensions="{nodes} 3" NumberType="Float" Precision="8" Format="HDF">{h5}:/mesh/nodes</DataItem>
       </Geometry>
-    </Grid>
 "#
     );
 }
@@ -139,20 +139,33 @@ const HEAD: &str = r#"<?xml version="1.0" encoding="utf-8"?>
 "#;
 const TAIL: &str = "    </Grid>\n  </Domain>\n</Xdmf>\n";
 
-/// Writes the sidecar of a transient: per step, displacement and velocity
-/// (node vectors, m and m/s, from the static state) and the added chord
-/// tension h* of each element's span (cell scalar `added_tension`, N).
-///
-/// # Errors
-///
-/// [`crate::Error::Output`] naming the path if it cannot be written.
-pub fn write_transient(path: &Path, t: &XdmfTransient) -> Result<()> {
+/// The per-step arrays of a transient sidecar: name (also the dataset's
+/// name in a meshio series), XDMF attribute type and centre, and the
+/// dataset of the results file holding every step.
+pub(crate) const STEP_ARRAYS: [(&str, &str, &str, &str); 3] = [
+    ("displacement", "Vector", "Node", "/transient/displacement"),
+    ("velocity", "Vector", "Node", "/transient/velocity"),
+    (
+        "added_tension",
+        "Scalar",
+        "Cell",
+        "/transient/element_added_tension",
+    ),
+];
+
+/// Writes a temporal collection over the line mesh of `t`, one grid per
+/// step with the [`STEP_ARRAYS`]; `item(out, array, step)` writes the data
+/// item of one array of one step.
+fn write_series(
+    path: &Path,
+    t: &XdmfTransient,
+    item: impl Fn(&mut String, usize, usize),
+) -> Result<()> {
     let h5 = escape(t.hdf5_name);
-    let (n, e) = (t.nodes, t.elements);
-    let steps = t.times.len();
     let mut sink = Sink::create(path)?;
     let mut out = String::from(HEAD);
-    mesh_grid(&mut out, &h5, n, e);
+    open_mesh_grid(&mut out, "conductor", &h5, t.nodes, t.elements);
+    out.push_str("    </Grid>\n");
     out.push_str(r#"    <Grid Name="transient" GridType="Collection" CollectionType="Temporal">"#);
     out.push('\n');
     for (i, time) in t.times.iter().enumerate() {
@@ -161,44 +174,92 @@ pub fn write_transient(path: &Path, t: &XdmfTransient) -> Result<()> {
         let _ = writeln!(out, r#"      <Grid Name="step {i}" GridType="Uniform">"#);
         out.push_str(INCLUDE_MESH);
         let _ = writeln!(out, r#"        <Time Value="{time}"/>"#);
-        for (name, dataset) in [
-            ("displacement", "/transient/displacement"),
-            ("velocity", "/transient/velocity"),
-        ] {
+        for (a, (name, kind, centre, _)) in STEP_ARRAYS.iter().enumerate() {
             let _ = writeln!(
                 out,
-                r#"        <Attribute Name="{name}" AttributeType="Vector" Center="Node">"#
+                r#"        <Attribute Name="{name}" AttributeType="{kind}" Center="{centre}">"#
             );
-            slab(
-                &mut out,
-                &h5,
-                dataset,
-                [&[i * 3 * n], &[1], &[3 * n], &[steps * 3 * n]],
-                &format!("{n} 3"),
-            );
+            item(&mut out, a, i);
             out.push_str("        </Attribute>\n");
         }
-        out.push_str(
-            r#"        <Attribute Name="added_tension" AttributeType="Scalar" Center="Cell">"#,
-        );
-        out.push('\n');
-        slab(
-            &mut out,
-            &h5,
-            "/transient/element_added_tension",
-            [&[i * e], &[1], &[e], &[steps * e]],
-            &e.to_string(),
-        );
-        out.push_str("        </Attribute>\n      </Grid>\n");
+        out.push_str("      </Grid>\n");
     }
     out.push_str(TAIL);
     sink.put(&out)?;
     sink.finish()
 }
 
-/// Writes the sidecar of a modes file: a collection whose "time" is the mode
-/// number (1, 2, …), so ParaView's time control steps through the modes,
-/// each with its shape as a node vector (`/modes/shapes`).
+/// The XDMF dimensions of one step of array `a` of [`STEP_ARRAYS`].
+fn step_dims(a: usize, nodes: usize, elements: usize) -> String {
+    match STEP_ARRAYS[a].2 {
+        "Node" => format!("{nodes} 3"),
+        _ => elements.to_string(),
+    }
+}
+
+/// Writes the sidecar of a transient: per step, displacement and velocity
+/// (node vectors, m and m/s, from the static state) and the added chord
+/// tension h* of each element's span (cell scalar `added_tension`, N), as
+/// hyperslabs of the results file's datasets (the form ParaView reads).
+///
+/// # Errors
+///
+/// [`crate::Error::Output`] naming the path if it cannot be written.
+pub fn write_transient(path: &Path, t: &XdmfTransient) -> Result<()> {
+    let h5 = escape(t.hdf5_name);
+    let (n, e, steps) = (t.nodes, t.elements, t.times.len());
+    write_series(path, t, |out, a, i| {
+        let row = if STEP_ARRAYS[a].2 == "Node" { 3 * n } else { e };
+        slab(
+            out,
+            &h5,
+            STEP_ARRAYS[a].3,
+            [&[i * row], &[1], &[row], &[steps * row]],
+            &step_dims(a, n, e),
+        );
+    })
+}
+
+/// The group of a meshio series file holding step `i` (0-based), its
+/// arrays under their [`STEP_ARRAYS`] names: `/steps/<i>`, zero-padded to
+/// the width of the last step so that they list in order.
+pub fn series_step_group(i: usize, steps: usize) -> String {
+    let width = steps.saturating_sub(1).to_string().len();
+    format!("/steps/{i:0width$}")
+}
+
+/// Writes the sidecar of a meshio series file (see
+/// [`crate::output::hdf5::write_meshio_series`]): the same collection as
+/// [`write_transient`], each array a whole dataset of `t.hdf5_name`, the
+/// only form `meshio.xdmf.TimeSeriesReader` reads.
+///
+/// # Errors
+///
+/// [`crate::Error::Output`] naming the path if it cannot be written.
+pub fn write_meshio_transient(path: &Path, t: &XdmfTransient) -> Result<()> {
+    let h5 = escape(t.hdf5_name);
+    let steps = t.times.len();
+    write_series(path, t, |out, a, i| {
+        let _ = writeln!(
+            out,
+            r#"          <DataItem Dimensions="{}" NumberType="Float" Precision="8" Format="HDF">{h5}:{}/{}</DataItem>"#,
+            step_dims(a, t.nodes, t.elements),
+            series_step_group(i, steps),
+            STEP_ARRAYS[a].0
+        );
+    })
+}
+
+/// The dataset of a modes file holding mode `i`'s shape (0-based `i`,
+/// named from 1), whole: `shape_1`, `shape_2`, … under `/modes`.
+pub fn mode_dataset(i: usize) -> String {
+    format!("shape_{}", i + 1)
+}
+
+/// Writes the sidecar of a modes file: one grid, the line, with one node
+/// vector per mode named by its number and frequency (`mode 1 (0.2187 Hz)`),
+/// each a whole dataset `/modes/shape_<i>`. One grid is what `meshio.read`
+/// takes; ParaView lists the modes as point arrays.
 ///
 /// # Errors
 ///
@@ -206,29 +267,20 @@ pub fn write_transient(path: &Path, t: &XdmfTransient) -> Result<()> {
 pub fn write_modes(path: &Path, md: &XdmfModes) -> Result<()> {
     let h5 = escape(md.hdf5_name);
     let (n, e) = (md.nodes, md.elements);
-    let k = md.frequencies.len();
     let mut out = String::from(HEAD);
-    mesh_grid(&mut out, &h5, n, e);
-    out.push_str(r#"    <Grid Name="modes" GridType="Collection" CollectionType="Temporal">"#);
-    out.push('\n');
+    open_mesh_grid(&mut out, "modes", &h5, n, e);
     for (i, f) in md.frequencies.iter().enumerate() {
         let _ = writeln!(
             out,
-            r#"      <Grid Name="mode {} ({f:.4} Hz)" GridType="Uniform">"#,
+            r#"      <Attribute Name="mode {} ({f:.4} Hz)" AttributeType="Vector" Center="Node">"#,
             i + 1
         );
-        out.push_str(INCLUDE_MESH);
-        let _ = writeln!(out, r#"        <Time Value="{}"/>"#, i + 1);
-        out.push_str(r#"        <Attribute Name="shape" AttributeType="Vector" Center="Node">"#);
-        out.push('\n');
-        slab(
-            &mut out,
-            &h5,
-            "/modes/shapes",
-            [&[i, 0, 0], &[1, 1, 1], &[1, n, 3], &[k, n, 3]],
-            &format!("{n} 3"),
+        let _ = writeln!(
+            out,
+            r#"        <DataItem Dimensions="{n} 3" NumberType="Float" Precision="8" Format="HDF">{h5}:/modes/{}</DataItem>"#,
+            mode_dataset(i)
         );
-        out.push_str("        </Attribute>\n      </Grid>\n");
+        out.push_str("      </Attribute>\n");
     }
     out.push_str(TAIL);
     let mut sink = Sink::create(path)?;

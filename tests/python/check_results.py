@@ -150,33 +150,56 @@ class HyperSlabReader(meshio.xdmf.TimeSeriesReader):
         return data[index].reshape(dims)
 
 
-def check_xdmf(xdmf, f, summary):
+def check_mesh(points, cells, f, what):
+    close(points, f["mesh/nodes"][()], f"{what} points")
+    expect(len(cells) == 1 and cells[0].type == "line", f"{what} cells {cells}")
+    expect(np.array_equal(cells[0].data, f["mesh/elements"][()]), f"{what} line cells != /mesh/elements")
+
+
+def check_steps(reader, f, steps, what):
+    """`reader` (a TimeSeriesReader) gives the results file's fields at `steps`."""
+    time = f["transient/time"][()]
+    expect(reader.num_steps == len(time), f"{what} has {reader.num_steps} steps, the file {len(time)}")
+    disp = field(f["transient/displacement"])
+    vel = field(f["transient/velocity"])
+    tens = field(f["transient/element_added_tension"])
+    for k in steps:
+        t, point_data, cell_data = reader.read_data(k)
+        close(t, time[k], f"{what} time of step {k}")
+        close(point_data["displacement"], disp[k], f"{what} displacement of step {k}")
+        close(point_data["velocity"], vel[k], f"{what} velocity of step {k}")
+        close(cell_data["added_tension"][0], tens[k], f"{what} tension of step {k}")
+
+
+def check_xdmf(xdmf, f):
     root = ET.parse(xdmf).getroot()
     for topo in root.iter("Topology"):
         expect(topo.get("TopologyType") != "Polyline" or topo.get("NodesPerElement") == "2",
                "a Polyline topology without NodesPerElement=\"2\" makes ParaView abort")
-    with HyperSlabReader(xdmf) as reader:
-        points, cells = reader.read_points_cells()
-        close(points, f["mesh/nodes"][()], "XDMF points")
-        expect(len(cells) == 1 and cells[0].type == "line", f"XDMF cells {cells}")
-        expect(np.array_equal(cells[0].data, f["mesh/elements"][()]), "XDMF line cells != /mesh/elements")
-        if "transient" in f:
-            time = f["transient/time"][()]
-            expect(reader.num_steps == len(time), f"XDMF has {reader.num_steps} steps, the file {len(time)}")
-            disp = field(f["transient/displacement"])
-            tens = field(f["transient/element_added_tension"])
-            for k in sorted({0, len(time) // 2, len(time) - 1}):
-                t, point_data, cell_data = reader.read_data(k)
-                close(t, time[k], f"XDMF time of step {k}")
-                close(point_data["displacement"], disp[k], f"XDMF displacement of step {k}")
-                close(cell_data["added_tension"][0], tens[k], f"XDMF tension of step {k}")
-            return reader.num_steps
-        shapes = f["modes/shapes"][()]
-        expect(reader.num_steps == shapes.shape[0], "XDMF modes: one grid per mode")
-        for k in range(reader.num_steps):
-            _, point_data, _ = reader.read_data(k)
-            close(point_data["shape"], shapes[k], f"XDMF shape of mode {k + 1}")
-        return reader.num_steps
+    if "transient" in f:
+        with HyperSlabReader(xdmf) as reader:
+            check_mesh(*reader.read_points_cells(), f, "XDMF")
+            steps = reader.num_steps
+            check_steps(reader, f, sorted({0, steps // 2, steps - 1}), "XDMF")
+        series = xdmf.with_name(xdmf.stem + ".meshio.xdmf")
+        if series.exists():
+            # meshio's own reader, unchanged, on the meshio series: every step.
+            with meshio.xdmf.TimeSeriesReader(series) as reader:
+                check_mesh(*reader.read_points_cells(), f, "meshio series")
+                check_steps(reader, f, range(steps), "meshio series")
+        return steps
+    # A modes file: one grid, which meshio.read takes as it is.
+    mesh = meshio.read(xdmf)
+    check_mesh(mesh.points, mesh.cells, f, "XDMF modes")
+    shapes = f["modes/shapes"][()]
+    freq = f["modes/frequency"][()]
+    expect(len(mesh.point_data) == shapes.shape[0], f"XDMF modes: {list(mesh.point_data)}")
+    for k in range(shapes.shape[0]):
+        name = f"mode {k + 1} ({freq[k]:.4f} Hz)"
+        expect(name in mesh.point_data, f"XDMF modes: no {name!r} among {list(mesh.point_data)}")
+        close(mesh.point_data[name], shapes[k], f"XDMF shape of mode {k + 1}")
+        close(f[f"modes/shape_{k + 1}"][()], shapes[k], f"/modes/shape_{k + 1}")
+    return shapes.shape[0]
 
 
 def main():
@@ -266,7 +289,9 @@ def main():
             check_summary(f, summary["run_summary"])
 
         xdmf = path.with_suffix(".xdmf")
-        grids = check_xdmf(xdmf, f, summary) if xdmf.exists() else None
+        grids = check_xdmf(xdmf, f) if xdmf.exists() else None
+        if summary.get("meshio_series"):
+            expect(xdmf.with_name(xdmf.stem + ".meshio.xdmf").exists(), "no meshio series")
         if summary.get("xdmf", True):
             expect(grids is not None, f"no XDMF sidecar {xdmf}")
     print(f"check_results: ok: {path.name}: {datasets} datasets, {steps} steps, XDMF grids {grids}")

@@ -27,19 +27,22 @@ def main():
     # it needs as an absolute path.
     path = os.path.abspath(sys.argv[1])
     reader = Xdmf3ReaderT(FileName=[path])
+    # A transient has time steps; a modes sidecar is one grid with an array
+    # per mode, and no time.
     times = list(reader.TimestepValues)
-    if not times:
-        fail("no time steps")
-    t = times[len(times) // 2]
+    t = times[len(times) // 2] if times else 0.0
     reader.UpdatePipeline(t)
     info = reader.GetDataInformation()
     points, cells = info.GetNumberOfPoints(), info.GetNumberOfCells()
     if points < 2 or cells != points - 1:
         fail(f"{points} points and {cells} cells: not a polyline")
     arrays = list(reader.PointData.keys())
-    vector = "displacement" if "displacement" in arrays else "shape"
-    if vector not in arrays:
-        fail(f"no displacement or shape array among {arrays}")
+    modes = [a for a in arrays if a.startswith("mode ")]
+    vector = "displacement" if "displacement" in arrays else (modes[0] if modes else None)
+    if vector is None:
+        fail(f"no displacement or mode array among {arrays}")
+    if not times and not modes:
+        fail("no time steps")
     if reader.PointData[vector].GetNumberOfComponents() != 3:
         fail(f"{vector} is not a vector")
     low, high = reader.PointData[vector].GetRange(-1)

@@ -1,0 +1,150 @@
+//! A transient copied into the layout `meshio.xdmf.TimeSeriesReader` reads:
+//! one whole dataset per array and step. The results file keeps each field
+//! as one growing rank-1 dataset (hdf5-pure appends only to those) that its
+//! sidecar addresses by hyperslabs, a form meshio does not read; this copy
+//! is uncompressed, larger than the results file, so it is written on
+//! request only.
+
+use super::{describe, file_name, open, read_f64_in, read_i64_in, vstr};
+use crate::error::Result;
+use crate::output::xdmf::{self, XdmfTransient, STEP_ARRAYS};
+use crate::output::{output_error, temporary_path};
+use hdf5_pure::{File, FileAccessProperties, FileBuilder, SyncPolicy};
+use std::path::{Path, PathBuf};
+
+/// Identifies the layout of a series file.
+pub const SERIES_FORMAT: &str = "gallop-meshio-series-1";
+
+/// Values of one array read from the results file at a time (8 MB).
+const WINDOW_VALUES: usize = 1 << 20;
+
+/// `results.h5` → `results.meshio.h5` (its sidecar `results.meshio.xdmf`).
+pub fn series_path(results: &Path) -> PathBuf {
+    results.with_extension("meshio.h5")
+}
+
+/// Writes `results.meshio.h5` beside the results file `path`: the mesh
+/// (`/mesh/nodes`, `/mesh/elements`) and, per step written, the group
+/// [`xdmf::series_step_group`] holding `displacement` [n × 3] m, `velocity`
+/// [n × 3] m/s and `added_tension` [e] N as whole datasets; then its sidecar
+/// `results.meshio.xdmf`, which `meshio.xdmf.TimeSeriesReader` reads. The
+/// file goes through a temporary name and a rename; the results file is
+/// read a window of steps at a time. Returns the two paths.
+///
+/// # Errors
+///
+/// [`crate::Error::Output`] naming the path if the results file has no
+/// transient or a file cannot be read or written.
+pub fn write_meshio_series(path: &Path) -> Result<(PathBuf, PathBuf)> {
+    let results = open(path)?;
+    let time = read_f64_in(&results, path, "transient/time")?;
+    let nodes = read_f64_in(&results, path, "mesh/nodes")?;
+    let elements = read_i64_in(&results, path, "mesh/elements")?;
+    let (n, e, steps) = (nodes.len() / 3, elements.len() / 2, time.len());
+    let out = series_path(path);
+    let tmp = temporary_path(&out);
+    let fail = |reason: String| {
+        let _ = std::fs::remove_file(&tmp);
+        output_error(&out, reason)
+    };
+    let mut b = FileBuilder::new();
+    b.set_attr("format", vstr(SERIES_FORMAT));
+    b.set_attr("source", vstr(&file_name(path)));
+    let mut mesh = b.create_group("mesh");
+    let ds = mesh.create_dataset("nodes");
+    ds.with_f64_data(&nodes).with_shape(&[n as u64, 3]);
+    describe(ds, "m", "node coordinates (x, y, z) at static equilibrium");
+    let ds = mesh.create_dataset("elements");
+    ds.with_i64_data(&elements).with_shape(&[e as u64, 2]);
+    describe(ds, "1", "two-node elements, 0-based node indices");
+    b.add_group(mesh.finish());
+    let mut steps_group = b.create_group("steps");
+    for (name, units) in [
+        ("displacement", "m"),
+        ("velocity", "m/s"),
+        ("added_tension", "N"),
+    ] {
+        steps_group.set_attr(&format!("{name}_units"), vstr(units));
+    }
+    steps_group.set_attr(
+        "description",
+        vstr(
+            "one group per step written: displacement and velocity [node × (x, y, z)] from \
+             the static state, added_tension [element] (h*), copied from /transient",
+        ),
+    );
+    b.add_group(steps_group.finish());
+    b.write(&tmp)
+        .map_err(|err| fail(format!("cannot write {}: {err}", tmp.display())))?;
+    let file = File::open_rw_with_options(
+        &tmp,
+        FileAccessProperties::new().with_sync_policy(SyncPolicy::OnClose),
+    )
+    .map_err(|err| fail(format!("cannot reopen {}: {err}", tmp.display())))?;
+    let rows = STEP_ARRAYS.map(|(_, _, centre, _)| if centre == "Node" { 3 * n } else { e });
+    let window = (WINDOW_VALUES / (3 * n).max(e).max(1)).max(1);
+    for start in (0..steps).step_by(window) {
+        let count = window.min(steps - start);
+        copy_steps(&results, path, &file, start, count, steps, &rows).map_err(&fail)?;
+        file.commit()
+            .map_err(|err| fail(format!("cannot commit: {err}")))?;
+    }
+    file.close()
+        .map_err(|err| fail(format!("cannot close: {err}")))?;
+    std::fs::rename(&tmp, &out).map_err(|err| fail(format!("cannot rename: {err}")))?;
+    let sidecar = xdmf::sidecar_path(&out);
+    xdmf::write_meshio_transient(
+        &sidecar,
+        &XdmfTransient {
+            hdf5_name: &file_name(&out),
+            nodes: n,
+            elements: e,
+            times: &time,
+        },
+    )?;
+    Ok((out, sidecar))
+}
+
+/// Stages steps `start..start + count` of every [`STEP_ARRAYS`] array,
+/// `rows[a]` values per step, as whole datasets of `file`.
+fn copy_steps(
+    results: &File,
+    path: &Path,
+    file: &File,
+    start: usize,
+    count: usize,
+    steps: usize,
+    rows: &[usize; 3],
+) -> std::result::Result<(), String> {
+    let mut values = Vec::with_capacity(STEP_ARRAYS.len());
+    for (&(_, _, _, dataset), &row) in STEP_ARRAYS.iter().zip(rows) {
+        let v = results
+            .dataset(dataset)
+            .and_then(|d| d.read_f64_rows((start * row) as u64, (count * row) as u64))
+            .map_err(|err| format!("{}: {dataset}: {err}", path.display()))?;
+        values.push(v);
+    }
+    for k in 0..count {
+        let name = xdmf::series_step_group(start + k, steps);
+        let g = file
+            .root()
+            .create_group(&name)
+            .map_err(|err| format!("{name}: {err}"))?;
+        for (a, &(array, _, centre, _)) in STEP_ARRAYS.iter().enumerate() {
+            let row = rows[a];
+            let data = &values[a][k * row..(k + 1) * row];
+            let shape: Vec<u64> = if centre == "Node" {
+                vec![(row / 3) as u64, 3]
+            } else {
+                vec![row as u64]
+            };
+            // Units once on /steps: a string attribute per dataset would
+            // cost hdf5-pure a global-heap collection (~4 KB) each.
+            g.create_dataset(array, |b| {
+                b.with_f64_data(data).with_shape(&shape);
+            })
+            .map_err(|err| format!("{name}/{array}: {err}"))?;
+        }
+    }
+    Ok(())
+}
