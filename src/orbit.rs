@@ -12,14 +12,53 @@
 //!   the horizontal +y toward +z, in (−90°, 90°];
 //! - sense: seen looking along +x (so +y points to the viewer's left), from
 //!   the sign of ∮ (y dz − z dy): positive is clockwise;
-//! - growth rate σ (1/s): least-squares slope of ln(amplitude) of each cycle
-//!   against time, amplitude ∝ e^{σt}; the orbit is settled when the amplitude
-//!   changes by less than [`SETTLED_CHANGE_PER_CYCLE`] per cycle.
+//! - growth rate σ (1/s) and state: from the envelope of the orbit, see
+//!   below.
+//!
+//! # Envelope and state
+//! The envelope is the amplitude of each full cycle (half the peak-to-peak
+//! of the major-axis displacement between two upward crossings, its peaks
+//! refined by a parabola through the samples about them) over the last
+//! [`STATE_CYCLES`] cycles of the record (all of them if it holds fewer,
+//! never fewer than the shape's `cycles`). Over those cycles:
+//!
+//! - σ is the least-squares slope of ln(amplitude) against time;
+//! - the amplitude change Δ is the mean amplitude of the window's last
+//!   quarter of cycles over that of its first quarter, less 1;
+//! - the envelope's rise (fall) is its largest increase (decrease) from an
+//!   earlier cycle to a later one, as a ratio.
+//!
+//! The state, in this order:
+//! - `modulated` when the envelope both rises and falls by more than
+//!   [`MODULATION`] (beating of two modes, a switch between modes): no single
+//!   rate describes it;
+//! - `settled` when |σ| / f ≤ [`SETTLED_RATE_PER_CYCLE`] **and**
+//!   |Δ| ≤ [`SETTLED_CHANGE`]: a slow drift over a long window fails the
+//!   change, a fast growth over a few cycles fails the rate;
+//! - else `growing` or `decaying` by the sign of Δ (of σ if |Δ| is within
+//!   its threshold).
+//!
+//! `docs/output.md` states the same with the reasons for the thresholds.
 
 use serde::Serialize;
 
-/// Relative amplitude change per cycle below which an orbit is settled.
-pub const SETTLED_CHANGE_PER_CYCLE: f64 = 0.01;
+/// Full cycles of the envelope the state is judged over (at most; fewer if
+/// the record holds fewer): 71 s of the shipped case's 0.42 Hz orbit.
+pub const STATE_CYCLES: usize = 30;
+/// Largest |σ| / f (relative amplitude change per cycle) of a settled orbit:
+/// 0.1 % per cycle, 4.2e-4 1/s at 0.42 Hz. It decides over short windows,
+/// where the amplitude change stays small whatever the rate.
+pub const SETTLED_RATE_PER_CYCLE: f64 = 1e-3;
+/// Largest |Δ|, the relative amplitude change over the state's cycles, of a
+/// settled orbit: 1 %, a peak-to-peak steady to two digits. Over a full
+/// window it is the stricter test: the quarters' centres are 23 cycles
+/// apart, so it stops any rate above 0.043 % per cycle (1.8e-4 1/s at
+/// 0.42 Hz, an amplitude doubling in no less than an hour).
+pub const SETTLED_CHANGE: f64 = 0.01;
+/// Rise and fall of the envelope above which an orbit is modulated: 5 %,
+/// five times the settled change and far above the scatter of the
+/// refined per-cycle peaks (below 0.1 % at 24 samples per cycle).
+pub const MODULATION: f64 = 0.05;
 
 /// Sense of travel round the orbit, seen looking along +x.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
@@ -39,13 +78,15 @@ impl Sense {
     }
 }
 
-/// Whether the orbit still grows.
+/// Whether the orbit's amplitude still changes (module docs).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "lowercase")]
 pub enum OrbitState {
     Settled,
     Growing,
     Decaying,
+    /// The envelope rises and falls: beating, or a switch between modes.
+    Modulated,
 }
 
 impl OrbitState {
@@ -55,6 +96,7 @@ impl OrbitState {
             OrbitState::Settled => "settled",
             OrbitState::Growing => "growing",
             OrbitState::Decaying => "decaying",
+            OrbitState::Modulated => "modulated",
         }
     }
 }
@@ -82,10 +124,20 @@ pub struct OrbitMetrics {
     pub frequency: f64,
     pub ellipse: Ellipse,
     pub state: OrbitState,
-    /// 1/s, amplitude ∝ e^{σt}.
+    /// 1/s, amplitude ∝ e^{σt}: the least-squares rate of the envelope over
+    /// the last `state_cycles` cycles.
     pub growth_rate: f64,
-    /// Number of full cycles analysed.
+    /// Relative amplitude change Δ over those cycles (last quarter's mean
+    /// amplitude over the first quarter's, less 1).
+    pub amplitude_change: f64,
+    /// The smaller of the envelope's largest rise and largest fall over
+    /// those cycles, as a ratio (0 for a monotonic envelope).
+    pub modulation: f64,
+    /// Number of full cycles the shape (peak-to-peaks, ellipse, frequency)
+    /// is measured over.
     pub cycles: usize,
+    /// Number of full cycles the state and growth rate are judged over.
+    pub state_cycles: usize,
 }
 
 /// Metrics of the last `cycles` full cycles of the orbit sampled at times `t`
@@ -137,29 +189,16 @@ pub fn orbit_metrics(t: &[f64], y: &[f64], z: &[f64], cycles: usize) -> Option<O
         .map(|(a, b)| 0.5 * (a[0] + a[1]) * (b[1] - b[0]) - 0.5 * (b[0] + b[1]) * (a[1] - a[0]))
         .sum();
 
-    // Amplitude of each analysed cycle, for the growth rate.
-    let points: Vec<(f64, f64)> = (first..crossings.len() - 1)
+    let period = (end.0 - start.0) / used as f64;
+    let state_cycles = (crossings.len() - 1).min(cycles.max(STATE_CYCLES));
+    let envelope: Vec<(f64, f64)> = (crossings.len() - 1 - state_cycles..crossings.len() - 1)
         .filter_map(|c| {
             let (a, b) = (crossings[c].1, crossings[c + 1].1);
-            let s = &signal[a..=b];
-            let amplitude = 0.5 * peak_to_peak(s);
+            let amplitude = 0.5 * refined_peak_to_peak(&signal, a, b);
             (amplitude > 0.0).then(|| (0.5 * (t[a] + t[b]), amplitude.ln()))
         })
         .collect();
-    let period = (end.0 - start.0) / used as f64;
-    let growth_rate = if points.len() >= 2 {
-        slope(&points)
-    } else {
-        0.0
-    };
-    let change = (growth_rate * period).exp() - 1.0;
-    let state = if change.abs() < SETTLED_CHANGE_PER_CYCLE {
-        OrbitState::Settled
-    } else if change > 0.0 {
-        OrbitState::Growing
-    } else {
-        OrbitState::Decaying
-    };
+    let judged = judge(&envelope, 1.0 / period);
     Some(OrbitMetrics {
         vertical_peak_to_peak: peak_to_peak(&wz),
         horizontal_peak_to_peak: peak_to_peak(&wy),
@@ -174,10 +213,100 @@ pub fn orbit_metrics(t: &[f64], y: &[f64], z: &[f64], cycles: usize) -> Option<O
                 Sense::Counterclockwise
             },
         },
+        state: judged.state,
+        growth_rate: judged.growth_rate,
+        amplitude_change: judged.amplitude_change,
+        modulation: judged.modulation,
+        cycles: used,
+        state_cycles,
+    })
+}
+
+/// What the envelope says about an orbit.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Judged {
+    state: OrbitState,
+    growth_rate: f64,
+    amplitude_change: f64,
+    modulation: f64,
+}
+
+/// The state of an orbit of `frequency` (Hz) from its envelope: (time s,
+/// ln amplitude) per cycle, in time order (module docs).
+fn judge(envelope: &[(f64, f64)], frequency: f64) -> Judged {
+    let growth_rate = if envelope.len() >= 2 {
+        slope(envelope)
+    } else {
+        0.0
+    };
+    let quarter = (envelope.len() / 4).max(1);
+    let mean_ln = |cycles: &[(f64, f64)]| {
+        let sum: f64 = cycles.iter().map(|c| c.1.exp()).sum();
+        (sum / cycles.len() as f64).ln()
+    };
+    let amplitude_change = if envelope.is_empty() {
+        0.0
+    } else {
+        let (first, last) = (&envelope[..quarter], &envelope[envelope.len() - quarter..]);
+        (mean_ln(last) - mean_ln(first)).exp() - 1.0
+    };
+    // The largest rise and fall of ln amplitude from an earlier cycle to a
+    // later one, in one pass over the running least and largest.
+    let (mut low, mut high) = (f64::INFINITY, f64::NEG_INFINITY);
+    let (mut rise, mut fall) = (0.0f64, 0.0f64);
+    for &(_, a) in envelope {
+        rise = rise.max(a - low);
+        fall = fall.max(high - a);
+        low = low.min(a);
+        high = high.max(a);
+    }
+    let modulation = rise.min(fall).exp() - 1.0;
+    let state = if modulation > MODULATION {
+        OrbitState::Modulated
+    } else if growth_rate.abs() <= SETTLED_RATE_PER_CYCLE * frequency
+        && amplitude_change.abs() <= SETTLED_CHANGE
+    {
+        OrbitState::Settled
+    } else {
+        let sign = if amplitude_change.abs() > SETTLED_CHANGE {
+            amplitude_change
+        } else {
+            growth_rate
+        };
+        if sign > 0.0 {
+            OrbitState::Growing
+        } else {
+            OrbitState::Decaying
+        }
+    };
+    Judged {
         state,
         growth_rate,
-        cycles: used,
-    })
+        amplitude_change,
+        modulation,
+    }
+}
+
+/// Peak-to-peak of `signal[a..=b]`, its largest and least samples refined by
+/// the parabola through each and its two neighbours (the neighbours exist
+/// in `signal`, or the sample is taken as it is).
+fn refined_peak_to_peak(signal: &[f64], a: usize, b: usize) -> f64 {
+    let pick = |better: fn(f64, f64) -> bool| {
+        (a..=b).fold(a, |k, i| if better(signal[i], signal[k]) { i } else { k })
+    };
+    let refine = |k: usize| {
+        if k == 0 || k + 1 >= signal.len() {
+            return signal[k];
+        }
+        let (l, c, r) = (signal[k - 1], signal[k], signal[k + 1]);
+        let curvature = l - 2.0 * c + r;
+        if curvature == 0.0 {
+            c
+        } else {
+            c - (r - l) * (r - l) / (8.0 * curvature)
+        }
+    };
+    refine(pick(|x, y| x > y)) - refine(pick(|x, y| x < y))
 }
 
 /// The running least and largest horizontal (y) and vertical (z)
