@@ -26,7 +26,11 @@
 //! - the amplitude change Δ is the mean amplitude of the window's last
 //!   quarter of cycles over that of its first quarter, less 1;
 //! - the envelope's rise (fall) is its largest increase (decrease) from an
-//!   earlier cycle to a later one, as a ratio.
+//!   earlier cycle to a later one, as a ratio, of the amplitude averaged
+//!   over [`SMOOTHING_CYCLES`] consecutive cycles: an orbit of two
+//!   frequencies whose cycles alternate in amplitude (measured: ±4 % with a
+//!   period of 3 cycles on the limit cycle of `tests/transient_galloping.rs`)
+//!   is stationary, not modulated.
 //!
 //! The state, in this order:
 //! - `modulated` when the envelope both rises and falls by more than
@@ -45,6 +49,8 @@ use serde::Serialize;
 /// Full cycles of the envelope the state is judged over (at most; fewer if
 /// the record holds fewer): 71 s of the shipped case's 0.42 Hz orbit.
 pub const STATE_CYCLES: usize = 30;
+/// Consecutive cycles the envelope is averaged over for its rise and fall.
+pub const SMOOTHING_CYCLES: usize = 5;
 /// Largest |σ| / f (relative amplitude change per cycle) of a settled orbit:
 /// 0.1 % per cycle, 4.2e-4 1/s at 0.42 Hz. It decides over short windows,
 /// where the amplitude change stays small whatever the rate.
@@ -240,21 +246,18 @@ fn judge(envelope: &[(f64, f64)], frequency: f64) -> Judged {
         0.0
     };
     let quarter = (envelope.len() / 4).max(1);
-    let mean_ln = |cycles: &[(f64, f64)]| {
-        let sum: f64 = cycles.iter().map(|c| c.1.exp()).sum();
-        (sum / cycles.len() as f64).ln()
-    };
     let amplitude_change = if envelope.is_empty() {
         0.0
     } else {
         let (first, last) = (&envelope[..quarter], &envelope[envelope.len() - quarter..]);
         (mean_ln(last) - mean_ln(first)).exp() - 1.0
     };
-    // The largest rise and fall of ln amplitude from an earlier cycle to a
-    // later one, in one pass over the running least and largest.
+    // The largest rise and fall of the smoothed ln amplitude from an earlier
+    // cycle to a later one, in one pass over the running least and largest.
+    let width = SMOOTHING_CYCLES.min(envelope.len()).max(1);
     let (mut low, mut high) = (f64::INFINITY, f64::NEG_INFINITY);
     let (mut rise, mut fall) = (0.0f64, 0.0f64);
-    for &(_, a) in envelope {
+    for a in envelope.windows(width).map(mean_ln) {
         rise = rise.max(a - low);
         fall = fall.max(high - a);
         low = low.min(a);
@@ -285,6 +288,12 @@ fn judge(envelope: &[(f64, f64)], frequency: f64) -> Judged {
         amplitude_change,
         modulation,
     }
+}
+
+/// ln of the mean amplitude of `cycles` (time s, ln amplitude).
+fn mean_ln(cycles: &[(f64, f64)]) -> f64 {
+    let sum: f64 = cycles.iter().map(|c| c.1.exp()).sum();
+    (sum / cycles.len() as f64).ln()
 }
 
 /// Peak-to-peak of `signal[a..=b]`, its largest and least samples refined by

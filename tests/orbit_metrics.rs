@@ -218,9 +218,12 @@ fn beating_of_two_modes_is_modulated_and_its_trend_is_bounded() {
     );
     println!("{m:?}");
     assert_eq!(m.state, OrbitState::Modulated);
-    // Rise and fall of the beat alone: (1 + r)/(1 − r) less the trend's
-    // share over half a beat.
-    assert!(m.modulation > 0.3, "{}", m.modulation);
+    // The fall of the envelope averaged over 5 cycles: the mean over half a
+    // beat keeps sin(π/2) / (5 sin(π/10)) = 0.647 of r, and the trend takes
+    // back σ over that half beat (5 cycles).
+    let kept = r / (5.0 * (std::f64::consts::PI / 10.0).sin());
+    let fall = ((1.0 + kept) / (1.0 - kept)).ln() - sigma * 5.0 / F;
+    assert!(relative(m.modulation, fall.exp() - 1.0) < 0.02, "{}", m.modulation);
     // The least-squares slope of a periodic p(t) over a window W is at most
     // 3 max|p| / W: here max|ln|1 + r e^{iθ}|| = −ln(1 − r), W = 29 cycles.
     let bound = -3.0 * (1.0 - r).ln() / (29.0 / F);
