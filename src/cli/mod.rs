@@ -5,6 +5,7 @@ mod assemble_cmd;
 mod modes_cmd;
 mod run_cmd;
 mod stability_cmd;
+mod starts;
 mod static_cmd;
 mod sweep_cmd;
 mod thesis_cmd;

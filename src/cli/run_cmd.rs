@@ -36,6 +36,12 @@ pub struct RunArgs {
     /// No progress bar.
     #[arg(long)]
     quiet: bool,
+    /// Run K starts from different initial shapes (the half sine, the
+    /// lowest in-plane and out-of-plane modes, then further modes), in
+    /// parallel; report each one's orbit, flag them `sensitive` when they
+    /// disagree, and print (and write with --out, --csv, --plot) the worst.
+    #[arg(long, value_name = "K", value_parser = clap::value_parser!(u32).range(1..=crate::transient::starts::MAX_STARTS as i64))]
+    starts: Option<u32>,
 }
 
 /// The JSON summary of a run.
@@ -77,6 +83,10 @@ struct RunSummary {
     failure: Option<String>,
     /// Cycles the orbit metrics use.
     metric_cycles: usize,
+    /// With `--starts`: every start's orbit, the worst start (the one this
+    /// summary describes) and whether the starts disagree.
+    #[serde(flatten)]
+    starts: Option<crate::transient::StartsReport>,
 }
 
 /// Streams samples to the HDF5 writer and CSV files.
@@ -464,6 +474,9 @@ pub fn run(args: RunArgs) -> Result<()> {
     }
     let mut transient = Transient::prepare(section)?;
     transient.bounded_monitors();
+    let starts = (args.starts)
+        .map(|k| super::starts::run(&mut transient, k, args.quiet || args.json))
+        .transpose()?;
     let mut stepper = transient.stepper()?;
     let interrupted = Arc::new(AtomicBool::new(false));
     {
@@ -573,6 +586,7 @@ pub fn run(args: RunArgs) -> Result<()> {
         complete,
         failure: failure.clone(),
         metric_cycles: METRIC_CYCLES,
+        starts: starts.clone(),
     });
     if let Some(csv) = files.csv.take() {
         csv.close(complete)?;
@@ -599,6 +613,9 @@ pub fn run(args: RunArgs) -> Result<()> {
             println!("{text}");
         } else {
             print_table(s);
+            if let Some(report) = &s.starts {
+                super::starts::print(report);
+            }
         }
     }
     match (&args.plot, &out, complete) {
@@ -613,6 +630,7 @@ pub fn run(args: RunArgs) -> Result<()> {
         (Some(dir), _, false) => output::plot::remove_standard_set(dir)?,
         _ => {}
     }
+    let failure = failure.or_else(|| starts.as_ref().and_then(super::starts::failure));
     match failure {
         None => Ok(()),
         Some(reason) => Err(Error::RunFailed(reason)),

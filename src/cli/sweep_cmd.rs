@@ -61,6 +61,11 @@ pub struct SweepArgs {
     /// No progress bar.
     #[arg(long)]
     quiet: bool,
+    /// `run` sweeps: run K starts of every case from different initial
+    /// shapes (as `gallop run --starts`); each row reports the worst, with
+    /// `worst_start` and `sensitive` columns.
+    #[arg(long, value_name = "K", value_parser = clap::value_parser!(u32).range(1..=crate::transient::starts::MAX_STARTS as i64))]
+    starts: Option<u32>,
 }
 
 /// Options of `gallop merge`.
@@ -150,7 +155,13 @@ pub fn run(args: SweepArgs) -> Result<()> {
     };
     let grid = grid(&args, analysis == Analysis::Run)?;
     let section = Section::from_file(&args.case)?;
-    let sweep = Sweep::new(section, grid, analysis, &args.case.display().to_string())?;
+    let mut sweep = Sweep::new(section, grid, analysis, &args.case.display().to_string())?;
+    if let Some(k) = args.starts {
+        if sweep.analysis != Analysis::Run {
+            return Err(Error::Usage("--starts applies to `--analysis run` sweeps".into()));
+        }
+        sweep = sweep.with_starts(k as usize);
+    }
     crate::output::check_not_input(&args.out, &args.case)?;
     check_table_path(&args.out)?;
     if let Some(dir) = &args.plot {

@@ -50,7 +50,7 @@ pub const REASON: ColumnInfo = info(
 
 /// Results of `--analysis run`: the mid-span orbit of the span with the
 /// largest vertical peak-to-peak amplitude, over the last cycles.
-pub const RUN: [ColumnInfo; 17] = [
+pub const RUN: [ColumnInfo; 20] = [
     info(
         "span",
         Kind::Num,
@@ -103,19 +103,19 @@ pub const RUN: [ColumnInfo; 17] = [
         "state",
         Kind::Text,
         "-",
-        "settled, growing or decaying (empty: no oscillation to measure)",
+        "settled, growing, decaying or modulated, from the envelope over the last 30 cycles (docs/output.md; empty: no oscillation to measure)",
     ),
     info(
         "growth_rate_1_s",
         Kind::Num,
         "1/s",
-        "exponential rate of the amplitude envelope over the last cycles (positive grows)",
+        "least-squares rate of the amplitude envelope over the last 30 cycles (positive grows)",
     ),
     info(
         "settled",
         Kind::Text,
         "-",
-        "true when the orbit's amplitude changes by less than 1 % per cycle",
+        "true when the state is settled (less than 1 % amplitude change over the last 30 cycles and 0.1 % per cycle)",
     ),
     info(
         "envelope_span",
@@ -143,6 +143,24 @@ pub const RUN: [ColumnInfo; 17] = [
     ),
     info("steps", Kind::Num, "1", "time steps integrated"),
     info("time_s", Kind::Num, "s", "simulated time reached"),
+    info(
+        "starts",
+        Kind::Num,
+        "1",
+        "starts run from different initial shapes (--starts; empty: the case's own only)",
+    ),
+    info(
+        "worst_start",
+        Kind::Num,
+        "1",
+        "1-based start the row reports: the largest envelope peak-to-peak (empty without --starts)",
+    ),
+    info(
+        "sensitive",
+        Kind::Text,
+        "-",
+        "true when the starts disagree by more than 20 % in amplitude or in their loops (empty without --starts)",
+    ),
 ];
 
 /// Results of `--analysis stability` over the scanned wind speeds.

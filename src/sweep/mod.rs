@@ -24,7 +24,7 @@ pub use table::{merge, Cell, Identity, Table};
 use crate::error::Error;
 use crate::model::Section;
 use crate::stability::{Stability, StabilityOptions};
-use crate::transient::{Discard, Transient};
+use crate::transient::{Discard, Outcome, StartSummary, StartsReport, Transient};
 use columns::{ColumnInfo, CASE, REASON, RUN, STABILITY, STATUS};
 use rayon::prelude::*;
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -67,6 +67,9 @@ pub struct Sweep {
     pub analysis: Analysis,
     /// The case file as given, recorded in the table.
     pub case: String,
+    /// Runs: the starts of every case ([`Transient::starts`], the row the
+    /// worst one's); `None`: the case's own initial shape only.
+    pub starts: Option<usize>,
 }
 
 impl Sweep {
@@ -104,7 +107,18 @@ impl Sweep {
             grid,
             analysis,
             case,
+            starts: None,
         })
+    }
+
+    /// Runs `starts` starts of every case (at least 1) and reports the worst.
+    ///
+    /// # Panics
+    /// If `starts` is zero.
+    pub fn with_starts(mut self, starts: usize) -> Self {
+        assert!(starts > 0, "Sweep::with_starts: no starts");
+        self.starts = Some(starts);
+        self
     }
 
     /// The table's columns: case, the axes, status, reason, the results.
@@ -119,7 +133,10 @@ impl Sweep {
     /// What identifies this sweep in its tables.
     pub fn identity(&self) -> Identity {
         let grid = match &self.analysis {
-            Analysis::Run => self.grid.describe(),
+            Analysis::Run => match self.starts {
+                Some(k) => format!("{} starts={k}", self.grid.describe()),
+                None => self.grid.describe(),
+            },
             Analysis::Stability { speeds, .. } => format!(
                 "scan wind_speed_m_s=[{}] in {}",
                 speeds
@@ -195,7 +212,7 @@ impl Sweep {
     fn evaluate(&self, index: usize) -> Result<Vec<Cell>, Error> {
         let section = self.grid.case(&self.base, index)?;
         match &self.analysis {
-            Analysis::Run => run_case(section),
+            Analysis::Run => run_case(section, self.starts),
             Analysis::Stability { speeds, options } => {
                 let options = StabilityOptions {
                     parallel: false,
@@ -215,11 +232,19 @@ fn text(s: &str) -> Cell {
     Cell::Text(s.to_string())
 }
 
-/// A transient; its failure (divergence, no convergence) fails the case.
-fn run_case(section: Section) -> Result<Vec<Cell>, Error> {
+/// A transient, or the worst of `starts` starts (run one after the other:
+/// the grid keeps the cores busy); its failure (divergence, no
+/// convergence), or any start's, fails the case.
+fn run_case(section: Section, starts: Option<usize>) -> Result<Vec<Cell>, Error> {
     let mut transient = Transient::prepare(section)?;
     transient.bounded_monitors();
-    let outcome = transient.run(&mut Discard, |_| {})?;
+    let (outcome, compared) = match starts {
+        None => (transient.run(&mut Discard, |_| {})?, None),
+        Some(k) => {
+            let (outcome, report) = worst_start(&transient, k)?;
+            (outcome, Some(report))
+        }
+    };
     if let Some(failure) = outcome.failure {
         return Err(failure.into());
     }
@@ -250,6 +275,9 @@ fn run_case(section: Section) -> Result<Vec<Cell>, Error> {
         num(max_tension),
         num(outcome.steps as f64),
         num(outcome.steps as f64 * dt),
+        Cell::Num(starts.map(|k| k as f64)),
+        Cell::Num(compared.as_ref().map(|r| r.worst_start as f64)),
+        text(compared.as_ref().map_or("", |r| if r.sensitive { "true" } else { "false" })),
     ];
     let orbit = largest
         .as_ref()
@@ -282,6 +310,32 @@ fn run_case(section: Section) -> Result<Vec<Cell>, Error> {
     };
     cells.extend(tail);
     Ok(cells)
+}
+
+/// The worst of the first `k` starts of `transient` and their comparison.
+///
+/// # Errors
+/// [`Error::Usage`] if the case has fewer than `k` starts; a start's error;
+/// the first start's failure if any start fails.
+fn worst_start(transient: &Transient, k: usize) -> Result<(Outcome, StartsReport), Error> {
+    let all = transient.starts();
+    if k > all.len() {
+        return Err(Error::Usage(format!(
+            "{k} starts asked, this case has {} (the half sine and its computed modes)",
+            all.len()
+        )));
+    }
+    let starts = &all[..k];
+    let mut outcomes = transient.run_starts(starts, false, || {})?;
+    let summaries = (starts.iter().zip(&outcomes).enumerate())
+        .map(|(i, (&start, outcome))| StartSummary::new(transient, i, start, outcome))
+        .collect();
+    let report = StartsReport::new(summaries);
+    if let Some(failure) = (report.starts.iter()).find_map(|s| s.failure.as_ref()) {
+        return Err(Error::RunFailed(format!("a start failed: {failure}")));
+    }
+    let outcome = outcomes.swap_remove(report.worst_start - 1);
+    Ok((outcome, report))
 }
 
 /// A stability scan: the first mode to gallop and the least damped one.

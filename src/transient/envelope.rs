@@ -18,7 +18,7 @@ use std::ops::Range;
 /// galloping and above the residue of a decayed start (8 µm in eleven loops
 /// of a high mode on the shipped case at θ = 30°, where nothing gallops)
 /// and the round-off of a motion that is exactly nil (1e-17 m).
-const STILL_PEAK_TO_PEAK: f64 = 1e-3;
+pub(crate) const STILL_PEAK_TO_PEAK: f64 = 1e-3;
 
 /// Per span, its envelope as `gallop run` reports it.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]

@@ -14,12 +14,14 @@ pub mod export;
 pub mod monitor;
 pub mod peaks;
 pub mod reaction;
+pub mod starts;
 
 pub use aero_load::AeroLoad;
 pub use envelope::{Envelope, SpanEnvelope, WindowEnvelope};
 pub use monitor::Monitor;
 pub use peaks::{ReactionPeaks, ReactionRecord, ReactionSummary, SettledPeaks};
 pub use reaction::{Accelerations, SupportReactions};
+pub use starts::{Start, StartSummary, StartsReport};
 
 use crate::assemble::LinearModel;
 use crate::error::{CaseError, Error, IntegrateError};
@@ -36,7 +38,7 @@ use serde::Serialize;
 use std::sync::Arc;
 
 /// Modes computed for the damping anchors and the initial shape.
-const MODES: usize = 20;
+pub(crate) const MODES: usize = 20;
 /// Cycles the orbit metrics are taken over.
 pub const METRIC_CYCLES: usize = 5;
 
@@ -48,8 +50,14 @@ pub const METRIC_CYCLES: usize = 5;
 pub const MIN_STEPS_PER_PERIOD: usize = 10;
 /// Periods of the lowest mode a monitor keeps with
 /// [`Transient::bounded_monitors`]: the last [`METRIC_CYCLES`] cycles of any
-/// orbit down to a quarter of the lowest natural frequency.
-pub const WINDOW_PERIODS: f64 = 4.0 * METRIC_CYCLES as f64;
+/// orbit down to a quarter of the lowest natural frequency, and the
+/// [`crate::orbit::STATE_CYCLES`] cycles its state is judged over (with a
+/// margin for the partial cycles at both ends) of any orbit at or above it.
+pub const WINDOW_PERIODS: f64 = {
+    let state = crate::orbit::STATE_CYCLES + 2;
+    let shape = 4 * METRIC_CYCLES;
+    (if state > shape { state } else { shape }) as f64
+};
 
 /// Receives the state at every output sample.
 pub trait Sink {
@@ -81,7 +89,7 @@ impl Sink for Discard {
 }
 
 /// Everything a run needs, prepared.
-#[derive(Debug)]
+#[derive(Debug, Clone)]
 pub struct Transient {
     pub section: Section,
     pub solver: Solver,
