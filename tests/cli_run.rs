@@ -99,8 +99,9 @@ fn json_summary_and_result_files_agree() {
                 "monitor key {key}"
             );
         }
-        assert!(["settled", "growing", "decaying", "modulated"]
-            .contains(&m["state"].as_str().unwrap()));
+        assert!(
+            ["settled", "growing", "decaying", "modulated"].contains(&m["state"].as_str().unwrap())
+        );
         assert!(
             ["clockwise", "counterclockwise"].contains(&m["ellipse"]["sense"].as_str().unwrap())
         );

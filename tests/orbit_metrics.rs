@@ -153,7 +153,11 @@ fn pure_growth_and_pure_decay_give_their_rate_and_label() {
         assert!(relative(m.growth_rate, sigma) < 1e-3, "{}", m.growth_rate);
         // Δ between the quarters' centres, 23 cycles apart in 30.
         let change = (sigma * 23.0 / F).exp() - 1.0;
-        assert!(relative(m.amplitude_change, change) < 1e-2, "{}", m.amplitude_change);
+        assert!(
+            relative(m.amplitude_change, change) < 1e-2,
+            "{}",
+            m.amplitude_change
+        );
         assert!(m.modulation < 1e-3);
     }
 }
@@ -180,7 +184,9 @@ fn window_slope(cycles: f64, a: impl Fn(f64) -> f64) -> f64 {
         })
         .collect();
     let n = points.len() as f64;
-    let (mt, ml) = points.iter().fold((0.0, 0.0), |s, p| (s.0 + p.0 / n, s.1 + p.1 / n));
+    let (mt, ml) = points
+        .iter()
+        .fold((0.0, 0.0), |s, p| (s.0 + p.0 / n, s.1 + p.1 / n));
     let num: f64 = points.iter().map(|p| (p.0 - mt) * (p.1 - ml)).sum();
     let den: f64 = points.iter().map(|p| (p.0 - mt).powi(2)).sum();
     num / den
@@ -202,7 +208,11 @@ fn a_limit_cycle_settles_and_its_approach_is_still_growing() {
     println!("{m:?} against σ = {expected}");
     assert_eq!(m.state, OrbitState::Growing);
     assert!(m.amplitude_change > 0.1, "{}", m.amplitude_change);
-    assert!(relative(m.growth_rate, expected) < 1e-3, "{}", m.growth_rate);
+    assert!(
+        relative(m.growth_rate, expected) < 1e-3,
+        "{}",
+        m.growth_rate
+    );
 }
 
 #[test]
@@ -223,11 +233,19 @@ fn beating_of_two_modes_is_modulated_and_its_trend_is_bounded() {
     // back σ over that half beat (5 cycles).
     let kept = r / (5.0 * (std::f64::consts::PI / 10.0).sin());
     let fall = ((1.0 + kept) / (1.0 - kept)).ln() - sigma * 5.0 / F;
-    assert!(relative(m.modulation, fall.exp() - 1.0) < 0.02, "{}", m.modulation);
+    assert!(
+        relative(m.modulation, fall.exp() - 1.0) < 0.02,
+        "{}",
+        m.modulation
+    );
     // The least-squares slope of a periodic p(t) over a window W is at most
     // 3 max|p| / W: here max|ln|1 + r e^{iθ}|| = −ln(1 − r), W = 29 cycles.
     let bound = -3.0 * (1.0 - r).ln() / (29.0 / F);
-    assert!((m.growth_rate - sigma).abs() < bound, "{} vs {sigma} ± {bound}", m.growth_rate);
+    assert!(
+        (m.growth_rate - sigma).abs() < bound,
+        "{} vs {sigma} ± {bound}",
+        m.growth_rate
+    );
 }
 
 #[test]

@@ -11,7 +11,10 @@ use cli_common::{gallop, three_span_case};
 
 /// The shipped three-span case shortened to `duration` s.
 fn shipped(duration: f64) -> Transient {
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/meshes/three-span-section.toml");
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/meshes/three-span-section.toml"
+    );
     let text = std::fs::read_to_string(path)
         .unwrap()
         .replace("duration = 300.0", &format!("duration = {duration:.1}"));
@@ -56,7 +59,11 @@ fn starts_in_parallel_give_the_bits_of_starts_one_by_one() {
     let serial = t.run_starts(starts, false, || {}).unwrap();
     // And each as a plain run of the case with that initial shape.
     let plain: Vec<_> = (starts.iter())
-        .map(|&s| t.from_start(s).run(&mut gallop::transient::Discard, |_| {}).unwrap())
+        .map(|&s| {
+            t.from_start(s)
+                .run(&mut gallop::transient::Discard, |_| {})
+                .unwrap()
+        })
         .collect();
     for ((p, s), q) in parallel.iter().zip(&serial).zip(&plain) {
         for other in [s, q] {
@@ -70,7 +77,10 @@ fn starts_in_parallel_give_the_bits_of_starts_one_by_one() {
         }
     }
     // The starts differ from one another (else the test proves nothing).
-    assert_ne!(parallel[0].monitors[1].vertical, parallel[1].monitors[1].vertical);
+    assert_ne!(
+        parallel[0].monitors[1].vertical,
+        parallel[1].monitors[1].vertical
+    );
 }
 
 /// A start's summary with only what the comparison reads.
@@ -117,7 +127,8 @@ fn the_sensitive_flag_trips_on_disagreeing_starts_only() {
 #[test]
 fn gallop_run_starts_reports_every_start_and_the_worst() {
     let (_, case) = three_span_case("transient_starts", "run", |t| t);
-    let (code, stdout, stderr) = gallop(&["run", case.to_str().unwrap(), "--starts", "3", "--json"]);
+    let (code, stdout, stderr) =
+        gallop(&["run", case.to_str().unwrap(), "--starts", "3", "--json"]);
     assert_eq!(code, 0, "{stderr}");
     let v: serde_json::Value = serde_json::from_str(&stdout).unwrap();
     let starts = v["starts"].as_array().unwrap();
@@ -156,4 +167,72 @@ fn a_bad_number_of_starts_exits_2() {
     let (code, _, stderr) = gallop(&["run", small.to_str().unwrap(), "--starts", "21"]);
     assert_eq!(code, 2, "{stderr}");
     assert!(stderr.contains("--starts 21"), "{stderr}");
+}
+
+/// `gallop sweep --starts 2`: every row is the worse of its two starts, with
+/// the columns that say so; without --starts those columns are empty.
+#[test]
+fn a_sweep_takes_starts_and_reports_the_worst_per_row() {
+    let (dir, case) = three_span_case("transient_starts", "sweep", |t| {
+        t.replace("duration = 300.0", "duration = 40.0")
+    });
+    let out = dir.join("sweep.csv");
+    let args = [
+        "sweep",
+        case.to_str().unwrap(),
+        "--wind",
+        "10:14:4",
+        "--quiet",
+    ];
+    let (code, _, stderr) = gallop(
+        &[
+            &args[..],
+            &["--starts", "2", "--out", out.to_str().unwrap()],
+        ]
+        .concat(),
+    );
+    assert_eq!(code, 0, "{stderr}");
+    let text = std::fs::read_to_string(&out).unwrap();
+    let mut lines = text.lines().filter(|l| !l.starts_with('#'));
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let col = |name: &str| header.iter().position(|c| *c == name).unwrap();
+    let rows: Vec<Vec<String>> = lines
+        .map(|l| l.split(',').map(String::from).collect())
+        .collect();
+    assert_eq!(rows.len(), 2);
+    for row in &rows {
+        assert_eq!(row[col("status")], "ok");
+        let number = |name: &str| row[col(name)].parse::<f64>().unwrap();
+        assert_eq!(number("starts"), 2.0);
+        assert!([1.0, 2.0].contains(&number("worst_start")));
+        assert!(["true", "false"].contains(&row[col("sensitive")].as_str()));
+    }
+    // The row of the first wind speed is the worse of that case's two runs.
+    let peak = |row: &Vec<String>| {
+        row[col("envelope_vertical_peak_to_peak_m")]
+            .parse::<f64>()
+            .unwrap()
+    };
+    let one = dir.join("one.csv");
+    let (code, _, stderr) = gallop(&[&args[..], &["--out", one.to_str().unwrap()]].concat());
+    assert_eq!(code, 0, "{stderr}");
+    let single = std::fs::read_to_string(&one).unwrap();
+    let first: Vec<String> = (single.lines().filter(|l| !l.starts_with('#')))
+        .nth(1)
+        .unwrap()
+        .split(',')
+        .map(String::from)
+        .collect();
+    assert!(peak(&rows[0]) >= peak(&first));
+    assert_eq!(first[col("starts")], "");
+    assert_eq!(first[col("sensitive")], "");
+    // Too many starts: exit 2.
+    let (code, _, stderr) = gallop(
+        &[
+            &args[..],
+            &["--starts", "30", "--out", out.to_str().unwrap()],
+        ]
+        .concat(),
+    );
+    assert_eq!(code, 2, "{stderr}");
 }

@@ -53,7 +53,15 @@ pub(super) fn print(report: &StartsReport) {
     );
     println!(
         "{:>5}  {:<34} {:>4} {:>10} {:>5} {:>9} {:>9} {:>11} {:>12}",
-        "start", "initial shape", "span", "vert p-p", "loops", "f [Hz]", "state", "growth", "max tension"
+        "start",
+        "initial shape",
+        "span",
+        "vert p-p",
+        "loops",
+        "f [Hz]",
+        "state",
+        "growth",
+        "max tension"
     );
     println!(
         "{:>5}  {:<34} {:>4} {:>10} {:>5} {:>9} {:>9} {:>11} {:>12}",
@@ -67,13 +75,16 @@ pub(super) fn print(report: &StartsReport) {
             s.index,
             s.shape,
             s.span.map_or_else(dash, |j| j.to_string()),
-            s.vertical_peak_to_peak.map_or_else(dash, |p| format!("{p:.4}")),
+            s.vertical_peak_to_peak
+                .map_or_else(dash, |p| format!("{p:.4}")),
             s.loops.map_or_else(dash, |l| l.to_string()),
             orbit.map_or_else(dash, |o| format!("{:.4}", o.frequency)),
             orbit.map_or_else(dash, |o| o.state.name().to_string()),
             orbit.map_or_else(dash, |o| format!("{:.4e}", o.growth_rate)),
             s.max_tension,
-            s.failure.as_ref().map_or(String::new(), |f| format!("  stopped: {f}"))
+            s.failure
+                .as_ref()
+                .map_or(String::new(), |f| format!("  stopped: {f}"))
         );
     }
     println!("(span, vert p-p, loops: the span envelope with the largest peak-to-peak; f, state, growth: the largest mid-span orbit)");
@@ -85,6 +96,9 @@ pub(super) fn print(report: &StartsReport) {
 
 /// The failure of the first start that stopped early, as the command's.
 pub(super) fn failure(report: &StartsReport) -> Option<String> {
-    (report.starts.iter())
-        .find_map(|s| s.failure.as_ref().map(|f| format!("start {} ({}): {f}", s.index, s.shape)))
+    (report.starts.iter()).find_map(|s| {
+        s.failure
+            .as_ref()
+            .map(|f| format!("start {} ({}): {f}", s.index, s.shape))
+    })
 }

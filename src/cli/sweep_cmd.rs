@@ -158,7 +158,9 @@ pub fn run(args: SweepArgs) -> Result<()> {
     let mut sweep = Sweep::new(section, grid, analysis, &args.case.display().to_string())?;
     if let Some(k) = args.starts {
         if sweep.analysis != Analysis::Run {
-            return Err(Error::Usage("--starts applies to `--analysis run` sweeps".into()));
+            return Err(Error::Usage(
+                "--starts applies to `--analysis run` sweeps".into(),
+            ));
         }
         sweep = sweep.with_starts(k as usize);
     }

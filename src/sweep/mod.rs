@@ -277,7 +277,11 @@ fn run_case(section: Section, starts: Option<usize>) -> Result<Vec<Cell>, Error>
         num(outcome.steps as f64 * dt),
         Cell::Num(starts.map(|k| k as f64)),
         Cell::Num(compared.as_ref().map(|r| r.worst_start as f64)),
-        text(compared.as_ref().map_or("", |r| if r.sensitive { "true" } else { "false" })),
+        text(
+            compared
+                .as_ref()
+                .map_or("", |r| if r.sensitive { "true" } else { "false" }),
+        ),
     ];
     let orbit = largest
         .as_ref()

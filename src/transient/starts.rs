@@ -100,7 +100,12 @@ impl Transient {
             Start::HalfSine => "half sine".into(),
             Start::Mode(i) => {
                 let m = &self.modes.modes[i];
-                format!("mode {} ({}, {:.4} Hz)", m.index, m.family.name(), m.frequency)
+                format!(
+                    "mode {} ({}, {:.4} Hz)",
+                    m.index,
+                    m.family.name(),
+                    m.frequency
+                )
             }
         }
     }
@@ -136,9 +141,7 @@ impl StartSummary {
         let spans = transient.model.mesh.spans.len();
         let widest = (outcome.envelope.spans().into_iter())
             .filter_map(|e| e.last.map(|w| (e.span, w)))
-            .max_by(|a, b| {
-                (a.1.vertical_peak_to_peak).total_cmp(&b.1.vertical_peak_to_peak)
-            });
+            .max_by(|a, b| (a.1.vertical_peak_to_peak).total_cmp(&b.1.vertical_peak_to_peak));
         let amplitude = |m: &MonitorSummary| m.metrics.map_or(-1.0, |o| o.vertical_peak_to_peak);
         let orbit = (outcome.summaries().into_iter().take(spans))
             .filter(|m| m.metrics.is_some())
