@@ -42,7 +42,7 @@
 //! - else `growing` or `decaying` by the sign of Δ (of σ if |Δ| is within
 //!   its threshold).
 //!
-//! `docs/output.md` states the same with the reasons for the thresholds.
+//! `docs/orbit.md` states the same with the reasons for the thresholds.
 
 use serde::Serialize;
 

@@ -340,7 +340,13 @@ pub struct OrbitMetrics {
     pub first_amplitude_m: f64,
     pub last_amplitude_m: f64,
     /// 1/s, `ln(last/first) / (time between window centres)`; 0 if the first
-    /// window does not move.
+    /// window does not move. Not the core envelope rate
+    /// ([`orbit::orbit_metrics`], over the last 30 cycles of the major-axis
+    /// motion): the segment's two frequencies are nearly equal (39.35 and
+    /// 39.19 rad/s), its motion turns between the axes over a 39 s beat, and
+    /// over 30 cycles (4.8 s) the major-axis envelope of a decaying segment
+    /// can rise (measured: +5.2e-3 1/s against the linearised −2.4e-2 1/s).
+    /// The whole-run ratio of the radial amplitude sees the trend.
     pub growth_rate_1_s: f64,
 }
 
