@@ -159,8 +159,8 @@ pub fn scan_validity(section: &Section, scan: &Scan) -> Result<ScanValidity, Err
     let mut warnings: Vec<String> = (invalid_onsets.iter())
         .map(|o| {
             format!(
-                "mode {}: its onset {:.2} m/s lies outside the linear model's range: the string of support {} is \
-                 in compression at the static state there; {NONLINEAR}",
+                "mode {}: its onset {:.2} m/s lies outside the linear model's range: the \
+                 string of support {} is in compression at the static state there; {NONLINEAR}",
                 o.mode,
                 o.onset_speed,
                 list(&o.uplift)
