@@ -10,6 +10,7 @@ use gallop::stability::{Stability, StabilityOptions};
 use gallop::transient::{Discard, Transient};
 use gallop::validity::{
     scan_validity, string_axial_forces, Guard, MIN_ELEMENTS_PER_LOOP, MIN_SAMPLES_PER_PERIOD,
+    MIN_STEPS_PER_PERIOD,
 };
 use std::path::{Path, PathBuf};
 
@@ -71,8 +72,8 @@ fn an_orbit_on_eight_elements_per_loop_trips_the_mesh_guard() {
 
 #[test]
 fn an_orbit_sampled_every_half_second_trips_the_step_guard() {
-    // 0.02 s steps, a sample every 25: 0.5 s, some 6 per period of a
-    // 0.3 Hz orbit; every 5 (0.1 s) gives some 30.
+    // 0.02 s steps (some 170 per period of a 0.3 Hz orbit), a sample every
+    // 25: 0.5 s, some 7 per period; every 5 (0.1 s) gives some 30.
     let sparse = validity(drake(|t| {
         t.replace("output_every = 5", "output_every = 25")
     }));
@@ -83,7 +84,7 @@ fn an_orbit_sampled_every_half_second_trips_the_step_guard() {
         .find(|s| s.samples_per_period.is_some())
         .unwrap();
     let (steps, samples) = (s.steps_per_period.unwrap(), s.samples_per_period.unwrap());
-    assert!(samples < MIN_SAMPLES_PER_PERIOD && steps >= MIN_SAMPLES_PER_PERIOD);
+    assert!(samples < MIN_SAMPLES_PER_PERIOD && steps >= MIN_STEPS_PER_PERIOD);
     assert!((steps / samples - 25.0).abs() < 1e-9);
     let resolved = validity(drake(|t| t));
     assert!(!resolved.tripped.contains(&Guard::Step), "{resolved:?}");

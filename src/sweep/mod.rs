@@ -276,11 +276,16 @@ fn validity_cell(v: &Validity) -> Cell {
         )
         .map(|(j, e)| (format!("span {j}"), format!("elements/loop={e:.1}"))),
     );
+    let steps = |s: &validity::SpanValidity| s.steps_per_period;
     let samples = |s: &validity::SpanValidity| s.samples_per_period;
     first(
         Guard::Step,
-        worst(&samples, validity::MIN_SAMPLES_PER_PERIOD, false)
-            .map(|(j, n)| (format!("span {j}"), format!("samples/period={n:.1}"))),
+        worst(&steps, validity::MIN_STEPS_PER_PERIOD, false)
+            .map(|(j, n)| (format!("span {j}"), format!("steps/period={n:.1}")))
+            .or_else(|| {
+                worst(&samples, validity::MIN_SAMPLES_PER_PERIOD, false)
+                    .map(|(j, n)| (format!("span {j}"), format!("samples/period={n:.1}")))
+            }),
     );
     Cell::Text(parts.join("; "))
 }

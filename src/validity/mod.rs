@@ -12,8 +12,8 @@
 //!   [`MAX_PEAK_TO_PEAK_OVER_SAG`] times its sag;
 //! - **chord**: a node rising above the chord between its span's clamps;
 //! - **mesh** / **step**: an orbit resolved by fewer than
-//!   [`MIN_ELEMENTS_PER_LOOP`] elements per loop or [`MIN_SAMPLES_PER_PERIOD`]
-//!   steps or output samples per period.
+//!   [`MIN_ELEMENTS_PER_LOOP`] elements per loop, [`MIN_STEPS_PER_PERIOD`]
+//!   time steps or [`MIN_SAMPLES_PER_PERIOD`] output samples per period.
 //!
 //! The thresholds and their reasons are in `docs/validity.md`. A run's
 //! guards are fed by its sampler ([`RunTracker`]); a stability scan's by
@@ -42,11 +42,15 @@ pub const MAX_PEAK_TO_PEAK_OVER_SAG: f64 = 1.0;
 /// the element's frequency error is below 0.4 % with the consistent mass.
 pub const MIN_ELEMENTS_PER_LOOP: f64 = 10.0;
 
-/// Fewest time steps, and output samples, per period of the reported
-/// orbit: a peak sampled at 20 points per period is within cos(π/20), 1.2 %,
-/// of the true one, and Newmark's average acceleration lengthens the period
-/// by (ω dt)²/12 = 0.8 %.
-pub const MIN_SAMPLES_PER_PERIOD: f64 = 20.0;
+/// Fewest time steps per period of the reported orbit: Newmark's average
+/// acceleration lengthens a period by (ω dt)²/12, 0.8 % at 20 steps, and
+/// RK4's amplitude and phase errors are far smaller there.
+pub const MIN_STEPS_PER_PERIOD: f64 = 20.0;
+
+/// Fewest output samples per period of the reported orbit, from which its
+/// metrics are measured: a peak sampled at 10 points per period is within
+/// cos(π/10), 4.9 %, of the true one (1.2 % at 20).
+pub const MIN_SAMPLES_PER_PERIOD: f64 = 10.0;
 
 /// What the nonlinear geometry would change, and that it does not exist yet.
 const NONLINEAR: &str =
@@ -253,24 +257,27 @@ fn span_warnings(s: &SpanValidity, trip: &mut impl FnMut(Guard, String)) {
         );
     }
     let coarse = [
-        (s.steps_per_period, "time steps", "[solver] dt"),
+        (
+            s.steps_per_period,
+            MIN_STEPS_PER_PERIOD,
+            "time steps",
+            "[solver] dt",
+        ),
         (
             s.samples_per_period,
+            MIN_SAMPLES_PER_PERIOD,
             "output samples",
             "[solver] output_every",
         ),
     ]
     .into_iter()
-    .find_map(|(n, what, key)| {
-        n.filter(|&n| n < MIN_SAMPLES_PER_PERIOD)
-            .map(|n| (n, what, key))
-    });
-    if let Some((n, what, key)) = coarse {
+    .find_map(|(n, least, what, key)| n.filter(|&n| n < least).map(|n| (n, least, what, key)));
+    if let Some((n, least, what, key)) = coarse {
         trip(
             Guard::Step,
             format!(
-                "span {j}: {n:.1} {what} per period of its orbit (fewer than \
-                 {MIN_SAMPLES_PER_PERIOD}): the orbit's peaks are not resolved; lower {key}"
+                "span {j}: {n:.1} {what} per period of its orbit (fewer than {least}): the \
+                 orbit is not resolved; lower {key}"
             ),
         );
     }
@@ -280,7 +287,14 @@ fn span_warnings(s: &SpanValidity, trip: &mut impl FnMut(Guard, String)) {
 mod tests {
     use super::*;
 
-    fn span(slack_from: Option<f64>, ratio: f64, loops_elements: f64, steps: f64) -> SpanValidity {
+    /// Span 2 with these quantities (no chord crossing).
+    fn span(
+        slack: Option<f64>,
+        ratio: f64,
+        elements: f64,
+        steps: f64,
+        samples: f64,
+    ) -> SpanValidity {
         let extreme = Extreme {
             value: -1.0,
             time: 2.0,
@@ -289,26 +303,27 @@ mod tests {
         SpanValidity {
             span: 2,
             min_tension: extreme,
-            slack_from,
+            slack_from: slack,
             sag: 10.0,
             peak_to_peak_over_sag: Some(ratio),
             above_chord: extreme,
             chord_from: None,
-            elements_per_loop: Some(loops_elements),
+            elements_per_loop: Some(elements),
             steps_per_period: Some(steps),
-            samples_per_period: Some(steps),
+            samples_per_period: Some(samples),
         }
     }
 
     #[test]
     fn each_threshold_trips_its_guard_alone() {
-        let valid = Validity::new(vec![span(None, 0.99, 10.0, 20.0)], Vec::new());
+        let valid = Validity::new(vec![span(None, 1.0, 10.0, 20.0, 10.0)], Vec::new());
         assert!(valid.valid && valid.warnings.is_empty(), "{valid:?}");
         let cases = [
-            (span(Some(1.0), 0.5, 50.0, 100.0), Guard::Slack),
-            (span(None, 1.01, 50.0, 100.0), Guard::Amplitude),
-            (span(None, 0.5, 9.9, 100.0), Guard::Mesh),
-            (span(None, 0.5, 50.0, 19.9), Guard::Step),
+            (span(Some(1.0), 0.5, 50.0, 100.0, 50.0), Guard::Slack),
+            (span(None, 1.01, 50.0, 100.0, 50.0), Guard::Amplitude),
+            (span(None, 0.5, 9.9, 100.0, 50.0), Guard::Mesh),
+            (span(None, 0.5, 50.0, 19.9, 50.0), Guard::Step),
+            (span(None, 0.5, 50.0, 100.0, 9.9), Guard::Step),
         ];
         for (s, guard) in cases {
             let v = Validity::new(vec![s], Vec::new());
