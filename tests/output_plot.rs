@@ -453,3 +453,75 @@ fn the_stability_plot_marks_the_scans_onsets() {
     plot::stability(&out("stability_scan.svg"), &plot).expect("svg");
     check_svg(&out("stability_scan.svg"), &["mode 7: 2.3", "mode 11: 4.2"]);
 }
+
+/// A sweep's heat map is titled with the case's title, puts each case in its
+/// cell, and writes the values in the cells with the decimals that give the
+/// largest 3 significant digits ("–" where there is none).
+#[test]
+fn heat_maps_carry_the_case_title_and_their_values() {
+    use gallop::sweep::{heat_maps, Cell, Identity, Table};
+    let columns = ["wind_speed_m_s", "ice_angle_deg", "vertical_peak_to_peak_m"];
+    let rows = [
+        (6.0, 0.0, Some(0.433)),
+        (8.0, 0.0, Some(2.11)),
+        (6.0, 10.0, None),
+        (8.0, 10.0, Some(11.1)),
+    ];
+    let table = Table {
+        identity: Identity {
+            analysis: "run".into(),
+            case: "meshes/x.toml (text 0123456789abcdef)".into(),
+            grid: "wind_speed_m_s=6:8:2; ice_angle_deg=0:10:10".into(),
+            cases: 4,
+        },
+        shard: None,
+        columns: columns.iter().map(|c| c.to_string()).collect(),
+        rows: rows
+            .iter()
+            .map(|&(u, t, z)| vec![Cell::Num(Some(u)), Cell::Num(Some(t)), Cell::Num(z)])
+            .collect(),
+    };
+    let maps = heat_maps(&table, "Bersfort line");
+    let (stem, map) = maps.first().expect("a map");
+    assert_eq!(
+        stem,
+        "vertical_peak_to_peak_m-over-wind_speed_m_s-ice_angle_deg"
+    );
+    assert_eq!(map.title, "Bersfort line");
+    assert_eq!(
+        (map.x.as_slice(), map.y.as_slice()),
+        (&[6.0, 8.0][..], &[0.0, 10.0][..])
+    );
+    assert_eq!(map.values, [Some(0.433), Some(2.11), None, Some(11.1)]);
+    assert_eq!(
+        [11.1, 0.5, 150.0, 0.0].map(plot::cell_decimals),
+        [1, 3, 0, 0]
+    );
+    plot::heat_map(&out("heat_map.svg"), map).expect("svg");
+    let text = std::fs::read_to_string(out("heat_map.svg")).expect("svg");
+    // The SVG backend writes each text on a line of its own.
+    for cell in ["\n0.4\n", "\n2.1\n", "\n11.1\n", "\n–\n", "Bersfort line: vertical"] {
+        assert!(text.contains(cell), "no {cell}");
+    }
+    assert!(!text.contains("0123456789abcdef"));
+}
+
+/// `gallop run --help` names every plot `--plot` draws and says the results
+/// behind them are temporary without `--out`.
+#[test]
+fn run_help_lists_the_plots_and_the_temporary_file() {
+    let o = std::process::Command::new(env!("CARGO_BIN_EXE_gallop"))
+        .args(["run", "--help"])
+        .output()
+        .expect("gallop runs");
+    let text = String::from_utf8_lossy(&o.stdout);
+    for word in [
+        "orbit.png",
+        "history.png",
+        "envelope.png",
+        "modes.png",
+        "temporary",
+    ] {
+        assert!(text.contains(word), "no {word}: {text}");
+    }
+}
