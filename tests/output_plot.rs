@@ -500,7 +500,13 @@ fn heat_maps_carry_the_case_title_and_their_values() {
     plot::heat_map(&out("heat_map.svg"), map).expect("svg");
     let text = std::fs::read_to_string(out("heat_map.svg")).expect("svg");
     // The SVG backend writes each text on a line of its own.
-    for cell in ["\n0.4\n", "\n2.1\n", "\n11.1\n", "\n–\n", "Bersfort line: vertical"] {
+    for cell in [
+        "\n0.4\n",
+        "\n2.1\n",
+        "\n11.1\n",
+        "\n–\n",
+        "Bersfort line: vertical",
+    ] {
         assert!(text.contains(cell), "no {cell}");
     }
     assert!(!text.contains("0123456789abcdef"));

@@ -131,11 +131,11 @@ pub fn negative_intervals(x: &[f64], y: &[f64]) -> Vec<(f64, f64)> {
     };
     let mut out = Vec::new();
     let mut start: Option<f64> = None;
-    for i in 0..n {
-        if y[i] < 0.0 && start.is_none() {
+    for (i, &yi) in y[..n].iter().enumerate() {
+        if yi < 0.0 && start.is_none() {
             start = Some(if i == 0 { x[0] } else { crossing(i) });
         }
-        if y[i] >= 0.0 {
+        if yi >= 0.0 {
             if let Some(s) = start.take() {
                 out.push((s, crossing(i)));
             }

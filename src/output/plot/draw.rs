@@ -426,12 +426,7 @@ pub(super) struct Panel {
 
 impl Panel {
     /// A panel whose legend lists its labelled `lines` in their order.
-    pub(super) fn new(
-        title: String,
-        desc: (&str, &str),
-        ranges: ((f64, f64), (f64, f64)),
-        lines: Vec<Line>,
-    ) -> Self {
+    pub(super) fn new(title: String, desc: (&str, &str), ranges: Ranges, lines: Vec<Line>) -> Self {
         Panel {
             title,
             x_desc: desc.0.to_string(),
@@ -466,6 +461,9 @@ pub(super) fn stacked<DB: DrawingBackend>(
     Ok(())
 }
 
+/// The x and y ranges of a chart.
+pub(super) type Ranges = ((f64, f64), (f64, f64));
+
 /// Ranges around `(x, y)` extents that make a metre as long on both axes of
 /// a chart built on `area` with [`frame`]'s layout and `title`.
 pub(super) fn equal_axes<DB: DrawingBackend>(
@@ -473,7 +471,7 @@ pub(super) fn equal_axes<DB: DrawingBackend>(
     title: &str,
     x: (f64, f64),
     y: (f64, f64),
-) -> std::result::Result<((f64, f64), (f64, f64)), String> {
+) -> std::result::Result<Ranges, String> {
     // The plotting area's pixels do not depend on the ranges: measure them
     // on a throw-away build (its caption is painted over), then widen one
     // range.

@@ -104,9 +104,11 @@ impl Figure for HeatMap {
         // Grid values as the user wrote them (f64's shortest form).
         let on_grid = |v: &[f64], i: f64| {
             let k = i.round();
-            ((i - k).abs() < 1e-9 && k >= 0.0 && (k as usize) < v.len())
-                .then(|| v[k as usize].to_string())
-                .unwrap_or_default()
+            if (i - k).abs() < 1e-9 && k >= 0.0 && (k as usize) < v.len() {
+                v[k as usize].to_string()
+            } else {
+                String::new()
+            }
         };
         let decimals = cell_decimals(lo.abs().max(hi.abs()));
         let fixed = move |v: f64| format!("{v:.decimals$}");

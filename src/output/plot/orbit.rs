@@ -266,7 +266,7 @@ impl Figure for OrbitPlot {
 fn draw_view<DB: DrawingBackend>(
     (area, below): &(DrawingArea<DB, Shift>, DrawingArea<DB, Shift>),
     v: &OrbitView,
-    (yr, zr): ((f64, f64), (f64, f64)),
+    (yr, zr): super::draw::Ranges,
     to_scale: bool,
 ) -> DrawResult {
     let title = match v.window {
@@ -364,7 +364,7 @@ pub struct ThesisOrbitPlot {
 
 impl Figure for ThesisOrbitPlot {
     fn size(&self) -> (u32, u32) {
-        (900 + super::draw::LEGEND_WIDTH, 900)
+        (900, 900)
     }
 
     fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> DrawResult {
