@@ -84,7 +84,13 @@ fn bench_steps(c: &mut Criterion) {
         let modes = modal::solve(&model, &ModalOptions::new(20)).expect("modes");
         let count = modes.modes.len();
         let modal_model = DampingModel::default();
-        model.set_damping(modal::damping_for(&model, &modes, 0.005, &modal_model, count));
+        model.set_damping(modal::damping_for(
+            &model,
+            &modes,
+            0.005,
+            &modal_model,
+            count,
+        ));
         let mut rk4 = Rk4::new(model.structure(), 1e-3).expect("RK4 below its limit");
         let mut s = start.clone();
         group.bench_function(BenchmarkId::new("rk4-modal", spans), |b| {

@@ -20,9 +20,9 @@
 mod modal_support;
 
 use gallop::assemble::LinearModel;
-use gallop::model::damping::DampingModel;
 use gallop::mesh::Family;
 use gallop::modal::{self, Method, ModalOptions, Modes, Symmetry};
+use gallop::model::damping::DampingModel;
 use modal_support::*;
 
 const MASS: f64 = 1.6;
@@ -273,7 +273,13 @@ fn matrices_are_symmetric_with_one_span_term_per_span() {
     let modes = solve(&model, 20, Method::Auto);
     let count = modes.modes.len();
     let modal_model = DampingModel::default();
-    model.set_damping(modal::damping_for(&model, &modes, 0.005, &modal_model, count));
+    model.set_damping(modal::damping_for(
+        &model,
+        &modes,
+        0.005,
+        &modal_model,
+        count,
+    ));
     let c = modal::dense::dense_damping(&model);
     for (k, mode) in modes.modes.iter().enumerate() {
         let phi = modes.shapes.col(k);
@@ -400,7 +406,13 @@ fn the_integrators_structure_applies_the_full_stiffness_and_damping() {
     let modes = solve(&model, 10, Method::Auto);
     let count = modes.modes.len();
     let modal_model = DampingModel::default();
-    model.set_damping(modal::damping_for(&model, &modes, 0.005, &modal_model, count));
+    model.set_damping(modal::damping_for(
+        &model,
+        &modes,
+        0.005,
+        &modal_model,
+        count,
+    ));
     let structure = model.structure();
     let n = model.dof_count();
     let q: Vec<f64> = (0..n).map(|i| ((i * 7 % 11) as f64 - 5.0) * 1e-3).collect();

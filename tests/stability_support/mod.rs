@@ -46,7 +46,11 @@ pub fn sine_lift(drag: f64, slope: f64) -> String {
 }
 
 /// The 2n eigenvalues of the full first-order system of (M, C, K).
-pub fn full_eigenvalues(m: &faer::Mat<f64>, c: &faer::Mat<f64>, k: &faer::Mat<f64>) -> Vec<faer::c64> {
+pub fn full_eigenvalues(
+    m: &faer::Mat<f64>,
+    c: &faer::Mat<f64>,
+    k: &faer::Mat<f64>,
+) -> Vec<faer::c64> {
     let n = m.nrows();
     use faer::linalg::solvers::Solve;
     let lu = m.partial_piv_lu();
