@@ -12,8 +12,7 @@
 
 mod stability_support;
 
-use faer::linalg::solvers::Solve;
-use faer::{c64, Mat};
+use faer::c64;
 use gallop::integrate::Forcing;
 use gallop::modal;
 use gallop::modal::dense::{dense_damping, dense_matrices};

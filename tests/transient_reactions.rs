@@ -291,7 +291,8 @@ impl Balance {
 /// scheme's own kinematics, v₁ − v₀ = (a₀ + a₁) dt/2, so the balance is
 /// compared at the step's midpoint, (B₀ + B₁)/2. What is left is the
 /// Newmark load iteration's tolerance. Measured: 8.0e-7 N, 1.9e-11 of the
-/// range with the modal damping (3.8e-8 N, 9.1e-13, with Rayleigh) (3.5e-4 N when a clamp's force density was taken in the next
+/// range with the modal damping (3.8e-8 N, 9.1e-13, with Rayleigh; 3.5e-4 N
+/// when a clamp's force density was taken in the next
 /// span's frame for both its elements, a chord-wise share the transverse
 /// DOFs of the left span could not carry); leaving out the conductor's
 /// longitudinal momentum leaves 1.1 kN (2.6e-2), and, measured before that

@@ -12,8 +12,10 @@
 //!
 //! Solving for q₁ gives K_eff q₁ = rhs with, for C = C_sparse + β U Uᵀ +
 //! W Wᵀ ([`crate::assemble::damping`]),
+//!
 //! K_eff = a₀ M + (1 − α)(a₁ C_sparse + K_sparse) + (1 − α)(1 + a₁β) U Uᵀ
-//! + (1 − α) a₁ W Wᵀ,
+//! \+ (1 − α) a₁ W Wᵀ,
+//!
 //! factorised once (bordered LDLᵀ with U; the dense W of the modal damping
 //! by Woodbury, [`LowRankSolver`]: 4 · n · N flops more per solve). A load that depends on
 //! the state (the aerodynamics) is iterated within the step by fixed point:

@@ -324,7 +324,7 @@ impl Modes {
             modes: self.modes[..count].to_vec(),
             shapes: self.shapes.subcols(0, count).to_owned(),
             eigenvalues: self.eigenvalues[..count].to_vec(),
-            info: self.info.clone(),
+            info: self.info,
         }
     }
 }

@@ -379,8 +379,8 @@ impl SupportReactions {
                 .expect("contiguous column");
             let rate: f64 = column.as_slice().iter().zip(v).map(|(w, v)| w * v).sum();
             for (s, r) in self.supports.iter().zip(out.iter_mut()) {
-                for c in 0..3 {
-                    r[c] += rate * s.modal[i][c];
+                for (r, f) in r.iter_mut().zip(s.modal[i]) {
+                    *r += rate * f;
                 }
             }
         }
