@@ -92,17 +92,24 @@ pub enum Error {
     Solve(#[from] SolveError),
     #[error(transparent)]
     Integrate(#[from] IntegrateError),
+    /// Writing a result failed while or after the work ran (a full disk).
     #[error("{0}")]
     Output(String),
+    /// An output path the user gave that cannot be used (a missing folder,
+    /// a directory, the input file itself, an extension no writer takes),
+    /// found before any work starts.
+    #[error("{0}")]
+    OutputPath(String),
     /// Invalid parameters of a thesis reproduction.
     #[error(transparent)]
     Thesis(#[from] crate::thesis::ThesisError),
     /// Command-line arguments that do not fit together.
     #[error("{0}")]
     Usage(String),
-    /// The user interrupted the run (Ctrl-C).
-    #[error("interrupted by the user")]
-    Interrupted,
+    /// The user interrupted the command (Ctrl-C); the text says what was
+    /// kept (empty when a library loop stopped and the caller adds it).
+    #[error("interrupted by the user (Ctrl-C){}", if .0.is_empty() { String::new() } else { format!("; {}", .0) })]
+    Interrupted(String),
     /// A run that stopped before its end; what it wrote is marked incomplete.
     #[error("{0} (results written so far are marked incomplete)")]
     RunFailed(String),

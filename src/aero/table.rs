@@ -129,10 +129,7 @@ impl AeroTable {
             path: label.clone(),
             source,
         })?;
-        let table: AeroTable = toml::from_str(&text).map_err(|e| CaseError::Parse {
-            path: label.clone(),
-            message: e.to_string().trim_end().replace('\n', " "),
-        })?;
+        let table: AeroTable = crate::model::case::parse_toml(&text, &label)?;
         if table.table.is_some() {
             return Err(invalid(
                 &label,

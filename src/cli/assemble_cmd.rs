@@ -1,7 +1,7 @@
 //! `gallop assemble`: the linear model's matrices as Matrix Market files.
 
 use crate::assemble::{export, LinearModel};
-use crate::error::Result;
+use crate::error::{Error, Result};
 use crate::modal::{self, ModalOptions, DAMPING_ANCHOR_MODE};
 use crate::model::Section;
 use crate::statics;
@@ -11,6 +11,14 @@ use std::path::Path;
 /// Rayleigh anchors, then the files into `out`.
 pub fn run(case: &Path, out: &Path) -> Result<()> {
     let section = Section::from_file(case)?;
+    if !out.is_dir() {
+        let why = if out.exists() {
+            "is a file, not a folder"
+        } else {
+            "does not exist (create it first)"
+        };
+        return Err(Error::OutputPath(format!("--out {}: {why}", out.display())));
+    }
     let state = statics::solve(&section)?;
     let mut model = LinearModel::new(&section, &state);
     let count = DAMPING_ANCHOR_MODE.min(model.dof_count());

@@ -2,6 +2,7 @@
 //! Only this layer prints; the library returns values and errors.
 
 mod assemble_cmd;
+mod interrupt;
 mod modes_cmd;
 mod run_cmd;
 mod stability_cmd;
@@ -118,10 +119,40 @@ pub enum Command {
     Reduce(thesis_cmd::ReduceArgs),
 }
 
-/// Exit code for input the user must fix (case file, arguments).
+/// Exit status for input the user must fix before anything is computed: a
+/// bad option or case value, a file that cannot be read, an output path
+/// that cannot be written or has an extension no writer takes.
 pub const EXIT_BAD_INPUT: u8 = 2;
-/// Exit code for a run that failed (no convergence, output error).
+/// Exit status for work that started and failed: no convergence, a
+/// divergence, a run stopped early, a write that failed, a sweep whose every
+/// case failed.
 pub const EXIT_FAILED: u8 = 1;
+pub use interrupt::EXIT_INTERRUPTED;
+
+/// The exit status of every error: the one rule of the command line
+/// (README, "Commands"). Every variant is named, so a new one must be
+/// placed.
+pub fn exit_code(e: &Error) -> u8 {
+    use crate::error::IntegrateError;
+    match e {
+        Error::Case(_) | Error::Thesis(_) | Error::Usage(_) | Error::OutputPath(_) => {
+            EXIT_BAD_INPUT
+        }
+        // Case values (`solver.dt`) that the model refuses before a step.
+        Error::Integrate(
+            IntegrateError::TimeStepTooLarge { .. } | IntegrateError::TimeStepTooCoarse { .. },
+        ) => EXIT_BAD_INPUT,
+        Error::Integrate(
+            IntegrateError::Diverged { .. }
+            | IntegrateError::NoConvergence { .. }
+            | IntegrateError::Solve(_),
+        )
+        | Error::Solve(_)
+        | Error::Output(_)
+        | Error::RunFailed(_) => EXIT_FAILED,
+        Error::Interrupted(_) => EXIT_INTERRUPTED,
+    }
+}
 
 /// The HDF5 result path of a command with `--out` and `--plot DIR` (which
 /// writes `DIR/results.h5` when no `--out` is given), checked writable and
@@ -157,6 +188,21 @@ fn plot(
     if span == Some(0) {
         return Err(Error::Usage("--span counts spans from 1".into()));
     }
+    if !file.is_file() {
+        return Err(Error::Usage(format!(
+            "{}: no such result file",
+            file.display()
+        )));
+    }
+    match out.extension().and_then(|e| e.to_str()) {
+        Some("png" | "svg") => {}
+        _ => {
+            return Err(Error::OutputPath(format!(
+                "--out {}: a plot ends in .png or .svg",
+                out.display()
+            )))
+        }
+    }
     crate::output::check_not_input(out, file)?;
     crate::output::check_output_path(out)?;
     crate::output::plot::from_file(file, what, span.map(|k| k - 1), out)
@@ -164,6 +210,7 @@ fn plot(
 
 /// Runs the parsed command; returns the process exit code.
 pub fn run(cli: Cli) -> std::process::ExitCode {
+    interrupt::install();
     let result = match cli.command {
         Command::Static { case, json } => static_cmd::run(&case, json),
         Command::Assemble { case, out } => assemble_cmd::run(&case, &out),
@@ -190,16 +237,11 @@ pub fn run(cli: Cli) -> std::process::ExitCode {
     match result {
         Ok(()) => std::process::ExitCode::SUCCESS,
         Err(e) => {
-            eprintln!("gallop: error: {e}");
-            let code = match e {
-                Error::Case(_) | Error::Thesis(_) | Error::Usage(_) => EXIT_BAD_INPUT,
-                Error::Integrate(
-                    crate::error::IntegrateError::TimeStepTooLarge { .. }
-                    | crate::error::IntegrateError::TimeStepTooCoarse { .. },
-                ) => EXIT_BAD_INPUT,
-                _ => EXIT_FAILED,
-            };
-            std::process::ExitCode::from(code)
+            match e {
+                Error::Interrupted(_) => eprintln!("gallop: {e}"),
+                _ => eprintln!("gallop: error: {e}"),
+            }
+            std::process::ExitCode::from(exit_code(&e))
         }
     }
 }

@@ -12,7 +12,6 @@ use serde::Serialize;
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicBool, Ordering};
-use std::sync::Arc;
 
 /// Options of `gallop run`.
 #[derive(Debug, clap::Args)]
@@ -90,13 +89,14 @@ struct Files {
     monitors: Vec<[f64; 3]>,
     /// N, the support reactions of the coming sample.
     reactions: Vec<[f64; 3]>,
-    interrupted: Arc<AtomicBool>,
+    /// Set by Ctrl-C.
+    interrupted: &'static AtomicBool,
 }
 
 impl Sink for Files {
     fn sample(&mut self, t: f64, q: &[f64], v: &[f64], h: &[f64]) -> Result<()> {
         if self.interrupted.load(Ordering::Relaxed) {
-            return Err(Error::Interrupted);
+            return Err(Error::Interrupted(String::new()));
         }
         if let Some(csv) = &mut self.csv {
             csv.sample(t, q, h, &self.reactions, &self.map, &self.monitor_nodes)?;
@@ -465,13 +465,7 @@ pub fn run(args: RunArgs) -> Result<()> {
     let mut transient = Transient::prepare(section)?;
     transient.bounded_monitors();
     let mut stepper = transient.stepper()?;
-    let interrupted = Arc::new(AtomicBool::new(false));
-    {
-        let flag = interrupted.clone();
-        // A second handler cannot be installed in the same process (tests):
-        // then Ctrl-C simply ends the process as usual.
-        let _ = ctrlc::set_handler(move || flag.store(true, Ordering::Relaxed));
-    }
+    let interrupted = super::interrupt::stop_flag();
     let mesh = &transient.model.mesh;
     let monitor_points = transient.monitors();
     let monitor_nodes: Vec<usize> = monitor_points.iter().map(|m| m.node).collect();
@@ -529,8 +523,13 @@ pub fn run(args: RunArgs) -> Result<()> {
         "gallop run",
         args.quiet || args.json,
     );
-    let result = transient.run_with(&mut stepper, &mut files, |t| progress.set_time(t));
+    let reached = std::cell::Cell::new(0.0);
+    let result = transient.run_with(&mut stepper, &mut files, |t| {
+        reached.set(t);
+        progress.set_time(t);
+    });
     progress.finish();
+    let stopped_by_user = matches!(result, Err(Error::Interrupted(_)));
     let (outcome, failure): (Option<Outcome>, Option<String>) = match result {
         Ok(o) => {
             let f = o.failure.as_ref().map(|e| e.to_string());
@@ -615,6 +614,16 @@ pub fn run(args: RunArgs) -> Result<()> {
     }
     match failure {
         None => Ok(()),
+        Some(_) if stopped_by_user => Err(Error::Interrupted(format!(
+            "stopped at t = {:.2} of {} s{}",
+            reached.get(),
+            transient.solver.duration,
+            if out.is_some() || args.csv.is_some() {
+                "; results written so far are marked incomplete"
+            } else {
+                ""
+            }
+        ))),
         Some(reason) => Err(Error::RunFailed(reason)),
     }
 }

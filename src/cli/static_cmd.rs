@@ -18,6 +18,8 @@ struct SpanReport {
     horizontal_tension: f64,
     vertical_left: f64,
     vertical_right: f64,
+    /// m, from the chord at mid-chord to the conductor, along the load in
+    /// the span's plane (vertical without wind).
     sag: f64,
     max_tension: f64,
     max_tension_at: SpanEnd,
@@ -25,7 +27,8 @@ struct SpanReport {
     unstretched_length: f64,
     stretched_length: f64,
     lambda_sq: f64,
-    /// degrees, tilt of the span's plane from vertical by the mean wind.
+    /// degrees, tilt of the span's plane from vertical by the mean wind
+    /// (positive downwind); `sag` is measured in that plane.
     swing_angle_deg: f64,
 }
 
@@ -111,7 +114,7 @@ fn report(section: &Section, state: &StaticState) -> StaticReport {
 fn print_table(r: &StaticReport) {
     println!("{}", r.title);
     println!(
-        "{:>4} {:>9} {:>4} {:>11} {:>11} {:>11} {:>8} {:>11} {:>5} {:>6} {:>10} {:>10} {:>9}",
+        "{:>4} {:>9} {:>4} {:>11} {:>11} {:>11} {:>8} {:>11} {:>5} {:>6} {:>10} {:>10} {:>9} {:>10}",
         "span",
         "l [m]",
         "ice",
@@ -124,7 +127,8 @@ fn print_table(r: &StaticReport) {
         "T/RTS",
         "L0 [m]",
         "L [m]",
-        "lambda^2"
+        "lambda^2",
+        "tilt [deg]"
     );
     for s in &r.spans {
         let ratio = s
@@ -135,7 +139,7 @@ fn print_table(r: &StaticReport) {
             SpanEnd::Right => "right",
         };
         println!(
-            "{:>4} {:>9.3} {:>4} {:>11.1} {:>11.1} {:>11.1} {:>8.3} {:>11.1} {:>5} {:>6} {:>10.4} {:>10.4} {:>9.2} {:>9.2}",
+            "{:>4} {:>9.3} {:>4} {:>11.1} {:>11.1} {:>11.1} {:>8.3} {:>11.1} {:>5} {:>6} {:>10.4} {:>10.4} {:>9.2} {:>10.2}",
             s.index,
             s.length,
             if s.iced { "yes" } else { "no" },
@@ -150,6 +154,12 @@ fn print_table(r: &StaticReport) {
             s.stretched_length,
             s.lambda_sq,
             s.swing_angle_deg
+        );
+    }
+    if r.spans.iter().any(|s| s.swing_angle_deg != 0.0) {
+        println!(
+            "(sag: from the chord at mid-chord along the load, in the span's plane, which \
+             the mean wind tilts from vertical by `tilt`; its vertical part is sag cos(tilt))"
         );
     }
     println!();

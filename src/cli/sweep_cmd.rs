@@ -9,8 +9,7 @@ use crate::output::progress::Progress;
 use crate::stability::StabilityOptions;
 use crate::sweep::{merge, Analysis, Axis, Cell, Grid, Shard, Sweep, Table};
 use std::path::{Path, PathBuf};
-use std::sync::atomic::{AtomicBool, Ordering};
-use std::sync::Arc;
+use std::sync::atomic::Ordering;
 
 /// Options of `gallop sweep`.
 #[derive(Debug, clap::Args)]
@@ -157,13 +156,7 @@ pub fn run(args: SweepArgs) -> Result<()> {
         crate::output::check_output_dir(dir, "--plot")?;
     }
     let cases = shard.cases(sweep.grid.len()).count();
-    let stop = Arc::new(AtomicBool::new(false));
-    {
-        let stop = stop.clone();
-        // A second handler cannot be installed (tests call this twice in one
-        // process); Ctrl-C then ends the process as usual.
-        let _ = ctrlc::set_handler(move || stop.store(true, Ordering::Relaxed));
-    }
+    let stop = super::interrupt::stop_flag();
     let progress = Progress::new(cases as u64, "sweep", args.quiet);
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(args.threads.map_or(0, |t| t as usize))
@@ -173,10 +166,29 @@ pub fn run(args: SweepArgs) -> Result<()> {
     // not depend on how many threads share the grid.
     faer::set_global_parallelism(faer::Par::Seq);
     let started = std::time::Instant::now();
-    let table = pool.install(|| sweep.run(shard, || progress.inc(1), &stop));
+    let table = pool.install(|| sweep.run(shard, || progress.inc(1), stop));
     progress.finish();
     table.write(&args.out)?;
-    let failed = count_failed(&table);
+    let counts = StatusCounts::of(&table);
+    if stop.load(Ordering::Relaxed) {
+        if let Some(dir) = &args.plot {
+            plots(&table, dir)?;
+        }
+        return Err(Error::Interrupted(format!(
+            "{} of {} cases{} done ({} failed), {} not run (stopped or not started); wrote {}",
+            counts.ok + counts.failed,
+            table.rows.len(),
+            if shard == Shard::ALL {
+                String::new()
+            } else {
+                format!(" of shard {shard}")
+            },
+            counts.failed,
+            counts.interrupted,
+            args.out.display()
+        )));
+    }
+    let failed = counts.failed;
     eprintln!(
         "{} of {} cases{} in {:.1} s on {} thread{}; {} failed; wrote {}",
         table.rows.len(),
@@ -198,9 +210,6 @@ pub fn run(args: SweepArgs) -> Result<()> {
     );
     if let Some(dir) = &args.plot {
         plots(&table, dir)?;
-    }
-    if stop.load(Ordering::Relaxed) {
-        return Err(Error::Interrupted);
     }
     all_failed(failed, table.rows.len(), &args.out)
 }
@@ -230,17 +239,27 @@ pub fn run_merge(args: MergeArgs) -> Result<()> {
         .collect::<Result<Vec<_>>>()?;
     let merged = merge(tables)?;
     merged.write(&args.out)?;
+    let counts = StatusCounts::of(&merged);
     eprintln!(
-        "merged {} tables: {} cases, {} failed; wrote {}",
+        "merged {} tables: {} cases, {} failed{}; wrote {}",
         args.tables.len(),
         merged.rows.len(),
-        count_failed(&merged),
+        counts.failed,
+        if counts.interrupted > 0 {
+            format!(", {} interrupted (not run)", counts.interrupted)
+        } else {
+            String::new()
+        },
         args.out.display()
     );
     if let Some(dir) = &args.plot {
         plots(&merged, dir)?;
     }
-    all_failed(count_failed(&merged), merged.rows.len(), &args.out)
+    all_failed(
+        counts.failed + counts.interrupted,
+        merged.rows.len(),
+        &args.out,
+    )
 }
 
 fn check_table_path(path: &Path) -> Result<()> {
@@ -253,10 +272,29 @@ fn check_table_path(path: &Path) -> Result<()> {
     }
 }
 
-fn count_failed(table: &Table) -> usize {
-    table.column("status").map_or(0, |s| {
-        s.iter().filter(|c| **c != &Cell::Text("ok".into())).count()
-    })
+/// Cases of a table by status.
+struct StatusCounts {
+    ok: usize,
+    failed: usize,
+    interrupted: usize,
+}
+
+impl StatusCounts {
+    fn of(table: &Table) -> Self {
+        let mut c = StatusCounts {
+            ok: 0,
+            failed: 0,
+            interrupted: 0,
+        };
+        for cell in table.column("status").unwrap_or_default() {
+            match cell {
+                Cell::Text(s) if s == "ok" => c.ok += 1,
+                Cell::Text(s) if s == crate::sweep::INTERRUPTED => c.interrupted += 1,
+                _ => c.failed += 1,
+            }
+        }
+        c
+    }
 }
 
 /// The heat maps of a table, written as PNG and SVG into `dir`.

@@ -3,6 +3,7 @@
 //! mirror the file one to one; [`super::Section::from_case`] validates them.
 //! The full key reference with units and defaults is `docs/case-format.md`.
 
+use crate::error::CaseError;
 use serde::Deserialize;
 
 /// Standard gravity (m/s²), used when the case does not set `gravity`.
@@ -16,6 +17,60 @@ fn default_gravity() -> f64 {
 
 fn default_ice_density() -> f64 {
     GLAZE_ICE_DENSITY
+}
+
+/// Parses TOML `text` (a case, a coefficient table, a segment file) into
+/// `T`; `label` names it in messages.
+///
+/// # Errors
+/// [`CaseError::Parse`] with `label:line:column` and, for a value of the
+/// wrong type, a missing or an unknown key, the key path counted from 1
+/// (`conductor.ea`, `support[2].x`), as the checks of the values name it.
+pub fn parse_toml<T: serde::de::DeserializeOwned>(text: &str, label: &str) -> Result<T, CaseError> {
+    let mut track = serde_path_to_error::Track::new();
+    let parsed = toml::de::Deserializer::parse(text)
+        .and_then(|de| T::deserialize(serde_path_to_error::Deserializer::new(de, &mut track)));
+    parsed.map_err(|e| {
+        let place = e.span().map(|span| {
+            let before = &text[..span.start.min(text.len())];
+            let line = before.matches('\n').count() + 1;
+            let column = before.len() - before.rfind('\n').map_or(0, |i| i + 1) + 1;
+            format!(":{line}:{column}")
+        });
+        let key = key_path(&track.path());
+        CaseError::Parse {
+            path: format!("{label}{}", place.unwrap_or_default()),
+            message: format!(
+                "{}{}",
+                if key.is_empty() {
+                    String::new()
+                } else {
+                    format!("key `{key}`: ")
+                },
+                e.message().trim_end().replace('\n', " ")
+            ),
+        }
+    })
+}
+
+/// `conductor.ea`, `support[2].x`: the path as the value checks name keys,
+/// array entries counted from 1.
+fn key_path(path: &serde_path_to_error::Path) -> String {
+    use serde_path_to_error::Segment;
+    let mut key = String::new();
+    for segment in path.iter() {
+        match segment {
+            Segment::Seq { index } => key += &format!("[{}]", index + 1),
+            Segment::Map { key: k } | Segment::Enum { variant: k } => {
+                if !key.is_empty() {
+                    key.push('.');
+                }
+                key += k;
+            }
+            Segment::Unknown => {}
+        }
+    }
+    key
 }
 
 /// Root of a case file.

@@ -156,18 +156,7 @@ impl Section {
     /// # Errors
     /// [`CaseError`] naming the offending key.
     pub fn from_toml(text: &str, label: &str) -> Result<Self, CaseError> {
-        let case: CaseFile = toml::from_str(text).map_err(|e| {
-            let place = e.span().map(|span| {
-                let before = &text[..span.start.min(text.len())];
-                let line = before.matches('\n').count() + 1;
-                let column = before.len() - before.rfind('\n').map_or(0, |i| i + 1) + 1;
-                format!(":{line}:{column}")
-            });
-            CaseError::Parse {
-                path: format!("{label}{}", place.unwrap_or_default()),
-                message: e.message().trim_end().replace('\n', " "),
-            }
-        })?;
+        let case: CaseFile = case::parse_toml(text, label)?;
         Self::from_case(case, text, label)
     }
 

@@ -182,6 +182,11 @@ pub(crate) fn output_error(path: &Path, what: impl std::fmt::Display) -> Error {
     Error::Output(format!("{}: {what}", path.display()))
 }
 
+/// `Error::OutputPath` naming the path: found before any work starts.
+fn path_error(path: &Path, what: impl std::fmt::Display) -> Error {
+    Error::OutputPath(format!("{}: {what}", path.display()))
+}
+
 /// The sibling temporary name a file is built under before it is renamed
 /// into place: `results.h5` → `results.h5.tmp`.
 pub(crate) fn temporary_path(path: &Path) -> PathBuf {
@@ -199,18 +204,18 @@ pub(crate) fn temporary_path(path: &Path) -> PathBuf {
 ///
 /// # Errors
 ///
-/// [`Error::Output`] naming the path when the directory does not exist or is
+/// [`Error::OutputPath`] naming the path when the directory does not exist or is
 /// not writable, or when `path` names a directory.
 pub fn check_output_path(path: &Path) -> Result<(), Error> {
     if path.as_os_str().is_empty() {
-        return Err(Error::Output("empty output path".to_string()));
+        return Err(Error::OutputPath("empty output path".to_string()));
     }
     if path.is_dir() {
-        return Err(output_error(path, "is a directory"));
+        return Err(path_error(path, "is a directory"));
     }
     let tmp = temporary_path(path);
-    std::fs::File::create(&tmp).map_err(|e| output_error(path, format!("cannot write: {e}")))?;
-    std::fs::remove_file(&tmp).map_err(|e| output_error(&tmp, format!("cannot remove: {e}")))
+    std::fs::File::create(&tmp).map_err(|e| path_error(path, format!("cannot write: {e}")))?;
+    std::fs::remove_file(&tmp).map_err(|e| path_error(&tmp, format!("cannot remove: {e}")))
 }
 
 /// Writes `text` to `path` through its temporary sibling and a rename: the
@@ -235,10 +240,10 @@ pub fn write_text(path: &Path, text: &str) -> Result<(), Error> {
 ///
 /// # Errors
 ///
-/// [`Error::Output`] naming both paths.
+/// [`Error::OutputPath`] naming both paths.
 pub fn check_not_input(path: &Path, input: &Path) -> Result<(), Error> {
     match (std::fs::canonicalize(path), std::fs::canonicalize(input)) {
-        (Ok(a), Ok(b)) if a == b => Err(output_error(
+        (Ok(a), Ok(b)) if a == b => Err(path_error(
             path,
             format!(
                 "is the input file {}; choose another output path",
@@ -254,10 +259,10 @@ pub fn check_not_input(path: &Path, input: &Path) -> Result<(), Error> {
 ///
 /// # Errors
 ///
-/// [`Error::Output`] naming the option and the folder when it is a file, cannot
+/// [`Error::OutputPath`] naming the option and the folder when it is a file, cannot
 /// be created or is not writable.
 pub fn check_output_dir(dir: &Path, option: &str) -> Result<(), Error> {
-    let fail = |reason: String| Error::Output(format!("{option} {}: {reason}", dir.display()));
+    let fail = |reason: String| Error::OutputPath(format!("{option} {}: {reason}", dir.display()));
     if dir.as_os_str().is_empty() {
         return Err(fail("empty folder name".into()));
     }

@@ -5,8 +5,15 @@
 /// The type of a column's values.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Kind {
+    /// A whole number always present (the case index): an integer dataset
+    /// in HDF5.
     Int,
+    /// A real number, empty (CSV) or NaN (HDF5) when missing.
     Num,
+    /// A whole number that may be missing (a span, a mode, a step count):
+    /// written as an integer in CSV, held as a [`Kind::Num`] value (float64
+    /// in HDF5, NaN when missing).
+    Count,
     Text,
 }
 
@@ -40,7 +47,12 @@ pub const CASE: ColumnInfo = info(
     "1",
     "0-based index of the case in the whole grid (the last axis varies fastest)",
 );
-pub const STATUS: ColumnInfo = info("status", Kind::Text, "-", "ok, or failed");
+pub const STATUS: ColumnInfo = info(
+    "status",
+    Kind::Text,
+    "-",
+    "ok, failed, or interrupted (Ctrl-C stopped the case or it never started)",
+);
 pub const REASON: ColumnInfo = info(
     "reason",
     Kind::Text,
@@ -53,7 +65,7 @@ pub const REASON: ColumnInfo = info(
 pub const RUN: [ColumnInfo; 17] = [
     info(
         "span",
-        Kind::Num,
+        Kind::Count,
         "1",
         "1-based span whose mid-span orbit is reported (the largest vertical peak-to-peak)",
     ),
@@ -119,7 +131,7 @@ pub const RUN: [ColumnInfo; 17] = [
     ),
     info(
         "envelope_span",
-        Kind::Num,
+        Kind::Count,
         "1",
         "1-based span whose envelope is reported (the largest vertical peak-to-peak of any node)",
     ),
@@ -131,7 +143,7 @@ pub const RUN: [ColumnInfo; 17] = [
     ),
     info(
         "envelope_loops",
-        Kind::Num,
+        Kind::Count,
         "1",
         "loops of that span's vertical envelope (runs of nodes above half its largest)",
     ),
@@ -141,7 +153,7 @@ pub const RUN: [ColumnInfo; 17] = [
         "N",
         "largest end tension reached in any span",
     ),
-    info("steps", Kind::Num, "1", "time steps integrated"),
+    info("steps", Kind::Count, "1", "time steps integrated"),
     info("time_s", Kind::Num, "s", "simulated time reached"),
 ];
 
@@ -155,7 +167,7 @@ pub const STABILITY: [ColumnInfo; 6] = [
     ),
     info(
         "onset_mode",
-        Kind::Num,
+        Kind::Count,
         "1",
         "1-based mode (by undamped frequency) that gallops first",
     ),
@@ -179,7 +191,7 @@ pub const STABILITY: [ColumnInfo; 6] = [
     ),
     info(
         "min_damping_mode",
-        Kind::Num,
+        Kind::Count,
         "1",
         "1-based mode with that smallest damping ratio",
     ),

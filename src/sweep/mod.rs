@@ -10,7 +10,10 @@
 //! slice of the grid; [`table::merge`] joins the slices.
 //!
 //! A case that fails (a parameter the statics refuse, a diverging run) is a
-//! row with status `failed` and the reason; the sweep goes on.
+//! row with status `failed` and the reason; the sweep goes on. Once the
+//! `stop` flag of [`Sweep::run`] is set (Ctrl-C), running transients stop at
+//! their next sample and cases not started are not run: both are rows with
+//! status `interrupted`.
 
 pub mod columns;
 pub mod grid;
@@ -24,7 +27,7 @@ pub use table::{merge, Cell, Identity, Table};
 use crate::error::Error;
 use crate::model::Section;
 use crate::stability::{Stability, StabilityOptions};
-use crate::transient::{Discard, Transient};
+use crate::transient::{Sink, Transient};
 use columns::{ColumnInfo, CASE, REASON, RUN, STABILITY, STATUS};
 use rayon::prelude::*;
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -139,17 +142,18 @@ impl Sweep {
     }
 
     /// Runs the cases of `shard` on rayon's pool; `done` is called after
-    /// each case. Cases not started when `stop` becomes true are recorded as
-    /// failed ("interrupted").
+    /// each case. Once `stop` is true, running transients stop at their next
+    /// sample and the cases not started are skipped: both are rows with
+    /// status [`INTERRUPTED`].
     pub fn run(&self, shard: Shard, done: impl Fn() + Sync, stop: &AtomicBool) -> Table {
         let cases: Vec<usize> = shard.cases(self.grid.len()).collect();
         let rows = cases
             .par_iter()
             .map(|&i| {
                 let outcome = if stop.load(Ordering::Relaxed) {
-                    Err("interrupted before it started".to_string())
+                    Err(Error::Interrupted("before it started".into()))
                 } else {
-                    self.evaluate(i).map_err(|e| e.to_string())
+                    self.evaluate(i, stop)
                 };
                 done();
                 self.row(i, outcome)
@@ -163,7 +167,7 @@ impl Sweep {
         }
     }
 
-    fn row(&self, case: usize, outcome: Result<Vec<Cell>, String>) -> Vec<Cell> {
+    fn row(&self, case: usize, outcome: Result<Vec<Cell>, Error>) -> Vec<Cell> {
         let mut row = vec![Cell::Int(case as i64)];
         row.extend(
             self.grid
@@ -179,9 +183,13 @@ impl Sweep {
                 row.push(Cell::Text(String::new()));
                 row.extend(values);
             }
-            Err(reason) => {
-                row.push(Cell::Text("failed".into()));
-                row.push(Cell::Text(reason));
+            Err(e) => {
+                let status = match e {
+                    Error::Interrupted(_) => INTERRUPTED,
+                    _ => FAILED,
+                };
+                row.push(Cell::Text(status.into()));
+                row.push(Cell::Text(e.to_string()));
                 row.extend(results.iter().map(|c| match c.kind {
                     columns::Kind::Text => Cell::Text(String::new()),
                     _ => Cell::Num(None),
@@ -191,11 +199,12 @@ impl Sweep {
         row
     }
 
-    /// The result cells of case `index`.
-    fn evaluate(&self, index: usize) -> Result<Vec<Cell>, Error> {
+    /// The result cells of case `index`; a transient stops at its next
+    /// sample once `stop` is set.
+    fn evaluate(&self, index: usize, stop: &AtomicBool) -> Result<Vec<Cell>, Error> {
         let section = self.grid.case(&self.base, index)?;
         match &self.analysis {
-            Analysis::Run => run_case(section),
+            Analysis::Run => run_case(section, stop),
             Analysis::Stability { speeds, options } => {
                 let options = StabilityOptions {
                     parallel: false,
@@ -215,11 +224,28 @@ fn text(s: &str) -> Cell {
     Cell::Text(s.to_string())
 }
 
+/// Status of a case that ran and failed.
+pub const FAILED: &str = "failed";
+/// Status of a case stopped or never started because of Ctrl-C.
+pub const INTERRUPTED: &str = "interrupted";
+
+/// A sink that keeps nothing and ends the run once `stop` is set.
+struct StopOnFlag<'a>(&'a AtomicBool);
+
+impl Sink for StopOnFlag<'_> {
+    fn sample(&mut self, t: f64, _q: &[f64], _v: &[f64], _h: &[f64]) -> Result<(), Error> {
+        if self.0.load(Ordering::Relaxed) {
+            return Err(Error::Interrupted(format!("stopped at t = {t:.2} s")));
+        }
+        Ok(())
+    }
+}
+
 /// A transient; its failure (divergence, no convergence) fails the case.
-fn run_case(section: Section) -> Result<Vec<Cell>, Error> {
+fn run_case(section: Section, stop: &AtomicBool) -> Result<Vec<Cell>, Error> {
     let mut transient = Transient::prepare(section)?;
     transient.bounded_monitors();
-    let outcome = transient.run(&mut Discard, |_| {})?;
+    let outcome = transient.run(&mut StopOnFlag(stop), |_| {})?;
     if let Some(failure) = outcome.failure {
         return Err(failure.into());
     }

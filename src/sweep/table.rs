@@ -11,7 +11,8 @@
 //! case,wind_speed_m_s,ice_angle_deg,status,reason,...
 //! 1,2,90,ok,,...
 //! ```
-//! Numbers are written in Rust's shortest round-trip form, so a file read
+//! Numbers are written in Rust's shortest round-trip form, whole-number
+//! columns (span, steps, loops, modes) as integers, so a file read
 //! back and written again is identical byte for byte; a missing value (a
 //! failed case, an orbit that did not oscillate) is an empty field. Text
 //! fields holding a comma or a quote are quoted as RFC 4180 says.
@@ -41,9 +42,13 @@ pub enum Cell {
 }
 
 impl Cell {
-    fn to_csv(&self) -> String {
+    fn to_csv(&self, kind: Kind) -> String {
         match self {
             Cell::Int(i) => i.to_string(),
+            Cell::Num(Some(x)) if kind == Kind::Count => {
+                debug_assert_eq!(x.fract(), 0.0, "a count column holds {x}");
+                format!("{}", *x as i64)
+            }
             Cell::Num(Some(x)) => format!("{x:?}"),
             Cell::Num(None) => String::new(),
             Cell::Text(s) if s.contains([',', '"', '\n', '\r']) => {
@@ -56,7 +61,8 @@ impl Cell {
     fn from_csv(text: &str, kind: Kind) -> Option<Cell> {
         Some(match kind {
             Kind::Int => Cell::Int(text.parse().ok()?),
-            Kind::Num if text.is_empty() => Cell::Num(None),
+            Kind::Num | Kind::Count if text.is_empty() => Cell::Num(None),
+            Kind::Count => Cell::Num(Some(text.parse::<i64>().ok()? as f64)),
             Kind::Num => Cell::Num(Some(text.parse().ok().filter(|x: &f64| x.is_finite())?)),
             Kind::Text => Cell::Text(text.to_string()),
         })
@@ -141,8 +147,9 @@ impl Table {
         }
         s += &self.columns.join(",");
         s.push('\n');
+        let kinds = kinds_of(&self.columns).expect("every column is known");
         for row in &self.rows {
-            let cells: Vec<String> = row.iter().map(Cell::to_csv).collect();
+            let cells: Vec<String> = row.iter().zip(&kinds).map(|(c, &k)| c.to_csv(k)).collect();
             s += &cells.join(",");
             s.push('\n');
         }
@@ -237,7 +244,7 @@ impl Table {
                             })
                             .collect(),
                     ),
-                    Kind::Num => sweep_file::Data::Num(
+                    Kind::Num | Kind::Count => sweep_file::Data::Num(
                         cells
                             .map(|c| match c {
                                 Cell::Num(x) => x.unwrap_or(f64::NAN),
@@ -288,7 +295,7 @@ impl Table {
             for (i, row) in rows.iter_mut().enumerate() {
                 row.push(match (d, kind) {
                     (sweep_file::Data::Int(v), Kind::Int) => Cell::Int(v[i]),
-                    (sweep_file::Data::Num(v), Kind::Num) => {
+                    (sweep_file::Data::Num(v), Kind::Num | Kind::Count) => {
                         Cell::Num(Some(v[i]).filter(|x| x.is_finite()))
                     }
                     (sweep_file::Data::Text(v), Kind::Text) => Cell::Text(v[i].clone()),

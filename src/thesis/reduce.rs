@@ -634,10 +634,7 @@ impl SegmentCase {
             path: label.clone(),
             source,
         })?;
-        let file: SegmentCaseFile = toml::from_str(&text).map_err(|e| CaseError::Parse {
-            path: label.clone(),
-            message: e.to_string().trim_end().replace('\n', " "),
-        })?;
+        let file: SegmentCaseFile = crate::model::case::parse_toml(&text, &label)?;
         let coefficients = file.aero.validate(&label)?;
         let s = file.segment;
         s.validate(&label)?;
