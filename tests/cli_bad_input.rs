@@ -86,8 +86,126 @@ fn wrong_type() {
     rejects(
         &GOOD.replace("diameter = 0.03556", "diameter = \"thick\""),
         2,
-        &[&at, "invalid type"],
+        &[&at, "invalid type", "key `conductor.diameter`"],
     );
+}
+
+/// Type errors name the key path as the value checks do (entries counted
+/// from 1), in case files and in the files they read.
+#[test]
+fn wrong_types_name_the_key_path() {
+    let at = format!(".toml:{}:6", line_of("ea = 1.0e8"));
+    rejects(
+        &GOOD.replace("ea = 1.0e8", "ea = \"stiff\""),
+        2,
+        &[
+            &at,
+            "key `conductor.ea`: invalid type: string \"stiff\", expected f64",
+        ],
+    );
+    rejects(
+        &GOOD.replacen("insulator_length = 3.0", "insulator_length = \"long\"", 1),
+        2,
+        &["key `support[2].insulator_length`", "invalid type"],
+    );
+    rejects(
+        &GOOD.replace("spans = [2]", "spans = [2.5]"),
+        2,
+        &["key `ice.spans[1]`", "invalid type"],
+    );
+    rejects(
+        &GOOD.replace("ea = 1.0e8", ""),
+        2,
+        &["key `conductor`: missing field `ea`"],
+    );
+}
+
+#[test]
+fn a_coefficient_table_of_the_wrong_type_names_its_key() {
+    let dir = std::env::temp_dir().join(format!("gallop-bad-aero-{}", std::process::id()));
+    let path = cli_common::write_case(&dir, GOOD);
+    let table = dir.join("aero/illustrative-galloping.toml");
+    let text = std::fs::read_to_string(&table).unwrap();
+    let edited = text.replacen("cd = [0.9,", "cd = [\"wet\",", 1);
+    assert_ne!(edited, text);
+    std::fs::write(&table, edited).unwrap();
+    let (code, _, stderr) = cli_common::gallop(&["static", path.to_str().unwrap()]);
+    let _ = std::fs::remove_dir_all(&dir);
+    assert_eq!(code, 2, "{stderr}");
+    assert!(stderr.contains("illustrative-galloping.toml:"), "{stderr}");
+    assert!(
+        stderr.contains("key `cd[1]`: invalid type: string \"wet\""),
+        "{stderr}"
+    );
+}
+
+/// The one exit-status rule (README, "Commands"): 2 for input to fix
+/// before anything is computed, 1 for work that failed; 130 for Ctrl-C is
+/// tested in `tests/cli_interrupt.rs`.
+#[test]
+fn every_command_follows_one_exit_status_rule() {
+    let dir = std::env::temp_dir().join(format!("gallop-exit-{}", std::process::id()));
+    let case = cli_common::write_case(&dir, GOOD);
+    let case = case.to_str().unwrap();
+    let file = dir.join("a-file");
+    std::fs::write(&file, "").unwrap();
+    let file = file.to_str().unwrap();
+    let bad: [(&[&str], &str); 12] = [
+        (
+            &["plot", case, "--what", "orbit", "--out", "o.jpg"],
+            ".png or .svg",
+        ),
+        (
+            &[
+                "plot",
+                "/nonexistent/r.h5",
+                "--what",
+                "orbit",
+                "--out",
+                "o.png",
+            ],
+            "no such result file",
+        ),
+        (
+            &["plot", case, "--what", "orbits", "--out", "o.png"],
+            "orbits",
+        ),
+        (
+            &["sweep", case, "--wind", "5:6:1", "--out", "x.txt"],
+            ".csv or .h5",
+        ),
+        (&["merge", "a.csv", "--out", "x.txt"], ".csv or .h5"),
+        (
+            &["modes", case, "--out", "/nonexistent/dir/m.h5"],
+            "/nonexistent/dir/m.h5",
+        ),
+        (&["modes", case, "--count", "0"], "--count"),
+        (&["run", case, "--csv", file], "is a file"),
+        (
+            &["stability", case, "--wind", "0:30", "--quiet"],
+            "unexpected argument",
+        ),
+        (&["stability", case, "--wind", "0:30"], "START:STOP:STEP"),
+        (
+            &["assemble", case, "--out", "/nonexistent/dir"],
+            "does not exist",
+        ),
+        (&["frobnicate"], "unrecognized subcommand"),
+    ];
+    for (args, needle) in bad {
+        let (code, _, stderr) = cli_common::gallop(args);
+        assert_eq!(code, 2, "{args:?}: {stderr}");
+        assert!(stderr.contains(needle), "{args:?}: {stderr}");
+        assert!(!stderr.contains("panicked"), "{args:?}: {stderr}");
+    }
+    // A solve that fails on a valid case: 1.
+    let failing = GOOD.replace("horizontal = 25000.0", "sag = 1.0e-7");
+    let failing = cli_common::write_case(&dir.join("failing"), &failing);
+    for command in ["static", "modes", "run"] {
+        let (code, _, stderr) = cli_common::gallop(&[command, failing.to_str().unwrap()]);
+        assert_eq!(code, 1, "{command}: {stderr}");
+    }
+    let _ = std::fs::remove_dir_all(&dir);
 }
 
 #[test]

@@ -115,6 +115,11 @@ fn rows_are_the_single_runs_and_threads_change_no_byte() {
     );
     assert_eq!(number("max_tension_n"), v["max_tension"].as_f64().unwrap());
     assert_eq!(number("steps"), v["steps"].as_f64().unwrap());
+    // Whole-number columns are written as integers (`2`, not `2.0`).
+    for name in ["span", "envelope_span", "envelope_loops", "steps"] {
+        let text = field(&header, row, name);
+        assert!(text.parse::<u64>().is_ok(), "{name} = {text:?}");
+    }
 }
 
 #[test]
@@ -355,6 +360,10 @@ fn stability_sweep_rows_are_the_scans_and_heat_maps_are_drawn() {
     assert!(lowest.is_finite(), "the shipped case gallops below 20 m/s");
     let onset: f64 = field(&header, row, "onset_speed_m_s").parse().unwrap();
     assert_eq!(onset, lowest);
+    for name in ["onset_mode", "min_damping_mode"] {
+        let text = field(&header, row, name);
+        assert!(text.parse::<u64>().is_ok(), "{name} = {text:?}");
+    }
     // More damping, later onset (Den Hartog: U_c ∝ ζ).
     let at = |theta: &str, zeta: &str| {
         table

@@ -200,21 +200,31 @@ impl Progress {
             format!("{} / {}", l.position, self.total)
         };
         let elapsed = (now - l.started).as_secs_f64();
-        let left = if fraction >= 1.0 {
-            String::new()
-        } else if fraction > 0.0 {
+        let left = if fraction > 0.0 && fraction < 1.0 {
             format!(
-                ", about {:.0} s left",
-                elapsed * (1.0 - fraction) / fraction
+                ", about {} left",
+                clock(elapsed * (1.0 - fraction) / fraction)
             )
         } else {
             String::new()
         };
         format!(
-            "{}: {:.0} % ({what}), {elapsed:.0} s elapsed{left}",
+            "{}: {:.0} % ({what}), {} elapsed{left}",
             l.label,
-            (100.0 * fraction).floor()
+            (100.0 * fraction).floor(),
+            clock(elapsed)
         )
+    }
+}
+
+/// `4.2 s`, `42 s`, `7 min 05 s`, `3 h 20 min`.
+fn clock(seconds: f64) -> String {
+    let whole = seconds.round() as u64;
+    match whole {
+        _ if seconds < 10.0 => format!("{seconds:.1} s"),
+        0..60 => format!("{whole} s"),
+        60..3600 => format!("{} min {:02} s", whole / 60, whole % 60),
+        _ => format!("{} h {:02} min", whole / 3600, whole % 3600 / 60),
     }
 }
 
@@ -246,5 +256,13 @@ mod tests {
         assert_eq!(tenths(1000, 1000), 10);
         assert_eq!(tenths(5000, 1000), 10, "clamped");
         assert_eq!(tenths(u64::MAX, u64::MAX), 10, "no overflow");
+    }
+
+    #[test]
+    fn clock_reads_as_a_person_would_write_it() {
+        assert_eq!(clock(4.24), "4.2 s");
+        assert_eq!(clock(42.4), "42 s");
+        assert_eq!(clock(425.0), "7 min 05 s");
+        assert_eq!(clock(12_000.0), "3 h 20 min");
     }
 }

@@ -142,7 +142,7 @@ impl Sweep {
     }
 
     /// Runs the cases of `shard` on rayon's pool; `done` is called after
-    /// each case. Once `stop` is true, running transients stop at their next
+    /// each case that ran. Once `stop` is true, running transients stop at their next
     /// sample and the cases not started are skipped: both are rows with
     /// status [`INTERRUPTED`].
     pub fn run(&self, shard: Shard, done: impl Fn() + Sync, stop: &AtomicBool) -> Table {
@@ -150,11 +150,10 @@ impl Sweep {
         let rows = cases
             .par_iter()
             .map(|&i| {
-                let outcome = if stop.load(Ordering::Relaxed) {
-                    Err(Error::Interrupted("before it started".into()))
-                } else {
-                    self.evaluate(i, stop)
-                };
+                if stop.load(Ordering::Relaxed) {
+                    return self.row(i, Err(Error::Interrupted("not started".into())));
+                }
+                let outcome = self.evaluate(i, stop);
                 done();
                 self.row(i, outcome)
             })

@@ -472,6 +472,19 @@ mod tests {
     }
 
     #[test]
+    fn whole_number_columns_are_written_as_integers() {
+        let mut t = table();
+        t.columns.push("span".into());
+        t.rows[0].push(Cell::Num(Some(2.0)));
+        t.rows[1].push(Cell::Num(None));
+        let text = t.to_csv();
+        assert!(text.contains(",ok,,2\n"), "{text}");
+        assert!(!text.contains("2.0"), "{text}");
+        assert_eq!(Table::from_csv(&text).unwrap(), t);
+        assert!(Table::from_csv(&text.replace(",ok,,2\n", ",ok,,2.5\n")).is_err());
+    }
+
+    #[test]
     fn merge_needs_every_case_once() {
         let t = table();
         let mut a = t.clone();
