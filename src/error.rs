@@ -110,6 +110,10 @@ pub enum Error {
     /// kept (empty when a library loop stopped and the caller adds it).
     #[error("interrupted by the user (Ctrl-C){}", if .0.is_empty() { String::new() } else { format!("; {}", .0) })]
     Interrupted(String),
+    /// A failure with the likely cause found in the input (a unit slip,
+    /// [`crate::model::plausibility`]).
+    #[error("{error}; likely cause: {hint}")]
+    Hinted { error: Box<Error>, hint: String },
     /// A run that stopped before its end; what it wrote is marked incomplete.
     #[error("{0} (results written so far are marked incomplete)")]
     RunFailed(String),

@@ -541,3 +541,100 @@ fn more_elements_than_a_section_may_have() {
         &["mesh.elements_per_span", "1200000", "at most 1000000"],
     );
 }
+
+/// A mesh whose estimated memory exceeds the budget is refused before
+/// anything is built (exit 2, naming the element count); the budget is set
+/// by GALLOP_MEMORY_GB so that the test allocates nothing large.
+#[test]
+fn a_mesh_beyond_the_memory_budget_is_refused_before_it_is_built() {
+    let dir = std::env::temp_dir().join(format!("gallop-memory-{}", std::process::id()));
+    let text = GOOD.replace("elements_per_span = 100", "elements_per_span = 300000");
+    let case = cli_common::write_case(&dir, &text);
+    for command in [&["modes"][..], &["run"], &["stability", "--wind", "0:20:1"]] {
+        let started = std::time::Instant::now();
+        let out = Command::new(env!("CARGO_BIN_EXE_gallop"))
+            .args(&command[..1])
+            .arg(&case)
+            .args(&command[1..])
+            .env("GALLOP_MEMORY_GB", "1.5")
+            .output()
+            .unwrap();
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{command:?}: {stderr}");
+        assert!(
+            stderr.contains("900000 elements (300000 per span"),
+            "{stderr}"
+        );
+        assert!(
+            stderr.contains("more than the 1.5 GB available"),
+            "{stderr}"
+        );
+        // Refused from the estimate: building 900,000 elements takes minutes.
+        assert!(
+            started.elapsed().as_secs() < 10,
+            "{command:?} built the model"
+        );
+    }
+    let out = Command::new(env!("CARGO_BIN_EXE_gallop"))
+        .args(["modes", "--count", "1"])
+        .arg(&case)
+        .env("GALLOP_MEMORY_GB", "lots")
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// A value that looks like a unit slip or an impossible geometry is named
+/// with its key: as the likely cause in the message of a solve that fails,
+/// or as a one-line warning when the case still solves.
+#[test]
+fn implausible_values_are_named_as_warnings_or_likely_causes() {
+    let cases = [
+        // 28.02 N for a 2.375 kg/m conductor over 350 m (8.2 kN): kN as N.
+        (
+            GOOD.replace("horizontal = 25000.0", "horizontal = 28.02"),
+            "key `tension.horizontal`: 28.02 N is below the weight of the longest span",
+        ),
+        (
+            GOOD.replace("mass_per_length = 2.375", "mass_per_length = 1628.0"),
+            "key `conductor.mass_per_length`: 1628 kg/m is beyond any conductor",
+        ),
+        (
+            GOOD.replace("diameter = 0.03556", "diameter = 28.14"),
+            "key `conductor.diameter`: 28.14 m is beyond any conductor",
+        ),
+        (
+            GOOD.replace("speed = 15.0", "speed = 90.0"),
+            "key `wind.speed`: 90 m/s is above any design wind",
+        ),
+        (
+            GOOD.replacen("z = 30.0", "z = -1.0", 1),
+            "key `support[1].z`: the conductor clamp hangs at z = -1 m, below the ground",
+        ),
+        (
+            GOOD.replacen("insulator_length = 3.0", "insulator_length = 20.0", 1),
+            "key `support[2].insulator_length`: the 20 m string is longer than the sag",
+        ),
+    ];
+    for (text, finding) in cases {
+        let (code, stderr) = run(&text);
+        assert!(!stderr.contains("panicked"), "{stderr}");
+        assert_eq!(stderr.matches(finding).count(), 1, "exit {code}: {stderr}");
+        let line = stderr.lines().find(|l| l.contains(finding)).unwrap();
+        if code == 0 {
+            assert!(line.starts_with("gallop: warning: key `"), "{line}");
+        } else {
+            assert_eq!(code, 1, "{stderr}");
+            assert!(
+                line.contains(&format!("; likely cause: {finding}")),
+                "{line}"
+            );
+        }
+    }
+    let (code, stderr) = run(&GOOD.replace("horizontal = 25000.0", "horizontal = 28.02"));
+    assert_eq!(code, 1, "the kN slip fails the solve: {stderr}");
+    let (code, stderr) = run(GOOD);
+    assert_eq!(code, 0);
+    assert!(!stderr.contains("warning"), "{stderr}");
+}

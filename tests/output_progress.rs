@@ -32,7 +32,11 @@ fn child_draws_quiet_and_plain_progress() {
     for p in [&quiet, &run, &sweep] {
         p.finish();
     }
-    println!("HIDDEN quiet={} plain={}", quiet.is_hidden(), run.is_hidden());
+    println!(
+        "HIDDEN quiet={} plain={}",
+        quiet.is_hidden(),
+        run.is_hidden()
+    );
 }
 
 #[test]
@@ -45,7 +49,10 @@ fn plain_lines_when_stderr_is_a_pipe() {
     let stdout = String::from_utf8_lossy(&o.stdout);
     let stderr = String::from_utf8_lossy(&o.stderr);
     assert!(o.status.success(), "{stdout}{stderr}");
-    assert!(stdout.contains("1 passed"), "the helper did not run: {stdout}");
+    assert!(
+        stdout.contains("1 passed"),
+        "the helper did not run: {stdout}"
+    );
     assert!(stdout.contains("HIDDEN quiet=true plain=false"), "{stdout}");
     assert!(!stdout.contains("plain "), "progress on stdout: {stdout}");
     assert!(!stderr.contains("quiet"), "a quiet bar drew: {stderr}");
@@ -53,7 +60,10 @@ fn plain_lines_when_stderr_is_a_pipe() {
         !stderr.contains(['\r', '\x1b']),
         "terminal codes in a log: {stderr:?}"
     );
-    let run: Vec<&str> = stderr.lines().filter(|l| l.starts_with("plain run:")).collect();
+    let run: Vec<&str> = stderr
+        .lines()
+        .filter(|l| l.starts_with("plain run:"))
+        .collect();
     let sweep: Vec<&str> = (stderr.lines())
         .filter(|l| l.starts_with("plain sweep:"))
         .collect();
@@ -78,7 +88,10 @@ fn gallop_run_prints_plain_progress_into_a_pipe() {
     let case = case.to_str().unwrap();
     let (code, stdout, stderr) = cli_common::gallop(&["run", case]);
     assert_eq!(code, 0, "{stderr}");
-    let lines: Vec<&str> = stderr.lines().filter(|l| l.starts_with("gallop run: ")).collect();
+    let lines: Vec<&str> = stderr
+        .lines()
+        .filter(|l| l.starts_with("gallop run: "))
+        .collect();
     assert_eq!(lines.len(), 10, "{stderr}");
     assert!(lines[9].starts_with("gallop run: 100 % (t = 20.00 / 20 s), "));
     assert!(!stdout.contains("gallop run: "), "{stdout}");

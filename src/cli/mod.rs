@@ -4,6 +4,7 @@
 mod assemble_cmd;
 mod interrupt;
 mod modes_cmd;
+mod resources;
 mod run_cmd;
 mod stability_cmd;
 mod static_cmd;
@@ -151,6 +152,22 @@ pub fn exit_code(e: &Error) -> u8 {
         | Error::Output(_)
         | Error::RunFailed(_) => EXIT_FAILED,
         Error::Interrupted(_) => EXIT_INTERRUPTED,
+        Error::Hinted { error, .. } => exit_code(error),
+    }
+}
+
+/// Prints a warning for every implausible value of `section` (a likely
+/// unit slip, a clamp below the ground, a wind above any design storm) and,
+/// given its static state, of a string longer than the sag. Called once
+/// the solve succeeded; a failed one carries them as its likely cause.
+fn warn_implausible(section: &crate::model::Section, state: Option<&crate::statics::StaticState>) {
+    use crate::model::plausibility;
+    let mut found = plausibility::check(section);
+    if let Some(state) = state {
+        found.extend(plausibility::check_statics(section, state));
+    }
+    for f in found {
+        eprintln!("gallop: warning: {f}");
     }
 }
 

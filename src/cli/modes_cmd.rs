@@ -30,11 +30,14 @@ struct ModesReport {
 /// (with an XDMF sidecar, one grid per mode shape).
 pub fn run(case: &Path, count: usize, json: bool, out: Option<&Path>) -> Result<()> {
     let section = Section::from_file(case)?;
+    super::resources::check(&section, super::resources::Work::Setup)?;
     if let Some(path) = out {
         crate::output::check_not_input(path, case)?;
         crate::output::check_output_path(path)?;
     }
-    let state = statics::solve(&section)?;
+    let state = statics::solve(&section)
+        .map_err(|e| crate::model::plausibility::hint(e.into(), &section))?;
+    super::warn_implausible(&section, Some(&state));
     let model = LinearModel::new(&section, &state);
     if count > model.dof_count() {
         return Err(Error::Usage(format!(

@@ -452,6 +452,7 @@ fn warn_above_rated_strength(s: &RunSummary) {
 /// Runs `gallop run`.
 pub fn run(args: RunArgs) -> Result<()> {
     let section = Section::from_file(&args.case)?;
+    super::resources::check(&section, super::resources::Work::Run)?;
     let out = super::output_paths(
         args.out
             .clone()
@@ -462,7 +463,9 @@ pub fn run(args: RunArgs) -> Result<()> {
     if let Some(dir) = &args.csv {
         crate::output::check_output_dir(dir, "--csv")?;
     }
-    let mut transient = Transient::prepare(section)?;
+    let hint = |e: Error| crate::model::plausibility::hint(e, &section);
+    let mut transient = Transient::prepare(section.clone()).map_err(hint)?;
+    super::warn_implausible(&transient.section, Some(&transient.state));
     transient.bounded_monitors();
     let mut stepper = transient.stepper()?;
     let interrupted = super::interrupt::stop_flag();

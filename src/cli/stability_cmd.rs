@@ -277,6 +277,7 @@ pub fn run(args: StabilityArgs) -> Result<()> {
         )));
     }
     let section = Section::from_file(&args.case)?;
+    super::resources::check(&section, super::resources::Work::Setup)?;
     let out = super::output_paths(args.out.clone(), args.plot.as_deref(), &args.case)?;
     let options = StabilityOptions {
         modes: args.modes as usize,
@@ -290,7 +291,9 @@ pub fn run(args: StabilityArgs) -> Result<()> {
             stability::stability_map(&section, &speeds, &angles, options)
         })
         .transpose()?;
-    let analysis = Stability::prepare(section, speeds[0], options)?;
+    let hint = |e: Error| crate::model::plausibility::hint(e, &section);
+    let analysis = Stability::prepare(section.clone(), speeds[0], options).map_err(hint)?;
+    super::warn_implausible(&analysis.section, Some(&analysis.state));
     let scan = analysis.scan(&speeds)?;
     let section = &analysis.section;
     let coefficients = section.aero.as_ref().expect("checked by prepare");

@@ -156,6 +156,12 @@ pub fn run(args: SweepArgs) -> Result<()> {
         crate::output::check_output_dir(dir, "--plot")?;
     }
     let cases = shard.cases(sweep.grid.len()).count();
+    let work = super::resources::Work::Sweep {
+        cases,
+        threads: (args.threads).map_or_else(rayon::current_num_threads, |t| t as usize),
+        transient: sweep.analysis == Analysis::Run,
+    };
+    super::resources::check(&sweep.base, work)?;
     let stop = super::interrupt::stop_flag();
     let progress = Progress::new(cases as u64, "sweep", args.quiet);
     let pool = rayon::ThreadPoolBuilder::new()

@@ -5,6 +5,7 @@
 //! support, y horizontal across it (downwind positive), z up.
 
 pub mod case;
+pub mod plausibility;
 pub mod solver;
 
 use crate::aero::{Coefficients, Wind};

@@ -202,14 +202,15 @@ impl Sweep {
     /// sample once `stop` is set.
     fn evaluate(&self, index: usize, stop: &AtomicBool) -> Result<Vec<Cell>, Error> {
         let section = self.grid.case(&self.base, index)?;
+        let hint = |e| crate::model::plausibility::hint(e, &section);
         match &self.analysis {
-            Analysis::Run => run_case(section, stop),
+            Analysis::Run => run_case(section.clone(), stop).map_err(hint),
             Analysis::Stability { speeds, options } => {
                 let options = StabilityOptions {
                     parallel: false,
                     ..*options
                 };
-                stability_case(section, speeds, options)
+                stability_case(section.clone(), speeds, options).map_err(hint)
             }
         }
     }
