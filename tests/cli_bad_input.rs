@@ -601,7 +601,8 @@ fn implausible_values_are_named_as_warnings_or_likely_causes() {
             "key `conductor.mass_per_length`: 1628 kg/m is beyond any conductor",
         ),
         (
-            GOOD.replace("diameter = 0.03556", "diameter = 28.14"),
+            GOOD.replace("diameter = 0.03556", "diameter = 28.14")
+                .replace("diameter = 0.045", "diameter = 28.2"),
             "key `conductor.diameter`: 28.14 m is beyond any conductor",
         ),
         (

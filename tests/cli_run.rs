@@ -394,7 +394,8 @@ fn missing_tables_are_named() {
 fn unwritable_output_is_refused_before_any_work() {
     let (_, path) = case("unwritable", |t| t);
     let (code, _, stderr) = gallop(&["run", s(&path), "--out", "/nonexistent/dir/results.h5"]);
-    assert_eq!(code, 1);
+    // An output path to fix: exit 2 (the one rule, README "Commands").
+    assert_eq!(code, 2);
     assert!(stderr.contains("/nonexistent/dir/results.h5"), "{stderr}");
     assert!(!Path::new("/nonexistent/dir").exists());
 }
@@ -426,7 +427,7 @@ fn outputs_replace_neither_the_case_nor_an_earlier_result() {
     });
     let text = std::fs::read_to_string(&path).unwrap();
     let (code, _, stderr) = gallop(&["run", s(&path), "--out", s(&path), "--quiet"]);
-    assert_eq!(code, 1, "{stderr}");
+    assert_eq!(code, 2, "{stderr}");
     assert!(stderr.contains("is the input file"), "{stderr}");
     assert_eq!(std::fs::read_to_string(&path).unwrap(), text);
     let h5 = dir.join("results.h5");
@@ -436,7 +437,7 @@ fn outputs_replace_neither_the_case_nor_an_earlier_result() {
     let file = dir.join("a-file");
     std::fs::write(&file, "not a folder").unwrap();
     let (code, stderr) = run_to(&path, &h5, &file);
-    assert_eq!(code, 1, "{stderr}");
+    assert_eq!(code, 2, "{stderr}");
     assert!(
         stderr.contains("--csv") && stderr.contains("not a folder"),
         "{stderr}"

@@ -75,7 +75,8 @@ fn assemble_writes_matrix_market_files_that_agree_with_each_other() {
 #[test]
 fn assemble_refuses_an_unwritable_directory_and_leaves_nothing() {
     let out = gallop(&["assemble", CASE, "--out", "/nonexistent/gallop-out"]);
-    assert_eq!(out.status.code(), Some(1));
+    // An output path to fix: exit 2 (the one rule, README "Commands").
+    assert_eq!(out.status.code(), Some(2));
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(
         err.contains("output folder /nonexistent/gallop-out does not exist"),

@@ -15,9 +15,12 @@ pub fn run(case: &Path, out: &Path) -> Result<()> {
         let why = if out.exists() {
             "is a file, not a folder"
         } else {
-            "does not exist (create it first)"
+            "does not exist"
         };
-        return Err(Error::OutputPath(format!("--out {}: {why}", out.display())));
+        return Err(Error::OutputPath(format!(
+            "output folder {} {why}",
+            out.display()
+        )));
     }
     let state = statics::solve(&section)?;
     let mut model = LinearModel::new(&section, &state);

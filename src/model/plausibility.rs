@@ -69,7 +69,10 @@ pub fn check(section: &Section) -> Vec<Finding> {
             ),
         ));
     }
-    if let TensionTarget::Horizontal(h) = section.tension {
+    // With the mass itself implausible, the tension is judged by it wrongly.
+    let mass_slip = !found.is_empty();
+    if let (TensionTarget::Horizontal(h), false) = (&section.tension, mass_slip) {
+        let h = *h;
         let weight = section.gravity * c.mass_per_length;
         let longest = section
             .supports
