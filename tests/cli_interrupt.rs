@@ -99,9 +99,12 @@ fn s(p: &Path) -> &str {
     p.to_str().unwrap()
 }
 
-/// The one `gallop:` line of `lines`, which must be the last.
+/// The one `gallop:` line of `lines` that is not a warning (the big mesh
+/// warns of its memory), which must be the last.
 fn message(lines: &[String]) -> &str {
-    let ours: Vec<&String> = lines.iter().filter(|l| l.starts_with("gallop:")).collect();
+    let ours: Vec<&String> = (lines.iter())
+        .filter(|l| l.starts_with("gallop:") && !l.starts_with("gallop: warning:"))
+        .collect();
     assert_eq!(ours.len(), 1, "one message line: {lines:?}");
     assert_eq!(Some(ours[0]), lines.last(), "{lines:?}");
     ours[0]

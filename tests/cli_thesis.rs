@@ -172,7 +172,8 @@ fn segment_case_errors_name_the_file_and_its_keys() {
         (
             "initial",
             "[0.0, 0.0, 0.0]",
-            &["at line", "initial", "length 4"][..],
+            // file:line:column and the key path, as in case files.
+            &["initial.toml:18:11", "key `segment.initial`", "length 4"][..],
         ),
     ] {
         let bad = dir.join(format!("bad-{key}.toml"));
