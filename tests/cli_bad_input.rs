@@ -86,8 +86,126 @@ fn wrong_type() {
     rejects(
         &GOOD.replace("diameter = 0.03556", "diameter = \"thick\""),
         2,
-        &[&at, "invalid type"],
+        &[&at, "invalid type", "key `conductor.diameter`"],
     );
+}
+
+/// Type errors name the key path as the value checks do (entries counted
+/// from 1), in case files and in the files they read.
+#[test]
+fn wrong_types_name_the_key_path() {
+    let at = format!(".toml:{}:6", line_of("ea = 1.0e8"));
+    rejects(
+        &GOOD.replace("ea = 1.0e8", "ea = \"stiff\""),
+        2,
+        &[
+            &at,
+            "key `conductor.ea`: invalid type: string \"stiff\", expected f64",
+        ],
+    );
+    rejects(
+        &GOOD.replacen("insulator_length = 3.0", "insulator_length = \"long\"", 1),
+        2,
+        &["key `support[2].insulator_length`", "invalid type"],
+    );
+    rejects(
+        &GOOD.replace("spans = [2]", "spans = [2.5]"),
+        2,
+        &["key `ice.spans[1]`", "invalid type"],
+    );
+    rejects(
+        &GOOD.replace("ea = 1.0e8", ""),
+        2,
+        &["key `conductor`: missing field `ea`"],
+    );
+}
+
+#[test]
+fn a_coefficient_table_of_the_wrong_type_names_its_key() {
+    let dir = std::env::temp_dir().join(format!("gallop-bad-aero-{}", std::process::id()));
+    let path = cli_common::write_case(&dir, GOOD);
+    let table = dir.join("aero/illustrative-galloping.toml");
+    let text = std::fs::read_to_string(&table).unwrap();
+    let edited = text.replacen("cd = [0.9,", "cd = [\"wet\",", 1);
+    assert_ne!(edited, text);
+    std::fs::write(&table, edited).unwrap();
+    let (code, _, stderr) = cli_common::gallop(&["static", path.to_str().unwrap()]);
+    let _ = std::fs::remove_dir_all(&dir);
+    assert_eq!(code, 2, "{stderr}");
+    assert!(stderr.contains("illustrative-galloping.toml:"), "{stderr}");
+    assert!(
+        stderr.contains("key `cd[1]`: invalid type: string \"wet\""),
+        "{stderr}"
+    );
+}
+
+/// The one exit-status rule (README, "Commands"): 2 for input to fix
+/// before anything is computed, 1 for work that failed; 130 for Ctrl-C is
+/// tested in `tests/cli_interrupt.rs`.
+#[test]
+fn every_command_follows_one_exit_status_rule() {
+    let dir = std::env::temp_dir().join(format!("gallop-exit-{}", std::process::id()));
+    let case = cli_common::write_case(&dir, GOOD);
+    let case = case.to_str().unwrap();
+    let file = dir.join("a-file");
+    std::fs::write(&file, "").unwrap();
+    let file = file.to_str().unwrap();
+    let bad: [(&[&str], &str); 12] = [
+        (
+            &["plot", case, "--what", "orbit", "--out", "o.jpg"],
+            ".png or .svg",
+        ),
+        (
+            &[
+                "plot",
+                "/nonexistent/r.h5",
+                "--what",
+                "orbit",
+                "--out",
+                "o.png",
+            ],
+            "no such result file",
+        ),
+        (
+            &["plot", case, "--what", "orbits", "--out", "o.png"],
+            "orbits",
+        ),
+        (
+            &["sweep", case, "--wind", "5:6:1", "--out", "x.txt"],
+            ".csv or .h5",
+        ),
+        (&["merge", "a.csv", "--out", "x.txt"], ".csv or .h5"),
+        (
+            &["modes", case, "--out", "/nonexistent/dir/m.h5"],
+            "/nonexistent/dir/m.h5",
+        ),
+        (&["modes", case, "--count", "0"], "--count"),
+        (&["run", case, "--csv", file], "is a file"),
+        (
+            &["stability", case, "--wind", "0:30", "--quiet"],
+            "unexpected argument",
+        ),
+        (&["stability", case, "--wind", "0:30"], "START:STOP:STEP"),
+        (
+            &["assemble", case, "--out", "/nonexistent/dir"],
+            "does not exist",
+        ),
+        (&["frobnicate"], "unrecognized subcommand"),
+    ];
+    for (args, needle) in bad {
+        let (code, _, stderr) = cli_common::gallop(args);
+        assert_eq!(code, 2, "{args:?}: {stderr}");
+        assert!(stderr.contains(needle), "{args:?}: {stderr}");
+        assert!(!stderr.contains("panicked"), "{args:?}: {stderr}");
+    }
+    // A solve that fails on a valid case: 1.
+    let failing = GOOD.replace("horizontal = 25000.0", "sag = 1.0e-7");
+    let failing = cli_common::write_case(&dir.join("failing"), &failing);
+    for command in ["static", "modes", "run"] {
+        let (code, _, stderr) = cli_common::gallop(&[command, failing.to_str().unwrap()]);
+        assert_eq!(code, 1, "{command}: {stderr}");
+    }
+    let _ = std::fs::remove_dir_all(&dir);
 }
 
 #[test]
@@ -425,4 +543,102 @@ fn more_elements_than_a_section_may_have() {
         2,
         &["mesh.elements_per_span", "1200000", "at most 1000000"],
     );
+}
+
+/// A mesh whose estimated memory exceeds the budget is refused before
+/// anything is built (exit 2, naming the element count); the budget is set
+/// by GALLOP_MEMORY_GB so that the test allocates nothing large.
+#[test]
+fn a_mesh_beyond_the_memory_budget_is_refused_before_it_is_built() {
+    let dir = std::env::temp_dir().join(format!("gallop-memory-{}", std::process::id()));
+    let text = GOOD.replace("elements_per_span = 100", "elements_per_span = 300000");
+    let case = cli_common::write_case(&dir, &text);
+    for command in [&["modes"][..], &["run"], &["stability", "--wind", "0:20:1"]] {
+        let started = std::time::Instant::now();
+        let out = Command::new(env!("CARGO_BIN_EXE_gallop"))
+            .args(&command[..1])
+            .arg(&case)
+            .args(&command[1..])
+            .env("GALLOP_MEMORY_GB", "1.5")
+            .output()
+            .unwrap();
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{command:?}: {stderr}");
+        assert!(
+            stderr.contains("900000 elements (300000 per span"),
+            "{stderr}"
+        );
+        assert!(
+            stderr.contains("more than the 1.5 GB available"),
+            "{stderr}"
+        );
+        // Refused from the estimate: building 900,000 elements takes minutes.
+        assert!(
+            started.elapsed().as_secs() < 10,
+            "{command:?} built the model"
+        );
+    }
+    let out = Command::new(env!("CARGO_BIN_EXE_gallop"))
+        .args(["modes", "--count", "1"])
+        .arg(&case)
+        .env("GALLOP_MEMORY_GB", "lots")
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// A value that looks like a unit slip or an impossible geometry is named
+/// with its key: as the likely cause in the message of a solve that fails,
+/// or as a one-line warning when the case still solves.
+#[test]
+fn implausible_values_are_named_as_warnings_or_likely_causes() {
+    let cases = [
+        // 28.02 N for a 2.375 kg/m conductor over 350 m (8.2 kN): kN as N.
+        (
+            GOOD.replace("horizontal = 25000.0", "horizontal = 28.02"),
+            "key `tension.horizontal`: 28.02 N is below the weight of the longest span",
+        ),
+        (
+            GOOD.replace("mass_per_length = 2.375", "mass_per_length = 1628.0"),
+            "key `conductor.mass_per_length`: 1628 kg/m is beyond any conductor",
+        ),
+        (
+            GOOD.replace("diameter = 0.03556", "diameter = 28.14")
+                .replace("diameter = 0.045", "diameter = 28.2"),
+            "key `conductor.diameter`: 28.14 m is beyond any conductor",
+        ),
+        (
+            GOOD.replace("speed = 15.0", "speed = 90.0"),
+            "key `wind.speed`: 90 m/s is above any design wind",
+        ),
+        (
+            GOOD.replacen("z = 30.0", "z = -1.0", 1),
+            "key `support[1].z`: the conductor clamp hangs at z = -1 m, below the ground",
+        ),
+        (
+            GOOD.replacen("insulator_length = 3.0", "insulator_length = 20.0", 1),
+            "key `support[2].insulator_length`: the 20 m string is longer than the sag",
+        ),
+    ];
+    for (text, finding) in cases {
+        let (code, stderr) = run(&text);
+        assert!(!stderr.contains("panicked"), "{stderr}");
+        assert_eq!(stderr.matches(finding).count(), 1, "exit {code}: {stderr}");
+        let line = stderr.lines().find(|l| l.contains(finding)).unwrap();
+        if code == 0 {
+            assert!(line.starts_with("gallop: warning: key `"), "{line}");
+        } else {
+            assert_eq!(code, 1, "{stderr}");
+            assert!(
+                line.contains(&format!("; likely cause: {finding}")),
+                "{line}"
+            );
+        }
+    }
+    let (code, stderr) = run(&GOOD.replace("horizontal = 25000.0", "horizontal = 28.02"));
+    assert_eq!(code, 1, "the kN slip fails the solve: {stderr}");
+    let (code, stderr) = run(GOOD);
+    assert_eq!(code, 0);
+    assert!(!stderr.contains("warning"), "{stderr}");
 }

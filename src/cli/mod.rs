@@ -2,7 +2,9 @@
 //! Only this layer prints; the library returns values and errors.
 
 mod assemble_cmd;
+mod interrupt;
 mod modes_cmd;
+mod resources;
 mod run_cmd;
 mod stability_cmd;
 mod starts;
@@ -119,10 +121,56 @@ pub enum Command {
     Reduce(thesis_cmd::ReduceArgs),
 }
 
-/// Exit code for input the user must fix (case file, arguments).
+/// Exit status for input the user must fix before anything is computed: a
+/// bad option or case value, a file that cannot be read, an output path
+/// that cannot be written or has an extension no writer takes.
 pub const EXIT_BAD_INPUT: u8 = 2;
-/// Exit code for a run that failed (no convergence, output error).
+/// Exit status for work that started and failed: no convergence, a
+/// divergence, a run stopped early, a write that failed, a sweep whose every
+/// case failed.
 pub const EXIT_FAILED: u8 = 1;
+pub use interrupt::EXIT_INTERRUPTED;
+
+/// The exit status of every error: the one rule of the command line
+/// (README, "Commands"). Every variant is named, so a new one must be
+/// placed.
+pub fn exit_code(e: &Error) -> u8 {
+    use crate::error::IntegrateError;
+    match e {
+        Error::Case(_) | Error::Thesis(_) | Error::Usage(_) | Error::OutputPath(_) => {
+            EXIT_BAD_INPUT
+        }
+        // Case values (`solver.dt`) that the model refuses before a step.
+        Error::Integrate(
+            IntegrateError::TimeStepTooLarge { .. } | IntegrateError::TimeStepTooCoarse { .. },
+        ) => EXIT_BAD_INPUT,
+        Error::Integrate(
+            IntegrateError::Diverged { .. }
+            | IntegrateError::NoConvergence { .. }
+            | IntegrateError::Solve(_),
+        )
+        | Error::Solve(_)
+        | Error::Output(_)
+        | Error::RunFailed(_) => EXIT_FAILED,
+        Error::Interrupted(_) => EXIT_INTERRUPTED,
+        Error::Hinted { error, .. } => exit_code(error),
+    }
+}
+
+/// Prints a warning for every implausible value of `section` (a likely
+/// unit slip, a clamp below the ground, a wind above any design storm) and,
+/// given its static state, of a string longer than the sag. Called once
+/// the solve succeeded; a failed one carries them as its likely cause.
+fn warn_implausible(section: &crate::model::Section, state: Option<&crate::statics::StaticState>) {
+    use crate::model::plausibility;
+    let mut found = plausibility::check(section);
+    if let Some(state) = state {
+        found.extend(plausibility::check_statics(section, state));
+    }
+    for f in found {
+        eprintln!("gallop: warning: {f}");
+    }
+}
 
 /// The results file `--plot DIR` draws from when no `--out` is given:
 /// hidden in DIR and removed once the plots are drawn, since a run's file
@@ -193,6 +241,21 @@ fn plot(
     if span == Some(0) {
         return Err(Error::Usage("--span counts spans from 1".into()));
     }
+    if !file.is_file() {
+        return Err(Error::Usage(format!(
+            "{}: no such result file",
+            file.display()
+        )));
+    }
+    match out.extension().and_then(|e| e.to_str()) {
+        Some("png" | "svg") => {}
+        _ => {
+            return Err(Error::OutputPath(format!(
+                "--out {}: a plot ends in .png or .svg",
+                out.display()
+            )))
+        }
+    }
     crate::output::check_not_input(out, file)?;
     crate::output::check_output_path(out)?;
     use crate::output::plot::PlotError;
@@ -223,6 +286,7 @@ fn plot(
 
 /// Runs the parsed command; returns the process exit code.
 pub fn run(cli: Cli) -> std::process::ExitCode {
+    interrupt::install();
     let result = match cli.command {
         Command::Static { case, json } => static_cmd::run(&case, json),
         Command::Assemble { case, out } => assemble_cmd::run(&case, &out),
@@ -249,16 +313,11 @@ pub fn run(cli: Cli) -> std::process::ExitCode {
     match result {
         Ok(()) => std::process::ExitCode::SUCCESS,
         Err(e) => {
-            eprintln!("gallop: error: {e}");
-            let code = match e {
-                Error::Case(_) | Error::Thesis(_) | Error::Usage(_) => EXIT_BAD_INPUT,
-                Error::Integrate(
-                    crate::error::IntegrateError::TimeStepTooLarge { .. }
-                    | crate::error::IntegrateError::TimeStepTooCoarse { .. },
-                ) => EXIT_BAD_INPUT,
-                _ => EXIT_FAILED,
-            };
-            std::process::ExitCode::from(code)
+            match e {
+                Error::Interrupted(_) => eprintln!("gallop: {e}"),
+                _ => eprintln!("gallop: error: {e}"),
+            }
+            std::process::ExitCode::from(exit_code(&e))
         }
     }
 }

@@ -5,8 +5,15 @@
 /// The type of a column's values.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Kind {
+    /// A whole number always present (the case index): an integer dataset
+    /// in HDF5.
     Int,
+    /// A real number, empty (CSV) or NaN (HDF5) when missing.
     Num,
+    /// A whole number that may be missing (a span, a mode, a step count):
+    /// written as an integer in CSV, held as a [`Kind::Num`] value (float64
+    /// in HDF5, NaN when missing).
+    Count,
     Text,
 }
 
@@ -44,7 +51,7 @@ pub const STATUS: ColumnInfo = info(
     "status",
     Kind::Text,
     "-",
-    "ok; failed; or invalid: and the validity guards tripped, joined by + (docs/validity.md)",
+    "ok; failed; interrupted (Ctrl-C stopped the case or it never started); or invalid: and the validity guards tripped, joined by + (docs/validity.md)",
 );
 pub const REASON: ColumnInfo = info(
     "reason",
@@ -58,7 +65,7 @@ pub const REASON: ColumnInfo = info(
 pub const RUN: [ColumnInfo; 23] = [
     info(
         "span",
-        Kind::Num,
+        Kind::Count,
         "1",
         "1-based span whose mid-span orbit is reported (the largest vertical peak-to-peak)",
     ),
@@ -124,7 +131,7 @@ pub const RUN: [ColumnInfo; 23] = [
     ),
     info(
         "envelope_span",
-        Kind::Num,
+        Kind::Count,
         "1",
         "1-based span whose envelope is reported (the largest vertical peak-to-peak of any node)",
     ),
@@ -136,7 +143,7 @@ pub const RUN: [ColumnInfo; 23] = [
     ),
     info(
         "envelope_loops",
-        Kind::Num,
+        Kind::Count,
         "1",
         "loops of that span's vertical envelope (runs of nodes above half its largest)",
     ),
@@ -146,7 +153,7 @@ pub const RUN: [ColumnInfo; 23] = [
         "N",
         "largest end tension reached in any span",
     ),
-    info("steps", Kind::Num, "1", "time steps integrated"),
+    info("steps", Kind::Count, "1", "time steps integrated"),
     info("time_s", Kind::Num, "s", "simulated time reached"),
     VALIDITY,
     info(
@@ -199,7 +206,7 @@ pub const STABILITY: [ColumnInfo; 7] = [
     ),
     info(
         "onset_mode",
-        Kind::Num,
+        Kind::Count,
         "1",
         "1-based mode (by undamped frequency) that gallops first",
     ),
@@ -223,7 +230,7 @@ pub const STABILITY: [ColumnInfo; 7] = [
     ),
     info(
         "min_damping_mode",
-        Kind::Num,
+        Kind::Count,
         "1",
         "1-based mode with that smallest damping ratio",
     ),

@@ -13,7 +13,10 @@
 //! row with status `failed` and the reason; the sweep goes on. A case whose
 //! result leaves the linear model's range ([`crate::validity`]) has the
 //! status `invalid:` and the guards it tripped (`invalid:slack+uplift`), and
-//! says where in its `validity` column.
+//! says where in its `validity` column. Once the `stop` flag of
+//! [`Sweep::run`] is set (Ctrl-C), running transients stop at their next
+//! sample and cases not started are not run: both are rows with status
+//! `interrupted`.
 
 pub mod columns;
 pub mod grid;
@@ -27,7 +30,7 @@ pub use table::{merge, Cell, Identity, Table};
 use crate::error::Error;
 use crate::model::Section;
 use crate::stability::{Stability, StabilityOptions};
-use crate::transient::{Discard, Outcome, StartSummary, StartsReport, Transient};
+use crate::transient::{Discard, Outcome, Sink, StartSummary, StartsReport, Transient};
 use crate::validity::{self, Guard, Validity};
 use columns::{ColumnInfo, CASE, REASON, RUN, STABILITY, STATUS};
 use rayon::prelude::*;
@@ -160,18 +163,18 @@ impl Sweep {
     }
 
     /// Runs the cases of `shard` on rayon's pool; `done` is called after
-    /// each case. Cases not started when `stop` becomes true are recorded as
-    /// failed ("interrupted").
+    /// each case that ran. Once `stop` is true, running transients stop at their next
+    /// sample and the cases not started are skipped: both are rows with
+    /// status [`INTERRUPTED`].
     pub fn run(&self, shard: Shard, done: impl Fn() + Sync, stop: &AtomicBool) -> Table {
         let cases: Vec<usize> = shard.cases(self.grid.len()).collect();
         let rows = cases
             .par_iter()
             .map(|&i| {
-                let outcome = if stop.load(Ordering::Relaxed) {
-                    Err("interrupted before it started".to_string())
-                } else {
-                    self.evaluate(i).map_err(|e| e.to_string())
-                };
+                if stop.load(Ordering::Relaxed) {
+                    return self.row(i, Err(Error::Interrupted("not started".into())));
+                }
+                let outcome = self.evaluate(i, stop);
                 done();
                 self.row(i, outcome)
             })
@@ -184,7 +187,7 @@ impl Sweep {
         }
     }
 
-    fn row(&self, case: usize, outcome: Result<Evaluated, String>) -> Vec<Cell> {
+    fn row(&self, case: usize, outcome: Result<Evaluated, Error>) -> Vec<Cell> {
         let mut row = vec![Cell::Int(case as i64)];
         row.extend(
             self.grid
@@ -203,9 +206,13 @@ impl Sweep {
                 row.push(Cell::Text(String::new()));
                 row.extend(values);
             }
-            Err(reason) => {
-                row.push(Cell::Text("failed".into()));
-                row.push(Cell::Text(reason));
+            Err(e) => {
+                let status = match e {
+                    Error::Interrupted(_) => INTERRUPTED,
+                    _ => FAILED,
+                };
+                row.push(Cell::Text(status.into()));
+                row.push(Cell::Text(e.to_string()));
                 row.extend(results.iter().map(|c| match c.kind {
                     columns::Kind::Text => Cell::Text(String::new()),
                     _ => Cell::Num(None),
@@ -215,17 +222,19 @@ impl Sweep {
         row
     }
 
-    /// The result cells of case `index`.
-    fn evaluate(&self, index: usize) -> Result<Evaluated, Error> {
+    /// The result cells of case `index`; a transient stops at its next
+    /// sample once `stop` is set.
+    fn evaluate(&self, index: usize, stop: &AtomicBool) -> Result<Evaluated, Error> {
         let section = self.grid.case(&self.base, index)?;
+        let hint = |e| crate::model::plausibility::hint(e, &section);
         match &self.analysis {
-            Analysis::Run => run_case(section, self.starts),
+            Analysis::Run => run_case(section.clone(), self.starts, stop).map_err(hint),
             Analysis::Stability { speeds, options } => {
                 let options = StabilityOptions {
                     parallel: false,
                     ..*options
                 };
-                stability_case(section, speeds, options)
+                stability_case(section.clone(), speeds, options).map_err(hint)
             }
         }
     }
@@ -315,14 +324,35 @@ fn text(s: &str) -> Cell {
     Cell::Text(s.to_string())
 }
 
+/// Status of a case that ran and failed.
+pub const FAILED: &str = "failed";
+/// Status of a case stopped or never started because of Ctrl-C.
+pub const INTERRUPTED: &str = "interrupted";
+
+/// A sink that keeps nothing and ends the run once `stop` is set.
+struct StopOnFlag<'a>(&'a AtomicBool);
+
+impl Sink for StopOnFlag<'_> {
+    fn sample(&mut self, t: f64, _q: &[f64], _v: &[f64], _h: &[f64]) -> Result<(), Error> {
+        if self.0.load(Ordering::Relaxed) {
+            return Err(Error::Interrupted(format!("stopped at t = {t:.2} s")));
+        }
+        Ok(())
+    }
+}
+
 /// A transient, or the worst of `starts` starts (run one after the other:
 /// the grid keeps the cores busy); its failure (divergence, no
 /// convergence), or any start's, fails the case.
-fn run_case(section: Section, starts: Option<usize>) -> Result<Evaluated, Error> {
+fn run_case(
+    section: Section,
+    starts: Option<usize>,
+    stop: &AtomicBool,
+) -> Result<Evaluated, Error> {
     let mut transient = Transient::prepare(section)?;
     transient.bounded_monitors();
     let (outcome, compared) = match starts {
-        None => (transient.run(&mut Discard, |_| {})?, None),
+        None => (transient.run(&mut StopOnFlag(stop), |_| {})?, None),
         Some(k) => {
             let (outcome, report) = worst_start(&transient, k)?;
             (outcome, Some(report))
