@@ -55,7 +55,11 @@ pub fn estimate(section: &Section, work: Work) -> Estimate {
     let elements = section.elements_per_span * spans;
     let one = BASE_BYTES + BYTES_PER_ELEMENT * elements as f64;
     let setup = SETUP_SECONDS_PER_ELEMENT * elements as f64;
-    let steps = section.solver.as_ref().map_or(0, |s| s.steps()) as f64;
+    // A left-out `dt` is chosen from the modes, after this estimate: its
+    // steps are not counted.
+    let steps = (section.solver.as_ref())
+        .and_then(|s| s.dt.map(|dt| (s.duration / dt).round()))
+        .unwrap_or(0.0);
     let run = setup + steps * (elements + 1) as f64 / NODE_STEPS_PER_SECOND;
     let (bytes, seconds) = match work {
         Work::Setup => (one, setup),

@@ -191,7 +191,7 @@ pub fn run(args: SweepArgs) -> Result<()> {
     let counts = StatusCounts::of(&table);
     if stop.load(Ordering::Relaxed) {
         if let Some(dir) = &args.plot {
-            plots(&table, dir)?;
+            plots(&table, dir, &sweep.base.title)?;
         }
         return Err(Error::Interrupted(format!(
             "{} of {} cases{} done ({} failed), {} not run (stopped or not started); wrote {}",

@@ -30,7 +30,7 @@ pub use table::{merge, Cell, Identity, Table};
 use crate::error::Error;
 use crate::model::Section;
 use crate::stability::{Stability, StabilityOptions};
-use crate::transient::{Discard, Outcome, Sink, StartSummary, StartsReport, Transient};
+use crate::transient::{Outcome, Sink, StartSummary, StartsReport, Transient};
 use crate::validity::{self, Guard, Validity};
 use columns::{ColumnInfo, CASE, REASON, RUN, STABILITY, STATUS};
 use rayon::prelude::*;
