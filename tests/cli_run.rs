@@ -600,3 +600,26 @@ fn an_initial_amplitude_beyond_the_divergence_limit_is_refused() {
     assert_eq!(code, 2, "{stderr}");
     assert!(stderr.contains("0.08 m is not below"), "{stderr}");
 }
+
+/// `--meshio` writes the per-step copy beside the results file (its whole
+/// per-step datasets are what `meshio.xdmf.TimeSeriesReader` reads; the
+/// Python check in tests/output_python.rs reads such a copy), with as many
+/// steps as the results file; without a results file to copy it is a usage
+/// error (exit 2) before any work.
+#[test]
+fn meshio_copy_is_written_beside_the_results_on_request() {
+    let (dir, path) = case("meshio", |t| t.replace("duration = 60.0", "duration = 10.0"));
+    let h5 = dir.join("r.h5");
+    let (code, stdout, stderr) = gallop(&["run", s(&path), "--out", s(&h5), "--meshio", "--quiet"]);
+    assert_eq!(code, 0, "{stderr}");
+    let (series, sidecar) = (dir.join("r.meshio.h5"), dir.join("r.meshio.xdmf"));
+    assert!(stdout.contains("r.meshio.h5"), "{stdout}");
+    let steps = read_transient(&h5).unwrap().time.len();
+    let xdmf = std::fs::read_to_string(&sidecar).unwrap();
+    assert_eq!(xdmf.matches("<Time ").count(), steps, "{xdmf}");
+    assert!(series.metadata().unwrap().len() > 0);
+
+    let (code, _, stderr) = gallop(&["run", s(&path), "--meshio", "--quiet"]);
+    assert_eq!(code, 2, "{stderr}");
+    assert!(stderr.contains("--meshio"), "{stderr}");
+}

@@ -43,6 +43,12 @@ pub struct RunArgs {
     /// No progress bar.
     #[arg(long)]
     quiet: bool,
+    /// Also write FILE.meshio.h5 and FILE.meshio.xdmf beside the results
+    /// file (--out or `[output] file`): every step as whole datasets, the
+    /// layout `meshio.xdmf.TimeSeriesReader` reads (the main file's
+    /// one-dataset-per-field layout is ParaView's); a copy of the fields.
+    #[arg(long)]
+    meshio: bool,
     /// Run K starts from different initial shapes (the half sine, the
     /// lowest in-plane and out-of-plane modes, then further modes), in
     /// parallel; report each one's orbit, flag them `sensitive` when they
@@ -530,6 +536,16 @@ pub fn run(args: RunArgs) -> Result<()> {
     if let Some(dir) = &args.csv {
         crate::output::check_output_dir(dir, "--csv")?;
     }
+    let kept = out.as_deref().filter(|p| {
+        args.plot
+            .as_deref()
+            .is_none_or(|dir| *p != dir.join(super::PLOT_SOURCE))
+    });
+    if args.meshio && kept.is_none() {
+        return Err(Error::Usage(
+            "--meshio copies the results file: give --out FILE.h5 (or `[output] file`)".into(),
+        ));
+    }
     let hint = |e: Error| crate::model::plausibility::hint(e, &section);
     let mut transient = Transient::prepare(section.clone()).map_err(hint)?;
     super::warn_implausible(&transient.section, Some(&transient.state));
@@ -666,6 +682,12 @@ pub fn run(args: RunArgs) -> Result<()> {
                     ("time".to_string(), ParamValue::Number(s.time)),
                 ];
                 writer.finish(&attrs)?;
+                if let (true, Some(path)) = (args.meshio, &out) {
+                    let (h5, xdmf) = output::hdf5::write_meshio_series(path)?;
+                    if !args.json {
+                        println!("wrote {} and {}", h5.display(), xdmf.display());
+                    }
+                }
             }
             (reason, _) => {
                 writer.mark_incomplete(reason.as_deref().unwrap_or("the run stopped"))?;
