@@ -261,7 +261,8 @@ fn killed_run_keeps_the_flushed_steps() {
 fn unwritable_path_is_an_output_error_naming_it() {
     let bad = PathBuf::from("/nonexistent-gallop-dir/results.h5");
     let err = check_output_path(&bad).unwrap_err();
-    assert!(matches!(err, Error::Output(_)));
+    // Found before any work: an output path to fix (exit 2).
+    assert!(matches!(err, Error::OutputPath(_)));
     assert!(
         err.to_string()
             .contains("/nonexistent-gallop-dir/results.h5"),
