@@ -451,7 +451,12 @@ fn the_stability_plot_marks_the_scans_onsets() {
         assert!((m - r).abs() < step, "marked {m} m/s, refined {r} m/s");
     }
     plot::stability(&out("stability_scan.svg"), &plot).expect("svg");
-    check_svg(&out("stability_scan.svg"), &["mode 7: 2.3", "mode 11: 4.2"]);
+    // Each marked onset's legend entry: the mode and its speed (m/s).
+    let legend: Vec<String> = (marked.iter())
+        .map(|&(k, u)| format!("{}: {u:.2}", plot.data.labels[k]))
+        .collect();
+    let legend: Vec<&str> = legend.iter().map(String::as_str).collect();
+    check_svg(&out("stability_scan.svg"), &legend);
 }
 
 /// A sweep's heat map is titled with the case's title, puts each case in its
