@@ -608,7 +608,9 @@ fn an_initial_amplitude_beyond_the_divergence_limit_is_refused() {
 /// error (exit 2) before any work.
 #[test]
 fn meshio_copy_is_written_beside_the_results_on_request() {
-    let (dir, path) = case("meshio", |t| t.replace("duration = 60.0", "duration = 10.0"));
+    let (dir, path) = case("meshio", |t| {
+        t.replace("duration = 60.0", "duration = 10.0")
+    });
     let h5 = dir.join("r.h5");
     let (code, stdout, stderr) = gallop(&["run", s(&path), "--out", s(&h5), "--meshio", "--quiet"]);
     assert_eq!(code, 0, "{stderr}");

@@ -19,16 +19,16 @@ pub mod export;
 pub mod monitor;
 pub mod peaks;
 pub mod reaction;
-pub mod time_step;
 pub mod starts;
+pub mod time_step;
 
 pub use aero_load::AeroLoad;
 pub use envelope::{Envelope, SpanEnvelope, WindowEnvelope};
 pub use monitor::Monitor;
 pub use peaks::{ReactionPeaks, ReactionRecord, ReactionSummary, SettledPeaks};
 pub use reaction::{Accelerations, SupportReactions};
-pub use time_step::StepChoice;
 pub use starts::{Start, StartSummary, StartsReport};
+pub use time_step::StepChoice;
 
 use crate::assemble::LinearModel;
 use crate::error::{CaseError, Error, IntegrateError};
