@@ -162,6 +162,30 @@ fn speed(u: Option<f64>) -> String {
     u.map_or("-".into(), |u| format!("{u:.2}"))
 }
 
+/// One line: whether every scanned static state and every onset lies in
+/// the linear model's range (docs/validity.md); the warnings on stderr say
+/// where it does not.
+fn print_validity(v: &crate::validity::ScanValidity) {
+    if v.valid {
+        println!("validity: no suspension string in compression at any scanned speed (docs/validity.md)");
+        return;
+    }
+    let lifted = v.speeds.iter().filter(|s| !s.uplift.is_empty()).count();
+    let onsets: Vec<String> = (v.invalid_onsets.iter())
+        .map(|o| format!("mode {} at {:.2} m/s", o.mode, o.onset_speed))
+        .collect();
+    println!(
+        "validity: a suspension string in compression at {lifted} of {} speeds{}; the linear \
+         model about those states does not hold (docs/validity.md)",
+        v.speeds.len(),
+        if onsets.is_empty() {
+            String::new()
+        } else {
+            format!(", onsets outside its range: {}", onsets.join(", "))
+        }
+    );
+}
+
 fn print_tables(r: &Report) {
     println!("{}", r.title);
     println!(
@@ -209,6 +233,7 @@ fn print_tables(r: &Report) {
             ranges.join(", ")
         );
     }
+    print_validity(&r.validity);
     if let Some(map) = &r.map {
         println!("{:>9} {:>12} {:>5}", "theta [°]", "onset [m/s]", "mode");
         for p in map {
