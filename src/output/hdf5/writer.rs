@@ -203,7 +203,7 @@ impl ResultWriter {
 
     /// Records one output step. `displacement` and `velocity` (m, m/s) are
     /// relative to the static state, one entry per node; `span_tension_h`
-    /// (N, the added chord tension h*, not the total) has one entry per span; `monitors` (m)  one displacement per
+    /// (N, the added chord tension h*, not the total) has one entry per span; `monitors` (m) one displacement per
     /// monitor of the [`TransientSetup`]; `support_reaction` (N, global
     /// (x, y, z)) one per support of the setup (none for a setup without
     /// supports).
