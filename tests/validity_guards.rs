@@ -199,3 +199,33 @@ fn the_cli_warns_prints_and_marks_invalid_results() {
     let tension: f64 = rows[1][column("min_tension_n")].parse().unwrap();
     assert!(tension < 0.0);
 }
+
+/// Goal: `gallop stability`'s table ends with one validity line that says
+/// whether any scanned static state lifts a string, and names the onsets
+/// outside the linear model's range: the valley case lifts its string in
+/// still air, the shipped three-span case hangs on every string.
+#[test]
+fn the_stability_table_states_its_validity() {
+    let valley = case_path("valley-uplift.toml");
+    let (code, stdout, stderr) =
+        gallop(&["stability", valley.to_str().unwrap(), "--wind", "0:10:2"]);
+    assert_eq!(code, 0, "{stderr}");
+    let line = stdout.lines().last().unwrap();
+    assert!(
+        line.starts_with("validity: a suspension string in compression at "),
+        "{line}"
+    );
+    assert!(
+        line.contains("of 6 speeds") && line.contains("onsets outside its range: mode "),
+        "{line}"
+    );
+    let shipped = Path::new(env!("CARGO_MANIFEST_DIR")).join("meshes/three-span-section.toml");
+    let (code, stdout, stderr) =
+        gallop(&["stability", shipped.to_str().unwrap(), "--wind", "0:10:5"]);
+    assert_eq!(code, 0, "{stderr}");
+    let line = stdout.lines().last().unwrap();
+    assert!(
+        line.starts_with("validity: no suspension string in compression"),
+        "{line}"
+    );
+}

@@ -167,7 +167,9 @@ fn speed(u: Option<f64>) -> String {
 /// where it does not.
 fn print_validity(v: &crate::validity::ScanValidity) {
     if v.valid {
-        println!("validity: no suspension string in compression at any scanned speed (docs/validity.md)");
+        println!(
+            "validity: no suspension string in compression at any scanned speed (docs/validity.md)"
+        );
         return;
     }
     let lifted = v.speeds.iter().filter(|s| !s.uplift.is_empty()).count();
