@@ -271,15 +271,7 @@ fn matrices_are_symmetric_with_one_span_term_per_span() {
     // exactly the case's ratio, φᵀCφ / 2ω with the whole dense C.
     let mut model = model;
     let modes = solve(&model, 20, Method::Auto);
-    let count = modes.modes.len();
-    let modal_model = DampingModel::default();
-    model.set_damping(modal::damping_for(
-        &model,
-        &modes,
-        0.005,
-        &modal_model,
-        count,
-    ));
+    damp_modally(&mut model, &modes);
     let c = modal::dense::dense_damping(&model);
     for (k, mode) in modes.modes.iter().enumerate() {
         let phi = modes.shapes.col(k);
@@ -404,15 +396,7 @@ fn a_blown_span_vibrates_as_its_windless_twin_turned_about_the_chord() {
 fn the_integrators_structure_applies_the_full_stiffness_and_damping() {
     let mut model = shipped_three_span(20);
     let modes = solve(&model, 10, Method::Auto);
-    let count = modes.modes.len();
-    let modal_model = DampingModel::default();
-    model.set_damping(modal::damping_for(
-        &model,
-        &modes,
-        0.005,
-        &modal_model,
-        count,
-    ));
+    damp_modally(&mut model, &modes);
     let structure = model.structure();
     let n = model.dof_count();
     let q: Vec<f64> = (0..n).map(|i| ((i * 7 % 11) as f64 - 5.0) * 1e-3).collect();
@@ -467,4 +451,16 @@ fn a_section_in_mean_wind_keeps_orthonormal_frames_and_sparse_dense_agreement() 
     for (s, d) in sparse.eigenvalues.iter().zip(&dense.eigenvalues) {
         assert!((s / d - 1.0).abs() < 1e-8, "sparse {s} vs dense {d}");
     }
+}
+
+/// Gives `model` the default modal damping, 0.005 on each of `modes`.
+fn damp_modally(model: &mut LinearModel, modes: &Modes) {
+    let damping = modal::damping_for(
+        model,
+        modes,
+        0.005,
+        &DampingModel::default(),
+        modes.modes.len(),
+    );
+    model.set_damping(damping);
 }

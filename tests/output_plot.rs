@@ -425,17 +425,7 @@ fn the_stability_plot_marks_the_scans_onsets() {
     let scan = analysis.scan(&speeds).expect("scan");
     let plot = StabilityPlot {
         title: String::new(),
-        data: gallop::output::StabilityData {
-            wind_speed: speeds.clone(),
-            labels: (scan.branches.iter())
-                .map(|b| format!("mode {}", b.mode.index))
-                .collect(),
-            damping_ratio: scan
-                .branches
-                .iter()
-                .map(|b| b.damping_ratio.clone())
-                .collect(),
-        },
+        data: scan.data(),
     };
     let marked: Vec<(usize, f64)> = plot.onsets().iter().map(|o| (o.mode, o.speed)).collect();
     let refined: Vec<(usize, f64)> = (scan.branches.iter().enumerate())

@@ -5,7 +5,7 @@
 use crate::error::{Error, Result};
 use crate::mesh::Family;
 use crate::model::Section;
-use crate::output::{self, CaseInfo, DenHartogData, ResultsHeader, StabilityData};
+use crate::output::{self, CaseInfo, DenHartogData, ResultsHeader};
 use crate::stability::{self, den_hartog_chart, Scan, Stability, StabilityOptions};
 use crate::transient::export::{mesh_data, modes_data, static_series};
 use serde::Serialize;
@@ -269,19 +269,7 @@ fn write_file(
         mesh: mesh_data(&a.model.mesh),
         statics: static_series(&a.state),
         modes: Some(modes_data(&a.model, &a.basis)),
-        stability: Some(StabilityData {
-            wind_speed: scan.speeds.clone(),
-            labels: scan
-                .branches
-                .iter()
-                .map(|b| format!("mode {} ({})", b.mode.index, b.mode.family.name()))
-                .collect(),
-            damping_ratio: scan
-                .branches
-                .iter()
-                .map(|b| b.damping_ratio.clone())
-                .collect(),
-        }),
+        stability: Some(scan.data()),
         den_hartog: Some(dh),
     };
     output::write_results(path, &header).map(|_| ())

@@ -130,6 +130,23 @@ pub struct Scan {
     pub branches: Vec<Branch>,
 }
 
+impl Scan {
+    /// The damping ratio of every branch against wind speed, as the result
+    /// file stores and the stability plot draws it, each branch labelled
+    /// `mode K (family)`.
+    pub fn data(&self) -> crate::output::StabilityData {
+        crate::output::StabilityData {
+            wind_speed: self.speeds.clone(),
+            labels: (self.branches.iter())
+                .map(|b| format!("mode {} ({})", b.mode.index, b.mode.family.name()))
+                .collect(),
+            damping_ratio: (self.branches.iter())
+                .map(|b| b.damping_ratio.clone())
+                .collect(),
+        }
+    }
+}
+
 /// A stability analysis prepared at one ice angle: the reference state,
 /// model and basis.
 #[derive(Debug, Clone)]
