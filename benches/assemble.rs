@@ -8,7 +8,7 @@
 mod common;
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
-use gallop::assemble::{LinearModel, Pattern};
+use gallop::assemble::{LinearModel, Pattern, Values};
 use gallop::model::Section;
 use gallop::statics;
 use std::hint::black_box;
@@ -44,16 +44,17 @@ fn assembly(c: &mut Criterion) {
                 pattern,
                 mass,
                 stiffness,
+                element_damping,
                 lowrank,
                 ..
             } = &mut model;
             b.iter(|| {
-                pattern.fill(
-                    black_box(mesh),
-                    mass.val_mut(),
-                    stiffness.val_mut(),
-                    lowrank,
-                )
+                let values = Values {
+                    mass: mass.val_mut(),
+                    stiffness: stiffness.val_mut(),
+                    damping: element_damping,
+                };
+                pattern.fill(black_box(mesh), values, lowrank)
             })
         });
         group.bench_function(BenchmarkId::new("refill-with-mesh", n), |b| {

@@ -439,12 +439,13 @@ fn a_section_in_mean_wind_keeps_orthonormal_frames_and_sparse_dense_agreement() 
         let support = &section.supports[p.support];
         let clamp = state.supports[p.support].clamp;
         let string = [clamp[0] - support.x, clamp[1], clamp[2] - support.z];
-        let node = &model.mesh.nodes[p.node];
+        // The clamp's DOF directions: its swings u and w.
+        let [u, w] = model.mesh.translation_axes(p.node);
         assert!(clamp[1] > 0.0, "the string leans downwind");
-        for direction in [node.in_plane, node.out_of_plane] {
+        for direction in [u, w] {
             assert!(dot(direction, string).abs() < 1e-12 * dot(string, string).sqrt());
         }
-        assert!(dot(node.in_plane, node.out_of_plane).abs() < 1e-12);
+        assert!(dot(u, w).abs() < 1e-12);
     }
     let sparse = solve(&model, 20, Method::Lanczos);
     let dense = solve(&model, 20, Method::Dense);

@@ -183,7 +183,7 @@ fn reactions_balance_weight_and_momentum_in_free_vibration() {
     let mut sink = Balance {
         map: NodalMap::new(&mesh),
         elements: mesh
-            .elements
+            .cables
             .iter()
             .map(|e| (e.nodes, e.cable.mass))
             .collect(),

@@ -224,7 +224,7 @@ impl Sink for Balance {
             );
             [0, 1, 2].map(|c| fy * ey[c] + fz * en[c])
         };
-        for e in &self.mesh.elements {
+        for e in &self.mesh.cables {
             let [a, b] = e.nodes;
             let (na, nb) = (&self.mesh.nodes[a], &self.mesh.nodes[b]);
             let l = norm([nb.x - na.x, nb.y - na.y, nb.z - na.z]);
@@ -252,7 +252,7 @@ impl Balance {
     /// is uniform along the chord): m L0 (x*_a + x*_b)/2 along e_c per span.
     fn conductor_momentum(&self, x: &[f64]) -> Vec3 {
         let mut p = [0.0; 3];
-        for e in &self.mesh.elements {
+        for e in &self.mesh.cables {
             let span = &self.mesh.spans[e.span];
             let transverse = |k: usize| {
                 let u = self.velocity[k];

@@ -1,12 +1,12 @@
 //! Global matrices of the linear model: sparse banded mass M, stiffness
-//! K_sparse and the sparse part α M + β K_sparse of the damping on one
-//! sparsity pattern, and the n × r factor U of the spans' condensed
+//! K_sparse and the sparse part α M + β K_sparse + C_e of the damping (C_e
+//! the elements' own dashpots) on one sparsity pattern, and the n × r factor U of the spans' condensed
 //! stretching, K = K_sparse + U Uᵀ, stored by column blocks (column j on
 //! span j's DOFs only). The whole damping C = α M + β K + W Wᵀ is described
 //! in [`damping`].
 //!
 //! The pattern and the element-to-value scatter map are built once from the
-//! mesh topology ([`Pattern::new`], sprs triplets → CSC, handed to faer);
+//! elements' declared couplings ([`Pattern::new`], faer's symbolic structure);
 //! [`LinearModel::refill`] recomputes all values for a new static state of
 //! the same section without touching the pattern. Units: M in kg, K in N/m,
 //! C in N·s/m, U in √(N/m).
@@ -16,7 +16,7 @@ pub mod export;
 pub mod pattern;
 
 pub use damping::{Damping, ModalTerm, Rayleigh};
-pub use pattern::Pattern;
+pub use pattern::{Pattern, Values};
 
 use crate::integrate::Structure;
 use crate::linalg::{ColumnBlocks, RowBlock};
@@ -36,9 +36,11 @@ pub struct LinearModel {
     pub stiffness: SparseColMat<usize, f64>,
     /// √(N/m), n × (spans): column j is √(EA/L_e) b_j for span j.
     pub lowrank: ColumnBlocks,
-    /// N·s/m, α M + β K_sparse, the sparse part of C (zero until
+    /// N·s/m, α M + β K_sparse + C_e, the sparse part of C (C_e until
     /// [`Self::set_damping`]).
     pub damping: SparseColMat<usize, f64>,
+    /// N·s/m, C_e: the elements' own dashpots (pattern values).
+    pub element_damping: Vec<f64>,
     /// The whole structural damping C = α M + β K + W Wᵀ.
     pub structural_damping: Damping,
 }
@@ -55,6 +57,7 @@ impl LinearModel {
             mass: pattern.zeros(),
             stiffness: pattern.zeros(),
             damping: pattern.zeros(),
+            element_damping: vec![0.0; pattern.nnz()],
             lowrank: pattern.span_factor_zeros(),
             structural_damping: Damping::default(),
             mesh,
@@ -77,12 +80,12 @@ impl LinearModel {
     }
 
     fn fill(&mut self) {
-        self.pattern.fill(
-            &self.mesh,
-            self.mass.val_mut(),
-            self.stiffness.val_mut(),
-            &mut self.lowrank,
-        );
+        let values = Values {
+            mass: self.mass.val_mut(),
+            stiffness: self.stiffness.val_mut(),
+            damping: &mut self.element_damping,
+        };
+        self.pattern.fill(&self.mesh, values, &mut self.lowrank);
         self.update_damping();
     }
 
@@ -100,9 +103,9 @@ impl LinearModel {
 
     fn update_damping(&mut self) {
         let Rayleigh { alpha, beta } = self.structural_damping.rayleigh;
-        let (m, k) = (self.mass.val(), self.stiffness.val());
-        for ((c, m), k) in self.damping.val_mut().iter_mut().zip(m).zip(k) {
-            *c = alpha * m + beta * k;
+        let (m, k, e) = (self.mass.val(), self.stiffness.val(), &self.element_damping);
+        for (((c, m), k), e) in self.damping.val_mut().iter_mut().zip(m).zip(k).zip(e) {
+            *c = alpha * m + beta * k + e;
         }
     }
 

@@ -1,110 +1,112 @@
-//! The sparsity pattern shared by M, K_sparse and C, the map from each
-//! element's local entries to positions in the CSC value array, and the row
-//! range of each span's column of U.
+//! The sparsity pattern shared by M, K_sparse and C: the union of the
+//! pairs every element declares it couples ([`Element::couples`]), built
+//! once per mesh topology with faer's symbolic structure; the map from each
+//! element's local entries to positions in the CSC value array; and the
+//! row range of each span's column of U.
+//!
+//! faer's `Argsort` would refill a new matrix per value change; the scatter
+//! map here refills the same value arrays in place, allocation-free.
 
+use crate::element::{Element, Matrix, MAX_DOFS};
 use crate::linalg::ColumnBlocks;
 use crate::mesh::Mesh;
-use crate::model::MassKind;
-use faer::sparse::{SparseColMat, SymbolicSparseColMat};
+use faer::sparse::{Pair, SparseColMat, SymbolicSparseColMat};
 use std::ops::Range;
 
-/// Marks a local entry without a global DOF (a dead-end).
+/// Marks a local entry with no value position: a held DOF.
 const NONE: usize = usize::MAX;
+/// Marks a local entry of a pair the element does not couple (its value
+/// must be zero).
+const UNCOUPLED: usize = usize::MAX - 1;
 
 /// CSC pattern (faer) with the scatter map of every element.
 #[derive(Debug, Clone)]
 pub struct Pattern {
     symbolic: SymbolicSparseColMat<usize>,
-    /// Per cable element, value positions of its 4 × 4 local entries, row-major.
-    cables: Vec<[usize; 16]>,
-    /// Per pendulum, value positions of the diagonal entries of u and w.
-    pendulums: Vec<[usize; 2]>,
-    /// Per span, value positions of the 4 × 4 entries between its end DOFs
-    /// `[a u, a w, b u, b w]`, row-major: its longitudinal inertia.
-    longitudinal: Vec<[usize; 16]>,
-    /// Per span, the DOFs its stretching involves (its elements' and its
-    /// ends'), contiguous in node-major numbering.
+    /// Per element of [`Mesh::elements`], the range of its slots in
+    /// `slots`: one per local entry (n² row-major) if it writes a matrix,
+    /// none otherwise.
+    element_slots: Vec<Range<usize>>,
+    slots: Vec<usize>,
+    /// Per span, the DOFs its stretching involves, contiguous in node-major
+    /// numbering.
     spans: Vec<Range<usize>>,
 }
 
+/// Whether an element writes any of the sparse matrices.
+fn writes_any(e: &dyn Element) -> bool {
+    [Matrix::Mass, Matrix::Stiffness, Matrix::Damping]
+        .into_iter()
+        .any(|m| e.writes(m))
+}
+
+/// The declared global pairs (i, j) of an element, with their local entry.
+fn declared(e: &dyn Element) -> impl Iterator<Item = (usize, usize, usize)> + '_ {
+    let dofs = e.dofs();
+    let n = dofs.len();
+    (0..n * n).filter_map(move |k| {
+        let (a, b) = (k / n, k % n);
+        match (dofs[a], dofs[b]) {
+            (Some(i), Some(j)) if e.couples(a, b) => Some((k, i, j)),
+            _ => None,
+        }
+    })
+}
+
 impl Pattern {
-    /// Builds the pattern of `mesh`: sprs triplets → CSC (sorted row indices,
-    /// duplicates merged), moved into a faer symbolic matrix.
+    /// Builds the pattern of `mesh` from its elements' declarations.
+    ///
+    /// # Panics
+    /// If an element has more than [`MAX_DOFS`] local DOFs or declares a
+    /// pair without its mirror (the matrices are symmetric).
     pub fn new(mesh: &Mesh) -> Self {
         let n = mesh.dof_count();
-        let mut triplets = sprs::TriMat::<f64>::with_capacity((n, n), 16 * mesh.elements.len());
-        for e in &mesh.elements {
-            for i in e.dofs.iter().flatten() {
-                for j in e.dofs.iter().flatten() {
-                    triplets.add_triplet(*i, *j, 0.0);
-                }
-            }
+        let mut pairs = Vec::new();
+        for e in mesh.elements().filter(|e| writes_any(*e)) {
+            assert!(e.dofs().len() <= MAX_DOFS, "element with too many DOFs");
+            pairs.extend(declared(e).map(|(_, row, col)| Pair { row, col }));
         }
-        for p in &mesh.pendulums {
-            for &d in &p.dofs {
-                triplets.add_triplet(d, d, 0.0);
-            }
-        }
-        let end_dofs = |s: &crate::mesh::SpanMesh| -> [Option<usize>; 4] {
-            let [[a0, a1], [b0, b1]] = s.ends;
-            [a0.0, a1.0, b0.0, b1.0]
-        };
-        for s in &mesh.spans {
-            for i in end_dofs(s).iter().flatten() {
-                for j in end_dofs(s).iter().flatten() {
-                    triplets.add_triplet(*i, *j, 0.0);
-                }
-            }
-        }
-        let csc: sprs::CsMat<f64> = triplets.to_csc();
-        let (col_ptr, row_idx, _) = csc.into_raw_storage();
-        let symbolic = SymbolicSparseColMat::new_checked(n, n, col_ptr, None, row_idx);
+        let (symbolic, _) = SymbolicSparseColMat::try_new_from_indices(n, n, &pairs)
+            .expect("DOF indices are in range");
         let position = |i: usize, j: usize| -> usize {
             let rows = symbolic.row_idx_of_col_raw(j);
-            let start = symbolic.col_ptr()[j];
-            start + rows.binary_search(&i).expect("entry is in the pattern")
+            symbolic.col_ptr()[j] + rows.binary_search(&i).expect("entry is in the pattern")
         };
-        let slots = |dofs: &[Option<usize>; 4]| {
-            let mut slots = [NONE; 16];
-            for (a, i) in dofs.iter().enumerate() {
-                for (b, j) in dofs.iter().enumerate() {
-                    if let (Some(i), Some(j)) = (i, j) {
-                        slots[4 * a + b] = position(*i, *j);
+        debug_assert!(pairs.iter().all(|p| {
+            let (i, j) = (p.row, p.col);
+            symbolic.row_idx_of_col_raw(i).binary_search(&j).is_ok()
+        }));
+        let mut element_slots = Vec::new();
+        let mut slots = Vec::new();
+        for e in mesh.elements() {
+            let start = slots.len();
+            if writes_any(e) {
+                let n = e.dofs().len();
+                slots.resize(start + n * n, NONE);
+                for (k, slot) in slots[start..].iter_mut().enumerate() {
+                    let (a, b) = (e.dofs()[k / n], e.dofs()[k % n]);
+                    if a.is_some() && b.is_some() {
+                        *slot = UNCOUPLED;
                     }
                 }
+                for (k, i, j) in declared(e) {
+                    slots[start + k] = position(i, j);
+                }
             }
-            slots
-        };
-        let cables = mesh.elements.iter().map(|e| slots(&e.dofs)).collect();
-        let longitudinal = mesh.spans.iter().map(|s| slots(&end_dofs(s))).collect();
-        let pendulums = mesh
-            .pendulums
-            .iter()
-            .map(|p| p.dofs.map(|d| position(d, d)))
-            .collect();
-        let mut spans: Vec<Option<Range<usize>>> = vec![None; mesh.spans.len()];
-        let span_dofs = mesh
-            .elements
-            .iter()
-            .flat_map(|e| e.dofs.iter().map(|d| (e.span, *d)))
-            .chain(
-                mesh.spans
-                    .iter()
-                    .enumerate()
-                    .flat_map(|(j, s)| s.ends.iter().flatten().map(move |(d, _)| (j, *d))),
-            );
-        for (j, d) in span_dofs {
-            if let Some(d) = d {
-                let s = spans[j].get_or_insert(d..d + 1);
-                *s = s.start.min(d)..s.end.max(d + 1);
-            }
+            element_slots.push(start..slots.len());
         }
-        let spans = spans.into_iter().map(|s| s.unwrap_or(0..0)).collect();
+        let spans = mesh
+            .stretches
+            .iter()
+            .map(|s| match (s.dofs.first(), s.dofs.last()) {
+                (Some(Some(a)), Some(Some(b))) => *a..b + 1,
+                _ => 0..0,
+            })
+            .collect();
         Self {
             symbolic,
-            cables,
-            pendulums,
-            longitudinal,
+            element_slots,
+            slots,
             spans,
         }
     }
@@ -129,111 +131,72 @@ impl Pattern {
         ColumnBlocks::zeros(self.symbolic.ncols(), &self.spans)
     }
 
-    /// Writes the values of M and K_sparse (CSC order of this pattern) and
-    /// of the span factor U (from [`Self::span_factor_zeros`]) of `mesh`.
-    /// Allocates nothing.
+    /// Writes the values of M, K_sparse and the elements' own damping C_e
+    /// (CSC order of this pattern) and of the span factor U (from
+    /// [`Self::span_factor_zeros`]) of `mesh`. Allocates nothing.
     ///
     /// # Panics
     /// If the slices or U do not have this pattern's sizes, or `mesh` is not
     /// the one the pattern was built from.
-    pub fn fill(
-        &self,
-        mesh: &Mesh,
-        mass: &mut [f64],
-        stiffness: &mut [f64],
-        lowrank: &mut ColumnBlocks,
-    ) {
-        assert!(mass.len() == self.nnz() && stiffness.len() == self.nnz());
-        assert!(
-            self.cables.len() == mesh.elements.len()
-                && self.pendulums.len() == mesh.pendulums.len()
-                && self.longitudinal.len() == mesh.spans.len()
-        );
+    pub fn fill(&self, mesh: &Mesh, values: Values<'_>, lowrank: &mut ColumnBlocks) {
+        let Values {
+            mass,
+            stiffness,
+            damping,
+        } = values;
+        let nnz = self.nnz();
+        assert!(mass.len() == nnz && stiffness.len() == nnz && damping.len() == nnz);
         assert!(lowrank.nrows() == mesh.dof_count() && lowrank.ncols() == mesh.spans.len());
-        debug_assert!((0..self.spans.len()).all(|j| lowrank.support(j) == self.spans[j]));
         mass.fill(0.0);
         stiffness.fill(0.0);
+        damping.fill(0.0);
         lowrank.fill_zero();
-        // U[d, j] += v; d lies in span j's support by construction.
-        let add = |u: &mut ColumnBlocks, d: usize, j: usize, v: f64| {
-            u.col_mut(j)[d - self.spans[j].start] += v;
-        };
-        let (mut k, mut m) = ([[0.0; 4]; 4], [[0.0; 4]; 4]);
-        for (e, slots) in mesh.elements.iter().zip(&self.cables) {
-            e.cable.stiffness_into(&mut k);
-            e.cable.mass_into(&mut m);
-            for a in 0..4 {
-                for b in 0..4 {
-                    let slot = slots[4 * a + b];
-                    if slot != NONE {
-                        stiffness[slot] += k[a][b];
-                        mass[slot] += m[a][b];
+        let mut block = [0.0; MAX_DOFS * MAX_DOFS];
+        let mut count = 0;
+        for (e, range) in mesh.elements().zip(&self.element_slots) {
+            count += 1;
+            if let Some((j, column)) = e.stretch() {
+                debug_assert_eq!(lowrank.support(j), self.spans[j]);
+                let start = self.spans[j].start;
+                let col = lowrank.col_mut(j);
+                for (d, c) in e.dofs().iter().zip(column) {
+                    if let Some(d) = d {
+                        col[d - start] += c;
                     }
                 }
             }
-            let coupling = e.cable.coupling();
-            for (d, c) in e.dofs.iter().zip(coupling) {
-                if let Some(d) = d {
-                    add(lowrank, *d, e.span, c);
+            let slots = &self.slots[range.clone()];
+            let local = &mut block[..slots.len()];
+            for (matrix, values) in [
+                (Matrix::Mass, &mut *mass),
+                (Matrix::Stiffness, &mut *stiffness),
+                (Matrix::Damping, &mut *damping),
+            ] {
+                if !e.writes(matrix) {
+                    continue;
                 }
-            }
-        }
-        for (p, slots) in mesh.pendulums.iter().zip(&self.pendulums) {
-            for &slot in slots {
-                stiffness[slot] += p.pendulum.stiffness;
-                mass[slot] += p.pendulum.mass;
-            }
-        }
-        for (span, slots) in mesh.spans.iter().zip(&self.longitudinal) {
-            let m = longitudinal_mass(span, mesh.mass);
-            for (slot, m) in slots.iter().zip(m.as_flattened()) {
-                if *slot != NONE {
-                    mass[*slot] += m;
-                }
-            }
-        }
-        for (j, span) in mesh.spans.iter().enumerate() {
-            // u*_b − u*_a: the chord-wise motion of the span's ends.
-            for (end, sign) in span.ends.iter().zip([-1.0, 1.0]) {
-                for (dof, chordwise) in end {
-                    if let Some(d) = dof {
-                        add(lowrank, *d, j, sign * chordwise);
+                e.matrix_into(matrix, local);
+                for (&slot, v) in slots.iter().zip(local.iter()) {
+                    if slot < UNCOUPLED {
+                        values[slot] += v;
+                    } else {
+                        debug_assert!(slot == NONE || *v == 0.0, "undeclared coupling {v}");
                     }
                 }
             }
-            let scale = (span.ea / span.effective_length).sqrt();
-            lowrank.col_mut(j).iter_mut().for_each(|x| *x *= scale);
         }
+        assert_eq!(count, self.element_slots.len(), "mesh of another topology");
     }
 }
 
-/// kg, the span's longitudinal inertia on its end DOFs `[a u, a w, b u, b w]`
-/// (`crate::mesh::SpanMesh::ends`). The chord-wise displacement u* of the
-/// conductor is taken linear between the span's ends, as the stretching it
-/// condenses is uniform along the chord (Irvine); its kinetic energy
-/// ½ (m L0 / 3)(u̇*_a² + u̇*_a u̇*_b + u̇*_b²) is the consistent mass
-/// (m L0 / 6)[2 1; 1 2] on (u*_a, u*_b) ([`MassKind::Lumped`]: (m L0 / 2)
-/// [1 0; 0 1]), pulled back to the DOFs by their directions' chord-wise
-/// components. A rigid translation of the span along its chord carries its
-/// whole mass m L0 either way.
-pub fn longitudinal_mass(span: &crate::mesh::SpanMesh, kind: MassKind) -> [[f64; 4]; 4] {
-    let [[a0, a1], [b0, b1]] = span.ends;
-    let chordwise = [a0.1, a1.1, b0.1, b1.1];
-    let [own, other] = longitudinal_weights(kind);
-    std::array::from_fn(|i| {
-        std::array::from_fn(|j| {
-            let weight = if i / 2 == j / 2 { own } else { other };
-            // c_i c_j first: the product is then exactly symmetric.
-            span.mass * weight * (chordwise[i] * chordwise[j])
-        })
-    })
-}
-
-/// The longitudinal mass's row at one end, per unit m L0: on its own
-/// chord-wise motion and on the other end's.
-pub fn longitudinal_weights(kind: MassKind) -> [f64; 2] {
-    match kind {
-        MassKind::Averaged => [1.0 / 3.0, 1.0 / 6.0],
-        MassKind::Lumped => [0.5, 0.0],
-    }
+/// The value arrays [`Pattern::fill`] writes, one per matrix, each in the
+/// pattern's CSC order.
+#[derive(Debug)]
+pub struct Values<'a> {
+    /// kg.
+    pub mass: &'a mut [f64],
+    /// N/m.
+    pub stiffness: &'a mut [f64],
+    /// N·s/m, the elements' own dashpots.
+    pub damping: &'a mut [f64],
 }

@@ -26,8 +26,9 @@
 //! elements per span is within 1e-6 instead of 1e-3. Stretching is
 //! condensed into one additional tension per span, as in Irvine's theory
 //! (see [`Cable::coupling`]); the conductor's longitudinal inertia is added
-//! per span, not per element
-//! ([`crate::assemble::pattern::longitudinal_mass`]).
+//! per span, not per element ([`super::LongitudinalInertia`]).
+
+use super::{Element, Matrix, Vec3};
 
 /// Components of a node's two DOF directions on the span's chord normal
 /// e_n and plane normal e_y: `[dof][component]`, dof 0 the in-plane DOF,
@@ -130,6 +131,87 @@ impl Cable {
                 * (x[0] * (pattern[0][0] * x[0] + pattern[0][1] * x[1])
                     + x[1] * (pattern[1][0] * x[0] + pattern[1][1] * x[1]))
         })
+    }
+}
+
+/// A cable element of a span, with its DOFs: the [`Element`] the
+/// assembler sees.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CableElement {
+    pub span: usize,
+    /// Global nodes a and b.
+    pub nodes: [usize; 2],
+    /// Global DOFs in local order `[p_a, w_a, p_b, w_b]`, `None` where a
+    /// dead-end holds the node.
+    pub dofs: [Option<usize>; 4],
+    pub cable: Cable,
+    /// Unit e_n and e_y of the span (global x, y, z).
+    pub axes: [Vec3; 2],
+    /// Per end node and DOF, which of the components (e_n, e_y) its
+    /// direction can have in any state: one each at an interior node
+    /// (its DOFs are e_n and e_y themselves), both at a suspension clamp
+    /// (its swing directions follow the string).
+    pub reach: [[[bool; 2]; 2]; 2],
+}
+
+impl CableElement {
+    /// The components (e_n, e_y) of end `end` (0 or 1) for the global
+    /// field `x`.
+    fn components(&self, end: usize, x: &[f64]) -> [f64; 2] {
+        let p = &self.cable.projection[end];
+        let mut c = [0.0; 2];
+        for (i, dof) in self.dofs[2 * end..2 * end + 2].iter().enumerate() {
+            if let Some(d) = dof {
+                c[0] += p[i][0] * x[*d];
+                c[1] += p[i][1] * x[*d];
+            }
+        }
+        c
+    }
+}
+
+impl Element for CableElement {
+    fn nodes(&self) -> &[usize] {
+        &self.nodes
+    }
+
+    fn dofs(&self) -> &[Option<usize>] {
+        &self.dofs
+    }
+
+    fn couples(&self, a: usize, b: usize) -> bool {
+        let (ra, rb) = (self.reach[a / 2][a % 2], self.reach[b / 2][b % 2]);
+        (ra[0] && rb[0]) || (ra[1] && rb[1])
+    }
+
+    fn writes(&self, matrix: Matrix) -> bool {
+        matrix != Matrix::Damping
+    }
+
+    fn matrix_into(&self, matrix: Matrix, out: &mut [f64]) {
+        let mut block = [[0.0; 4]; 4];
+        match matrix {
+            Matrix::Mass => self.cable.mass_into(&mut block),
+            _ => self.cable.stiffness_into(&mut block),
+        }
+        out.copy_from_slice(block.as_flattened());
+    }
+
+    fn node_force(&self, matrix: Matrix, node: usize, x: &[f64]) -> Option<Vec3> {
+        let s = self.nodes.iter().position(|&n| n == node)?;
+        let o = 1 - s;
+        let (xs, xo) = (self.components(s, x), self.components(o, x));
+        let (own, other) = match matrix {
+            Matrix::Stiffness => (self.cable.stiffness, -self.cable.stiffness),
+            Matrix::Mass => {
+                let (m, pattern) = (self.cable.mass / 12.0, self.cable.mass_pattern());
+                (m * pattern[s][s], m * pattern[s][o])
+            }
+            Matrix::Damping => return None,
+        };
+        let g = [0, 1].map(|c| own * xs[c] + other * xo[c]);
+        let [en, ey] = self.axes;
+        Some([0, 1, 2].map(|i| -(g[0] * en[i] + g[1] * ey[i])))
     }
 }
 

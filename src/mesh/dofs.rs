@@ -32,6 +32,14 @@ pub enum Family {
 }
 
 impl Family {
+    /// 0 in-plane, 1 out-of-plane: the index of per-family arrays.
+    pub fn index(self) -> usize {
+        match self {
+            Family::InPlane => 0,
+            Family::OutOfPlane => 1,
+        }
+    }
+
     /// The name used in tables and files (as serialised).
     pub fn name(self) -> &'static str {
         match self {
@@ -61,12 +69,14 @@ impl DofKind {
 }
 
 /// Node-major DOF numbering: the DOFs of node `k` are
-/// `first[k]..first[k + 1]`, in the order of their kinds.
-#[derive(Debug, Clone, PartialEq, Eq)]
+/// `first[k]..first[k + 1]`, in the order of their kinds, each with the
+/// unit vector (global x, y, z) along which it moves its node.
+#[derive(Debug, Clone, PartialEq)]
 pub struct DofMap {
     first: Vec<usize>,
     kinds: Vec<DofKind>,
     nodes: Vec<usize>,
+    directions: Vec<[f64; 3]>,
 }
 
 impl DofMap {
@@ -81,10 +91,32 @@ impl DofMap {
             first.push(kinds.len());
         }
         Self {
+            directions: vec![[0.0; 3]; kinds.len()],
             first,
             kinds,
             nodes,
         }
+    }
+
+    /// Sets the direction of global DOF `i` (a unit vector, global x, y, z).
+    pub(super) fn set_direction(&mut self, i: usize, direction: [f64; 3]) {
+        self.directions[i] = direction;
+    }
+
+    /// The unit vector (global x, y, z) along which global DOF `i` moves
+    /// its node, at the static state the mesh was built for.
+    pub fn direction(&self, i: usize) -> [f64; 3] {
+        self.directions[i]
+    }
+
+    /// The global DOFs of `node` with their directions.
+    pub fn with_directions(&self, node: usize) -> impl Iterator<Item = (usize, [f64; 3])> + '_ {
+        self.of_node(node).map(|i| (i, self.directions[i]))
+    }
+
+    /// The global DOFs of `node`, in numbering order.
+    pub fn of_node(&self, node: usize) -> std::ops::Range<usize> {
+        self.first[node]..self.first[node + 1]
     }
 
     /// Total number of DOFs.
@@ -99,8 +131,7 @@ impl DofMap {
 
     /// Global index of the DOF of `kind` at `node`, if the node has one.
     pub fn dof(&self, node: usize, kind: DofKind) -> Option<usize> {
-        let range = self.first[node]..self.first[node + 1];
-        range.into_iter().find(|&i| self.kinds[i] == kind)
+        self.of_node(node).find(|&i| self.kinds[i] == kind)
     }
 
     /// The kind of global DOF `i`.

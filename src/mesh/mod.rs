@@ -4,12 +4,13 @@
 //!
 //! Axes (m): x along the line from the first support, y across (downwind +),
 //! z up. Span j runs from support j to support j + 1; its nodes are equally
-//! spaced in unstretched length along the static catenary, and node k of span
-//! j is global node `j·N + k` (N elements per span), so support i is node
-//! `i·N`. Each span hangs in its own plane, spanned by its chord and its load
+//! spaced in unstretched length along the static catenary; the mesh owns the
+//! numbering ([`SpanMesh::nodes`], [`Mesh::support_node`]: nothing outside
+//! this module computes a node number). Each span hangs in its own plane, spanned by its chord and its load
 //! (vertical without wind, swung downwind by a mean wind); e_c is the unit
 //! chord, e_n the unit normal to the chord in that plane (pointing up), e_y
-//! the plane's unit normal (+y without wind). Per node:
+//! the plane's unit normal (+y without wind). Every DOF carries its own
+//! direction ([`DofMap::direction`]). Per node:
 //! - interior node: in-plane v along e_n, out-of-plane w along e_y;
 //! - suspension clamp: the two directions perpendicular to its (statically
 //!   swung) string, u the one closest to +x (the swing along the line) and w
@@ -26,10 +27,14 @@ pub mod dofs;
 pub use dofs::{DofKind, DofMap, Family};
 
 use crate::element::cable::Projection;
-use crate::element::{Cable, Pendulum};
+use crate::element::{
+    Cable, CableElement, Element, LongitudinalInertia, Pendulum, SpanStretch, StringPendulum,
+    ATTACHMENTS,
+};
 use crate::model::{MassKind, Section, SupportKind};
 use crate::statics::StaticState;
 use std::ops::Range;
+use std::sync::Arc;
 
 type Vec3 = [f64; 3];
 
@@ -68,31 +73,6 @@ pub struct Node {
     /// the last support: the last span).
     pub span: usize,
     pub kind: NodeKind,
-    /// Unit vector (x, y, z) along which the node's in-plane DOF moves it.
-    pub in_plane: Vec3,
-    /// Unit vector along which the node's out-of-plane DOF moves it.
-    pub out_of_plane: Vec3,
-}
-
-/// A cable element of a span.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Element {
-    pub span: usize,
-    pub nodes: [usize; 2],
-    /// Global DOFs in the element's local order `[p_a, w_a, p_b, w_b]`;
-    /// `None` where a dead-end holds the node.
-    pub dofs: [Option<usize>; 4],
-    pub cable: Cable,
-}
-
-/// A suspension string's pendulum at its clamp node.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct StringPendulum {
-    pub support: usize,
-    pub node: usize,
-    /// Global DOFs `[u, w]` of the clamp.
-    pub dofs: [usize; 2],
-    pub pendulum: Pendulum,
 }
 
 /// The chord-wise component of a clamp DOF's direction `d`, zero where it is
@@ -141,13 +121,22 @@ pub struct SpanMesh {
     pub ends: [[(Option<usize>, f64); 2]; 2],
 }
 
-/// The mesh of a whole section about its static state.
+/// The mesh of a whole section about its static state: its nodes, DOFs
+/// and elements.
 #[derive(Debug, Clone)]
 pub struct Mesh {
     pub nodes: Vec<Node>,
-    pub elements: Vec<Element>,
+    /// The cable elements, span by span.
+    pub cables: Vec<CableElement>,
     pub spans: Vec<SpanMesh>,
+    /// The suspension strings, support by support.
     pub pendulums: Vec<StringPendulum>,
+    /// Per span, its longitudinal inertia.
+    pub longitudinal: Vec<LongitudinalInertia>,
+    /// Per span, its condensed stretch (a column of U).
+    pub stretches: Vec<SpanStretch>,
+    /// The attachments built by [`ATTACHMENTS`] (point masses, dampers).
+    pub attachments: Vec<Arc<dyn Element>>,
     pub dofs: DofMap,
     /// The mass matrix of the elements and of the spans' longitudinal
     /// inertia.
@@ -209,9 +198,12 @@ impl Mesh {
         let dofs = DofMap::new(kinds.iter().map(|k| k.dofs()));
         let mut mesh = Self {
             nodes: Vec::with_capacity(node_count),
-            elements: Vec::with_capacity(spans * ne),
+            cables: Vec::with_capacity(spans * ne),
             spans: Vec::with_capacity(spans),
             pendulums: Vec::new(),
+            longitudinal: Vec::with_capacity(spans),
+            stretches: Vec::with_capacity(spans),
+            attachments: Vec::new(),
             dofs,
             mass: section.mass,
         };
@@ -229,10 +221,52 @@ impl Mesh {
         let kinds: Vec<NodeKind> = self.nodes.iter().map(|n| n.kind).collect();
         assert!(kinds.len() == section.span_count() * section.elements_per_span + 1);
         self.nodes.clear();
-        self.elements.clear();
+        self.cables.clear();
         self.spans.clear();
         self.pendulums.clear();
+        self.longitudinal.clear();
+        self.stretches.clear();
+        self.attachments.clear();
         self.build(section, state, &kinds);
+    }
+
+    /// The global node of support `i` (its clamp, or its dead-end).
+    pub fn support_node(&self, i: usize) -> usize {
+        match self.spans.get(i) {
+            Some(span) => span.nodes.start,
+            None => self.spans[i - 1].nodes.end - 1,
+        }
+    }
+
+    /// Every element, in assembly order: cables, strings, the spans'
+    /// longitudinal inertia and stretch, then the attachments.
+    pub fn elements(&self) -> impl Iterator<Item = &dyn Element> {
+        let cables = self.cables.iter().map(|e| e as &dyn Element);
+        let pendulums = self.pendulums.iter().map(|e| e as &dyn Element);
+        let longitudinal = self.longitudinal.iter().map(|e| e as &dyn Element);
+        let stretches = self.stretches.iter().map(|e| e as &dyn Element);
+        let attachments = self.attachments.iter().map(|e| e.as_ref());
+        cables
+            .chain(pendulums)
+            .chain(longitudinal)
+            .chain(stretches)
+            .chain(attachments)
+    }
+
+    /// Where the point at `fraction` of span `span`'s length along x (0 at
+    /// its left support, 1 at its right) lies: the cable element holding it
+    /// and the local coordinate ξ ∈ [0, 1] from that element's node a.
+    pub fn locate(&self, span: usize, fraction: f64) -> (usize, f64) {
+        let s = &self.spans[span];
+        let (first, last) = (&self.nodes[s.nodes.start], &self.nodes[s.nodes.end - 1]);
+        let x = first.x + fraction.clamp(0.0, 1.0) * (last.x - first.x);
+        let elements = s.elements.clone();
+        let e = elements
+            .clone()
+            .find(|&e| self.nodes[self.cables[e].nodes[1]].x >= x)
+            .unwrap_or(elements.end - 1);
+        let [a, b] = self.cables[e].nodes.map(|n| self.nodes[n].x);
+        (e, ((x - a) / (b - a)).clamp(0.0, 1.0))
     }
 
     fn build(&mut self, section: &Section, state: &StaticState, kinds: &[NodeKind]) {
@@ -259,104 +293,34 @@ impl Mesh {
             })
             .collect();
 
-        // Nodes.
+        // Nodes and their DOFs' directions.
         for (k, &kind) in kinds.iter().enumerate() {
             let span = (k / ne).min(profiles.len() - 1);
             let p = profiles[span][k - span * ne];
-            let (in_plane, out_of_plane) = match kind {
+            let directions = match kind {
                 NodeKind::Clamp { support } => {
                     let s = &section.supports[support];
                     let string = unit(sub(state.supports[support].clamp, [s.x, 0.0, s.z]));
                     let ex = string[0];
                     let u = unit([1.0 - ex * string[0], -ex * string[1], -ex * string[2]]);
-                    (u, cross(u, string))
+                    [u, cross(u, string)]
                 }
-                _ => (frames[span].in_plane, frames[span].out_of_plane),
+                _ => [frames[span].in_plane, frames[span].out_of_plane],
             };
+            for (i, d) in self.dofs.of_node(k).zip(directions) {
+                self.dofs.set_direction(i, d);
+            }
             self.nodes.push(Node {
                 x: p.x,
                 y: p.y,
                 z: p.z,
                 span,
                 kind,
-                in_plane,
-                out_of_plane,
             });
         }
 
-        // Elements and spans.
         for (j, (s, f)) in state.spans.iter().zip(&frames).enumerate() {
-            let first = self.elements.len();
-            let element_mass = s.mass_per_length * s.catenary.unstretched_length / ne as f64;
-            let mut effective_length = 0.0;
-            // An interior node's DOF directions are this frame's own axes:
-            // the identity exactly, where the dot products would leave
-            // round-off (1e-17) coupling the in-plane and out-of-plane
-            // chains, and fill in their factors.
-            let projection = |n: &Node| -> Projection {
-                match n.kind {
-                    NodeKind::Interior => [[1.0, 0.0], [0.0, 1.0]],
-                    _ => [n.in_plane, n.out_of_plane]
-                        .map(|d| [dot(d, f.in_plane), dot(d, f.out_of_plane)]),
-                }
-            };
-            for e in 0..ne {
-                let nodes = [j * ne + e, j * ne + e + 1];
-                let (a, b) = (&self.nodes[nodes[0]], &self.nodes[nodes[1]]);
-                let d = [b.x - a.x, b.y - a.y, b.z - a.z];
-                let (dxc, dzc) = (dot(d, f.chord), dot(d, f.in_plane));
-                let l_e = dot(d, d).sqrt();
-                effective_length += l_e * l_e * l_e / (dxc * dxc);
-                let dof = |n: usize, kind| self.dofs.dof(n, kind);
-                let in_plane =
-                    |n: usize| dof(n, DofKind::InPlane).or_else(|| dof(n, DofKind::Longitudinal));
-                self.elements.push(Element {
-                    span: j,
-                    nodes,
-                    dofs: [
-                        in_plane(nodes[0]),
-                        dof(nodes[0], DofKind::OutOfPlane),
-                        in_plane(nodes[1]),
-                        dof(nodes[1], DofKind::OutOfPlane),
-                    ],
-                    cable: Cable {
-                        // T/l = H/Δx, Δx along the plane's horizontal.
-                        stiffness: s.catenary.horizontal / dot(d, s.plane.along),
-                        mass: element_mass,
-                        projection: [projection(a), projection(b)],
-                        slope: dzc / dxc,
-                        lumped: section.mass == MassKind::Lumped,
-                    },
-                });
-            }
-            let end = |node: usize| {
-                let n = &self.nodes[node];
-                [
-                    (
-                        self.dofs.dof(node, DofKind::Longitudinal),
-                        chordwise(n.in_plane, f.chord),
-                    ),
-                    (
-                        self.dofs.dof(node, DofKind::OutOfPlane),
-                        chordwise(n.out_of_plane, f.chord),
-                    ),
-                ]
-            };
-            // A dead-end has no DOF: `dof` gives None there.
-            let ends = [end(j * ne), end((j + 1) * ne)];
-            self.spans.push(SpanMesh {
-                nodes: j * ne..(j + 1) * ne + 1,
-                elements: first..self.elements.len(),
-                chord: f.chord,
-                in_plane: f.in_plane,
-                out_of_plane: f.out_of_plane,
-                chord_length: f.length,
-                effective_length,
-                ea: s.catenary.ea,
-                horizontal: s.catenary.horizontal,
-                mass: element_mass * ne as f64,
-                ends,
-            });
+            self.add_span(section, j, s, f);
         }
 
         // Pendulums: the conductors' pull on the clamp plus half the string's
@@ -365,7 +329,7 @@ impl Mesh {
             let SupportKind::Suspension { length, mass, .. } = support.kind else {
                 continue;
             };
-            let node = i * ne;
+            let node = self.support_node(i);
             let (left, right) = (&state.spans[i - 1], &state.spans[i]);
             let pull_left_span = left
                 .plane
@@ -377,14 +341,170 @@ impl Mesh {
             let pull = [0, 1, 2].map(|c| pull_left_span[c] + pull_right_span[c]);
             let axial = dot(pull, string) + 0.5 * dot(section.string_drag(i), string)
                 - 0.5 * mass * section.gravity * string[2];
-            let dof = |kind| self.dofs.dof(node, kind).expect("a clamp has u and w");
             self.pendulums.push(StringPendulum {
                 support: i,
                 node,
-                dofs: [dof(DofKind::Longitudinal), dof(DofKind::OutOfPlane)],
+                dofs: [DofKind::Longitudinal, DofKind::OutOfPlane].map(|k| self.dofs.dof(node, k)),
                 pendulum: Pendulum::new(length, mass, axial),
             });
         }
+
+        let attachments: Vec<_> = ATTACHMENTS
+            .iter()
+            .flat_map(|build| build(section, self))
+            .collect();
+        self.attachments = attachments;
+    }
+
+    /// The cable elements of span `j`, its longitudinal inertia and its
+    /// condensed stretch.
+    fn add_span(&mut self, section: &Section, j: usize, s: &crate::statics::SpanState, f: &Frame) {
+        let ne = section.elements_per_span;
+        let nodes = j * ne..(j + 1) * ne + 1;
+        let first = self.cables.len();
+        let element_mass = s.mass_per_length * s.catenary.unstretched_length / ne as f64;
+        let mut effective_length = 0.0;
+        // An interior node's DOF directions are this frame's own axes: the
+        // identity exactly, where the dot products would leave round-off
+        // (1e-17) coupling the in-plane and out-of-plane chains, and fill
+        // in their factors.
+        let projection = |node: usize| -> Projection {
+            match self.nodes[node].kind {
+                NodeKind::Interior => [[1.0, 0.0], [0.0, 1.0]],
+                _ => self
+                    .translations(node)
+                    .map(|d| [dot(d, f.in_plane), dot(d, f.out_of_plane)]),
+            }
+        };
+        let reach = |node: usize| match self.nodes[node].kind {
+            NodeKind::Interior => [[true, false], [false, true]],
+            _ => [[true; 2]; 2],
+        };
+        let mut cables = Vec::with_capacity(ne);
+        for e in 0..ne {
+            let ends = [nodes.start + e, nodes.start + e + 1];
+            let (a, b) = (&self.nodes[ends[0]], &self.nodes[ends[1]]);
+            let d = [b.x - a.x, b.y - a.y, b.z - a.z];
+            let (dxc, dzc) = (dot(d, f.chord), dot(d, f.in_plane));
+            let l_e = dot(d, d).sqrt();
+            effective_length += l_e * l_e * l_e / (dxc * dxc);
+            let [pa, wa] = self.transverse_dofs(ends[0]);
+            let [pb, wb] = self.transverse_dofs(ends[1]);
+            cables.push(CableElement {
+                span: j,
+                nodes: ends,
+                dofs: [pa, wa, pb, wb],
+                cable: Cable {
+                    // T/l = H/Δx, Δx along the plane's horizontal.
+                    stiffness: s.catenary.horizontal / dot(d, s.plane.along),
+                    mass: element_mass,
+                    projection: [projection(ends[0]), projection(ends[1])],
+                    slope: dzc / dxc,
+                    lumped: section.mass == MassKind::Lumped,
+                },
+                axes: [f.in_plane, f.out_of_plane],
+                reach: [reach(ends[0]), reach(ends[1])],
+            });
+        }
+        self.cables.extend(cables);
+        let end = |node: usize| {
+            let d = [DofKind::Longitudinal, DofKind::OutOfPlane].map(|k| self.dofs.dof(node, k));
+            // A dead-end has no DOF: `dof` gives None there.
+            [0, 1].map(|i| {
+                (
+                    d[i],
+                    d[i].map_or(0.0, |d| chordwise(self.dofs.direction(d), f.chord)),
+                )
+            })
+        };
+        let ends = [end(nodes.start), end(nodes.end - 1)];
+        let span = SpanMesh {
+            nodes: nodes.clone(),
+            elements: first..self.cables.len(),
+            chord: f.chord,
+            in_plane: f.in_plane,
+            out_of_plane: f.out_of_plane,
+            chord_length: f.length,
+            effective_length,
+            ea: s.catenary.ea,
+            horizontal: s.catenary.horizontal,
+            mass: element_mass * ne as f64,
+            ends,
+        };
+        let [[a0, a1], [b0, b1]] = ends;
+        self.longitudinal.push(LongitudinalInertia {
+            nodes: [nodes.start, nodes.end - 1],
+            dofs: [a0.0, a1.0, b0.0, b1.0],
+            chordwise: [a0.1, a1.1, b0.1, b1.1],
+            mass: span.mass,
+            kind: section.mass,
+            chord: f.chord,
+        });
+        self.stretches.push(self.stretch(j, &span));
+        self.spans.push(span);
+    }
+
+    /// The condensed stretch of span `j` from its cables and ends.
+    fn stretch(&self, j: usize, span: &SpanMesh) -> SpanStretch {
+        let cables = &self.cables[span.elements.clone()];
+        let all = cables
+            .iter()
+            .flat_map(|e| e.dofs)
+            .chain(span.ends.iter().flatten().map(|(d, _)| *d))
+            .flatten();
+        let (lo, hi) = all.fold((usize::MAX, 0), |(lo, hi), d| (lo.min(d), hi.max(d + 1)));
+        let range = if lo < hi { lo..hi } else { 0..0 };
+        let mut column = vec![0.0; range.len()];
+        for e in cables {
+            for (d, c) in e.dofs.iter().zip(e.cable.coupling()) {
+                if let Some(d) = d {
+                    column[d - range.start] += c;
+                }
+            }
+        }
+        // u*_b − u*_a: the chord-wise motion of the span's ends.
+        for (end, sign) in span.ends.iter().zip([-1.0, 1.0]) {
+            for (dof, chordwise) in end {
+                if let Some(d) = dof {
+                    column[d - range.start] += sign * chordwise;
+                }
+            }
+        }
+        let scale = (span.ea / span.effective_length).sqrt();
+        column.iter_mut().for_each(|x| *x *= scale);
+        SpanStretch {
+            span: j,
+            nodes: span.nodes.clone().collect(),
+            dofs: range.map(Some).collect(),
+            column,
+        }
+    }
+
+    /// The node's two translation DOFs `[in-plane or longitudinal,
+    /// out-of-plane]` (`None` at a dead-end).
+    fn transverse_dofs(&self, node: usize) -> [Option<usize>; 2] {
+        let dof = |kind| self.dofs.dof(node, kind);
+        [
+            dof(DofKind::InPlane).or_else(|| dof(DofKind::Longitudinal)),
+            dof(DofKind::OutOfPlane),
+        ]
+    }
+
+    /// The directions of the node's two translation DOFs (zero at a
+    /// dead-end).
+    fn translations(&self, node: usize) -> [Vec3; 2] {
+        self.transverse_dofs(node)
+            .map(|d| d.map_or([0.0; 3], |d| self.dofs.direction(d)))
+    }
+
+    /// The unit vectors (global x, y, z) of the node's in-plane (or
+    /// longitudinal) and out-of-plane motion: its DOFs' directions, its
+    /// span's e_n and e_y at a dead-end.
+    pub fn translation_axes(&self, node: usize) -> [Vec3; 2] {
+        let span = &self.spans[self.nodes[node].span];
+        let [p, w] = self.transverse_dofs(node);
+        [(p, span.in_plane), (w, span.out_of_plane)]
+            .map(|(d, axis)| d.map_or(axis, |d| self.dofs.direction(d)))
     }
 
     /// Number of DOFs.

@@ -2,7 +2,7 @@
 //! span and modal mass.
 
 use super::{Mode, Symmetry};
-use crate::mesh::{DofKind, Family, Mesh};
+use crate::mesh::{Family, Mesh};
 use faer::ColRef;
 
 /// Kinetic-energy shares of an M-normalised shape (they sum to 1).
@@ -29,7 +29,7 @@ impl EnergyShares {
 /// φᵀ M φ split by span and family, element by element.
 pub fn energy_shares(mesh: &Mesh, phi: ColRef<'_, f64>) -> EnergyShares {
     let mut spans = vec![[0.0; 2]; mesh.spans.len()];
-    for e in &mesh.elements {
+    for e in &mesh.cables {
         let q = e.dofs.map(|d| d.map_or(0.0, |d| phi[d]));
         let [n, y] = e.cable.energy_by_component(q);
         spans[e.span][0] += n;
@@ -37,8 +37,9 @@ pub fn energy_shares(mesh: &Mesh, phi: ColRef<'_, f64>) -> EnergyShares {
     }
     let mut strings = [0.0; 2];
     for p in &mesh.pendulums {
-        for (family, &d) in p.dofs.iter().enumerate() {
-            strings[family] += p.pendulum.mass * phi[d] * phi[d];
+        for d in p.dofs.iter().flatten() {
+            let family = mesh.dofs.kind(*d).family().index();
+            strings[family] += p.pendulum.mass * phi[*d] * phi[*d];
         }
     }
     EnergyShares { spans, strings }
@@ -47,22 +48,15 @@ pub fn energy_shares(mesh: &Mesh, phi: ColRef<'_, f64>) -> EnergyShares {
 /// Displacement of `node` along the family's direction of `span`: the chord
 /// normal e_n (in-plane) or the plane normal e_y (out-of-plane).
 fn component(mesh: &Mesh, phi: ColRef<'_, f64>, span: usize, node: usize, family: Family) -> f64 {
-    let (n, s) = (&mesh.nodes[node], &mesh.spans[span]);
+    let s = &mesh.spans[span];
     let target = match family {
         Family::InPlane => s.in_plane,
         Family::OutOfPlane => s.out_of_plane,
     };
     let dot = |a: [f64; 3]| a[0] * target[0] + a[1] * target[1] + a[2] * target[2];
-    n.kind
-        .dofs()
-        .iter()
-        .filter_map(|&kind| {
-            let direction = match kind {
-                DofKind::InPlane | DofKind::Longitudinal => n.in_plane,
-                DofKind::OutOfPlane => n.out_of_plane,
-            };
-            mesh.dofs.dof(node, kind).map(|d| dot(direction) * phi[d])
-        })
+    mesh.dofs
+        .with_directions(node)
+        .map(|(d, direction)| dot(direction) * phi[d])
         .sum()
 }
 

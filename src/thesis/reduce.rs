@@ -156,7 +156,7 @@ fn components(mesh: &crate::mesh::Mesh, span: usize, phi: ColRef<'_, f64>, axis:
 /// indexed from the span's first node.
 fn integral(mesh: &crate::mesh::Mesh, span: usize, f: &[f64], g: &[f64]) -> f64 {
     let first = mesh.spans[span].nodes.start;
-    mesh.elements[mesh.spans[span].elements.clone()]
+    mesh.cables[mesh.spans[span].elements.clone()]
         .iter()
         .map(|e| {
             let [a, b] = e.nodes;

@@ -147,10 +147,8 @@ impl AeroLoad {
                 [along, across].map(|d| d.unwrap_or(NONE))
             })
             .collect();
-        let directions: Vec<[Vec3; 2]> = mesh
-            .nodes
-            .iter()
-            .map(|node| [node.in_plane, node.out_of_plane])
+        let directions: Vec<[Vec3; 2]> = (0..mesh.nodes.len())
+            .map(|k| mesh.translation_axes(k))
             .collect();
         let interior: Vec<bool> = mesh
             .nodes

@@ -20,20 +20,8 @@ pub struct NodalMap {
 
 impl NodalMap {
     pub fn new(mesh: &Mesh) -> Self {
-        let nodes = mesh
-            .nodes
-            .iter()
-            .enumerate()
-            .map(|(k, n)| {
-                [
-                    (DofKind::InPlane, n.in_plane),
-                    (DofKind::Longitudinal, n.in_plane),
-                    (DofKind::OutOfPlane, n.out_of_plane),
-                ]
-                .iter()
-                .filter_map(|(kind, dir)| mesh.dofs.dof(k, *kind).map(|d| (d, *dir)))
-                .collect()
-            })
+        let nodes = (0..mesh.nodes.len())
+            .map(|k| mesh.dofs.with_directions(k).collect())
             .collect();
         Self { nodes }
     }
@@ -66,9 +54,9 @@ pub fn mesh_data(mesh: &Mesh) -> MeshData {
     let kinds = [DofKind::InPlane, DofKind::Longitudinal, DofKind::OutOfPlane];
     MeshData {
         nodes: mesh.nodes.iter().map(|n| [n.x, n.y, n.z]).collect(),
-        elements: mesh.elements.iter().map(|e| e.nodes).collect(),
+        elements: mesh.cables.iter().map(|e| e.nodes).collect(),
         node_span: mesh.nodes.iter().map(|n| n.span).collect(),
-        element_span: mesh.elements.iter().map(|e| e.span).collect(),
+        element_span: mesh.cables.iter().map(|e| e.span).collect(),
         dofs: DofMap {
             names: kinds.iter().map(|k| k.name().to_string()).collect(),
             equations: (0..mesh.nodes.len())

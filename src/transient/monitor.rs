@@ -3,7 +3,7 @@
 //! positive), in m, and their recorded history: all of it, or a window of
 //! the latest samples so that a long run's memory stays flat.
 
-use crate::mesh::{DofKind, Mesh};
+use crate::mesh::Mesh;
 
 type Vec3 = [f64; 3];
 
@@ -127,15 +127,7 @@ impl Monitor {
 /// The DOFs of `node` with the global direction (x, y, z) each moves it
 /// along: its displacement is Σ q_d direction_d.
 pub(crate) fn node_dofs(mesh: &Mesh, node: usize) -> Vec<(usize, Vec3)> {
-    let n = &mesh.nodes[node];
-    [
-        (DofKind::InPlane, n.in_plane),
-        (DofKind::Longitudinal, n.in_plane),
-        (DofKind::OutOfPlane, n.out_of_plane),
-    ]
-    .iter()
-    .filter_map(|(kind, dir)| mesh.dofs.dof(node, *kind).map(|d| (d, *dir)))
-    .collect()
+    mesh.dofs.with_directions(node).collect()
 }
 
 /// How many of the oldest of `len` samples to drop for a `window` of the

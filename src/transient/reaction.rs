@@ -45,13 +45,11 @@
 //! centripetal acceleration dropped; the static pulls keep their global
 //! directions.
 
-use crate::assemble::pattern::longitudinal_weights;
 use crate::assemble::LinearModel;
-use crate::element::Cable;
+use crate::element::{Element, Matrix};
 use crate::integrate::{Forcing, Structure};
 use crate::linalg::ColumnBlocks;
 use crate::linalg::SpdSolver;
-use crate::mesh::DofKind;
 use crate::model::{Section, SupportKind};
 use crate::statics::StaticState;
 use faer::Mat;
@@ -59,84 +57,9 @@ use std::sync::Arc;
 
 type Vec3 = [f64; 3];
 
-/// A cable element attached to a support node.
-#[derive(Debug, Clone)]
-struct ElementEnd {
-    cable: Cable,
-    dofs: [Option<usize>; 4],
-    /// 0 if the support is the element's node a, 1 if node b.
-    end: usize,
-    /// e_n, e_y of the element's span.
-    axes: [Vec3; 2],
-}
-
-impl ElementEnd {
-    /// The components (e_n, e_y) of the element's node `node` (0 or 1) for
-    /// the DOF vector `x`.
-    fn components(&self, node: usize, x: &[f64]) -> [f64; 2] {
-        let p = &self.cable.projection[node];
-        let mut c = [0.0; 2];
-        for (i, dof) in self.dofs[2 * node..2 * node + 2].iter().enumerate() {
-            if let Some(d) = dof {
-                c[0] += p[i][0] * x[*d];
-                c[1] += p[i][1] * x[*d];
-            }
-        }
-        c
-    }
-
-    /// N, the force the element exerts on the support node through its
-    /// stiffness and β times it (the damping's stiffness-proportional part);
-    /// its mass rows are [`SupportTerms::mass_rows`].
-    fn stiffness_force(&self, beta: f64, q: &[f64], v: &[f64]) -> Vec3 {
-        let (s, o) = (self.end, 1 - self.end);
-        let k = self.cable.stiffness;
-        let (qs, qo) = (self.components(s, q), self.components(o, q));
-        let (vs, vo) = (self.components(s, v), self.components(o, v));
-        let [en, ey] = self.axes;
-        let g = [0, 1].map(|c| k * (qs[c] - qo[c]) + beta * k * (vs[c] - vo[c]));
-        [0, 1, 2].map(|i| -(g[0] * en[i] + g[1] * ey[i]))
-    }
-
-    /// N, minus the element's mass row at the support node times `x`, in
-    /// global components.
-    fn mass_row(&self, x: &[f64]) -> Vec3 {
-        let (s, o) = (self.end, 1 - self.end);
-        let m = self.cable.mass / 12.0;
-        let pattern = self.cable.mass_pattern();
-        let (own, other) = (m * pattern[s][s], m * pattern[s][o]);
-        let (xs, xo) = (self.components(s, x), self.components(o, x));
-        let [en, ey] = self.axes;
-        let g = [0, 1].map(|c| own * xs[c] + other * xo[c]);
-        [0, 1, 2].map(|i| -(g[0] * en[i] + g[1] * ey[i]))
-    }
-}
-
-/// An adjoining span's longitudinal inertia
-/// ([`crate::assemble::pattern::longitudinal_mass`]) at one of its ends.
-#[derive(Debug, Clone)]
-struct LongitudinalEnd {
-    /// kg, the span's m L0 times its row's weights on this end and the
-    /// other ([`crate::assemble::pattern::longitudinal_weights`]).
-    mass: [f64; 2],
-    /// The DOFs of this end and of the other, with their chord-wise
-    /// components.
-    own: [(Option<usize>, f64); 2],
-    other: [(Option<usize>, f64); 2],
-    chord: Vec3,
-}
-
-impl LongitudinalEnd {
-    /// N, the force on the support node: minus the end's row of the
-    /// consistent longitudinal mass times the chord-wise components of `x`
-    /// (an acceleration, or the damping's velocity field u), along the chord.
-    fn mass_row(&self, x: &[f64]) -> Vec3 {
-        let chordwise = |end: &[(Option<usize>, f64); 2]| -> f64 {
-            end.iter().filter_map(|(d, c)| d.map(|d| c * x[d])).sum()
-        };
-        let [own, other] = self.mass;
-        let g = own * chordwise(&self.own) + other * chordwise(&self.other);
-        self.chord.map(|c| -g * c)
+fn add(r: &mut Vec3, f: Vec3) {
+    for c in 0..3 {
+        r[c] += f[c];
     }
 }
 
@@ -144,10 +67,10 @@ impl LongitudinalEnd {
 #[derive(Debug, Clone)]
 struct SupportTerms {
     node: usize,
-    /// The one or two cable elements attached.
-    elements: Vec<ElementEnd>,
-    /// The one or two spans' longitudinal inertia there.
-    longitudinal: Vec<LongitudinalEnd>,
+    /// The elements acting on the node (its cables, the spans'
+    /// longitudinal inertia, attachments on its elements), asked for their
+    /// forces on it.
+    elements: Vec<Arc<dyn Element>>,
     /// Per adjoining span j, the force per unit h*_j on the node (1/1).
     stretch: Vec<(usize, Vec3)>,
     /// kg, string mass (0 at a dead-end).
@@ -160,14 +83,15 @@ struct SupportTerms {
 }
 
 impl SupportTerms {
-    /// N, minus the mass rows of the elements and spans meeting here times
-    /// the field `x` (an acceleration, or the damping's velocity field).
-    fn mass_rows(&self, x: &[f64]) -> Vec3 {
-        let elements = self.elements.iter().map(|e| e.mass_row(x));
-        let longitudinal = self.longitudinal.iter().map(|l| l.mass_row(x));
-        elements
-            .chain(longitudinal)
-            .fold([0.0; 3], |r, f| [r[0] + f[0], r[1] + f[1], r[2] + f[2]])
+    /// N, the force of the elements' `matrix` rows at the node times `x`.
+    fn rows(&self, matrix: Matrix, x: &[f64]) -> Vec3 {
+        let mut r = [0.0; 3];
+        for e in &self.elements {
+            if let Some(f) = e.node_force(matrix, self.node, x) {
+                add(&mut r, f);
+            }
+        }
+        r
     }
 }
 
@@ -201,11 +125,18 @@ impl SupportReactions {
         let mut supports = Vec::with_capacity(spans + 1);
         let mut statics = Vec::with_capacity(spans + 1);
         let mut kinds = Vec::with_capacity(spans + 1);
+        let attached = |node: usize| -> Vec<Arc<dyn Element>> {
+            let cables = mesh.cables.iter().map(|e| Arc::new(*e) as Arc<dyn Element>);
+            let longitudinal = mesh.longitudinal.iter().map(|e| Arc::new(*e) as _);
+            let attachments = mesh.attachments.iter().cloned();
+            cables
+                .chain(longitudinal)
+                .chain(attachments)
+                .filter(|e| e.nodes().contains(&node))
+                .collect()
+        };
         for (i, support) in section.supports.iter().enumerate() {
-            // Support i is node i·N.
-            let node = i * section.elements_per_span;
-            let mut elements = Vec::new();
-            let mut longitudinal = Vec::new();
+            let node = mesh.support_node(i);
             let mut stretch = Vec::new();
             let mut pull = [0.0; 3];
             // The span to the left ends here, the span to the right starts here.
@@ -218,20 +149,8 @@ impl SupportReactions {
                 } else {
                     span.elements.start
                 };
-                let element = &mesh.elements[e];
+                let element = &mesh.cables[e];
                 assert_eq!(element.nodes[end], node);
-                elements.push(ElementEnd {
-                    cable: element.cable,
-                    dofs: element.dofs,
-                    end,
-                    axes: [span.in_plane, span.out_of_plane],
-                });
-                longitudinal.push(LongitudinalEnd {
-                    mass: longitudinal_weights(mesh.mass).map(|w| w * span.mass),
-                    own: span.ends[end],
-                    other: span.ends[1 - end],
-                    chord: span.chord,
-                });
                 let sign = if end == 0 { 1.0 } else { -1.0 };
                 let s = element.cable.slope;
                 stretch.push((
@@ -245,9 +164,7 @@ impl SupportReactions {
                 } else {
                     st.plane.to_global(-cat.horizontal, -cat.vertical_right())
                 };
-                for c in 0..3 {
-                    pull[c] += p[c];
-                }
+                add(&mut pull, p);
             }
             let (string_mass, kind) = match support.kind {
                 SupportKind::DeadEnd => (0.0, "dead-end"),
@@ -257,18 +174,10 @@ impl SupportReactions {
             for (p, d) in pull.iter_mut().zip(section.string_drag(i)) {
                 *p += d;
             }
-            let n = &mesh.nodes[node];
-            let clamp = [
-                (DofKind::Longitudinal, n.in_plane),
-                (DofKind::OutOfPlane, n.out_of_plane),
-            ]
-            .iter()
-            .filter_map(|(kind, dir)| mesh.dofs.dof(node, *kind).map(|d| (d, *dir)))
-            .collect();
+            let clamp = mesh.dofs.with_directions(node).collect();
             supports.push(SupportTerms {
                 node,
-                elements,
-                longitudinal,
+                elements: attached(node),
                 stretch,
                 string_mass,
                 clamp,
@@ -286,7 +195,7 @@ impl SupportReactions {
                             let c = term.coefficients[i].sqrt();
                             let field: Vec<f64> =
                                 term.shapes.col(i).iter().map(|x| c * x).collect();
-                            s.mass_rows(&field)
+                            s.rows(Matrix::Mass, &field)
                         })
                         .collect();
                 }
@@ -346,12 +255,11 @@ impl SupportReactions {
         assert!(loads.len() == self.len() && out.len() == self.len());
         for ((s, r), load) in self.supports.iter().zip(out.iter_mut()).zip(loads) {
             *r = *load;
-            let elements = (s.elements.iter()).map(|e| e.stiffness_force(self.beta, q, v));
-            let rows = [s.mass_rows(a), s.mass_rows(v).map(|f| self.alpha * f)];
-            for f in elements.chain(rows) {
-                for c in 0..3 {
-                    r[c] += f[c];
-                }
+            let (kq, kv) = (s.rows(Matrix::Stiffness, q), s.rows(Matrix::Stiffness, v));
+            let (ma, mv) = (s.rows(Matrix::Mass, a), s.rows(Matrix::Mass, v));
+            add(r, s.rows(Matrix::Damping, v));
+            for c in 0..3 {
+                r[c] += kq[c] + self.beta * kv[c] + ma[c] + self.alpha * mv[c];
             }
             for &(j, dir) in &s.stretch {
                 let rate = if self.beta == 0.0 {

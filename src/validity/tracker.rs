@@ -91,7 +91,7 @@ impl RunTracker {
                     let n = &mesh.nodes[k];
                     [n.x, n.y, n.z]
                 };
-                let elements = mesh.elements[span.elements.clone()]
+                let elements = mesh.cables[span.elements.clone()]
                     .iter()
                     .map(|e| {
                         let (a, b) = (position(e.nodes[0]), position(e.nodes[1]));

@@ -12,6 +12,8 @@
 //! m L²/3, an equivalent clamp mass m/3 (kg). The string is inextensible: the
 //! clamp has no motion along it.
 
+use super::{Element, Matrix};
+
 /// The pendulum's clamp stiffness and mass, the same for both swings.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Pendulum {
@@ -29,6 +31,43 @@ impl Pendulum {
             stiffness: axial / length,
             mass: mass / 3.0,
         }
+    }
+}
+
+/// A suspension string's pendulum at its clamp node: the [`Element`] on
+/// the clamp's two swings, diagonal (each swing restored by itself).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StringPendulum {
+    pub support: usize,
+    pub node: usize,
+    /// Global DOFs `[u, w]` of the clamp.
+    pub dofs: [Option<usize>; 2],
+    pub pendulum: Pendulum,
+}
+
+impl Element for StringPendulum {
+    fn nodes(&self) -> &[usize] {
+        std::slice::from_ref(&self.node)
+    }
+
+    fn dofs(&self) -> &[Option<usize>] {
+        &self.dofs
+    }
+
+    fn couples(&self, a: usize, b: usize) -> bool {
+        a == b
+    }
+
+    fn writes(&self, matrix: Matrix) -> bool {
+        matrix != Matrix::Damping
+    }
+
+    fn matrix_into(&self, matrix: Matrix, out: &mut [f64]) {
+        let d = match matrix {
+            Matrix::Mass => self.pendulum.mass,
+            _ => self.pendulum.stiffness,
+        };
+        out.copy_from_slice(&[d, 0.0, 0.0, d]);
     }
 }
 
