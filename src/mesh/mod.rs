@@ -266,7 +266,7 @@ impl Mesh {
             let (in_plane, out_of_plane) = match kind {
                 NodeKind::Clamp { support } => {
                     let s = &section.supports[support];
-                    let string = unit(sub(state.supports[support].clamp, [s.x, 0.0, s.z]));
+                    let string = unit(sub(state.supports[support].clamp, s.hinge()));
                     let ex = string[0];
                     let u = unit([1.0 - ex * string[0], -ex * string[1], -ex * string[2]]);
                     (u, cross(u, string))
@@ -373,7 +373,7 @@ impl Mesh {
             let pull_right_span = right
                 .plane
                 .to_global(right.catenary.horizontal, -right.catenary.vertical_left);
-            let string = unit(sub(state.supports[i].clamp, [support.x, 0.0, support.z]));
+            let string = unit(sub(state.supports[i].clamp, support.hinge()));
             let pull = [0, 1, 2].map(|c| pull_left_span[c] + pull_right_span[c]);
             let axial = dot(pull, string) + 0.5 * dot(section.string_drag(i), string)
                 - 0.5 * mass * section.gravity * string[2];

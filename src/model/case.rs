@@ -103,6 +103,42 @@ pub struct CaseFile {
     /// Extra monitored points besides the mid-spans.
     #[serde(default, rename = "monitor")]
     pub monitors: Vec<MonitorTable>,
+    /// Concentrated masses on the spans; see [`super::devices`].
+    #[serde(default, rename = "point_mass")]
+    pub point_masses: Vec<PointMassTable>,
+    /// Viscous dashpots to ground; see [`super::devices`].
+    #[serde(default, rename = "damper")]
+    pub dampers: Vec<DamperTable>,
+}
+
+/// One `[[point_mass]]`: a concentrated mass fixed on a span.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PointMassTable {
+    /// 1-based span.
+    pub span: i64,
+    /// Fraction (0 < p < 1) of the span's length along the line (x) from
+    /// its left support.
+    pub position: f64,
+    /// kg.
+    pub mass: f64,
+}
+
+/// One `[[damper]]`: a viscous dashpot from a point of a span to ground.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct DamperTable {
+    /// 1-based span.
+    pub span: i64,
+    /// Fraction (0 < p < 1) of the span's length along the line (x) from
+    /// its left support.
+    pub position: f64,
+    /// N s/m along the span's in-plane direction; 0 when absent.
+    #[serde(default)]
+    pub c_in_plane: f64,
+    /// N s/m along the normal of the span's plane; 0 when absent.
+    #[serde(default)]
+    pub c_out_of_plane: f64,
 }
 
 /// One `[[monitor]]`: an extra monitored point of `gallop run`.
@@ -166,6 +202,11 @@ pub enum SupportKindName {
 pub struct SupportTable {
     /// m along the line.
     pub x: f64,
+    /// m across the line (+y downwind), the attachment point (dead-end) or
+    /// the string's hinge (suspension); 0 when absent. Every support of a
+    /// section has the same y.
+    #[serde(default)]
+    pub y: f64,
     /// m, attachment height (dead-end) or height of the string's hinge (suspension).
     pub z: f64,
     pub kind: SupportKindName,

@@ -6,12 +6,14 @@
 
 pub mod case;
 pub mod damping;
+pub mod devices;
 pub mod plausibility;
 pub mod solver;
 
 use crate::aero::{Coefficients, Wind};
 use crate::error::CaseError;
 pub use case::MassKind;
+pub use devices::{Damper, PointMass};
 use case::{CaseFile, SupportKindName};
 use std::path::Path;
 
@@ -70,12 +72,21 @@ pub enum SupportKind {
 pub struct Support {
     /// m along the line.
     pub x: f64,
+    /// m across the line (+y downwind), shared by every support of the
+    /// section.
+    pub y: f64,
     /// m, attachment height (dead-end) or hinge height (suspension).
     pub z: f64,
     pub kind: SupportKind,
 }
 
 impl Support {
+    /// m, (x, y, z) of the attachment point (dead-end) or of the string's
+    /// hinge (suspension).
+    pub fn hinge(&self) -> [f64; 3] {
+        [self.x, self.y, self.z]
+    }
+
     /// m, height of the conductor clamp when the string hangs vertically.
     pub fn clamp_height_at_rest(&self) -> f64 {
         match self.kind {
@@ -135,6 +146,10 @@ pub struct Section {
     pub output_file: Option<String>,
     /// Extra monitored points (`[[monitor]]`), besides every mid-span.
     pub monitors: Vec<MonitorPoint>,
+    /// Concentrated masses (`[[point_mass]]`).
+    pub point_masses: Vec<PointMass>,
+    /// Dashpots to ground (`[[damper]]`).
+    pub dampers: Vec<Damper>,
     /// The case file's text, kept for result files.
     pub source: String,
     /// Where the case came from (a file path), for messages.
@@ -243,6 +258,8 @@ impl Section {
             .map(|s| solver::Solver::from_tables(s, &case.initial, label))
             .transpose()?;
         let monitors = check.monitors(&case.monitors, span_count)?;
+        let point_masses = devices::point_masses(&case.point_masses, span_count, label)?;
+        let dampers = devices::dampers(&case.dampers, span_count, label)?;
         if case.output.file.as_deref().is_some_and(str::is_empty) {
             return Err(check.invalid("output.file", "must name a file, got an empty path"));
         }
@@ -263,6 +280,8 @@ impl Section {
             solver,
             output_file: case.output.file.clone(),
             monitors,
+            point_masses,
+            dampers,
             source: text.to_string(),
             label: label.to_string(),
         })
@@ -330,6 +349,18 @@ impl Section {
     }
 }
 
+/// The 0-based index of the 1-based span number `span` of a section of
+/// `span_count` spans, or why it names none.
+fn span_index(span: i64, span_count: usize) -> Result<usize, String> {
+    if span < 1 || span as usize > span_count {
+        Err(format!(
+            "span {span} does not exist: spans are numbered 1 to {span_count}"
+        ))
+    } else {
+        Ok(span as usize - 1)
+    }
+}
+
 /// Validation helpers that know the file label for messages.
 struct Checker<'a> {
     path: &'a str,
@@ -363,6 +394,7 @@ impl Checker<'_> {
     fn support(&self, i: usize, s: &case::SupportTable) -> Result<Support, CaseError> {
         let key = |name: &str| format!("support[{}].{name}", i + 1);
         let x = self.finite(&key("x"), s.x)?;
+        let y = self.finite(&key("y"), s.y)?;
         let z = self.finite(&key("z"), s.z)?;
         let kind = match s.kind {
             SupportKindName::DeadEnd => {
@@ -417,7 +449,7 @@ impl Checker<'_> {
                 }
             }
         };
-        Ok(Support { x, z, kind })
+        Ok(Support { x, y, z, kind })
     }
 
     fn monitors(
@@ -428,15 +460,7 @@ impl Checker<'_> {
         let mut points: Vec<MonitorPoint> = Vec::with_capacity(tables.len());
         for (k, m) in tables.iter().enumerate() {
             let key = |name: &str| format!("monitor[{}].{name}", k + 1);
-            if m.span < 1 || m.span as usize > span_count {
-                return Err(self.invalid(
-                    key("span"),
-                    format!(
-                        "span {} does not exist: spans are numbered 1 to {span_count}",
-                        m.span
-                    ),
-                ));
-            }
+            let span = span_index(m.span, span_count).map_err(|r| self.invalid(key("span"), r))?;
             let position = m.position;
             if !(position.is_finite() && (0.0..=1.0).contains(&position)) {
                 return Err(self.invalid(
@@ -458,7 +482,7 @@ impl Checker<'_> {
                 ));
             }
             points.push(MonitorPoint {
-                span: m.span as usize - 1,
+                span,
                 position,
                 label,
             });
@@ -486,6 +510,18 @@ impl Checker<'_> {
                     ),
                 ));
             }
+        }
+        // One line hangs in one vertical plane of supports for now; a second
+        // phase on the same towers is a second line at another y (issue 23).
+        if let Some(i) = supports.iter().position(|s| s.y != supports[0].y) {
+            return Err(self.invalid(
+                format!("support[{}].y", i + 1),
+                format!(
+                    "every support of a line must have the same y for now: {} m differs from \
+                     support[1].y = {} m",
+                    supports[i].y, supports[0].y
+                ),
+            ));
         }
         let last = supports.len() - 1;
         for i in [0, last] {

@@ -126,10 +126,10 @@ impl Problem<'_> {
     fn clamp(&self, i: usize, d: [f64; 2]) -> Vec3 {
         let s = &self.section.supports[i];
         match s.kind {
-            SupportKind::DeadEnd => [s.x, 0.0, s.z],
+            SupportKind::DeadEnd => s.hinge(),
             SupportKind::Suspension { length, .. } => {
                 let c = (length * length - d[0] * d[0] - d[1] * d[1]).sqrt();
-                [s.x + d[0], d[1], s.z - c]
+                [s.x + d[0], s.y + d[1], s.z - c]
             }
         }
     }

@@ -55,7 +55,7 @@ pub fn string_axial_forces(section: &Section, state: &StaticState) -> Vec<String
                 return None;
             };
             let clamp = state.supports[i].clamp;
-            let hinge = [support.x, 0.0, support.z];
+            let hinge = support.hinge();
             let direction = [0, 1, 2].map(|c| (clamp[c] - hinge[c]) / length);
             let (left, right) = (&state.spans[i - 1], &state.spans[i]);
             // The spans' pull on the clamp, as the support reactions take it.

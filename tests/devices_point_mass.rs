@@ -1,0 +1,159 @@
+//! A concentrated mass on a taut span (`[[point_mass]]`) against the exact
+//! frequencies of a taut string carrying a point mass.
+//!
+//! Reference (derived here; the loaded string of Rayleigh, *The Theory of
+//! Sound*, vol. 1, 2nd ed. 1894, ch. VI): a string of length l, tension H
+//! and mass m per length with a mass M at x = a (b = l − a). On either side
+//! w = A sin kx and w = B sin k(l − x), k = ω √(m/H); continuity at a and
+//! the mass's equation of motion, −M ω² w(a) = H [w′(a⁺) − w′(a⁻)], give
+//! either sin ka = sin kb = 0 (modes with a node at the mass, untouched) or
+//!
+//! μ ξ = cot(ξ a/l) + cot(ξ b/l),   ξ = k l,  μ = M / (m l),
+//!
+//! whose right side falls from +∞ to −∞ between consecutive poles, one root
+//! per interval. At mid-span the symmetric modes solve μ ξ = 2 cot(ξ/2) and
+//! the antisymmetric ones keep ξ = 2nπ; at a third, ξ = 3nπ is untouched.
+//!
+//! Sketch: one level 300 m span between dead-ends, a fictitious stiff
+//! conductor (EA = 10⁹ N) at a tension that leaves a sag of span/1000, so
+//! the out-of-plane family is the taut string to a few 1e-6 (shallow-cable
+//! corrections go as (sag/span)²). The theory's m is the total mass over
+//! the horizontal span, H the static horizontal tension. 120 elements put a
+//! node at the mass; the averaged element mass is accurate to O((kh)⁴)
+//! (below 1e-4 for the lowest six modes, checked by the bare span).
+
+mod modal_support;
+
+use gallop::mesh::Family;
+use gallop::modal::{self, ModalOptions};
+use modal_support::{build, level_case, G};
+use std::f64::consts::PI;
+
+const SPAN: f64 = 300.0;
+const MASS: f64 = 1.628;
+/// N: sag/span = w l / (8 H) = 1/1000.
+const H: f64 = MASS * G * SPAN * 1000.0 / 8.0;
+const EA: f64 = 1e9;
+const ELEMENTS: usize = 120;
+/// Relative tolerance on a frequency: the discretisation error of the
+/// lowest six out-of-plane modes at 120 elements is below 8e-5.
+const TOLERANCE: f64 = 1e-4;
+
+/// The lowest `count` roots ξ = k l of the loaded string, mass ratio `mu`
+/// at fraction `a` of the length.
+fn loaded_string_roots(mu: f64, a: f64, count: usize) -> Vec<f64> {
+    let b = 1.0 - a;
+    let f = |x: f64| 1.0 / (x * a).tan() + 1.0 / (x * b).tan() - mu * x;
+    let mut poles: Vec<f64> = (1..=2 * count)
+        .flat_map(|n| [n as f64 * PI / a, n as f64 * PI / b])
+        .collect();
+    poles.sort_by(f64::total_cmp);
+    poles.dedup_by(|p, q| (*p - *q).abs() < 1e-9 * *q);
+    let mut roots = Vec::new();
+    let mut low = 0.0;
+    for &pole in &poles {
+        let (mut x0, mut x1) = (low + 1e-12 * pole, pole * (1.0 - 1e-12));
+        for _ in 0..200 {
+            let mid = 0.5 * (x0 + x1);
+            if f(mid) > 0.0 {
+                x0 = mid;
+            } else {
+                x1 = mid;
+            }
+        }
+        roots.push(0.5 * (x0 + x1));
+        // A pole of both cotangents: sin ka = sin kb = 0, a mode with a node
+        // at the mass.
+        if (pole * a / PI - (pole * a / PI).round()).abs() < 1e-9
+            && (pole * b / PI - (pole * b / PI).round()).abs() < 1e-9
+        {
+            roots.push(pole);
+        }
+        low = pole;
+    }
+    roots.sort_by(f64::total_cmp);
+    roots.truncate(count);
+    roots
+}
+
+/// The span's case text with `extra` appended (the devices).
+fn case(extra: &str) -> String {
+    level_case(&[SPAN], (0.0, 0.0), MASS, EA, H, ELEMENTS) + extra
+}
+
+/// The lowest `count` out-of-plane frequencies (rad/s) of the case, with
+/// the string's (l, H, m per horizontal length).
+fn out_of_plane(text: &str, count: usize) -> (Vec<f64>, f64, f64, f64) {
+    let (_, state, model) = build(text);
+    let s = &state.spans[0];
+    let l = s.length();
+    let m = s.mass_per_length * s.catenary.unstretched_length / l;
+    let modes = modal::solve(&model, &ModalOptions::new(3 * count)).expect("modes");
+    let omegas: Vec<f64> = (modes.modes.iter())
+        .filter(|mode| mode.family == Family::OutOfPlane)
+        .map(|mode| mode.omega)
+        .take(count)
+        .collect();
+    assert_eq!(omegas.len(), count, "too few out-of-plane modes");
+    (omegas, l, s.catenary.horizontal, m)
+}
+
+/// Asserts the model's lowest six out-of-plane frequencies with a mass of
+/// `ratio` times the span's mass at fraction `a` match the loaded string.
+fn check(a: f64, ratio: f64) {
+    let mass = ratio * MASS * SPAN;
+    let text = case(&format!(
+        "[[point_mass]]\nspan = 1\nposition = {a}\nmass = {mass}\n"
+    ));
+    let (found, l, h, m) = out_of_plane(&text, 6);
+    let mu = mass / (m * l);
+    let c = (h / m).sqrt() / l;
+    for (n, (omega, xi)) in found.iter().zip(loaded_string_roots(mu, a, 6)).enumerate() {
+        let error = omega / (xi * c) - 1.0;
+        assert!(
+            error.abs() < TOLERANCE,
+            "mass {mass} kg at {a}: out-of-plane mode {} at {omega} rad/s, the loaded string \
+             {} rad/s ({error:e})",
+            n + 1,
+            xi * c
+        );
+    }
+}
+
+/// The reference itself: without a mass the roots are nπ, and the bare
+/// model meets them within the tolerance (the discretisation the loaded
+/// cases rely on).
+#[test]
+fn the_bare_span_is_the_taut_string() {
+    for (n, xi) in loaded_string_roots(0.0, 1.0 / 3.0, 6).iter().enumerate() {
+        assert!((xi / ((n + 1) as f64 * PI) - 1.0).abs() < 1e-9, "root {xi}");
+    }
+    let (found, l, h, m) = out_of_plane(&case(""), 6);
+    for (n, omega) in found.iter().enumerate() {
+        let string = (n + 1) as f64 * PI / l * (h / m).sqrt();
+        assert!((omega / string - 1.0).abs() < TOLERANCE, "mode {}", n + 1);
+    }
+}
+
+/// A mass of a tenth of the span's mass at mid-span lowers the symmetric
+/// modes (the first by about 9 %) and leaves the antisymmetric ones.
+#[test]
+fn a_mass_at_mid_span_follows_the_loaded_string() {
+    let roots = loaded_string_roots(0.1, 0.5, 2);
+    assert!(roots[0] < 0.95 * PI && (roots[1] / (2.0 * PI) - 1.0).abs() < 1e-12);
+    check(0.5, 0.1);
+}
+
+/// The same mass at a third of the span: every mode but the third (a node
+/// at the mass) moves.
+#[test]
+fn a_mass_at_a_third_follows_the_loaded_string() {
+    check(1.0 / 3.0, 0.1);
+}
+
+/// A heavy mass (the span's own) at mid-span: far from a perturbation,
+/// the first mode drops to about 55 % of the bare string's.
+#[test]
+fn a_heavy_mass_at_mid_span_follows_the_loaded_string() {
+    check(0.5, 1.0);
+}
