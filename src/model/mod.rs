@@ -13,8 +13,8 @@ pub mod solver;
 use crate::aero::{Coefficients, Wind};
 use crate::error::CaseError;
 pub use case::MassKind;
-pub use devices::{Damper, PointMass};
 use case::{CaseFile, SupportKindName};
+pub use devices::{Damper, PointMass};
 use std::path::Path;
 
 /// N, the conductor axial stiffness from which a case is refused.

@@ -73,3 +73,41 @@ pub fn python_ready(modules: &[&str]) -> bool {
     }
     ready
 }
+
+/// Runs `gallop static` on `text`; returns (exit code, stderr).
+pub fn run_static(text: &str) -> (i32, String) {
+    // One folder per case text: tests run in parallel and must not share files.
+    let dir = std::env::temp_dir().join(format!(
+        "gallop-bad-{}-{:x}",
+        std::process::id(),
+        fxhash(text)
+    ));
+    let path = write_case(&dir, text);
+    let out = Command::new(env!("CARGO_BIN_EXE_gallop"))
+        .arg("static")
+        .arg(&path)
+        .output()
+        .unwrap();
+    let _ = std::fs::remove_dir_all(&dir);
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
+fn fxhash(s: &str) -> u64 {
+    s.bytes().fold(0xcbf2_9ce4_8422_2325, |h, b| {
+        (h ^ b as u64).wrapping_mul(0x100_0000_01b3)
+    })
+}
+
+/// Asserts a clean failure whose message mentions every one of `needles`.
+pub fn rejects(text: &str, code: i32, needles: &[&str]) {
+    let (status, stderr) = run_static(text);
+    assert_eq!(status, code, "exit code for:\n{stderr}");
+    assert!(!stderr.contains("panicked"), "panic: {stderr}");
+    assert_eq!(stderr.trim_end().lines().count(), 1, "one line: {stderr}");
+    for n in needles {
+        assert!(stderr.contains(n), "message lacks `{n}`: {stderr}");
+    }
+}
