@@ -14,7 +14,7 @@ const GOOD: &str = include_str!("../meshes/three-span-section.toml");
 const Y: f64 = 7.5;
 
 fn section(text: &str) -> Section {
-    let mut s = Section::from_toml(text, "test").expect("valid case");
+    let mut s = Section::from_toml(text, "meshes/three-span-section.toml").expect("valid case");
     s.elements_per_span = 20;
     s
 }
