@@ -16,7 +16,7 @@
 //! is ζ = −Re λ / |λ|; for a/l ≪ 1 it follows ζ / (a/l) ≈ κ / (1 + κ²),
 //! κ = η n π a/l, largest (½) at κ = 1.
 //!
-//! Sketch: the taut span of `tests/devices_point_mass.rs` (300 m, sag/span
+//! Sketch: the taut span of `tests/devices_support` (300 m, sag/span
 //! 1/1000, 120 elements, a node at the dashpot), no structural damping; the
 //! model's complex eigenvalues are those of its dense first-order system
 //! (M, C, K). Its discretisation error at the first mode is about 4e-6.
@@ -24,19 +24,17 @@
 mod modal_support;
 mod stability_support;
 
+mod devices_support;
+
+use devices_support::{bare_model, case, scatter, string, H, MASS};
 use faer::c64;
+use gallop::element::damper;
 use gallop::mesh::Family;
 use gallop::modal::{self, ModalOptions};
-use modal_support::{build, level_case, G};
+use modal_support::build;
 use stability_support::full_eigenvalues;
 use std::f64::consts::PI;
 
-const SPAN: f64 = 300.0;
-const MASS: f64 = 1.628;
-/// N: sag/span = w l / (8 H) = 1/1000.
-const H: f64 = MASS * G * SPAN * 1000.0 / 8.0;
-const EA: f64 = 1e9;
-const ELEMENTS: usize = 120;
 /// The dashpot's distance from the left support, a fraction of the span.
 const POSITION: f64 = 0.05;
 
@@ -63,25 +61,47 @@ fn ratio(lambda: c64) -> f64 {
     -lambda.re / lambda.norm()
 }
 
-/// The span with a dashpot of ratio `eta` (to the string impedance √(H m))
-/// at `POSITION`, acting out of plane (`out_of_plane`) or in plane; returns
-/// the model's complex eigenvalues and the string's (l, H, m).
-fn damped_span(eta: f64, out_of_plane: bool) -> (Vec<c64>, f64, f64, f64) {
+/// The case text of a dashpot of ratio `eta` (to the string impedance
+/// √(H m)) at `POSITION`, acting out of plane (`out_of_plane`) or in plane,
+/// without structural damping.
+fn damped_case(eta: f64, out_of_plane: bool) -> String {
     let c = eta * (H * MASS).sqrt();
     let (c_in, c_out) = if out_of_plane { (0.0, c) } else { (c, 0.0) };
-    let text = level_case(&[SPAN], (0.0, 0.0), MASS, EA, H, ELEMENTS)
-        + "[damping]\nratio = 0.0\n"
-        + &format!(
-            "[[damper]]\nspan = 1\nposition = {POSITION}\nc_in_plane = {c_in}\n\
-             c_out_of_plane = {c_out}\n"
-        );
-    let (_, state, model) = build(&text);
-    let s = &state.spans[0];
-    let l = s.length();
-    let m = s.mass_per_length * s.catenary.unstretched_length / l;
+    case(&format!(
+        "[damping]\nratio = 0.0\n[[damper]]\nspan = 1\nposition = {POSITION}\n\
+         c_in_plane = {c_in}\nc_out_of_plane = {c_out}\n"
+    ))
+}
+
+/// The model's complex eigenvalues with the dashpot of [`damped_case`],
+/// and the string's (l, H, m).
+fn damped_span(eta: f64, out_of_plane: bool) -> (Vec<c64>, (f64, f64, f64)) {
+    let (_, state, model) = build(&damped_case(eta, out_of_plane));
     let (k, mass) = modal::dense::dense_matrices(&model);
     let eigenvalues = full_eigenvalues(&mass, &modal::dense::dense_damping(&model), &k);
-    (eigenvalues, l, s.catenary.horizontal, m)
+    (eigenvalues, string(&state))
+}
+
+/// The exact string eigenvalue λ (1/s) of mode 1 with the dashpot ratio
+/// `eta` on the string (l, H, m).
+fn exact((l, h, m): (f64, f64, f64), eta: f64) -> c64 {
+    string_root(eta, POSITION, 1) * ((h / m).sqrt() / l)
+}
+
+/// Asserts the model's eigenvalue nearest the exact one matches it, and
+/// so its damping ratio, within 1e-4.
+fn assert_exact(eigenvalues: &[c64], exact: c64, what: &str) {
+    let found = nearest(eigenvalues, exact);
+    assert!(
+        ((found - exact) / exact).norm() < 1e-4,
+        "{what}: model λ = {found:?}, exact string {exact:?}"
+    );
+    assert!(
+        (ratio(found) / ratio(exact) - 1.0).abs() < 1e-4,
+        "{what}: model ζ = {}, exact string {}",
+        ratio(found),
+        ratio(exact)
+    );
 }
 
 fn nearest(eigenvalues: &[c64], target: c64) -> c64 {
@@ -111,6 +131,27 @@ fn the_exact_string_root_meets_its_limits() {
     }
 }
 
+/// The element alone: the damper element's block added to the dense C
+/// (zero) of the span without it gives the exact string eigenvalue.
+#[test]
+fn the_damper_element_gives_the_exact_string_eigenvalue() {
+    let eta = 1.0 / (PI * POSITION);
+    let (section, state, model) = bare_model(&damped_case(eta, true));
+    let (k, m) = modal::dense::dense_matrices(&model);
+    let mut c = modal::dense::dense_damping(&model);
+    for element in damper::build(&section, &model.mesh) {
+        let n = element.at.dofs().len();
+        let mut block = vec![0.0; n * n];
+        element.damping_into(&mut block);
+        scatter(element.at.dofs(), &block, &mut c);
+    }
+    assert_exact(
+        &full_eigenvalues(&m, &c, &k),
+        exact(string(&state), eta),
+        "element",
+    );
+}
+
 /// The first out-of-plane mode with the dashpot at and below its optimum
 /// (κ = 1 and 0.3): the model's complex eigenvalue within 1e-4 of the
 /// string's, so its damping ratio (about 2.6 % at the optimum) too.
@@ -118,19 +159,8 @@ fn the_exact_string_root_meets_its_limits() {
 fn a_dashpot_near_a_support_damps_the_first_mode_as_the_exact_string() {
     for kappa in [1.0, 0.3] {
         let eta = kappa / (PI * POSITION);
-        let (eigenvalues, l, h, m) = damped_span(eta, true);
-        let exact = string_root(eta, POSITION, 1) * ((h / m).sqrt() / l);
-        let found = nearest(&eigenvalues, exact);
-        assert!(
-            ((found - exact) / exact).norm() < 1e-4,
-            "κ = {kappa}: model λ = {found:?}, exact string {exact:?}"
-        );
-        assert!(
-            (ratio(found) / ratio(exact) - 1.0).abs() < 1e-4,
-            "κ = {kappa}: model ζ = {}, exact string {}",
-            ratio(found),
-            ratio(exact)
-        );
+        let (eigenvalues, string) = damped_span(eta, true);
+        assert_exact(&eigenvalues, exact(string, eta), &format!("κ = {kappa}"));
     }
 }
 
@@ -142,12 +172,12 @@ fn a_dashpot_near_a_support_damps_the_first_mode_as_the_exact_string() {
 #[test]
 fn an_in_plane_dashpot_leaves_the_out_of_plane_modes_undamped() {
     let eta = 1.0 / (PI * POSITION);
-    let (_, _, model) = build(&level_case(&[SPAN], (0.0, 0.0), MASS, EA, H, ELEMENTS));
+    let (_, _, model) = build(&case(""));
     let modes = modal::solve(&model, &ModalOptions::new(4)).expect("modes");
     let first = (modes.modes.iter())
         .find(|mode| mode.family == Family::OutOfPlane)
         .expect("an out-of-plane mode");
-    let (eigenvalues, l, h, m) = damped_span(eta, false);
+    let (eigenvalues, string) = damped_span(eta, false);
     let found = nearest(&eigenvalues, c64::new(0.0, first.omega));
     assert!(
         ratio(found).abs() < 1e-9,
@@ -155,7 +185,7 @@ fn an_in_plane_dashpot_leaves_the_out_of_plane_modes_undamped() {
         ratio(found)
     );
     assert!((found.im / first.omega - 1.0).abs() < 1e-9);
-    let exact = string_root(eta, POSITION, 1) * ((h / m).sqrt() / l);
+    let exact = exact(string, eta);
     let damped = nearest(&eigenvalues, exact);
     assert!(
         (ratio(damped) / ratio(exact) - 1.0).abs() < 0.1,

@@ -14,27 +14,25 @@
 //! per interval. At mid-span the symmetric modes solve μ ξ = 2 cot(ξ/2) and
 //! the antisymmetric ones keep ξ = 2nπ; at a third, ξ = 3nπ is untouched.
 //!
-//! Sketch: one level 300 m span between dead-ends, a fictitious stiff
-//! conductor (EA = 10⁹ N) at a tension that leaves a sag of span/1000, so
-//! the out-of-plane family is the taut string to a few 1e-6 (shallow-cable
-//! corrections go as (sag/span)²). The theory's m is the total mass over
-//! the horizontal span, H the static horizontal tension. 120 elements put a
-//! node at the mass; the averaged element mass is accurate to O((kh)⁴)
-//! (below 1e-4 for the lowest six modes, checked by the bare span).
+//! Sketch: the taut span of `tests/devices_support` (sag/span 1/1000); the
+//! theory's m is the total mass over the horizontal span, H the static
+//! horizontal tension. A node lies at the mass; the averaged element mass
+//! is accurate to O((kh)⁴) (below 1e-4 for the lowest six modes, checked by
+//! the bare span).
 
 mod modal_support;
 
+mod devices_support;
+mod stability_support;
+
+use devices_support::{bare_model, case, out_of_plane_block, scatter, string, MASS, SPAN};
+use gallop::element::point_mass;
 use gallop::mesh::Family;
 use gallop::modal::{self, ModalOptions};
-use modal_support::{build, level_case, G};
+use modal_support::build;
+use stability_support::full_eigenvalues;
 use std::f64::consts::PI;
 
-const SPAN: f64 = 300.0;
-const MASS: f64 = 1.628;
-/// N: sag/span = w l / (8 H) = 1/1000.
-const H: f64 = MASS * G * SPAN * 1000.0 / 8.0;
-const EA: f64 = 1e9;
-const ELEMENTS: usize = 120;
 /// Relative tolerance on a frequency: the discretisation error of the
 /// lowest six out-of-plane modes at 120 elements is below 8e-5.
 const TOLERANCE: f64 = 1e-4;
@@ -76,18 +74,11 @@ fn loaded_string_roots(mu: f64, a: f64, count: usize) -> Vec<f64> {
     roots
 }
 
-/// The span's case text with `extra` appended (the devices).
-fn case(extra: &str) -> String {
-    level_case(&[SPAN], (0.0, 0.0), MASS, EA, H, ELEMENTS) + extra
-}
-
 /// The lowest `count` out-of-plane frequencies (rad/s) of the case, with
 /// the string's (l, H, m per horizontal length).
 fn out_of_plane(text: &str, count: usize) -> (Vec<f64>, f64, f64, f64) {
     let (_, state, model) = build(text);
-    let s = &state.spans[0];
-    let l = s.length();
-    let m = s.mass_per_length * s.catenary.unstretched_length / l;
+    let (l, h, m) = string(&state);
     let modes = modal::solve(&model, &ModalOptions::new(3 * count)).expect("modes");
     let omegas: Vec<f64> = (modes.modes.iter())
         .filter(|mode| mode.family == Family::OutOfPlane)
@@ -95,20 +86,25 @@ fn out_of_plane(text: &str, count: usize) -> (Vec<f64>, f64, f64, f64) {
         .take(count)
         .collect();
     assert_eq!(omegas.len(), count, "too few out-of-plane modes");
-    (omegas, l, s.catenary.horizontal, m)
+    (omegas, l, h, m)
 }
 
-/// Asserts the model's lowest six out-of-plane frequencies with a mass of
-/// `ratio` times the span's mass at fraction `a` match the loaded string.
-fn check(a: f64, ratio: f64) {
+/// The case text of a mass of `ratio` times the span's mass at fraction `a`.
+fn loaded(a: f64, ratio: f64) -> String {
     let mass = ratio * MASS * SPAN;
-    let text = case(&format!(
+    case(&format!(
         "[[point_mass]]\nspan = 1\nposition = {a}\nmass = {mass}\n"
-    ));
-    let (found, l, h, m) = out_of_plane(&text, 6);
+    ))
+}
+
+/// Asserts `found` (rad/s, the lowest out-of-plane frequencies) match the
+/// loaded string of the mass of `ratio` at `a` on the string (l, H, m).
+fn assert_loaded_string(found: &[f64], a: f64, ratio: f64, (l, h, m): (f64, f64, f64)) {
+    let mass = ratio * MASS * SPAN;
     let mu = mass / (m * l);
     let c = (h / m).sqrt() / l;
-    for (n, (omega, xi)) in found.iter().zip(loaded_string_roots(mu, a, 6)).enumerate() {
+    let roots = loaded_string_roots(mu, a, found.len());
+    for (n, (omega, xi)) in found.iter().zip(roots).enumerate() {
         let error = omega / (xi * c) - 1.0;
         assert!(
             error.abs() < TOLERANCE,
@@ -117,6 +113,42 @@ fn check(a: f64, ratio: f64) {
             n + 1,
             xi * c
         );
+    }
+}
+
+/// The model's lowest six out-of-plane frequencies with a mass of `ratio`
+/// times the span's at fraction `a` match the loaded string.
+fn check(a: f64, ratio: f64) {
+    let (found, l, h, m) = out_of_plane(&loaded(a, ratio), 6);
+    assert_loaded_string(&found, a, ratio, (l, h, m));
+}
+
+/// The element alone: the point-mass element's block added to the dense M
+/// of the span without it (out-of-plane rows; the families do not couple
+/// on a level span) gives the loaded string, at a half and a third.
+#[test]
+fn the_point_mass_element_gives_the_loaded_string() {
+    for a in [0.5, 1.0 / 3.0] {
+        let (section, state, model) = bare_model(&loaded(a, 0.1));
+        let (k, mut m) = modal::dense::dense_matrices(&model);
+        for element in point_mass::build(&section, &model.mesh) {
+            let n = element.at.dofs().len();
+            let mut block = vec![0.0; n * n];
+            element.mass_into(&mut block);
+            scatter(element.at.dofs(), &block, &mut m);
+        }
+        let (k, m) = (
+            out_of_plane_block(&model.mesh, &k),
+            out_of_plane_block(&model.mesh, &m),
+        );
+        let zero = faer::Mat::<f64>::zeros(k.nrows(), k.nrows());
+        let mut omegas: Vec<f64> = (full_eigenvalues(&m, &zero, &k).iter())
+            .filter(|z| z.im > 0.0)
+            .map(|z| z.im)
+            .collect();
+        omegas.sort_by(f64::total_cmp);
+        omegas.truncate(6);
+        assert_loaded_string(&omegas, a, 0.1, string(&state));
     }
 }
 
