@@ -26,7 +26,7 @@ mod stability_support;
 
 mod devices_support;
 
-use devices_support::{bare_model, case, scatter, string, H, MASS};
+use devices_support::{bare_model, case, scatter, string, ELEMENTS, H, MASS};
 use faer::c64;
 use gallop::element::damper;
 use gallop::mesh::Family;
@@ -193,4 +193,106 @@ fn an_in_plane_dashpot_leaves_the_out_of_plane_modes_undamped() {
         ratio(damped),
         ratio(exact)
     );
+}
+
+/// ζ from the logarithmic decrement of the peaks of `x` (one per damped
+/// period, each refined by a parabola through three samples).
+fn decrement_ratio(x: &[f64]) -> f64 {
+    let peaks: Vec<f64> = (1..x.len() - 1)
+        .filter(|&k| x[k] > x[k - 1] && x[k] >= x[k + 1] && x[k] > 0.0)
+        .map(|k| {
+            let (a, b, c) = (x[k - 1], x[k], x[k + 1]);
+            b - 0.125 * (c - a) * (c - a) / (a - 2.0 * b + c)
+        })
+        .collect();
+    assert!(peaks.len() >= 6, "{} peaks", peaks.len());
+    let delta = (peaks[0] / peaks[peaks.len() - 1]).ln() / (peaks.len() - 1) as f64;
+    delta / (4.0 * PI * PI + delta * delta).sqrt()
+}
+
+/// The dashpot reaches the integrators: started in the real part of the
+/// model's damped first out-of-plane mode (q = Re v, q̇ = Re λv, so the
+/// exact motion is Re v e^{λt}), the mid-span decays over 8 periods at the
+/// exact string's ratio within 1e-3 by Newmark (average acceleration, decay
+/// error of order (ω dt)²/12 at 200 steps a period), HHT (α = 0.05) and RK4
+/// (at dt/4). With the dashpot added to the model's sparse C by hand, the
+/// three came within 2e-4 of the exact ratio (2026-12-18).
+#[test]
+fn a_dashpot_damps_the_free_decay_of_every_scheme() {
+    use gallop::integrate::newmark::{Newmark, NewmarkParams};
+    use gallop::integrate::rk4::Rk4;
+    use gallop::integrate::{FreeVibration, State};
+    use gallop::mesh::DofKind;
+    let eta = 1.0 / (PI * POSITION);
+    let (_, state, model) = build(&damped_case(eta, true));
+    let target = exact(string(&state), eta);
+    let (k, m) = modal::dense::dense_matrices(&model);
+    let c = modal::dense::dense_damping(&model);
+    let n = k.nrows();
+    use faer::linalg::solvers::Solve;
+    let lu = m.partial_piv_lu();
+    let (minv_k, minv_c) = (lu.solve(&k), lu.solve(&c));
+    let a = faer::Mat::<f64>::from_fn(2 * n, 2 * n, |i, j| match (i < n, j < n) {
+        (true, true) => 0.0,
+        (true, false) if j - n == i => 1.0,
+        (true, false) => 0.0,
+        (false, true) => -minv_k[(i - n, j)],
+        (false, false) => -minv_c[(i - n, j - n)],
+    });
+    let eigen = a.eigen().expect("eigen decomposition");
+    let s = eigen.S();
+    let index = (0..2 * n)
+        .min_by(|&x, &y| (s[x] - target).norm().total_cmp(&(s[y] - target).norm()))
+        .unwrap();
+    let lambda = s[index];
+    let v = eigen.U().col(index);
+    let middle = model.mesh.spans[0].nodes.start + ELEMENTS / 2;
+    let w = model.mesh.dofs.dof(middle, DofKind::OutOfPlane).unwrap();
+    // Scale so that the mid-span starts at 0.1 m, real.
+    let scale = c64::new(0.1, 0.0) / v[w];
+    let mut start = State::at_rest(n);
+    for i in 0..n {
+        start.q[i] = (v[i] * scale).re;
+        start.v[i] = (v[i] * scale * lambda).re;
+    }
+    let period = 2.0 * PI / lambda.im;
+    let dt = period / 200.0;
+    let steps = 8 * 200;
+    let expected = ratio(target);
+    for scheme in ["newmark", "hht", "rk4"] {
+        let mut x = State {
+            t: 0.0,
+            q: start.q.clone(),
+            v: start.v.clone(),
+            a: vec![0.0; n],
+        };
+        let mut record = vec![x.q[w]];
+        match scheme {
+            "rk4" => {
+                let mut rk4 = Rk4::new(model.structure(), dt / 4.0).unwrap();
+                for _ in 0..4 * steps {
+                    rk4.step(&mut x, &mut FreeVibration).unwrap();
+                    record.push(x.q[w]);
+                }
+                record = record.into_iter().step_by(4).collect();
+            }
+            _ => {
+                let params = if scheme == "hht" {
+                    NewmarkParams::hht(0.05)
+                } else {
+                    NewmarkParams::AVERAGE_ACCELERATION
+                };
+                let mut newmark = Newmark::new(model.structure(), params, dt).unwrap();
+                for _ in 0..steps {
+                    newmark.step(&mut x, &mut FreeVibration).unwrap();
+                    record.push(x.q[w]);
+                }
+            }
+        }
+        let measured = decrement_ratio(&record);
+        assert!(
+            (measured / expected - 1.0).abs() < 1e-3,
+            "{scheme}: free decay ζ = {measured}, the exact string's {expected}"
+        );
+    }
 }
