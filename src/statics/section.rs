@@ -4,7 +4,7 @@
 //! it) until the moments about its hinge vanish.
 //!
 //! Unknowns: the swing (δx, δy) of each suspension string, the clamp's offset
-//! (m) from below the hinge; the clamp hangs at (x + δx, δy, z − c) with
+//! (m) from below the hinge (x, y, z); the clamp hangs at (x + δx, y + δy, z − c) with
 //! c = √(L² − δx² − δy²). With F the pull of the two spans on the clamp and
 //! the string's weight m g and the mean wind's drag D_s on it at its
 //! mid-length, the moments about the hinge vanish when F' is parallel to the
