@@ -15,9 +15,12 @@
 //! Attachments are built from the case by the builders in [`ATTACHMENTS`];
 //! a new kind is one file and one line there (docs/architecture.md).
 
+pub mod attachment;
 pub mod cable;
+pub mod damper;
 pub mod longitudinal;
 pub mod pendulum;
+pub mod point_mass;
 pub mod stretch;
 
 pub use cable::{Cable, CableElement};
@@ -114,4 +117,4 @@ pub trait Element: std::fmt::Debug + Send + Sync {
 pub type Builder = fn(&Section, &Mesh) -> Vec<Arc<dyn Element>>;
 
 /// The attachment kinds, in assembly order: one line per kind.
-pub const ATTACHMENTS: &[Builder] = &[];
+pub const ATTACHMENTS: &[Builder] = &[point_mass::build, damper::build];

@@ -253,22 +253,6 @@ impl Mesh {
             .chain(attachments)
     }
 
-    /// Where the point at `fraction` of span `span`'s length along x (0 at
-    /// its left support, 1 at its right) lies: the cable element holding it
-    /// and the local coordinate ξ ∈ [0, 1] from that element's node a.
-    pub fn locate(&self, span: usize, fraction: f64) -> (usize, f64) {
-        let s = &self.spans[span];
-        let (first, last) = (&self.nodes[s.nodes.start], &self.nodes[s.nodes.end - 1]);
-        let x = first.x + fraction.clamp(0.0, 1.0) * (last.x - first.x);
-        let elements = s.elements.clone();
-        let e = elements
-            .clone()
-            .find(|&e| self.nodes[self.cables[e].nodes[1]].x >= x)
-            .unwrap_or(elements.end - 1);
-        let [a, b] = self.cables[e].nodes.map(|n| self.nodes[n].x);
-        (e, ((x - a) / (b - a)).clamp(0.0, 1.0))
-    }
-
     fn build(&mut self, section: &Section, state: &StaticState, kinds: &[NodeKind]) {
         let ne = section.elements_per_span;
         let profiles: Vec<_> = state.spans.iter().map(|s| s.profile(ne)).collect();
@@ -300,7 +284,7 @@ impl Mesh {
             let directions = match kind {
                 NodeKind::Clamp { support } => {
                     let s = &section.supports[support];
-                    let string = unit(sub(state.supports[support].clamp, [s.x, 0.0, s.z]));
+                    let string = unit(sub(state.supports[support].clamp, s.hinge()));
                     let ex = string[0];
                     let u = unit([1.0 - ex * string[0], -ex * string[1], -ex * string[2]]);
                     [u, cross(u, string)]
@@ -337,7 +321,7 @@ impl Mesh {
             let pull_right_span = right
                 .plane
                 .to_global(right.catenary.horizontal, -right.catenary.vertical_left);
-            let string = unit(sub(state.supports[i].clamp, [support.x, 0.0, support.z]));
+            let string = unit(sub(state.supports[i].clamp, support.hinge()));
             let pull = [0, 1, 2].map(|c| pull_left_span[c] + pull_right_span[c]);
             let axial = dot(pull, string) + 0.5 * dot(section.string_drag(i), string)
                 - 0.5 * mass * section.gravity * string[2];
