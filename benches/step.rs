@@ -150,7 +150,7 @@ fn bench_step_parts(c: &mut Criterion) {
             .map(|((k, m), c)| k + 4.0 / (dt * dt) * m + 2.0 / dt * c)
             .collect();
         let mut solver = SpdSolver::new(
-            structure.pattern(),
+            structure.symbolic(),
             &effective,
             structure.lowrank(),
             1,

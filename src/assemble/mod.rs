@@ -13,17 +13,19 @@
 
 pub mod damping;
 pub mod export;
+pub mod layout;
 pub mod pattern;
 
 pub use damping::{Damping, ModalTerm, Rayleigh};
 pub use pattern::Pattern;
 
 use crate::integrate::Structure;
-use crate::linalg::{ColumnBlocks, RowBlock};
+use crate::linalg::{BorderedSymbolic, ColumnBlocks, RowBlock};
 use crate::mesh::Mesh;
 use crate::model::Section;
 use crate::statics::StaticState;
 use faer::sparse::SparseColMat;
+use std::sync::Arc;
 
 /// The assembled linear model of a section about a static state.
 #[derive(Debug, Clone)]
@@ -41,6 +43,10 @@ pub struct LinearModel {
     pub damping: SparseColMat<usize, f64>,
     /// The whole structural damping C = α M + β K + W Wᵀ.
     pub structural_damping: Damping,
+    /// The solvers' symbolic analysis (ordering, profile) of the pattern,
+    /// U's supports and the mesh's layout: once per model, shared by its
+    /// clones (refills keep the pattern) and its [`Structure`].
+    pub symbolic: Arc<BorderedSymbolic>,
 }
 
 impl LinearModel {
@@ -51,12 +57,16 @@ impl LinearModel {
     pub fn new(section: &Section, state: &StaticState) -> Self {
         let mesh = Mesh::new(section, state);
         let pattern = Pattern::new(&mesh);
+        let lowrank = pattern.span_factor_zeros();
+        let symbolic =
+            BorderedSymbolic::for_blocks(pattern.symbolic(), &lowrank, layout::of_mesh(&mesh));
         let mut model = Self {
             mass: pattern.zeros(),
             stiffness: pattern.zeros(),
             damping: pattern.zeros(),
-            lowrank: pattern.span_factor_zeros(),
+            lowrank,
             structural_damping: Damping::default(),
+            symbolic,
             mesh,
             pattern,
         };
@@ -119,8 +129,8 @@ impl LinearModel {
             || RowBlock::empty(self.dof_count()),
             |m| RowBlock::from_mat(m.factor.as_ref()),
         );
-        Structure::new(
-            self.pattern.symbolic().clone(),
+        Structure::on(
+            self.symbolic.clone(),
             self.mass.val().to_vec(),
             self.damping.val().to_vec(),
             self.stiffness.val().to_vec(),

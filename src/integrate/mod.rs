@@ -21,8 +21,11 @@ pub mod rk4;
 pub mod stability;
 
 use crate::error::SolveError;
-use crate::linalg::{shared_pattern_mul, ColumnBlocks, PackedProduct, RowBlock, SpdSolver};
+use crate::linalg::{
+    shared_pattern_mul, BorderedSymbolic, ColumnBlocks, Layout, PackedProduct, RowBlock, SpdSolver,
+};
 use faer::sparse::SymbolicSparseColMat;
+use std::sync::Arc;
 
 /// The linear structure: matrices on one shared pattern, values in CSC
 /// order. The values are fixed by [`Structure::new`], which packs K and C
@@ -31,6 +34,9 @@ use faer::sparse::SymbolicSparseColMat;
 #[derive(Debug, Clone)]
 pub struct Structure {
     pattern: SymbolicSparseColMat<usize>,
+    /// The solvers' symbolic analysis of the pattern with U's supports,
+    /// shared with the model (mass and effective-matrix factorisations).
+    symbolic: Arc<BorderedSymbolic>,
     /// kg.
     mass: Vec<f64>,
     /// N·s/m, the sparse part of C.
@@ -48,7 +54,8 @@ pub struct Structure {
 }
 
 impl Structure {
-    /// The structure of these matrices (values in the CSC order of `pattern`).
+    /// The structure of these matrices (values in the CSC order of
+    /// `pattern`), analysed without a layout (the solvers' general paths).
     pub fn new(
         pattern: SymbolicSparseColMat<usize>,
         mass: Vec<f64>,
@@ -56,10 +63,27 @@ impl Structure {
         stiffness: Vec<f64>,
         lowrank: ColumnBlocks,
     ) -> Self {
-        let stiffness_damping = PackedProduct::new(&pattern, [&stiffness, &damping]);
+        let layout = Layout::unstructured(pattern.ncols());
+        let symbolic = BorderedSymbolic::for_blocks(&pattern, &lowrank, layout);
+        Self::on(symbolic, mass, damping, stiffness, lowrank)
+    }
+
+    /// The structure of these matrices on an existing symbolic analysis
+    /// (values in the CSC order of its pattern, U on its supports).
+    pub fn on(
+        symbolic: Arc<BorderedSymbolic>,
+        mass: Vec<f64>,
+        damping: Vec<f64>,
+        stiffness: Vec<f64>,
+        lowrank: ColumnBlocks,
+    ) -> Self {
+        let pattern = symbolic.pattern().clone();
+        let stride = symbolic.layout().chain_stride();
+        let stiffness_damping = PackedProduct::new(&pattern, stride, [&stiffness, &damping]);
         let n = pattern.ncols();
         Self {
             pattern,
+            symbolic,
             mass,
             damping,
             stiffness,
@@ -148,6 +172,11 @@ impl Structure {
         &self.pattern
     }
 
+    /// The solvers' symbolic analysis of the pattern and U's supports.
+    pub fn symbolic(&self) -> &Arc<BorderedSymbolic> {
+        &self.symbolic
+    }
+
     /// kg, M's values in the pattern's CSC order.
     pub fn mass(&self) -> &[f64] {
         &self.mass
@@ -181,7 +210,7 @@ impl Structure {
         let u = &self.lowrank;
         let supports: Vec<_> = (0..u.ncols()).map(|j| u.support(j)).collect();
         SpdSolver::new(
-            &self.pattern,
+            &self.symbolic,
             &self.mass,
             &ColumnBlocks::zeros(self.len(), &supports),
             1,

@@ -159,7 +159,7 @@ impl Newmark {
         let mut u = structure.lowrank.clone();
         u.scale((w * (1.0 + c[1] * structure.span_damping)).sqrt());
         let banded = SpdSolver::new(
-            &structure.pattern,
+            &structure.symbolic,
             &values,
             &u,
             1,
@@ -175,6 +175,7 @@ impl Newmark {
             solver,
             mass_damping: PackedProduct::new(
                 &structure.pattern,
+                structure.symbolic.layout().chain_stride(),
                 [&structure.mass, &structure.damping],
             ),
             c,

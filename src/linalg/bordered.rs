@@ -4,8 +4,14 @@
 //! Solving B (x, y) = (b, 0) gives y = Uᵀx and (A + U Uᵀ) x = b, so x is the
 //! solve with the low-rank update at O(n) cost for any rank r.
 //!
-//! Ordering (`elimination_order`): the DOFs two supports share (a
-//! suspension clamp, between the runs of its two spans) are separators. Each
+//! Symbolic once, numeric per value change: [`BorderedSymbolic`] (the
+//! ordering, the profile and where each value goes) is built once per model
+//! and shared; [`Bordered`] refills and refactorises it for each shift,
+//! wind speed or time step.
+//!
+//! Ordering (`elimination_order`): the separators of the [`Layout`] (every
+//! DOF of a suspension clamp, between the runs of its two spans) are given,
+//! not inferred. Each
 //! run of separators is eliminated after the run of the other DOFs that
 //! follows it, so that the chain of a span's interior never meets a DOF
 //! that couples its two families (the clamp's swing mixes in-plane and
@@ -21,41 +27,66 @@
 //! quasi-definite and factorises in any order (Vanderbei 1995, SIAM J.
 //! Optim. 5(1)).
 
-use super::profile::ProfileLdlt;
+use super::layout::Layout;
+use super::profile::{ProfileLdlt, ProfileShape};
 use super::ColumnBlocks;
 use faer::sparse::SymbolicSparseColMat;
+use std::cell::Cell;
+use std::ops::Range;
+use std::sync::Arc;
 
 /// Marks a CSC entry above the diagonal of B (not stored in the profile).
 const UPPER: usize = usize::MAX;
 
-/// The factorised bordered matrix with its ordering.
-#[derive(Debug, Clone)]
-pub struct Bordered {
-    factor: ProfileLdlt,
+thread_local! {
+    static ANALYSES: Cell<usize> = const { Cell::new(0) };
+}
+
+/// Symbolic analyses ([`BorderedSymbolic::new`]) run on this thread so
+/// far: a model is analysed once, whatever its shifts, speeds and steps.
+pub fn symbolic_analyses() -> usize {
+    ANALYSES.with(Cell::get)
+}
+
+/// The symbolic part of B: its ordering, profile and the slots the values
+/// go to, for one pattern of A, one set of U supports and one layout.
+/// Built once per model and shared (`Arc`) by every numeric factorisation.
+#[derive(Debug)]
+pub struct BorderedSymbolic {
+    pattern: SymbolicSparseColMat<usize>,
+    supports: Vec<Range<usize>>,
+    layout: Layout,
+    profile: Arc<ProfileShape>,
     /// Position in B's ordering of each DOF and of each border unknown.
     dof_position: Vec<usize>,
     border_position: Vec<usize>,
     /// Profile slot of each CSC entry of A (lower triangle), or [`UPPER`].
     slots: Vec<usize>,
-    u: ColumnBlocks,
+    /// Profile slot of each entry of U, column by column, then of each
+    /// border unknown's diagonal.
+    border_slots: Vec<usize>,
     /// `dof_position` as blocks of consecutive DOFs at consecutive
     /// positions, (first DOF, first position, length): the solve moves the
     /// right-hand side in and out block by block (a few blocks per span).
     blocks: Vec<(usize, usize, usize)>,
-    /// Right-hand side in B's ordering.
-    work: Vec<f64>,
 }
 
-impl Bordered {
+impl BorderedSymbolic {
     /// The ordering and profile of B for A's `pattern` (both triangles
-    /// stored) and `u`; the values are set by [`Self::factorize`].
+    /// stored), U's column `supports` and the `layout` of the DOFs.
     ///
     /// # Panics
-    /// If `u` does not have A's number of rows.
-    pub fn new(pattern: &SymbolicSparseColMat<usize>, u: &ColumnBlocks) -> Self {
-        let (n, r) = (pattern.ncols(), u.ncols());
-        assert_eq!(u.nrows(), n);
-        let (dof_position, border_position) = elimination_order(u);
+    /// If a support or the layout does not fit A's number of rows.
+    pub fn new(
+        pattern: &SymbolicSparseColMat<usize>,
+        supports: &[Range<usize>],
+        layout: Layout,
+    ) -> Arc<Self> {
+        ANALYSES.with(|count| count.set(count.get() + 1));
+        let (n, r) = (pattern.ncols(), supports.len());
+        assert_eq!(layout.len(), n);
+        assert!(supports.iter().all(|s| s.start <= s.end && s.end <= n));
+        let (dof_position, border_position) = elimination_order(supports, &layout);
         let mut first: Vec<usize> = (0..n + r).collect();
         let (col_ptr, rows) = (pattern.col_ptr(), pattern.row_idx());
         // Row max(a, b) of B reaches column min(a, b) for every coupling.
@@ -68,12 +99,12 @@ impl Bordered {
                 reach(dof_position[i], dof_position[j]);
             }
         }
-        for (j, &p) in border_position.iter().enumerate() {
-            for i in u.support(j) {
+        for (support, &p) in supports.iter().zip(&border_position) {
+            for i in support.clone() {
                 reach(dof_position[i], p);
             }
         }
-        let factor = ProfileLdlt::zeros(first);
+        let profile = ProfileShape::new(first);
         let slots = (0..n)
             .flat_map(|j| {
                 rows[col_ptr[j]..col_ptr[j + 1]]
@@ -83,12 +114,20 @@ impl Bordered {
             .map(|(i, j)| {
                 let (a, b) = (dof_position[i], dof_position[j]);
                 if a >= b {
-                    factor.slot(a, b)
+                    profile.slot(a, b)
                 } else {
                     UPPER
                 }
             })
             .collect();
+        let positions = &dof_position;
+        let mut border_slots: Vec<usize> = supports
+            .iter()
+            .zip(&border_position)
+            .flat_map(|(support, &p)| support.clone().map(move |i| (positions[i], p)))
+            .map(|(a, p)| profile.slot(a.max(p), a.min(p)))
+            .collect();
+        border_slots.extend(border_position.iter().map(|&p| profile.slot(p, p)));
         let mut blocks: Vec<(usize, usize, usize)> = Vec::new();
         for (i, &p) in dof_position.iter().enumerate() {
             match blocks.last_mut() {
@@ -96,30 +135,91 @@ impl Bordered {
                 _ => blocks.push((i, p, 1)),
             }
         }
-        Self {
-            factor,
+        Arc::new(Self {
+            pattern: pattern.clone(),
+            supports: supports.to_vec(),
+            layout,
+            profile: Arc::new(profile),
             dof_position,
             border_position,
             slots,
-            u: u.clone(),
+            border_slots,
             blocks,
-            work: vec![0.0; n + r],
+        })
+    }
+
+    /// The same for the supports of `u`.
+    pub fn for_blocks(
+        pattern: &SymbolicSparseColMat<usize>,
+        u: &ColumnBlocks,
+        layout: Layout,
+    ) -> Arc<Self> {
+        let supports: Vec<_> = (0..u.ncols()).map(|j| u.support(j)).collect();
+        Self::new(pattern, &supports, layout)
+    }
+
+    /// A's pattern.
+    pub fn pattern(&self) -> &SymbolicSparseColMat<usize> {
+        &self.pattern
+    }
+
+    /// U's column supports.
+    pub fn supports(&self) -> &[Range<usize>] {
+        &self.supports
+    }
+
+    /// The layout the ordering was built for.
+    pub fn layout(&self) -> &Layout {
+        &self.layout
+    }
+}
+
+/// The numeric factorisation of B on a shared [`BorderedSymbolic`].
+#[derive(Debug, Clone)]
+pub struct Bordered {
+    symbolic: Arc<BorderedSymbolic>,
+    factor: ProfileLdlt,
+    u: ColumnBlocks,
+    /// Right-hand side in B's ordering.
+    work: Vec<f64>,
+}
+
+impl Bordered {
+    /// B for `u` on `symbolic`; the values of A are set by
+    /// [`Self::factorize`].
+    ///
+    /// # Panics
+    /// If `u`'s rows or supports are not those of `symbolic`.
+    pub fn new(symbolic: Arc<BorderedSymbolic>, u: &ColumnBlocks) -> Self {
+        assert_eq!(u.nrows(), symbolic.pattern.ncols());
+        assert!(
+            (0..u.ncols())
+                .map(|j| u.support(j))
+                .eq(symbolic.supports.iter().cloned()),
+            "U's supports differ from the symbolic analysis's"
+        );
+        let chain_stride = symbolic.layout.chain_stride();
+        Self {
+            factor: ProfileLdlt::new(symbolic.profile.clone(), chain_stride),
+            u: u.clone(),
+            work: vec![0.0; symbolic.profile.len()],
+            symbolic,
         }
     }
 
     /// Number of DOFs n (B has n + r rows).
     pub fn len(&self) -> usize {
-        self.dof_position.len()
+        self.symbolic.dof_position.len()
     }
 
     /// Whether there are no DOFs.
     pub fn is_empty(&self) -> bool {
-        self.dof_position.is_empty()
+        self.len() == 0
     }
 
     /// Rank r of the update.
     pub fn rank(&self) -> usize {
-        self.border_position.len()
+        self.symbolic.border_position.len()
     }
 
     /// Factorises B for A's `values` (CSC order of the pattern). Returns
@@ -128,47 +228,42 @@ impl Bordered {
     /// # Panics
     /// If `values` does not match the pattern.
     pub fn factorize(&mut self, values: &[f64]) -> Option<usize> {
-        assert_eq!(values.len(), self.slots.len());
-        let Self {
-            factor,
-            dof_position,
-            border_position,
-            slots,
-            u,
-            ..
-        } = self;
-        factor.values_mut().fill(0.0);
-        for (&slot, &v) in slots.iter().zip(values) {
+        let symbolic = &*self.symbolic;
+        assert_eq!(values.len(), symbolic.slots.len());
+        let stored = self.factor.values_mut();
+        stored.fill(0.0);
+        for (&slot, &v) in symbolic.slots.iter().zip(values) {
             if slot != UPPER {
-                factor.values_mut()[slot] = v;
+                stored[slot] = v;
             }
         }
-        for (j, &p) in border_position.iter().enumerate() {
-            for (i, &v) in u.support(j).zip(u.col(j)) {
-                let a = dof_position[i];
-                let s = factor.slot(a.max(p), a.min(p));
-                factor.values_mut()[s] = v;
-            }
-            let s = factor.slot(p, p);
-            factor.values_mut()[s] = -1.0;
+        let u_values = (0..self.u.ncols()).flat_map(|j| self.u.col(j).iter().copied());
+        let border_diagonal = std::iter::repeat_n(-1.0, symbolic.border_position.len());
+        for (&slot, v) in symbolic
+            .border_slots
+            .iter()
+            .zip(u_values.chain(border_diagonal))
+        {
+            stored[slot] = v;
         }
-        factor.factorize()
+        self.factor.factorize()
     }
 
     /// Overwrites `x` (length n) with (A + U Uᵀ)⁻¹ x. Allocates nothing.
     pub fn solve_in_place(&mut self, x: &mut [f64]) {
         assert_eq!(x.len(), self.len());
+        let symbolic = &*self.symbolic;
         super::wide(
             #[inline(always)]
             || {
-                for &p in &self.border_position {
+                for &p in &symbolic.border_position {
                     self.work[p] = 0.0;
                 }
-                for &(d, p, len) in &self.blocks {
+                for &(d, p, len) in &symbolic.blocks {
                     self.work[p..p + len].copy_from_slice(&x[d..d + len]);
                 }
                 self.factor.solve_in_place(&mut self.work);
-                for &(d, p, len) in &self.blocks {
+                for &(d, p, len) in &symbolic.blocks {
                     x[d..d + len].copy_from_slice(&self.work[p..p + len]);
                 }
             },
@@ -179,22 +274,9 @@ impl Bordered {
 /// Positions in B's ordering of every DOF and of every border unknown
 /// (module documentation); without separators (one span) the DOFs keep
 /// their order.
-fn elimination_order(u: &ColumnBlocks) -> (Vec<usize>, Vec<usize>) {
-    let (n, r) = (u.nrows(), u.ncols());
-    let mut cover = vec![0usize; n + 1];
-    for j in 0..r {
-        let support = u.support(j);
-        if !support.is_empty() {
-            cover[support.start] += 1;
-            cover[support.end] -= 1;
-        }
-    }
-    let mut separator = vec![false; n];
-    let mut count = 0;
-    for (i, s) in separator.iter_mut().enumerate() {
-        count += cover[i];
-        *s = count >= 2;
-    }
+fn elimination_order(supports: &[Range<usize>], layout: &Layout) -> (Vec<usize>, Vec<usize>) {
+    let (n, r) = (layout.len(), supports.len());
+    let separator: Vec<bool> = (0..n).map(|i| layout.is_separator(i)).collect();
     // DOF order: each separator run waits for the end of the next other run.
     let mut order = Vec::with_capacity(n);
     let mut waiting = 0..0;
@@ -220,7 +302,7 @@ fn elimination_order(u: &ColumnBlocks) -> (Vec<usize>, Vec<usize>) {
     // Border j after the last of its support's non-separator DOFs (or of
     // all of them if every one is a separator); an empty support first.
     let anchor = |j: usize| {
-        let support = u.support(j);
+        let support = supports[j].clone();
         let last = |keep: &dyn Fn(usize) -> bool| {
             support.clone().filter(|&i| keep(i)).map(|i| rank[i]).max()
         };
@@ -253,8 +335,8 @@ fn elimination_order(u: &ColumnBlocks) -> (Vec<usize>, Vec<usize>) {
 
 #[cfg(test)]
 mod tests {
-    use super::{elimination_order, Bordered};
-    use crate::linalg::ColumnBlocks;
+    use super::{elimination_order, symbolic_analyses, Bordered, BorderedSymbolic};
+    use crate::linalg::{ColumnBlocks, Layout};
     use faer::linalg::solvers::Solve;
     use faer::sparse::SymbolicSparseColMat;
     use faer::Mat;
@@ -283,6 +365,11 @@ mod tests {
         (pattern, values, dense)
     }
 
+    /// The layout of [`spans`]: the DOFs two supports share are separators.
+    fn spans_layout(n: usize) -> Layout {
+        Layout::new(n, (40..42).chain(78..80), Some(2))
+    }
+
     /// Columns on overlapping ranges like spans sharing a clamp, one empty,
     /// listed out of order.
     fn spans(n: usize) -> ColumnBlocks {
@@ -309,8 +396,8 @@ mod tests {
     fn clamps_wait_for_the_next_span_and_borders_follow_their_interior() {
         // Three spans of a chain: DOFs 0..6, 4..10, 8..14; 4, 5 and 8, 9 are
         // the two clamps.
-        let u = ColumnBlocks::zeros(14, &[0..6, 4..10, 8..14]);
-        let (dofs, borders) = elimination_order(&u);
+        let layout = Layout::new(14, [4, 5, 8, 9], Some(2));
+        let (dofs, borders) = elimination_order(&[0..6, 4..10, 8..14], &layout);
         let mut sequence = vec![String::new(); 17];
         for (i, &p) in dofs.iter().enumerate() {
             sequence[p] = i.to_string();
@@ -324,7 +411,7 @@ mod tests {
         );
         // One span: no separators, the DOFs keep their order.
         let one = [Range { start: 0, end: 5 }];
-        let (dofs, borders) = elimination_order(&ColumnBlocks::zeros(5, &one));
+        let (dofs, borders) = elimination_order(&one, &Layout::unstructured(5));
         assert_eq!((dofs, borders), ((0..5).collect(), vec![5]));
     }
 
@@ -335,15 +422,19 @@ mod tests {
         let u = spans(n);
         let dense_u = u.to_dense();
         let k = &a + &dense_u * dense_u.transpose();
-        let mut bordered = Bordered::new(&pattern, &u);
-        assert_eq!(bordered.factorize(&values), Some(u.ncols()));
         let b = Mat::from_fn(n, 1, |i, _| (i as f64 * 0.37).cos());
         let expected = k.partial_piv_lu().solve(&b);
-        let mut x: Vec<f64> = (0..n).map(|i| b[(i, 0)]).collect();
-        bordered.solve_in_place(&mut x);
         let scale = (0..n).map(|i| expected[(i, 0)].abs()).fold(0.0, f64::max);
-        let err = max_error(&x, &expected);
-        assert!(err < 1e-12 * scale, "error {err}, scale {scale}");
+        // The given separators, and none (the general path): both exact.
+        for layout in [spans_layout(n), Layout::unstructured(n)] {
+            let mut bordered =
+                Bordered::new(BorderedSymbolic::for_blocks(&pattern, &u, layout), &u);
+            assert_eq!(bordered.factorize(&values), Some(u.ncols()));
+            let mut x: Vec<f64> = (0..n).map(|i| b[(i, 0)]).collect();
+            bordered.solve_in_place(&mut x);
+            let err = max_error(&x, &expected);
+            assert!(err < 1e-12 * scale, "error {err}, scale {scale}");
+        }
     }
 
     #[test]
@@ -352,7 +443,9 @@ mod tests {
         let (pattern, mut values, a) = band(n, 4.0);
         let u = spans(n);
         let dense_u = u.to_dense();
-        let mut bordered = Bordered::new(&pattern, &u);
+        let before = symbolic_analyses();
+        let symbolic = BorderedSymbolic::for_blocks(&pattern, &u, spans_layout(n));
+        let mut bordered = Bordered::new(symbolic.clone(), &u);
         for shift in [1.0, 3.7, 6.1, 40.0] {
             // A − shift I, shifted on the diagonal entries of the pattern.
             let col_ptr = pattern.col_ptr();
@@ -375,6 +468,14 @@ mod tests {
                 .count();
             let negative = bordered.factorize(&values).unwrap();
             assert_eq!(negative - u.ncols(), expected, "shift {shift}");
+            // A second numeric factor on the same analysis agrees.
+            let mut again = Bordered::new(symbolic.clone(), &u);
+            assert_eq!(again.factorize(&values), Some(negative));
         }
+        assert_eq!(
+            symbolic_analyses() - before,
+            1,
+            "one analysis for every shift"
+        );
     }
 }

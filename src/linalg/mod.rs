@@ -7,6 +7,7 @@
 pub mod banded;
 pub mod bordered;
 pub mod column_blocks;
+pub mod layout;
 pub mod packed;
 pub mod profile;
 pub mod row_block;
@@ -14,7 +15,9 @@ pub mod simd_state;
 pub mod spd;
 pub mod woodbury;
 
+pub use bordered::{symbolic_analyses, BorderedSymbolic};
 pub use column_blocks::ColumnBlocks;
+pub use layout::Layout;
 pub use packed::PackedProduct;
 pub use row_block::RowBlock;
 pub use simd_state::{clear_upper_state, wide};

@@ -7,31 +7,33 @@
 //! side, halves the entries and the bytes per entry of the time step's
 //! products (`benches/README.md`, issue 4). What is left of a row inside a
 //! span is a three-point stencil along its own chain, stored by diagonals.
+//! The stride of the stencil (the offset between a DOF and the same DOF of
+//! the next node inside a span: the DOFs per interior node, node-major
+//! numbering) is given by the caller's [`crate::linalg::Layout`].
 
 use faer::sparse::SymbolicSparseColMat;
 use std::ops::Range;
 
-/// The offset between a DOF and the same DOF of the next node inside a
-/// span, whose interior nodes carry two DOFs each (node-major numbering).
-const STRIDE: usize = 2;
-
 /// The rows of K symmetric matrices with their common exact zeros dropped.
 /// A row whose entries are exactly its own DOF and the same DOF of the two
-/// neighbouring nodes (columns j − 2, j, j + 2: every row inside a span)
+/// neighbouring nodes (columns j − s, j, j + s for the stride s: every row
+/// inside a span)
 /// is a *stencil row*, stored by diagonals so that runs of them multiply
 /// in a loop without indices the compiler vectorises; the other rows
 /// (span ends, clamps) keep their columns.
 #[derive(Debug, Clone)]
 pub struct PackedProduct<const K: usize> {
     n: usize,
+    /// The stencil's stride; `None`: no stencil rows.
+    stride: Option<usize>,
     /// The rows in order, each run of one storage.
     runs: Vec<Run>,
     /// Per matrix, its diagonal over the stencil rows of all runs, in row
     /// order.
     diagonal: [Vec<f64>; K],
-    /// Per matrix and stencil run, the entries at −STRIDE of the run's
-    /// first two rows, then the entry at +STRIDE of every row: by symmetry
-    /// the entry at −STRIDE of row i is the one at +STRIDE of row i − 2, so
+    /// Per matrix and stencil run, the entries at −s of the run's first s
+    /// rows, then the entry at +s of every row: by symmetry the entry at −s
+    /// of row i is the one at +s of row i − s, so
     /// each is stored once (a third less matrix data to read per product).
     off_diagonal: [Vec<f64>; K],
     /// Other row i in `columns[row_start[i]..row_start[i + 1]]`, in row
@@ -53,12 +55,17 @@ struct Run {
 
 impl<const K: usize> PackedProduct<K> {
     /// Packs `matrices` (values in the CSC order of `pattern`, both
-    /// triangles stored). Column j of a symmetric matrix is its row j.
+    /// triangles stored), with stencil rows of `stride` (`None`: every row
+    /// keeps its columns). Column j of a symmetric matrix is its row j.
     ///
     /// # Panics
     /// If a value array does not match the pattern, or the pattern has
     /// 2³² entries or more.
-    pub fn new(pattern: &SymbolicSparseColMat<usize>, matrices: [&[f64]; K]) -> Self {
+    pub fn new(
+        pattern: &SymbolicSparseColMat<usize>,
+        stride: Option<usize>,
+        matrices: [&[f64]; K],
+    ) -> Self {
         let (col_ptr, rows) = (pattern.col_ptr(), pattern.row_idx());
         for m in matrices {
             assert_eq!(m.len(), rows.len());
@@ -66,6 +73,7 @@ impl<const K: usize> PackedProduct<K> {
         assert!(rows.len() < u32::MAX as usize, "pattern too large to pack");
         let mut packed = Self {
             n: pattern.ncols(),
+            stride,
             runs: Vec::new(),
             diagonal: std::array::from_fn(|_| Vec::new()),
             off_diagonal: std::array::from_fn(|_| Vec::new()),
@@ -82,12 +90,14 @@ impl<const K: usize> PackedProduct<K> {
                     row.push((rows[p], entry));
                 }
             }
-            let stencil = j >= STRIDE
-                && row.len() == 3
-                && [j - STRIDE, j, j + STRIDE]
-                    .iter()
-                    .zip(&row)
-                    .all(|(&c, &(r, _))| c == r);
+            let stencil = stride.is_some_and(|s| {
+                j >= s
+                    && row.len() == 3
+                    && [j - s, j, j + s]
+                        .iter()
+                        .zip(&row)
+                        .all(|(&c, &(r, _))| c == r)
+            });
             packed.push_row(j, stencil, &row);
         }
         packed
@@ -95,13 +105,14 @@ impl<const K: usize> PackedProduct<K> {
 
     fn push_row(&mut self, j: usize, stencil: bool, row: &[(usize, [f64; K])]) {
         let off_len = self.off_diagonal[0].len();
-        // A stencil row continues a stencil run if its entry at −STRIDE is
-        // the one stored at +STRIDE of row j − 2 (symmetry, to the bit).
+        let stride = self.stride.unwrap_or(0);
+        // A stencil row continues a stencil run if its entry at −s is the
+        // one stored at +s of row j − s (symmetry, to the bit).
         let continues = |run: &Run| {
             let local = j - run.rows.start;
             run.stencil == stencil
                 && (!stencil
-                    || local < STRIDE
+                    || local < stride
                     || (0..K).all(|k| self.off_diagonal[k][run.off_at + local] == row[0].1[k]))
         };
         match self.runs.last_mut() {
@@ -121,9 +132,9 @@ impl<const K: usize> PackedProduct<K> {
         if stencil {
             let local = j - run.rows.start;
             for k in 0..K {
-                if local < STRIDE {
-                    // The run's first rows: their entry at −STRIDE goes
-                    // before the entries at +STRIDE.
+                if local < stride {
+                    // The run's first rows: their entry at −s goes before
+                    // the entries at +s.
                     self.off_diagonal[k].insert(run.off_at + local, row[0].1[k]);
                 }
                 self.diagonal[k].push(row[1].1[k]);
@@ -199,15 +210,16 @@ impl<const K: usize> PackedProduct<K> {
     #[inline(always)]
     fn mul_stencil(&self, run: &Run, x: [&[f64]; K], y: &mut [f64], store: impl Fn(&mut f64, f64)) {
         let (rows, len) = (run.rows.clone(), run.rows.len());
+        let stride = self.stride.expect("stencil rows have a stride");
         let diagonal = self.diagonal.each_ref().map(|d| &d[run.at..run.at + len]);
         let below = (self.off_diagonal.each_ref()).map(|d| &d[run.off_at..run.off_at + len]);
         let above = (self.off_diagonal.each_ref())
-            .map(|d| &d[run.off_at + STRIDE..run.off_at + STRIDE + len]);
+            .map(|d| &d[run.off_at + stride..run.off_at + stride + len]);
         let neighbours = x.map(|x| {
             [
-                &x[rows.start - STRIDE..rows.end - STRIDE],
+                &x[rows.start - stride..rows.end - stride],
                 &x[rows.clone()],
-                &x[rows.start + STRIDE..rows.end + STRIDE],
+                &x[rows.start + stride..rows.end + stride],
             ]
         });
         for (i, yi) in y.iter_mut().enumerate() {
@@ -262,7 +274,7 @@ mod tests {
         };
         let a: Vec<f64> = (0..n * n).map(|p| value(1.0, p)).collect();
         let b: Vec<f64> = (0..n * n).map(|p| value(2.5, p)).collect();
-        let packed = PackedProduct::new(&pattern, [&a, &b]);
+        let packed = PackedProduct::new(&pattern, Some(2), [&a, &b]);
         assert_eq!(packed.entries(), n * n - 2);
         let x = [1.0, -2.0, 0.5, 3.0];
         let z = [0.25, 4.0, -1.0, 2.0];
@@ -308,7 +320,15 @@ mod tests {
                 let p = (col_ptr[4]..col_ptr[5]).find(|&p| rows[p] == 6).unwrap();
                 b[p] = f64::from_bits(b[p].to_bits() + 1);
             }
-            let packed = PackedProduct::new(&pattern, [&a, &b]);
+            // Without a stride every row keeps its columns, as exact.
+            let general = PackedProduct::new(&pattern, None, [&a, &b]);
+            assert_eq!(general.stencil_rows(), 0);
+            let mut y = vec![0.0; n];
+            general.mul([&x, &z], &mut y);
+            let mut expected = vec![0.0; n];
+            shared_pattern_mul(&pattern, &[(&a, &x), (&b, &z)], &mut expected);
+            assert_eq!(y, expected);
+            let packed = PackedProduct::new(&pattern, Some(2), [&a, &b]);
             // Rows 2..10 have exactly (j - 2, j, j + 2); rows 0, 1 couple and
             // rows 10, 11 end the chains.
             assert_eq!(packed.stencil_rows(), 8);

@@ -10,13 +10,64 @@
 //! happens to factorise gives its inertia (Sylvester).
 
 use std::ops::Range;
+use std::sync::Arc;
 
-/// The profile factors L (unit lower) and D, in place of the matrix.
+/// The symbolic part of a profile: row i keeps columns `first[i] ..= i`,
+/// stored at `offset[i]..offset[i + 1]`, its diagonal last.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct ProfileShape {
+    first: Vec<usize>,
+    offset: Vec<usize>,
+}
+
+impl ProfileShape {
+    /// Row i from column `first[i]`.
+    ///
+    /// # Panics
+    /// If `first[i] > i`.
+    pub fn new(first: Vec<usize>) -> Self {
+        assert!(first.len() < u32::MAX as usize);
+        let mut offset = Vec::with_capacity(first.len() + 1);
+        offset.push(0);
+        for (i, &f) in first.iter().enumerate() {
+            assert!(f <= i, "row {i} starts at column {f}");
+            offset.push(offset[i] + i - f + 1);
+        }
+        Self { first, offset }
+    }
+
+    /// Size of the matrix.
+    pub fn len(&self) -> usize {
+        self.first.len()
+    }
+
+    /// Whether the matrix is empty.
+    pub fn is_empty(&self) -> bool {
+        self.first.is_empty()
+    }
+
+    /// Stored entries.
+    pub fn entries(&self) -> usize {
+        self.offset[self.first.len()]
+    }
+
+    /// Position of entry (i, j), j ≤ i inside the profile, in the values.
+    pub fn slot(&self, i: usize, j: usize) -> usize {
+        debug_assert!(
+            self.first[i] <= j && j <= i,
+            "({i}, {j}) outside the profile"
+        );
+        self.offset[i] + j - self.first[i]
+    }
+}
+
+/// The profile factors L (unit lower) and D, in place of the matrix, on a
+/// shared [`ProfileShape`].
 #[derive(Debug, Clone)]
 pub struct ProfileLdlt {
-    first: Vec<usize>,
-    /// Row i in `values[offset[i]..offset[i + 1]]`, its diagonal last.
-    offset: Vec<usize>,
+    shape: Arc<ProfileShape>,
+    /// Whether rows may be solved as chains ([`CHAIN_STRIDE`] given).
+    chains: bool,
     values: Vec<f64>,
     /// 1 / D[i] after [`Self::factorize`]: the solve multiplies.
     inverse_pivots: Vec<f64>,
@@ -94,48 +145,37 @@ struct Part {
 }
 
 impl ProfileLdlt {
-    /// Zeros with row i starting at column `first[i]`.
-    ///
-    /// # Panics
-    /// If `first[i] > i`.
-    pub fn zeros(first: Vec<usize>) -> Self {
-        assert!(first.len() < u32::MAX as usize);
-        let mut offset = Vec::with_capacity(first.len() + 1);
-        offset.push(0);
-        for (i, &f) in first.iter().enumerate() {
-            assert!(f <= i, "row {i} starts at column {f}");
-            offset.push(offset[i] + i - f + 1);
-        }
+    /// Zeros on `shape`. Rows whose significant part is one entry at
+    /// `chain_stride` before the diagonal are solved as chains when the
+    /// stride is [`CHAIN_STRIDE`]; any other stride takes the general rows.
+    pub fn new(shape: Arc<ProfileShape>, chain_stride: Option<usize>) -> Self {
+        let n = shape.len();
         Self {
-            values: vec![0.0; offset[first.len()]],
-            inverse_pivots: vec![0.0; first.len()],
-            solve_rows: vec![SolveRow::default(); first.len()],
+            values: vec![0.0; shape.entries()],
+            chains: chain_stride == Some(CHAIN_STRIDE),
+            inverse_pivots: vec![0.0; n],
+            solve_rows: vec![SolveRow::default(); n],
             runs: Vec::new(),
             chain: Vec::new(),
             forward_carry: Vec::new(),
             backward_carry: Vec::new(),
-            first,
-            offset,
+            shape,
         }
     }
 
     /// Size of the matrix.
     pub fn len(&self) -> usize {
-        self.first.len()
+        self.shape.len()
     }
 
     /// Whether the matrix is empty.
     pub fn is_empty(&self) -> bool {
-        self.first.is_empty()
+        self.shape.is_empty()
     }
 
     /// Position of entry (i, j), j ≤ i inside the profile, in [`Self::values_mut`].
     pub fn slot(&self, i: usize, j: usize) -> usize {
-        debug_assert!(
-            self.first[i] <= j && j <= i,
-            "({i}, {j}) outside the profile"
-        );
-        self.offset[i] + j - self.first[i]
+        self.shape.slot(i, j)
     }
 
     /// The stored lower profile, to be filled before [`Self::factorize`].
@@ -147,15 +187,16 @@ impl ProfileLdlt {
     /// negative pivots, or `None` at a zero or non-finite pivot.
     pub fn factorize(&mut self) -> Option<usize> {
         let mut negative = 0;
+        let ProfileShape { first, offset } = &*self.shape;
         for i in 0..self.len() {
-            let f = self.first[i];
-            let (done, rest) = self.values.split_at_mut(self.offset[i]);
+            let f = first[i];
+            let (done, rest) = self.values.split_at_mut(offset[i]);
             let row = &mut rest[..=i - f];
             // t_j = L[i][j] D[j], from the rows above.
             for j in f..i {
-                let fj = self.first[j];
+                let fj = first[j];
                 let m0 = f.max(fj);
-                let lj = &done[self.offset[j] + m0 - fj..self.offset[j + 1] - 1];
+                let lj = &done[offset[j] + m0 - fj..offset[j + 1] - 1];
                 let sum: f64 = row[m0 - f..j - f].iter().zip(lj).map(|(t, l)| t * l).sum();
                 row[j - f] -= sum;
             }
@@ -163,7 +204,7 @@ impl ProfileLdlt {
             let mut d = diagonal;
             for j in f..i {
                 let t = row[j - f];
-                let l = t / done[self.offset[j + 1] - 1];
+                let l = t / done[offset[j + 1] - 1];
                 d -= t * l;
                 row[j - f] = l;
             }
@@ -174,10 +215,10 @@ impl ProfileLdlt {
             row[i - f] = d;
             self.inverse_pivots[i] = 1.0 / d;
             let negligible = NEGLIGIBLE * diagonal.abs().sqrt();
-            let pivot = |j: usize| done[self.offset[f + j + 1] - 1].abs();
+            let pivot = |j: usize| done[offset[f + j + 1] - 1].abs();
             let significant = |j: usize| row[j].abs() * pivot(j).sqrt() > negligible;
             let parts = significant_parts(i - f, significant).map(|r| {
-                let start = self.offset[i] + r.start;
+                let start = offset[i] + r.start;
                 assert!(start < u32::MAX as usize, "profile too large");
                 Part {
                     start: start as u32,
@@ -192,13 +233,19 @@ impl ProfileLdlt {
     }
 
     /// Splits the rows into runs of chain rows and of other rows, with the
-    /// carry factors of the chain rows.
+    /// carry factors of the chain rows. Which rows are chains is numeric:
+    /// a row whose significant part ([`NEGLIGIBLE`]) is one entry at
+    /// [`CHAIN_STRIDE`] before the diagonal. One pass over the rows, in
+    /// the buffers of the previous factorisation.
     fn find_chains(&mut self) {
         self.runs.clear();
         self.chain.clear();
         for (i, row) in self.solve_rows.iter().enumerate() {
             let [part, rest] = row.parts;
-            let is_chain = rest.len == 0 && part.len == 1 && part.lo as usize + CHAIN_STRIDE == i;
+            let is_chain = self.chains
+                && rest.len == 0
+                && part.len == 1
+                && part.lo as usize + CHAIN_STRIDE == i;
             match self.runs.last_mut() {
                 Some(run) if run.chain.is_some() == is_chain => run.rows.end = i + 1,
                 _ => self.runs.push(Run {
@@ -210,8 +257,8 @@ impl ProfileLdlt {
                 self.chain.push(self.values[part.start as usize]);
             }
         }
-        self.forward_carry = vec![0.0; self.chain.len()];
-        self.backward_carry = vec![0.0; self.chain.len()];
+        self.forward_carry.resize(self.chain.len(), 0.0);
+        self.backward_carry.resize(self.chain.len(), 0.0);
         for run in &self.runs {
             let Some(at) = run.chain else { continue };
             let len = run.rows.len();
@@ -422,12 +469,15 @@ fn dot(a: &[f64], b: &[f64]) -> f64 {
 
 #[cfg(test)]
 mod tests {
-    use super::ProfileLdlt;
+    use super::{ProfileLdlt, ProfileShape, CHAIN_STRIDE};
     use nalgebra::{DMatrix, DVector};
+    use std::sync::Arc;
 
-    /// The profile of `dense` with row i from column `first[i]`, unfactorised.
+    /// The profile of `dense` with row i from column `first[i]`, unfactorised,
+    /// with chains of [`CHAIN_STRIDE`].
     fn profile_of(dense: &DMatrix<f64>, first: Vec<usize>) -> ProfileLdlt {
-        let mut p = ProfileLdlt::zeros(first.clone());
+        let shape = Arc::new(ProfileShape::new(first.clone()));
+        let mut p = ProfileLdlt::new(shape, Some(CHAIN_STRIDE));
         for (i, &f) in first.iter().enumerate() {
             for j in f..=i {
                 let s = p.slot(i, j);
@@ -490,12 +540,21 @@ mod tests {
             let first: Vec<usize> = (0..n)
                 .map(|i| if i == arrow { 0 } else { i.saturating_sub(2) })
                 .collect();
-            let mut p = profile_of(&dense, first);
+            let mut p = profile_of(&dense, first.clone());
             assert_eq!(p.factorize(), Some(0));
             assert_eq!(p.chain.len(), n - 3, "rows 2..{arrow} are chain rows");
             let b: Vec<f64> = (0..n).map(|i| (1.0 + i as f64).sin()).collect();
             let r = residual(&p, &dense, &b);
             assert!(r < 1e-14, "n = {n}: residual {r}");
+            // Another stride (three DOFs per node) takes the general rows.
+            let mut general = ProfileLdlt::new(p.shape.clone(), Some(3));
+            general
+                .values_mut()
+                .copy_from_slice(&profile_of(&dense, first).values);
+            assert_eq!(general.factorize(), Some(0));
+            assert!(general.chain.is_empty(), "no chain rows at stride 3");
+            let r = residual(&general, &dense, &b);
+            assert!(r < 1e-14, "n = {n}, general rows: residual {r}");
         }
     }
 

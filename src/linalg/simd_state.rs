@@ -49,7 +49,7 @@ pub fn wide<R>(f: impl FnOnce() -> R) -> R {
 mod tests {
     use super::wide;
     use crate::linalg::packed::PackedProduct;
-    use crate::linalg::profile::ProfileLdlt;
+    use crate::linalg::profile::{ProfileLdlt, ProfileShape};
     use faer::sparse::SymbolicSparseColMat;
 
     #[test]
@@ -84,11 +84,12 @@ mod tests {
         }
         let pattern = SymbolicSparseColMat::new_checked(n, n, col_ptr, None, rows);
         let scaled: Vec<f64> = values.iter().map(|v| 0.3 * v).collect();
-        let packed = PackedProduct::new(&pattern, [&values, &scaled]);
+        let packed = PackedProduct::new(&pattern, Some(2), [&values, &scaled]);
         let first: Vec<usize> = (0..n)
             .map(|i| if i == last { 0 } else { i.saturating_sub(2) })
             .collect();
-        let mut profile = ProfileLdlt::zeros(first.clone());
+        let shape = std::sync::Arc::new(ProfileShape::new(first.clone()));
+        let mut profile = ProfileLdlt::new(shape, Some(2));
         for (i, &f) in first.iter().enumerate() {
             for j in f..=i {
                 let s = profile.slot(i, j);

@@ -10,7 +10,7 @@
 //! part alone; A + U Uᵀ is never formed.
 
 use super::banded::{bandwidth, BandCholesky};
-use super::bordered::Bordered;
+use super::bordered::{Bordered, BorderedSymbolic};
 use super::ColumnBlocks;
 use crate::error::SolveError;
 use faer::dyn_stack::{MemBuffer, MemStack};
@@ -18,6 +18,7 @@ use faer::reborrow::*;
 use faer::sparse::linalg::cholesky::{self, LltRef, SymbolicCholesky, SymmetricOrdering};
 use faer::sparse::{SparseColMatRef, SymbolicSparseColMat};
 use faer::{Conj, MatMut, Par, Side};
+use std::sync::Arc;
 
 /// Half-bandwidth up to which the band factorisation is used.
 const BAND_LIMIT: usize = 32;
@@ -39,36 +40,39 @@ enum Factor {
 
 /// (A + U Uᵀ)⁻¹ applied to blocks of up to `max_cols` columns, allocation-free.
 pub struct SpdSolver {
-    pattern: SymbolicSparseColMat<usize>,
+    symbolic: Arc<BorderedSymbolic>,
     factor: Factor,
     max_cols: usize,
 }
 
 impl SpdSolver {
-    /// Factorises A (`values` in the CSC order of `pattern`, both triangles
-    /// stored) with the span factor `u` (n × r, r may be 0), for right-hand
-    /// sides of up to `max_cols` columns.
+    /// Factorises A (`values` in the CSC order of the pattern of
+    /// `symbolic`, both triangles stored) with the span factor `u` (n × r, r
+    /// may be 0; its supports those of `symbolic`), for right-hand sides of
+    /// up to `max_cols` columns. The bordered path reuses `symbolic`'s
+    /// ordering and profile: only the numeric factorisation is done here.
     ///
     /// # Errors
     /// [`SolveError::Impossible`] naming `what` if A (r = 0) or A + U Uᵀ
     /// (r > 0) is not positive definite.
     ///
     /// # Panics
-    /// If `u` does not have A's number of rows.
+    /// If `u` does not have A's number of rows or `symbolic`'s supports.
     pub fn new(
-        pattern: &SymbolicSparseColMat<usize>,
+        symbolic: &Arc<BorderedSymbolic>,
         values: &[f64],
         u: &ColumnBlocks,
         max_cols: usize,
         what: &str,
     ) -> Result<Self, SolveError> {
+        let pattern = symbolic.pattern();
         assert_eq!(u.nrows(), pattern.ncols());
         let u_is_zero = (0..u.ncols()).all(|j| u.col(j).iter().all(|&x| x == 0.0));
         let blocks = Blocks::of(pattern, values).filter(|_| u_is_zero);
         let factor = if let Some(blocks) = blocks {
             Factor::Blocks(blocks)
         } else if u.ncols() > 0 {
-            Factor::Bordered(Box::new(Bordered::new(pattern, u)))
+            Factor::Bordered(Box::new(Bordered::new(symbolic.clone(), u)))
         } else if bandwidth(pattern) <= BAND_LIMIT {
             Factor::Band(BandCholesky::new(pattern, values).ok_or_else(|| not_spd(what))?)
         } else {
@@ -94,7 +98,7 @@ impl SpdSolver {
             }
         };
         let mut solver = Self {
-            pattern: pattern.clone(),
+            symbolic: symbolic.clone(),
             factor,
             max_cols,
         };
@@ -104,7 +108,7 @@ impl SpdSolver {
 
     /// Number of rows.
     pub fn len(&self) -> usize {
-        self.pattern.ncols()
+        self.symbolic.pattern().ncols()
     }
 
     /// Whether the system is empty.
@@ -124,10 +128,10 @@ impl SpdSolver {
     /// # Panics
     /// If `values` does not match the pattern.
     pub fn refactor(&mut self, values: &[f64], what: &str) -> Result<(), SolveError> {
-        assert_eq!(values.len(), self.pattern.row_idx().len());
+        assert_eq!(values.len(), self.symbolic.pattern().row_idx().len());
         match &mut self.factor {
             Factor::Blocks(blocks) => {
-                let fresh = Blocks::of(&self.pattern, values)
+                let fresh = Blocks::of(self.symbolic.pattern(), values)
                     .filter(|b| b.partner == blocks.partner)
                     .ok_or_else(|| {
                         SolveError::Impossible(format!(
@@ -140,14 +144,15 @@ impl SpdSolver {
                 *blocks = fresh;
             }
             Factor::Band(band) => {
-                *band = BandCholesky::new(&self.pattern, values).ok_or_else(|| not_spd(what))?;
+                *band = BandCholesky::new(self.symbolic.pattern(), values)
+                    .ok_or_else(|| not_spd(what))?;
             }
             Factor::Sparse {
                 symbolic,
                 factor,
                 buffer,
             } => {
-                let a = SparseColMatRef::new(self.pattern.rb(), values);
+                let a = SparseColMatRef::new(self.symbolic.pattern().rb(), values);
                 symbolic
                     .factorize_numeric_llt(
                         factor,
@@ -340,7 +345,7 @@ impl std::fmt::Debug for SpdSolver {
 #[cfg(test)]
 mod tests {
     use super::SpdSolver;
-    use crate::linalg::ColumnBlocks;
+    use crate::linalg::{BorderedSymbolic, ColumnBlocks, Layout};
     use faer::sparse::SymbolicSparseColMat;
     use faer::Mat;
 
@@ -390,7 +395,8 @@ mod tests {
             let (pattern, values, dense) = banded(n, band);
             let u = Mat::from_fn(n, rank, |i, k| if (i / 30) % 2 == k { 0.5 } else { 0.0 });
             let blocks = ColumnBlocks::from_dense(u.as_ref());
-            let mut solver = SpdSolver::new(&pattern, &values, &blocks, 2, "test").unwrap();
+            let symbolic = BorderedSymbolic::for_blocks(&pattern, &blocks, Layout::unstructured(n));
+            let mut solver = SpdSolver::new(&symbolic, &values, &blocks, 2, "test").unwrap();
             let full = &dense
                 + nalgebra::DMatrix::from_fn(n, n, |i, j| {
                     (0..rank).map(|k| u[(i, k)] * u[(j, k)]).sum::<f64>()
@@ -427,7 +433,8 @@ mod tests {
             })
             .collect();
         let u = ColumnBlocks::from_dense(Mat::from_fn(n, 1, |_, _| 1.0).as_ref());
-        assert!(SpdSolver::new(&pattern, &shifted, &u, 1, "test").is_err());
-        assert!(SpdSolver::new(&pattern, &values, &u, 1, "test").is_ok());
+        let symbolic = BorderedSymbolic::for_blocks(&pattern, &u, Layout::unstructured(n));
+        assert!(SpdSolver::new(&symbolic, &shifted, &u, 1, "test").is_err());
+        assert!(SpdSolver::new(&symbolic, &values, &u, 1, "test").is_ok());
     }
 }

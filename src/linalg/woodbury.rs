@@ -95,7 +95,7 @@ impl LowRankSolver {
 mod tests {
     use super::LowRankSolver;
     use crate::linalg::row_block::RowBlock;
-    use crate::linalg::{ColumnBlocks, SpdSolver};
+    use crate::linalg::{BorderedSymbolic, ColumnBlocks, Layout, SpdSolver};
     use faer::sparse::SymbolicSparseColMat;
     use faer::Mat;
 
@@ -112,7 +112,8 @@ mod tests {
             col_ptr.push(rows.len());
         }
         let pattern = SymbolicSparseColMat::new_checked(n, n, col_ptr, None, rows);
-        let a = SpdSolver::new(&pattern, &values, &ColumnBlocks::zeros(n, &[]), 1, "A").unwrap();
+        let symbolic = BorderedSymbolic::new(&pattern, &[], Layout::unstructured(n));
+        let a = SpdSolver::new(&symbolic, &values, &ColumnBlocks::zeros(n, &[]), 1, "A").unwrap();
         let w = Mat::from_fn(n, 3, |i, j| ((i + 2 * j) as f64 * 0.4).cos());
         let mut solver = LowRankSolver::new(a, RowBlock::from_mat(w.as_ref())).unwrap();
         let b: Vec<f64> = (0..n).map(|i| (i as f64 * 0.9).sin()).collect();

@@ -37,7 +37,11 @@ pub fn energy_shares(mesh: &Mesh, phi: ColRef<'_, f64>) -> EnergyShares {
     }
     let mut strings = [0.0; 2];
     for p in &mesh.pendulums {
-        for (family, &d) in p.dofs.iter().enumerate() {
+        for &d in &p.dofs {
+            let family = match mesh.dofs.kind(d).family() {
+                Family::InPlane => 0,
+                Family::OutOfPlane => 1,
+            };
             strings[family] += p.pendulum.mass * phi[d] * phi[d];
         }
     }

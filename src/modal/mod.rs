@@ -184,9 +184,13 @@ const SHIFT_GAP: f64 = 1e-3;
 ///
 /// # Errors
 /// As [`operator::count_below`].
-fn shift_below_lowest(model: &LinearModel, lower: f64) -> Result<f64, SolveError> {
+fn shift_below_lowest(
+    model: &LinearModel,
+    sturm: &mut operator::SturmCount,
+    lower: f64,
+) -> Result<f64, SolveError> {
     // lo: no eigenvalue below it (σ ≤ 0 has none); hi: at least one.
-    let below = |sigma: f64| operator::count_below(model, sigma).map(|c| c == 0);
+    let mut below = |sigma: f64| sturm.below(model, sigma).map(|c| c == 0);
     let (mut lo, mut hi) = (lower, 1.0);
     while below(hi)? {
         lo = hi;
@@ -226,7 +230,8 @@ fn sparse_lowest(
     let count = options.count;
     let mut lanczos = options.lanczos;
     lanczos.block = lanczos.block.clamp(1, count);
-    let shift = shift_below_lowest(model, options.shift)?;
+    let mut sturm = operator::SturmCount::new(model);
+    let shift = shift_below_lowest(model, &mut sturm, options.shift)?;
     loop {
         let mut op = ShiftInvert::new(model, shift, lanczos.block)?;
         let (theta, phi, info) =
@@ -249,7 +254,7 @@ fn sparse_lowest(
         let top = lambda.iter().copied().fold(0.0, f64::max);
         let cut = top * (1.0 - STURM_MARGIN);
         let found = lambda.iter().filter(|&&l| l < cut).count();
-        if operator::count_below(model, cut)? == found {
+        if sturm.below(model, cut)? == found {
             return Ok((lambda, phi, info));
         }
         lanczos.block = (2 * lanczos.block).min(count);

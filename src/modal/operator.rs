@@ -4,7 +4,8 @@
 //! K_sparse − σM (σ ≤ 0 keeps K − σM positive definite) and the span
 //! factor U are factorised by [`SpdSolver`] through the bordered matrix
 //! [[K_sparse − σM, U], [Uᵀ, −I]], so K is never formed and a solve costs
-//! O(n) for any number of spans.
+//! O(n) for any number of spans. Both reuse the model's symbolic analysis
+//! ([`LinearModel::symbolic`]): a shift costs one numeric factorisation.
 
 use crate::assemble::LinearModel;
 use crate::error::SolveError;
@@ -18,14 +19,18 @@ pub struct ShiftInvert {
     solver: SpdSolver,
 }
 
+/// Writes the values of K_sparse − σM on the model's pattern into `out`.
+fn shift_into(model: &LinearModel, sigma: f64, out: &mut Vec<f64>) {
+    let (k, m) = (model.stiffness.val(), model.mass.val());
+    out.clear();
+    out.extend(k.iter().zip(m).map(|(k, m)| k - sigma * m));
+}
+
 /// Values of K_sparse − σM on the model's pattern.
 fn shifted(model: &LinearModel, sigma: f64) -> Vec<f64> {
-    let (k, m) = (&model.stiffness, &model.mass);
-    k.val()
-        .iter()
-        .zip(m.val())
-        .map(|(k, m)| k - sigma * m)
-        .collect()
+    let mut values = Vec::new();
+    shift_into(model, sigma, &mut values);
+    values
 }
 
 impl ShiftInvert {
@@ -41,7 +46,7 @@ impl ShiftInvert {
     pub fn new(model: &LinearModel, sigma: f64, max_cols: usize) -> Result<Self, SolveError> {
         assert!(sigma.is_finite());
         let solver = SpdSolver::new(
-            model.pattern.symbolic(),
+            &model.symbolic,
             &shifted(model, sigma),
             &model.lowrank,
             max_cols,
@@ -69,10 +74,37 @@ impl ShiftInvert {
 /// [`SolveError::Impossible`] if a pivot vanishes (σ on an eigenvalue, to
 /// round-off).
 pub fn count_below(model: &LinearModel, sigma: f64) -> Result<usize, SolveError> {
-    let mut bordered = Bordered::new(model.pattern.symbolic(), &model.lowrank);
-    let negative = bordered.factorize(&shifted(model, sigma)).ok_or_else(|| {
-        SolveError::Impossible(format!("K - sigma M is singular at sigma = {sigma:e}"))
-    })?;
-    // Exact arithmetic gives negative ≥ r; guard round-off all the same.
-    Ok(negative.saturating_sub(bordered.rank()))
+    SturmCount::new(model).below(model, sigma)
+}
+
+/// [`count_below`] for many shifts of one model, in one numeric factor and
+/// one buffer of values.
+#[derive(Debug)]
+pub struct SturmCount {
+    bordered: Bordered,
+    values: Vec<f64>,
+}
+
+impl SturmCount {
+    /// The factor of `model`'s bordered matrix on its symbolic analysis.
+    pub fn new(model: &LinearModel) -> Self {
+        Self {
+            bordered: Bordered::new(model.symbolic.clone(), &model.lowrank),
+            values: Vec::with_capacity(model.mass.val().len()),
+        }
+    }
+
+    /// Number of eigenvalues of `model` below `sigma` ((rad/s)²), as
+    /// [`count_below`]; `model` is the one this count was made for.
+    ///
+    /// # Errors
+    /// As [`count_below`].
+    pub fn below(&mut self, model: &LinearModel, sigma: f64) -> Result<usize, SolveError> {
+        shift_into(model, sigma, &mut self.values);
+        let negative = self.bordered.factorize(&self.values).ok_or_else(|| {
+            SolveError::Impossible(format!("K - sigma M is singular at sigma = {sigma:e}"))
+        })?;
+        // Exact arithmetic gives negative ≥ r; guard round-off all the same.
+        Ok(negative.saturating_sub(self.bordered.rank()))
+    }
 }

@@ -307,7 +307,7 @@ impl Stability {
             Par::Seq,
         );
         let mut solver = SpdSolver::new(
-            model.pattern.symbolic(),
+            &model.symbolic,
             model.stiffness.val(),
             &model.lowrank,
             size,

@@ -1,0 +1,85 @@
+#!/usr/bin/env python3
+"""`gallop modes --count 20` as a whole process against scipy's `eigsh`
+shift-invert alone, on the matrices `gallop assemble` exports.
+
+gallop's time covers everything its process does (reading the case, statics,
+assembly, the shift search, Lanczos, the Sturm check, classification, the
+table); scipy's covers only `eigsh(K, 20, M, sigma=0)` on K = K_sparse + U Uᵀ
+already loaded (the factorisation of K - σM by SuperLU and ARPACK). Both are
+the best of `--repeat` runs. The eigenvalues are checked to agree first.
+
+Run: python3 benches/modes_vs_scipy.py [CASE] [--repeat N] [--gallop PATH]
+(needs `python3 -m pip install scipy`; figures in benches/README.md).
+"""
+
+import argparse
+import os
+import subprocess
+import sys
+import tempfile
+import time
+
+import numpy as np
+import scipy.io
+import scipy.sparse as sp
+from scipy.sparse.linalg import eigsh
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(HERE)
+COUNT = 20
+
+
+def best_of(repeat, run):
+    """The shortest wall time (s) of `repeat` calls of `run`, and its last result."""
+    best, result = float("inf"), None
+    for _ in range(repeat):
+        start = time.perf_counter()
+        result = run()
+        best = min(best, time.perf_counter() - start)
+    return best, result
+
+
+def gallop_omegas(table):
+    """rad/s, the omega column of `gallop modes`' table."""
+    omegas = []
+    for line in table.splitlines():
+        fields = line.split()
+        if len(fields) >= 3 and fields[0].isdigit():
+            omegas.append(float(fields[1]))
+    return np.array(omegas)
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("case", nargs="?", default=os.path.join(ROOT, "tests/cases/ten-span-section.toml"))
+    parser.add_argument("--repeat", type=int, default=7)
+    parser.add_argument("--gallop", default=os.path.join(ROOT, "target/release/gallop"))
+    args = parser.parse_args()
+
+    with tempfile.TemporaryDirectory() as out:
+        subprocess.run([args.gallop, "assemble", args.case, "--out", out], check=True, capture_output=True)
+        m = scipy.io.mmread(os.path.join(out, "M.mtx")).tocsc()
+        k_sparse = scipy.io.mmread(os.path.join(out, "K_sparse.mtx")).tocsc()
+        u = sp.csc_matrix(scipy.io.mmread(os.path.join(out, "K_lowrank.mtx")))
+    k = (k_sparse + u @ u.T).tocsc()
+    n = k.shape[0]
+
+    command = [args.gallop, "modes", args.case, "--count", str(COUNT)]
+    run_gallop = lambda: subprocess.run(command, check=True, capture_output=True, text=True).stdout
+    run_scipy = lambda: eigsh(k, k=COUNT, M=m, sigma=0.0, which="LM")[0]
+    t_gallop, table = best_of(args.repeat, run_gallop)
+    t_scipy, lam = best_of(args.repeat, run_scipy)
+
+    omega_scipy = np.sqrt(np.sort(lam))
+    omega_gallop = gallop_omegas(table)
+    # The table prints omega to 1e-6 rad/s.
+    agree = omega_gallop.shape == omega_scipy.shape and np.allclose(omega_gallop, omega_scipy, rtol=0, atol=2e-6)
+    print(f"{n} DOFs, {COUNT} modes; omega agree to the printed digits: {agree}")
+    print(f"gallop modes (whole process): {1e3 * t_gallop:.1f} ms")
+    print(f"scipy eigsh shift-invert alone: {1e3 * t_scipy:.1f} ms")
+    print(f"ratio: {t_scipy / t_gallop:.2f}x (best of {args.repeat} each)")
+    return 0 if agree else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
