@@ -6,7 +6,8 @@ gallop's time covers everything its process does (reading the case, statics,
 assembly, the shift search, Lanczos, the Sturm check, classification, the
 table); scipy's covers only `eigsh(K, 20, M, sigma=0)` on K = K_sparse + U Uᵀ
 already loaded (the factorisation of K - σM by SuperLU and ARPACK). Both are
-the best of `--repeat` runs. The eigenvalues are checked to agree first.
+the best of `--repeat` rounds, the two alternated in each round. The
+eigenvalues are checked to agree (exit 1 otherwise).
 
 Run: python3 benches/modes_vs_scipy.py [CASE] [--repeat N] [--gallop PATH]
 (needs `python3 -m pip install scipy`; figures in benches/README.md).
@@ -29,14 +30,17 @@ ROOT = os.path.dirname(HERE)
 COUNT = 20
 
 
-def best_of(repeat, run):
-    """The shortest wall time (s) of `repeat` calls of `run`, and its last result."""
-    best, result = float("inf"), None
+def best_of_alternated(repeat, runs):
+    """The shortest wall time (s) of each of `runs` over `repeat` rounds, the
+    runs alternated within each round (on a shared machine both then see
+    the same load), and each one's last result."""
+    best, results = [float("inf")] * len(runs), [None] * len(runs)
     for _ in range(repeat):
-        start = time.perf_counter()
-        result = run()
-        best = min(best, time.perf_counter() - start)
-    return best, result
+        for k, run in enumerate(runs):
+            start = time.perf_counter()
+            results[k] = run()
+            best[k] = min(best[k], time.perf_counter() - start)
+    return best, results
 
 
 def gallop_omegas(table):
@@ -67,8 +71,7 @@ def main():
     command = [args.gallop, "modes", args.case, "--count", str(COUNT)]
     run_gallop = lambda: subprocess.run(command, check=True, capture_output=True, text=True).stdout
     run_scipy = lambda: eigsh(k, k=COUNT, M=m, sigma=0.0, which="LM")[0]
-    t_gallop, table = best_of(args.repeat, run_gallop)
-    t_scipy, lam = best_of(args.repeat, run_scipy)
+    (t_gallop, t_scipy), (table, lam) = best_of_alternated(args.repeat, [run_gallop, run_scipy])
 
     omega_scipy = np.sqrt(np.sort(lam))
     omega_gallop = gallop_omegas(table)

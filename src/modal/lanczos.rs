@@ -68,7 +68,39 @@ struct Basis<'a> {
     random: Random,
 }
 
-impl Basis<'_> {
+impl<'a> Basis<'a> {
+    /// An empty basis of `mass`'s size for blocks of `block` columns, with
+    /// room for `cap` columns, which
+    /// are written (and their memory touched) only as the basis grows: a
+    /// run that converges early never pays for the rest.
+    ///
+    /// # Errors
+    /// As [`reserve_or_refuse`].
+    fn new(
+        mass: SparseColMatRef<'a, usize, f64>,
+        block: usize,
+        cap: usize,
+    ) -> Result<Self, SolveError> {
+        let n = mass.nrows();
+        Ok(Self {
+            mass,
+            q: reserve_or_refuse(n, cap)?,
+            mq: reserve_or_refuse(n, cap)?,
+            coeff: Mat::zeros(cap, block),
+            random: Random(0x9e37_79b9_7f4a_7c15),
+        })
+    }
+
+    /// Grows Q and M Q to at least `len` columns (within their capacity).
+    fn grow(&mut self, len: usize) {
+        let n = self.mass.nrows();
+        for m in [&mut self.q, &mut self.mq] {
+            if m.ncols() < len {
+                m.resize_with(n, len, |_, _| 0.0);
+            }
+        }
+    }
+
     /// M-orthogonalises the columns of `w` against basis columns `range`
     /// (one pass of classical Gram–Schmidt).
     fn orthogonalise(&mut self, w: MatMut<'_, f64>, range: Range<usize>) {
@@ -131,6 +163,7 @@ impl Basis<'_> {
     /// against the whole basis.
     fn append(&mut self, mut w: MatMut<'_, f64>, mut mw: MatMut<'_, f64>, end: usize) {
         let k = w.ncols();
+        self.grow(end + k);
         for c in 0..k {
             let mut reference = w.rb().col(c).norm_l2();
             let mut from = end;
@@ -165,9 +198,10 @@ impl Basis<'_> {
     }
 }
 
-/// An n × cap matrix of zeros, or an error saying how much memory the
-/// basis needs when it cannot be had (faer's `Mat::zeros` would abort).
-fn zeros_or_refuse(n: usize, cap: usize) -> Result<Mat<f64>, SolveError> {
+/// An n × 0 matrix with room for n × cap, or an error saying how much
+/// memory the basis needs when it cannot be had (faer's `Mat::zeros` would
+/// abort).
+fn reserve_or_refuse(n: usize, cap: usize) -> Result<Mat<f64>, SolveError> {
     let mut m = Mat::new();
     m.try_reserve(n, cap).map_err(|_| {
         SolveError::Impossible(format!(
@@ -176,8 +210,133 @@ fn zeros_or_refuse(n: usize, cap: usize) -> Result<Mat<f64>, SolveError> {
             (n * cap * 8) as f64 / 1e9
         ))
     })?;
-    m.resize_with(n, cap, |_, _| 0.0);
+    m.resize_with(n, 0, |_, _| 0.0);
     Ok(m)
+}
+
+/// The projected matrix T = Qᵀ M Op Q (kept explicitly, cap × cap) and the
+/// workspace of its Ritz pairs.
+struct Projected {
+    t: Mat<f64>,
+    sym: Mat<f64>,
+    vectors: Mat<f64>,
+    values: faer::diag::Diag<f64>,
+    evd_buffer: MemBuffer,
+}
+
+impl Projected {
+    fn new(cap: usize) -> Self {
+        Self {
+            t: Mat::zeros(cap, cap),
+            sym: Mat::zeros(cap, cap),
+            vectors: Mat::zeros(cap, cap),
+            values: faer::diag::Diag::zeros(cap),
+            evd_buffer: MemBuffer::new(evd::self_adjoint_evd_scratch::<f64>(
+                cap,
+                ComputeEigenvectors::Yes,
+                Par::Seq,
+                Default::default(),
+            )),
+        }
+    }
+
+    /// The Ritz pairs of the symmetrised T[0..end, 0..end], eigenvalues
+    /// ascending in `values`, eigenvectors in `vectors`.
+    fn ritz(&mut self, end: usize) -> Result<(), SolveError> {
+        let t = &self.t;
+        let mut s = self.sym.as_mut().submatrix_mut(0, 0, end, end);
+        for i in 0..end {
+            for j in 0..end {
+                s[(i, j)] = 0.5 * (t[(i, j)] + t[(j, i)]);
+            }
+        }
+        evd::self_adjoint_evd(
+            s.rb(),
+            (self.values.as_mut().column_vector_mut())
+                .subrows_mut(0, end)
+                .as_diagonal_mut(),
+            Some(self.vectors.as_mut().submatrix_mut(0, 0, end, end)),
+            Par::Seq,
+            MemStack::new(&mut self.evd_buffer),
+            Default::default(),
+        )
+        .map_err(|e| SolveError::Impossible(format!("projected eigenproblem: {e:?}")))
+    }
+
+    /// The largest relative residual ‖Op y − θ y‖_M / θ of the wanted
+    /// (last `count`) Ritz pairs, from the last block row of T (block
+    /// `start..end`).
+    fn worst_residual(&self, start: usize, end: usize, count: usize) -> f64 {
+        let b = end - start;
+        let beta = self.t.as_ref().submatrix(end, start, b, b);
+        let mut worst: f64 = 0.0;
+        for i in (end - count.min(end)..end).rev() {
+            let tail = self.vectors.as_ref().submatrix(start, i, b, 1);
+            let mut norm_sq = 0.0;
+            for row in 0..b {
+                let v: f64 = (0..b).map(|c| beta[(row, c)] * tail[(c, 0)]).sum();
+                norm_sq += v * v;
+            }
+            worst = f64::max(worst, norm_sq.sqrt() / self.values[i].abs());
+        }
+        worst
+    }
+
+    /// The `count` largest Ritz values (descending) and their vectors in
+    /// the basis `q` (n × end).
+    fn ritz_pairs(&self, q: MatRef<'_, f64>, count: usize) -> (Vec<f64>, Mat<f64>) {
+        let end = q.ncols();
+        let k = count.min(end);
+        let theta: Vec<f64> = (end - k..end).rev().map(|i| self.values[i]).collect();
+        let mut y = Mat::<f64>::zeros(end, k);
+        for (c, i) in (end - k..end).rev().enumerate() {
+            y.col_mut(c)
+                .copy_from(self.vectors.as_ref().col(i).subrows(0, end));
+        }
+        let mut phi = Mat::<f64>::zeros(q.nrows(), k);
+        matmul(phi.as_mut(), Accum::Replace, q, y.as_ref(), 1.0, Par::Seq);
+        (theta, phi)
+    }
+}
+
+/// The block workspace of a Lanczos step: W, Op Q_j and M W.
+struct Block {
+    w: Mat<f64>,
+    w0: Mat<f64>,
+    mw: Mat<f64>,
+}
+
+/// One block step: W = Op Q_j (block `start..end`), its coefficients
+/// against the basis into T's block column, W M-orthogonalised twice and
+/// appended as the next block, and T's next block row (M Q_{j+1})ᵀ Op Q_j.
+fn expand(
+    op: &mut ShiftInvert,
+    basis: &mut Basis<'_>,
+    block: &mut Block,
+    t: &mut Mat<f64>,
+    start: usize,
+    end: usize,
+) {
+    let Block { w, w0, mw } = block;
+    let b = end - start;
+    w.copy_from(basis.mq.as_ref().subcols(start, b));
+    op.solve_in_place(w.as_mut());
+    w0.copy_from(&*w);
+    basis.project(w.as_ref(), 0..end);
+    t.as_mut()
+        .submatrix_mut(0, start, end, b)
+        .copy_from(basis.coeff.as_ref().submatrix(0, 0, end, b));
+    basis.subtract(w.as_mut(), 0..end);
+    basis.orthogonalise(w.as_mut(), 0..end);
+    basis.append(w.as_mut(), mw.as_mut(), end);
+    matmul(
+        t.as_mut().submatrix_mut(end, start, b, b),
+        Accum::Replace,
+        basis.mq.as_ref().subcols(end, b).transpose(),
+        w0.as_ref(),
+        1.0,
+        Par::Seq,
+    );
 }
 
 /// The `count` largest eigenvalues θ of Op = (K − σM)⁻¹ M, descending, with
@@ -205,56 +364,22 @@ pub fn largest(
         options.max_basis.min(n)
     );
     let cap = (max_blocks + 1) * b;
-    let mut basis = Basis {
-        mass,
-        q: zeros_or_refuse(n, cap)?,
-        mq: zeros_or_refuse(n, cap)?,
-        coeff: Mat::zeros(cap, b),
-        random: Random(0x9e37_79b9_7f4a_7c15),
+    let mut basis = Basis::new(mass, b, cap)?;
+    let mut projected = Projected::new(cap);
+    let mut block = Block {
+        w: Mat::zeros(n, b),
+        w0: Mat::zeros(n, b),
+        mw: Mat::zeros(n, b),
     };
-    let mut t = Mat::<f64>::zeros(cap, cap);
-    let mut w = Mat::<f64>::zeros(n, b);
-    let mut w0 = Mat::<f64>::zeros(n, b);
-    let mut mw = Mat::<f64>::zeros(n, b);
-    let mut sym = Mat::<f64>::zeros(cap, cap);
-    let mut vectors = Mat::<f64>::zeros(cap, cap);
-    let mut values = faer::diag::Diag::<f64>::zeros(cap);
-    let par = Par::Seq;
-    let mut evd_buffer = MemBuffer::new(evd::self_adjoint_evd_scratch::<f64>(
-        cap,
-        ComputeEigenvectors::Yes,
-        par,
-        Default::default(),
-    ));
-
-    for x in w.as_mut().col_iter_mut().flat_map(|c| c.iter_mut()) {
+    for x in block.w.as_mut().col_iter_mut().flat_map(|c| c.iter_mut()) {
         *x = basis.random.next();
     }
-    basis.append(w.as_mut(), mw.as_mut(), 0);
+    basis.append(block.w.as_mut(), block.mw.as_mut(), 0);
     let mut worst = f64::INFINITY;
     let mut checked = 0;
     for step in 0..max_blocks {
         let (start, end) = (step * b, (step + 1) * b);
-        // W = Op Q_j = (K − σM)⁻¹ M Q_j.
-        w.copy_from(basis.mq.as_ref().subcols(start, b));
-        op.solve_in_place(w.as_mut());
-        w0.copy_from(&w);
-        basis.project(w.as_ref(), 0..end);
-        t.as_mut()
-            .submatrix_mut(0, start, end, b)
-            .copy_from(basis.coeff.as_ref().submatrix(0, 0, end, b));
-        basis.subtract(w.as_mut(), 0..end);
-        basis.orthogonalise(w.as_mut(), 0..end);
-        basis.append(w.as_mut(), mw.as_mut(), end);
-        // Next block row of T: (M Q_{j+1})ᵀ Op Q_j.
-        matmul(
-            t.as_mut().submatrix_mut(end, start, b, b),
-            Accum::Replace,
-            basis.mq.as_ref().subcols(end, b).transpose(),
-            w0.as_ref(),
-            1.0,
-            par,
-        );
+        expand(op, &mut basis, &mut block, &mut projected.t, start, end);
         // Ritz checks cost O(end³): only once the basis has grown by a
         // tenth since the last one (and on the last step).
         let last = step + 1 == max_blocks;
@@ -262,64 +387,16 @@ pub fn largest(
             continue;
         }
         checked = end;
-        // Ritz pairs of the symmetrised T[0..end, 0..end].
-        let mut s = sym.as_mut().submatrix_mut(0, 0, end, end);
-        for i in 0..end {
-            for j in 0..end {
-                s[(i, j)] = 0.5 * (t[(i, j)] + t[(j, i)]);
-            }
-        }
-        let mut u = vectors.as_mut().submatrix_mut(0, 0, end, end);
-        evd::self_adjoint_evd(
-            s.rb(),
-            values
-                .as_mut()
-                .column_vector_mut()
-                .subrows_mut(0, end)
-                .as_diagonal_mut(),
-            Some(u.rb_mut()),
-            par,
-            MemStack::new(&mut evd_buffer),
-            Default::default(),
-        )
-        .map_err(|e| SolveError::Impossible(format!("projected eigenproblem: {e:?}")))?;
-        // Eigenvalues ascend: the wanted ones are the last `count`.
-        let beta = t.as_ref().submatrix(end, start, b, b);
-        worst = 0.0;
-        for i in (end - count.min(end)..end).rev() {
-            let tail = u.rb().submatrix(start, i, b, 1);
-            let mut norm_sq = 0.0;
-            for row in 0..b {
-                let v: f64 = (0..b).map(|c| beta[(row, c)] * tail[(c, 0)]).sum();
-                norm_sq += v * v;
-            }
-            worst = f64::max(worst, norm_sq.sqrt() / values[i].abs());
-        }
+        projected.ritz(end)?;
+        worst = projected.worst_residual(start, end, count);
         if end >= count && worst <= options.tolerance {
-            let k = count.min(end);
-            let theta: Vec<f64> = (end - k..end).rev().map(|i| values[i]).collect();
-            let mut y = Mat::<f64>::zeros(end, k);
-            for (c, i) in (end - k..end).rev().enumerate() {
-                y.col_mut(c).copy_from(u.rb().col(i));
-            }
-            let mut phi = Mat::<f64>::zeros(n, k);
-            matmul(
-                phi.as_mut(),
-                Accum::Replace,
-                basis.q.as_ref().subcols(0, end),
-                y.as_ref(),
-                1.0,
-                par,
-            );
-            return Ok((
-                theta,
-                phi,
-                LanczosInfo {
-                    steps: step + 1,
-                    basis: end,
-                    block: b,
-                },
-            ));
+            let (theta, phi) = projected.ritz_pairs(basis.q.as_ref().subcols(0, end), count);
+            let info = LanczosInfo {
+                steps: step + 1,
+                basis: end,
+                block: b,
+            };
+            return Ok((theta, phi, info));
         }
     }
     Err(SolveError::NoConvergence {
