@@ -289,151 +289,172 @@ const NOTE_DELTA_L: &str = "the thesis computes with Delta_l = 2.4e-3 (= 1/416.6
                             0.3/142 = 2.1e-3";
 
 impl ScaleResult {
+    /// Sorts the numbers the thesis prints for `case` into agreements and
+    /// flags.
     fn compare_with_thesis(&mut self, case: ThesisCase) {
-        let f = &self.factors;
-        let d = &self.design;
         let rows = match case {
-            ThesisCase::ActualCable => vec![
-                Printed {
-                    quantity: "eq. A.28: length factor Delta_l",
-                    value: 2.1e-3,
-                    half_unit: 0.05e-3,
-                    gallop: f.length,
-                    note: "",
-                },
-                Printed {
-                    quantity: "eq. A.29: undistorted model diameter (mm)",
-                    value: 0.08534,
-                    half_unit: 0.000005,
-                    gallop: 1e3 * d.undistorted_diameter_m,
-                    note: NOTE_DELTA_L,
-                },
-                Printed {
-                    quantity: "eq. A.31: distortion factor 1/Delta_l",
-                    value: 416.67,
-                    half_unit: 0.005,
-                    gallop: f.distortion,
-                    note: NOTE_DELTA_L,
-                },
-                Printed {
-                    quantity: "eq. A.32: velocity factor Delta_U",
-                    value: 1.0,
-                    half_unit: 0.0,
-                    gallop: f.velocity,
-                    note: "",
-                },
-                Printed {
-                    quantity: "eq. A.34: frequency factor Delta_omega",
-                    value: 1.0,
-                    half_unit: 0.0,
-                    gallop: f.frequency,
-                    note: "",
-                },
-                Printed {
-                    quantity: "eq. A.35: mass factor Delta_M",
-                    value: 1.0,
-                    half_unit: 0.0,
-                    gallop: f.mass_per_length,
-                    note: "",
-                },
-                Printed {
-                    quantity: "eq. A.39: model mass M_m (kg)",
-                    value: 0.7125,
-                    half_unit: 0.00005,
-                    gallop: d.mass_kg,
-                    note: "",
-                },
-                Printed {
-                    quantity: "eq. A.39: total stiffness K_x (N/m)",
-                    value: 1084.48,
-                    half_unit: 0.005,
-                    gallop: d.kx_total_n_m,
-                    note: "39.02^2 x 0.7125 = 1084.83; the printed value belongs to \
-                           omega = 39.014 rad/s (0.03 % off)",
-                },
-                Printed {
-                    quantity: "eq. A.40: stiffness per spring k_x (N/m)",
-                    value: 271.2,
-                    half_unit: 0.05,
-                    gallop: d.kx_per_spring_n_m,
-                    note: "",
-                },
-            ],
-            ThesisCase::SteelRod => vec![
-                Printed {
-                    quantity: "App. II F: diameter factor Delta'_D",
-                    value: 0.52,
-                    half_unit: 0.005,
-                    gallop: f.diameter,
-                    note: "",
-                },
-                Printed {
-                    quantity: "App. II F: distortion factor",
-                    value: 217.0,
-                    half_unit: 0.5,
-                    gallop: f.distortion,
-                    note: NOTE_DELTA_L,
-                },
-                Printed {
-                    quantity: "eq. A.44: velocity factor Delta_U",
-                    value: 0.721,
-                    half_unit: 0.0005,
-                    gallop: f.velocity,
-                    note: "",
-                },
-                Printed {
-                    quantity: "eq. A.47: frequency factor Delta_omega",
-                    value: 1.38,
-                    half_unit: 0.005,
-                    gallop: f.frequency,
-                    note: "1/sqrt(0.5202) = 1.3864: the thesis truncates to 1.38",
-                },
-                Printed {
-                    quantity: "App. II I: total stiffness K_x (N/m)",
-                    value: 1624.77,
-                    half_unit: 0.005,
-                    gallop: d.kx_total_n_m,
-                    note: "the printed value follows from the truncated Delta_omega = 1.38 \
-                           (with steel at 7850 kg/m^3 against aluminium at 2700 kg/m^3)",
-                },
-                Printed {
-                    quantity: "App. II I: stiffness per spring k_x (N/m)",
-                    value: 345.67,
-                    half_unit: 0.005,
-                    gallop: d.kx_per_spring_n_m,
-                    note: "K_x/4 is 406.19 N/m even with the printed K_x = 1624.77 N/m",
-                },
-            ],
-            ThesisCase::Distortion200 => vec![
-                Printed {
-                    quantity: "eq. A.42: diameter factor Delta_D = 200 Delta_l",
-                    value: 0.48,
-                    half_unit: 0.005,
-                    gallop: f.diameter,
-                    note: NOTE_DELTA_L,
-                },
-                Printed {
-                    quantity: "eq. A.43: model diameter D'_m (mm)",
-                    value: 17.06,
-                    half_unit: 0.005,
-                    gallop: 1e3 * d.diameter_m,
-                    note: NOTE_DELTA_L,
-                },
-            ],
+            ThesisCase::ActualCable => actual_cable_prints(&self.factors, &self.design),
+            ThesisCase::SteelRod => steel_rod_prints(&self.factors, &self.design),
+            ThesisCase::Distortion200 => distortion_200_prints(&self.factors, &self.design),
         };
         for p in rows {
-            let c = Comparison::new(p.quantity, p.value, p.gallop);
-            // A relative allowance of 1e-12 absorbs round-off in exact prints.
-            if (p.gallop - p.value).abs() <= p.half_unit + 1e-12 * p.value.abs() {
-                self.agreements.push(c);
-            } else {
-                self.flags.push(Flag {
-                    comparison: c,
-                    note: p.note.to_string(),
-                });
-            }
+            self.sort(p);
         }
     }
+
+    /// An agreement if gallop's value lies within the printed precision, else
+    /// a flag with the print's note.
+    fn sort(&mut self, p: Printed) {
+        let c = Comparison::new(p.quantity, p.value, p.gallop);
+        // A relative allowance of 1e-12 absorbs round-off in exact prints.
+        if (p.gallop - p.value).abs() <= p.half_unit + 1e-12 * p.value.abs() {
+            self.agreements.push(c);
+        } else {
+            self.flags.push(Flag {
+                comparison: c,
+                note: p.note.to_string(),
+            });
+        }
+    }
+}
+
+/// Appendix II A–D, the actual cable model.
+fn actual_cable_prints(f: &ScaleFactors, d: &ModelDesign) -> Vec<Printed> {
+    vec![
+        Printed {
+            quantity: "eq. A.28: length factor Delta_l",
+            value: 2.1e-3,
+            half_unit: 0.05e-3,
+            gallop: f.length,
+            note: "",
+        },
+        Printed {
+            quantity: "eq. A.29: undistorted model diameter (mm)",
+            value: 0.08534,
+            half_unit: 0.000005,
+            gallop: 1e3 * d.undistorted_diameter_m,
+            note: NOTE_DELTA_L,
+        },
+        Printed {
+            quantity: "eq. A.31: distortion factor 1/Delta_l",
+            value: 416.67,
+            half_unit: 0.005,
+            gallop: f.distortion,
+            note: NOTE_DELTA_L,
+        },
+        Printed {
+            quantity: "eq. A.32: velocity factor Delta_U",
+            value: 1.0,
+            half_unit: 0.0,
+            gallop: f.velocity,
+            note: "",
+        },
+        Printed {
+            quantity: "eq. A.34: frequency factor Delta_omega",
+            value: 1.0,
+            half_unit: 0.0,
+            gallop: f.frequency,
+            note: "",
+        },
+        Printed {
+            quantity: "eq. A.35: mass factor Delta_M",
+            value: 1.0,
+            half_unit: 0.0,
+            gallop: f.mass_per_length,
+            note: "",
+        },
+        Printed {
+            quantity: "eq. A.39: model mass M_m (kg)",
+            value: 0.7125,
+            half_unit: 0.00005,
+            gallop: d.mass_kg,
+            note: "",
+        },
+        Printed {
+            quantity: "eq. A.39: total stiffness K_x (N/m)",
+            value: 1084.48,
+            half_unit: 0.005,
+            gallop: d.kx_total_n_m,
+            note: "39.02^2 x 0.7125 = 1084.83; the printed value belongs to \
+                   omega = 39.014 rad/s (0.03 % off)",
+        },
+        Printed {
+            quantity: "eq. A.40: stiffness per spring k_x (N/m)",
+            value: 271.2,
+            half_unit: 0.05,
+            gallop: d.kx_per_spring_n_m,
+            note: "",
+        },
+    ]
+}
+
+/// Appendix II F–I, the 18.5 mm steel rod.
+fn steel_rod_prints(f: &ScaleFactors, d: &ModelDesign) -> Vec<Printed> {
+    vec![
+        Printed {
+            quantity: "App. II F: diameter factor Delta'_D",
+            value: 0.52,
+            half_unit: 0.005,
+            gallop: f.diameter,
+            note: "",
+        },
+        Printed {
+            quantity: "App. II F: distortion factor",
+            value: 217.0,
+            half_unit: 0.5,
+            gallop: f.distortion,
+            note: NOTE_DELTA_L,
+        },
+        Printed {
+            quantity: "eq. A.44: velocity factor Delta_U",
+            value: 0.721,
+            half_unit: 0.0005,
+            gallop: f.velocity,
+            note: "",
+        },
+        Printed {
+            quantity: "eq. A.47: frequency factor Delta_omega",
+            value: 1.38,
+            half_unit: 0.005,
+            gallop: f.frequency,
+            note: "1/sqrt(0.5202) = 1.3864: the thesis truncates to 1.38",
+        },
+        Printed {
+            quantity: "App. II I: total stiffness K_x (N/m)",
+            value: 1624.77,
+            half_unit: 0.005,
+            gallop: d.kx_total_n_m,
+            note: "the printed value follows from the truncated Delta_omega = 1.38 \
+                   (with steel at 7850 kg/m^3 against aluminium at 2700 kg/m^3)",
+        },
+        Printed {
+            quantity: "App. II I: stiffness per spring k_x (N/m)",
+            value: 345.67,
+            half_unit: 0.005,
+            gallop: d.kx_per_spring_n_m,
+            note: "K_x/4 is 406.19 N/m even with the printed K_x = 1624.77 N/m",
+        },
+    ]
+}
+
+/// Appendix II F, eq. A.42–A.43, distortion factor 200.
+fn distortion_200_prints(f: &ScaleFactors, d: &ModelDesign) -> Vec<Printed> {
+    vec![
+        Printed {
+            quantity: "eq. A.42: diameter factor Delta_D = 200 Delta_l",
+            value: 0.48,
+            half_unit: 0.005,
+            gallop: f.diameter,
+            note: NOTE_DELTA_L,
+        },
+        Printed {
+            quantity: "eq. A.43: model diameter D'_m (mm)",
+            value: 17.06,
+            half_unit: 0.005,
+            gallop: 1e3 * d.diameter_m,
+            note: NOTE_DELTA_L,
+        },
+    ]
 }
 
 impl fmt::Display for ScaleResult {
