@@ -8,6 +8,7 @@ use crate::thesis::rod::{self, RodParams, RodWindParams};
 use crate::thesis::scale::{self, Model, ModelDiameter, Prototype};
 use crate::thesis::segment::{self, ForceModel, SegmentParams};
 use crate::thesis::study::{self, StudyGrid};
+use crate::thesis::ThesisError;
 use clap::{Args, Subcommand, ValueEnum};
 use serde::Serialize;
 use std::path::PathBuf;
@@ -225,7 +226,11 @@ pub fn run(command: ThesisCommand) -> Result<()> {
                 if !a.json {
                     println!("{}", case.title);
                 }
-                return print(&segment::simulate_segment_with(&p, &case.aero)?, a.json);
+                return print(
+                    &segment::simulate_segment_with(&p, &case.aero)
+                        .map_err(ThesisError::into_error)?,
+                    a.json,
+                );
             }
             let mut p = if a.iced {
                 SegmentParams::iced_theta90()
@@ -244,7 +249,10 @@ pub fn run(command: ThesisCommand) -> Result<()> {
             };
             // Keep the printed orbit to about 2000 samples.
             p.sample_every = ((a.duration / a.dt / 2000.0).ceil() as usize).max(1);
-            print(&segment::simulate_segment(&p)?, a.json)
+            print(
+                &segment::simulate_segment(&p).map_err(ThesisError::into_error)?,
+                a.json,
+            )
         }
     }
 }

@@ -22,7 +22,7 @@
 //! Forces are per unit length (N/m); the reference length of the coefficients
 //! is the diameter `D` (m), air density `rho` in kg/m³.
 
-use super::{finite, non_negative, positive, ThesisResult};
+use super::{check, finite, non_negative, positive, Rule, ThesisResult};
 
 /// A quasi-steady section force model, so that tabulated coefficients (the
 /// aero module's) can replace the constant ones used by the thesis.
@@ -120,12 +120,7 @@ impl SectionAero for QuasiSteadyCoefficients {
             return [0.0, 0.0];
         }
         let (c_d, c_l) = self.coefficients(alpha);
-        // q D |U_r|^2 (C_D e_r + C_L e_l) with e_r = U_r/|U_r|, e_l = e_r turned +90°.
-        let k = 0.5 * self.rho_air * self.diameter * speed;
-        [
-            k * (c_d * u_rel[0] - c_l * u_rel[1]),
-            k * (c_d * u_rel[1] + c_l * u_rel[0]),
-        ]
+        drag_lift(self.rho_air, self.diameter, u_rel, speed, c_d, c_l)
     }
 }
 
@@ -146,12 +141,28 @@ impl SectionAero for TabulatedSection {
     fn force(&self, u_rel: [f64; 2], alpha: f64) -> [f64; 2] {
         let speed = u_rel[0].hypot(u_rel[1]);
         let s = self.coefficients.exact(alpha);
-        let k = 0.5 * self.rho_air * self.diameter * speed;
-        [
-            k * (s.cd * u_rel[0] - s.cl * u_rel[1]),
-            k * (s.cd * u_rel[1] + s.cl * u_rel[0]),
-        ]
+        drag_lift(self.rho_air, self.diameter, u_rel, speed, s.cd, s.cl)
     }
+}
+
+/// N/m, `q D |U_r|² (C_D e_r + C_L e_l)` with `e_r = U_r/|U_r|`, `e_l` = `e_r`
+/// turned +90°, for relative wind `u_rel` of magnitude `speed` (m/s): the
+/// drag and lift of [`crate::aero::forces`]'s frame, written out for the
+/// exact coefficients (the core's [`crate::aero::QuasiSteady`] reads a
+/// resampled direction table).
+fn drag_lift(
+    rho_air: f64,
+    diameter: f64,
+    u_rel: [f64; 2],
+    speed: f64,
+    c_d: f64,
+    c_l: f64,
+) -> [f64; 2] {
+    let k = 0.5 * rho_air * diameter * speed;
+    [
+        k * (c_d * u_rel[0] - c_l * u_rel[1]),
+        k * (c_d * u_rel[1] + c_l * u_rel[0]),
+    ]
 }
 
 /// The thesis's linearised forces, eq. 2.61 and 2.63 (β = 0: eq. 2.34–2.35),
@@ -186,15 +197,8 @@ impl ThesisLinearised {
     /// by `U_ox`) or for invalid coefficients.
     pub fn new(coefficients: &QuasiSteadyCoefficients, u: f64, beta: f64) -> ThesisResult<Self> {
         non_negative("wind_speed", u)?;
-        if !(beta.is_finite() && beta.cos() > 1e-6) {
-            return Err(super::ThesisError::Invalid {
-                key: "beta",
-                value: beta,
-                reason:
-                    "the thesis's linearised forces divide by U cos(beta): need |beta| < 90 deg"
-                        .into(),
-            });
-        }
+        let below_vertical = beta.is_finite() && beta.cos() > 1e-6;
+        check("beta", beta, Rule::BelowVertical, below_vertical)?;
         let QuasiSteadyCoefficients {
             rho_air,
             diameter,

@@ -29,19 +29,24 @@ pub mod scale;
 pub mod segment;
 pub mod study;
 
+use crate::error::{Error, IntegrateError};
 use thiserror::Error;
 
 /// Why a thesis reproduction refused its input or stopped.
-#[derive(Debug, Clone, PartialEq, Error)]
+#[derive(Debug, Error)]
 pub enum ThesisError {
     /// A parameter outside its admissible range.
-    #[error("parameter `{key}` = {value}: {reason}")]
+    #[error("parameter `{key}` = {value}: {rule}")]
     Invalid {
         key: &'static str,
         value: f64,
-        reason: String,
+        rule: Rule,
     },
-    /// The RK4 step is too large for the fastest mode of the linearised system.
+    /// The RK4 step is too large for the fastest mode of the linearised
+    /// system. Not the core's [`IntegrateError::TimeStepTooLarge`]: this
+    /// limit is `2√2 / max |λ|` of the segment with its aerodynamic damping
+    /// (the core's sees the structure alone and refuses any step for a
+    /// growing mode, which the thesis integrates).
     #[error(
         "time step dt = {dt_s} s is too large for RK4: the fastest linearised mode \
          (|lambda| = {rate_1_s:.4} 1/s) needs dt <= {limit_s:.6} s"
@@ -51,51 +56,133 @@ pub enum ThesisError {
         rate_1_s: f64,
         limit_s: f64,
     },
-    /// The integration produced a non-finite state.
-    #[error("the state became non-finite at t = {t_s} s")]
-    NonFinite { t_s: f64 },
+    /// The eigenvalues of a linearised system did not converge.
+    #[error("the eigenvalues of {system} did not converge")]
+    Eigenvalues { system: &'static str },
+    /// The integration failed (a non-finite state:
+    /// [`IntegrateError::Diverged`]).
+    #[error(transparent)]
+    Integrate(#[from] IntegrateError),
+}
+
+/// What an admissible value of a parameter is (the reason a value is refused).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Rule {
+    Positive,
+    NonNegative,
+    Finite,
+    /// A fraction of critical damping, in [0, 1).
+    DampingRatio,
+    /// A wind inclination, in [−90°, 90°].
+    Inclination,
+    /// Below vertical, for the thesis's linearised forces (they divide by
+    /// U cos β).
+    BelowVertical,
+    /// At most the value of the parameter `other`.
+    AtMost {
+        other: &'static str,
+        limit: f64,
+    },
+    /// A run of at most `most` steps; it would take `steps`.
+    Steps {
+        steps: f64,
+        most: f64,
+    },
+    /// At least 1.
+    AtLeastOne,
+    /// At most `most` samples kept; it would keep `samples`.
+    Samples {
+        samples: f64,
+        most: f64,
+    },
+    /// A stiffness that leaves every eigenvalue of this rod plane positive.
+    PositiveEigenvalues {
+        plane: rod::Plane,
+    },
+    /// A wind speed at which the linearised aerodynamic damping is finite.
+    FiniteAeroDamping,
+}
+
+impl std::fmt::Display for Rule {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Rule::Positive => write!(f, "must be finite and > 0"),
+            Rule::NonNegative => write!(f, "must be finite and >= 0"),
+            Rule::Finite => write!(f, "must be finite"),
+            Rule::DampingRatio => write!(f, "must be in [0, 1)"),
+            Rule::Inclination => write!(
+                f,
+                "must be in [-90, 90] (inclination of the wind to the horizontal)"
+            ),
+            Rule::BelowVertical => write!(
+                f,
+                "the thesis's linearised forces divide by U cos(beta): need |beta| < 90 deg \
+                 (the relative-velocity forces take a vertical wind)"
+            ),
+            Rule::AtMost { other, limit } => write!(f, "must not exceed {other} = {limit}"),
+            Rule::Steps { steps, most } => write!(f, "{steps:.3e} steps: at most {most:e} allowed"),
+            Rule::AtLeastOne => write!(f, "must be at least 1"),
+            Rule::Samples { samples, most } => write!(
+                f,
+                "{samples:.3e} samples: at most {most:e} kept, raise sample_every"
+            ),
+            Rule::PositiveEigenvalues { plane } => {
+                write!(f, "the {plane:?} plane has a non-positive eigenvalue")
+            }
+            Rule::FiniteAeroDamping => {
+                write!(f, "the linearised aerodynamic damping is not finite")
+            }
+        }
+    }
+}
+
+impl ThesisError {
+    /// As the crate's error: an integration that failed is a failed run
+    /// ([`Error::Integrate`], exit 1), anything else bad input
+    /// ([`Error::Thesis`], exit 2).
+    pub fn into_error(self) -> Error {
+        match self {
+            ThesisError::Integrate(e) => Error::Integrate(e),
+            e => Error::Thesis(e),
+        }
+    }
 }
 
 /// Result of a thesis reproduction.
 pub type ThesisResult<T> = std::result::Result<T, ThesisError>;
 
-/// Returns `value` if it is finite and strictly positive.
-pub(crate) fn positive(key: &'static str, value: f64) -> ThesisResult<f64> {
-    if value.is_finite() && value > 0.0 {
+/// `value` if `rule` admits it, else [`ThesisError::Invalid`] naming `key`.
+pub(crate) fn check(key: &'static str, value: f64, rule: Rule, ok: bool) -> ThesisResult<f64> {
+    if ok {
         Ok(value)
     } else {
-        Err(ThesisError::Invalid {
-            key,
-            value,
-            reason: "must be finite and > 0".into(),
-        })
+        Err(ThesisError::Invalid { key, value, rule })
     }
+}
+
+/// Returns `value` if it is finite and strictly positive.
+pub(crate) fn positive(key: &'static str, value: f64) -> ThesisResult<f64> {
+    check(key, value, Rule::Positive, value.is_finite() && value > 0.0)
 }
 
 /// Returns `value` if it is finite and not negative.
 pub(crate) fn non_negative(key: &'static str, value: f64) -> ThesisResult<f64> {
-    if value.is_finite() && value >= 0.0 {
-        Ok(value)
-    } else {
-        Err(ThesisError::Invalid {
-            key,
-            value,
-            reason: "must be finite and >= 0".into(),
-        })
-    }
+    check(
+        key,
+        value,
+        Rule::NonNegative,
+        value.is_finite() && value >= 0.0,
+    )
 }
 
 /// Returns `value` if it is finite.
 pub(crate) fn finite(key: &'static str, value: f64) -> ThesisResult<f64> {
-    if value.is_finite() {
-        Ok(value)
-    } else {
-        Err(ThesisError::Invalid {
-            key,
-            value,
-            reason: "must be finite".into(),
-        })
-    }
+    check(key, value, Rule::Finite, value.is_finite())
+}
+
+/// Returns `value` if it is a fraction of critical damping, in [0, 1).
+pub(crate) fn damping_ratio(key: &'static str, value: f64) -> ThesisResult<f64> {
+    check(key, value, Rule::DampingRatio, (0.0..1.0).contains(&value))
 }
 
 /// Relative difference `(gallop - printed) / printed`.

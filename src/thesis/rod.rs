@@ -19,7 +19,7 @@
 //! `M^{-1/2} K M^{-1/2}`); degenerate x/y pairs then never mix.
 
 use super::forces::QuasiSteadyCoefficients;
-use super::{non_negative, positive, Comparison, ThesisError, ThesisResult};
+use super::{check, non_negative, positive, Comparison, Rule, ThesisError, ThesisResult};
 use nalgebra::{Matrix2, SMatrix};
 use std::fmt;
 
@@ -204,13 +204,13 @@ pub fn rod_modes(params: &RodParams) -> ThesisResult<RodModes> {
         let eig = a.symmetric_eigen();
         for c in 0..2 {
             let lambda = eig.eigenvalues[c];
-            if !(lambda.is_finite() && lambda > 0.0) {
-                return Err(ThesisError::Invalid {
-                    key: "stiffness",
-                    value: lambda,
-                    reason: format!("the {plane:?} plane has a non-positive eigenvalue"),
-                });
-            }
+            let admissible = lambda.is_finite() && lambda > 0.0;
+            check(
+                "stiffness",
+                lambda,
+                Rule::PositiveEigenvalues { plane },
+                admissible,
+            )?;
             // Back to physical coordinates: φ = M^{-1/2} v, so φᵀ M φ = 1.
             let v = [
                 eig.eigenvectors[(0, c)] / s[0],
@@ -432,11 +432,10 @@ pub fn rod_wind_response(rod: &RodParams, wind: &RodWindParams) -> ThesisResult<
         (false, true) => -kk[i - 4][j] / mm[i - 4][i - 4],
         (false, false) => -cc[i - 4][j - 4] / mm[i - 4][i - 4],
     });
-    let schur = nalgebra::linalg::Schur::try_new(a, 1e-14, 10_000).ok_or(ThesisError::Invalid {
-        key: "wind_speed_m_s",
-        value: u,
-        reason: "the eigenvalues of the damped rod did not converge".into(),
-    })?;
+    let schur =
+        nalgebra::linalg::Schur::try_new(a, 1e-14, 10_000).ok_or(ThesisError::Eigenvalues {
+            system: "the damped rod",
+        })?;
     let eigenvalues = schur.complex_eigenvalues();
     let max_growth = eigenvalues
         .iter()

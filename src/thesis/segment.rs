@@ -34,7 +34,10 @@
 //! and Y (down, sag positive): `X = y`, `Y = -z`.
 
 use super::forces::{QuasiSteadyCoefficients, SectionAero, ThesisLinearised};
-use super::{finite, non_negative, positive, ThesisError, ThesisResult};
+use super::{
+    check, damping_ratio, finite, non_negative, positive, Rule, ThesisError, ThesisResult,
+};
+use crate::error::IntegrateError;
 use crate::orbit;
 use nalgebra::{linalg::Schur, Matrix4};
 use std::f64::consts::PI;
@@ -42,6 +45,10 @@ use std::fmt;
 
 /// RK4's stability limit on the imaginary axis: `|λ| dt <= 2√2`.
 pub const RK4_STABILITY_LIMIT: f64 = 2.0 * std::f64::consts::SQRT_2;
+/// Most RK4 steps a run may take.
+const MAX_STEPS: f64 = 1e8;
+/// Most samples a run may keep.
+const MAX_SAMPLES: f64 = 1e7;
 
 /// Which aerodynamic forces drive the segment.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
@@ -192,47 +199,41 @@ impl SegmentParams {
         finite("theta_deg", self.theta_deg)?;
         // Beyond ±90° the wind would blow from the downwind side: the same
         // case with the axes turned round, so it is refused, not wrapped.
-        if !(-90.0..=90.0).contains(&self.beta_deg) {
-            return Err(ThesisError::Invalid {
-                key: "beta_deg",
-                value: self.beta_deg,
-                reason: "must be in [-90, 90] (inclination of the wind to the horizontal)".into(),
-            });
-        }
-        if self.force_model == ForceModel::ThesisLinearised && self.beta_deg.abs() == 90.0 {
-            return Err(ThesisError::Invalid {
-                key: "beta_deg",
-                value: self.beta_deg,
-                reason:
-                    "the thesis's linearised forces divide by U cos(beta): need |beta_deg| < 90 \
-                         (the relative-velocity forces take a vertical wind)"
-                        .into(),
-            });
-        }
-        if !(0.0..1.0).contains(&self.damping_ratio) {
-            return Err(ThesisError::Invalid {
-                key: "damping_ratio",
-                value: self.damping_ratio,
-                reason: "must be in [0, 1)".into(),
-            });
-        }
+        let beta = self.beta_deg;
+        check(
+            "beta_deg",
+            beta,
+            Rule::Inclination,
+            (-90.0..=90.0).contains(&beta),
+        )?;
+        let linearised = self.force_model == ForceModel::ThesisLinearised;
+        check(
+            "beta_deg",
+            beta,
+            Rule::BelowVertical,
+            !(linearised && beta.abs() == 90.0),
+        )?;
+        damping_ratio("damping_ratio", self.damping_ratio)?;
         positive("duration_s", self.duration_s)?;
         positive("dt_s", self.dt_s)?;
-        if self.dt_s > self.duration_s {
-            return Err(ThesisError::Invalid {
-                key: "dt_s",
-                value: self.dt_s,
-                reason: format!("must not exceed duration_s = {}", self.duration_s),
-            });
-        }
+        let at_most_duration = Rule::AtMost {
+            other: "duration_s",
+            limit: self.duration_s,
+        };
+        check(
+            "dt_s",
+            self.dt_s,
+            at_most_duration,
+            self.dt_s <= self.duration_s,
+        )?;
         let steps = self.duration_s / self.dt_s;
-        if steps > 1e8 {
-            return Err(ThesisError::Invalid {
-                key: "dt_s",
-                value: self.dt_s,
-                reason: format!("{steps:.3e} steps: at most 1e8 allowed"),
-            });
-        }
+        let most = MAX_STEPS;
+        check(
+            "dt_s",
+            self.dt_s,
+            Rule::Steps { steps, most },
+            steps <= most,
+        )?;
         positive("conductor_mass_kg_m", self.conductor_mass_kg_m)?;
         non_negative("ice_area_m2", self.ice_area_m2)?;
         non_negative("ice_density_kg_m3", self.ice_density_kg_m3)?;
@@ -251,33 +252,26 @@ impl SegmentParams {
                 positive("modal.mass_kg_m", v)?;
             }
             for v in m.damping_ratio {
-                if !(0.0..1.0).contains(&v) {
-                    return Err(ThesisError::Invalid {
-                        key: "modal.damping_ratio",
-                        value: v,
-                        reason: "must be in [0, 1)".into(),
-                    });
-                }
+                damping_ratio("modal.damping_ratio", v)?;
             }
             for v in m.coupling {
                 finite("modal.coupling", v)?;
             }
         }
-        if self.sample_every == 0 {
-            return Err(ThesisError::Invalid {
-                key: "sample_every",
-                value: 0.0,
-                reason: "must be at least 1".into(),
-            });
-        }
-        let samples = steps / self.sample_every as f64;
-        if samples > 1e7 {
-            return Err(ThesisError::Invalid {
-                key: "sample_every",
-                value: self.sample_every as f64,
-                reason: format!("{samples:.3e} samples: at most 1e7 kept, raise sample_every"),
-            });
-        }
+        let every = self.sample_every as f64;
+        check(
+            "sample_every",
+            every,
+            Rule::AtLeastOne,
+            self.sample_every >= 1,
+        )?;
+        let (samples, most) = (steps / every, MAX_SAMPLES);
+        check(
+            "sample_every",
+            every,
+            Rule::Samples { samples, most },
+            samples <= most,
+        )?;
         Ok(())
     }
 }
@@ -410,7 +404,11 @@ impl<F: Fn(f64, f64) -> [f64; 2]> Dynamics<F> {
         ]
     }
 
-    /// One classical RK4 step, on the stack.
+    /// One classical RK4 step, on the stack. Not the core's
+    /// [`crate::integrate::rk4::Rk4`]: that one integrates a sparse
+    /// `Structure` and refuses any step above 0.95 × its structural limit,
+    /// where the segment is four states whose limit is the thesis's
+    /// `2√2 / max |λ|` with the aerodynamic damping ([`linear_analysis`]).
     #[inline]
     fn rk4_step(&self, s: &mut [f64; 4], dt: f64) {
         let add = |a: &[f64; 4], b: &[f64; 4], h: f64| {
@@ -453,7 +451,8 @@ impl<F: Fn(f64, f64) -> [f64; 2]> Dynamics<F> {
 /// [`ThesisError::Invalid`] for invalid parameters (non-positive mass, |β| ≥ 90°
 /// with the thesis's forces, ...); [`ThesisError::StepTooLarge`] if `dt_s`
 /// exceeds the RK4 limit estimated from the linearised system (the message
-/// gives it); [`ThesisError::NonFinite`] if the state overflows.
+/// gives it); [`ThesisError::Integrate`] ([`IntegrateError::Diverged`]) if
+/// the state overflows.
 pub fn simulate_segment(params: &SegmentParams) -> ThesisResult<SegmentRun> {
     params.validate()?;
     let coefficients = QuasiSteadyCoefficients::new(
@@ -549,7 +548,11 @@ fn run<F: Fn(f64, f64) -> [f64; 2]>(
         dynamics.rk4_step(&mut s, p.dt_s);
         let t = n as f64 * p.dt_s;
         if !s.iter().all(|v| v.is_finite()) {
-            return Err(ThesisError::NonFinite { t_s: t });
+            return Err(IntegrateError::Diverged {
+                t,
+                cause: "the state became non-finite".into(),
+            }
+            .into());
         }
         if n % p.sample_every == 0 || n == steps {
             samples.push(OrbitSample {
@@ -578,7 +581,9 @@ fn run<F: Fn(f64, f64) -> [f64; 2]>(
 
 /// Eigenvalues λ of the state matrix linearised about the mean-wind
 /// equilibrium: returns the RK4 step limit `2√2 / max |λ|` (s) and the largest
-/// real part (1/s).
+/// real part (1/s). The limit is the imaginary-axis bound, not the core's
+/// [`crate::integrate::stability::rk4_step_limit`]: that one is zero for a
+/// growing (galloping) mode, which the thesis integrates.
 fn linear_analysis<F: Fn(f64, f64) -> [f64; 2]>(
     d: &Dynamics<F>,
     ca: &[[f64; 2]; 2],
@@ -593,19 +598,17 @@ fn linear_analysis<F: Fn(f64, f64) -> [f64; 2]>(
             a[(2 + i, 2 + j)] = -(structural + ca[i][j]) / d.m[i];
         }
     }
-    if !a.iter().all(|v| v.is_finite()) {
-        return Err(ThesisError::Invalid {
-            key: "wind_speed_m_s",
-            value: f64::NAN,
-            reason: "the linearised aerodynamic damping is not finite".into(),
-        });
-    }
+    let finite_damping = a.iter().all(|v| v.is_finite());
+    check(
+        "wind_speed_m_s",
+        f64::NAN,
+        Rule::FiniteAeroDamping,
+        finite_damping,
+    )?;
     let eigenvalues = Schur::try_new(a, 1e-14, 10_000)
         .map(|s| s.complex_eigenvalues())
-        .ok_or(ThesisError::Invalid {
-            key: "dt_s",
-            value: f64::NAN,
-            reason: "eigenvalues of the linearised segment did not converge".into(),
+        .ok_or(ThesisError::Eigenvalues {
+            system: "the linearised segment",
         })?;
     let rate = eigenvalues.iter().map(|z| z.norm()).fold(0.0, f64::max);
     let growth = eigenvalues

@@ -16,8 +16,8 @@
 //!   at rest at the still-air equilibrium so that the mean wind acts as a step
 //!   load (as in the thesis), RK4 at 1 ms;
 //! - the finite-element span `meshes/thesis-bersfort-142m.toml` (full
-//!   forces, Rayleigh damping ζ), whose fundamentals are 0.8 and 2.3 rad/s,
-//!   far below Table 3.2's 39 rad/s (reading-guide item 4): it starts from the
+//!   forces, modal damping: ζ in every computed mode), whose fundamentals
+//!   are 0.8 and 2.3 rad/s, far below Table 3.2's 39 rad/s (reading-guide item 4): it starts from the
 //!   mean-wind static state displaced along its vertical fundamental (the
 //!   mode [`super::reduce`] picks) by [`FE_PERTURBATION_M`], Newmark at
 //!   [`FE_DT_S`], and its mid-span orbit is reported about the still-air
@@ -28,6 +28,7 @@
 //! `summary.csv` with one row per cell, model and duration ([`StudyRow`]).
 
 use super::segment::{simulate_segment, ForceModel, SegmentParams};
+use super::ThesisError;
 use crate::aero::{Coefficients, Wind};
 use crate::error::{Error, Result};
 use crate::mesh::Mesh;
@@ -265,7 +266,7 @@ fn segment_series(cell: &Cell, model: StudyModel, duration: f64) -> Result<Serie
         StudyModel::SegmentThesis => ForceModel::ThesisLinearised,
         _ => ForceModel::RelativeVelocity,
     };
-    let run = simulate_segment(&p)?;
+    let run = simulate_segment(&p).map_err(ThesisError::into_error)?;
     Ok(Series {
         t: run.samples.iter().map(|s| s.t_s).collect(),
         x: run.samples.iter().map(|s| s.x_m).collect(),

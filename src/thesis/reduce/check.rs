@@ -2,6 +2,7 @@
 //! from, in the linear regime.
 
 use super::super::segment::simulate_segment_with;
+use super::super::ThesisError;
 use super::{dot, equilibrium, reduce_span, usage, ReducedSpan};
 use crate::error::Result;
 use crate::model::solver::{InitialKind, Scheme, Solver};
@@ -66,7 +67,7 @@ pub fn check_linear(
     let [ey, ez] = reduced.axes;
     let start = [dot(d0, ey), dot(d0, ez)];
     let case = reduced.segment_case(duration_s, dt_s, start);
-    let run = simulate_segment_with(&case.params, &case.aero)?;
+    let run = simulate_segment_with(&case.params, &case.aero).map_err(ThesisError::into_error)?;
     let offset = equilibrium(&case.params, &case.aero);
     // Segment (X, Y) about its equilibrium to global (y, z).
     let (mut t, mut y, mut z) = (Vec::new(), Vec::new(), Vec::new());

@@ -18,7 +18,8 @@
 //!   load uses, exact for the piecewise-linear shape,
 //! - mass per length `m = M / ℓ` (kg/m), the segment's mass,
 //! - frequency ω of the mode (rad/s) and its damping ratio
-//!   `ζ = φᵀCφ / (2 ω φᵀMφ)` from the model's Rayleigh matrix.
+//!   `ζ = φᵀCφ / (2 ω φᵀMφ)` of the model's damping matrix C (modal by
+//!   default: the case's ratio in each computed mode).
 //!
 //! Dividing row i of the projected equations by `ℓ_i` makes them per unit
 //! length, the segment's form; the aerodynamic force of the span's section
@@ -415,7 +416,6 @@ pub fn reduce_span(section: &Section, span: usize) -> Result<ReducedSpan> {
         coefficients: aero[span].coefficients.clone(),
     })
 }
-
 
 impl ReducedSpan {
     /// The segment's parameters: no sag coupling (the modes' frequencies
