@@ -8,6 +8,7 @@
 //! back from the decay; the RK4 step limit is enforced.
 //! Axes: outputs in the thesis's X (downwind), Y (down).
 
+use gallop::error::{Error, IntegrateError};
 use gallop::thesis::forces::QuasiSteadyCoefficients;
 use gallop::thesis::segment::{
     irvine_lambda_sq, simulate_segment, simulate_segment_with, string_omega_rad_s,
@@ -454,4 +455,30 @@ fn guide_item_1_irvine_lambda_sq_is_dimensionless_unlike_eq_2_48() {
     // ... whereas eq. 2.48, (m g l / T)^2 EA l / L_e, scales with s.
     let eq_2_48 = |m: f64, h: f64, ea: f64| (m * g * l / h).powi(2) * ea * l / le;
     assert!((eq_2_48(s * m, s * h, s * ea) / eq_2_48(m, h, ea) - s).abs() < 1e-12);
+}
+
+/// A state that overflows stops the run with the core's divergence error
+/// (the time of the step that overflowed), which the command line reports
+/// as a failed run (exit 1), not as bad input. The thesis's ẊẎ force term
+/// (eq. 2.62–2.63) at Ẋ = Ẏ = 1e150 m/s gives forces near 1e298 N/m, so
+/// the first step's stages overflow.
+#[test]
+fn an_overflowing_state_is_the_core_divergence_error() {
+    let p = SegmentParams {
+        initial_thesis_axes: [0.0, 0.0, 1e150, 1e150],
+        duration_s: 0.01,
+        ..SegmentParams::default()
+    };
+    let err = simulate_segment(&p).unwrap_err();
+    let ThesisError::Integrate(IntegrateError::Diverged { t, .. }) = &err else {
+        panic!("{err}");
+    };
+    assert!(*t > 0.0 && *t <= p.duration_s, "t = {t}");
+    assert!(matches!(err.into_error(), Error::Integrate(_)));
+    let invalid = simulate_segment(&SegmentParams {
+        dt_s: -1.0,
+        ..SegmentParams::default()
+    })
+    .unwrap_err();
+    assert!(matches!(invalid.into_error(), Error::Thesis(_)));
 }

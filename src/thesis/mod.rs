@@ -10,8 +10,9 @@
 //!   integrated by fixed-step RK4, with the thesis's linearised forces or full
 //!   relative-velocity forces.
 //! - [`reduce`]: a span of the finite-element model reduced to the segment
-//!   (fundamental modes referred to mid-span), and its check against the
-//!   finite-element orbit.
+//!   (fundamental modes referred to mid-span), with its report table, the
+//!   segment case file it writes and reads ([`reduce::SegmentCase`]) and its
+//!   check against the finite-element orbit ([`reduce::check_linear`]).
 //! - [`study`]: chapter 3's parametric study with the segment and the
 //!   finite-element span: orbit plots and a summary table.
 //! - [`forces`]: the quasi-steady section force model shared by the rod and the
@@ -106,8 +107,8 @@ pub enum Rule {
 impl std::fmt::Display for Rule {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
-            Rule::Positive => write!(f, "must be finite and > 0"),
-            Rule::NonNegative => write!(f, "must be finite and >= 0"),
+            Rule::Positive => write!(f, "must be positive and finite"),
+            Rule::NonNegative => write!(f, "must be finite and ≥ 0"),
             Rule::Finite => write!(f, "must be finite"),
             Rule::DampingRatio => write!(f, "must be in [0, 1)"),
             Rule::Inclination => write!(
@@ -136,6 +137,23 @@ impl std::fmt::Display for Rule {
     }
 }
 
+impl Rule {
+    /// Whether `value` is admissible under a rule that depends on the value
+    /// alone: [`Rule::Positive`], [`Rule::NonNegative`], [`Rule::Finite`],
+    /// [`Rule::DampingRatio`], [`Rule::Inclination`]; `None` for the others,
+    /// whose admissibility the caller decides from other values.
+    pub fn admits(self, value: f64) -> Option<bool> {
+        match self {
+            Rule::Positive => Some(value.is_finite() && value > 0.0),
+            Rule::NonNegative => Some(value.is_finite() && value >= 0.0),
+            Rule::Finite => Some(value.is_finite()),
+            Rule::DampingRatio => Some((0.0..1.0).contains(&value)),
+            Rule::Inclination => Some((-90.0..=90.0).contains(&value)),
+            _ => None,
+        }
+    }
+}
+
 impl ThesisError {
     /// As the crate's error: an integration that failed is a failed run
     /// ([`Error::Integrate`], exit 1), anything else bad input
@@ -160,29 +178,34 @@ pub(crate) fn check(key: &'static str, value: f64, rule: Rule, ok: bool) -> Thes
     }
 }
 
+/// `value` if the value-only `rule` ([`Rule::admits`]) admits it.
+fn admitted(key: &'static str, value: f64, rule: Rule) -> ThesisResult<f64> {
+    check(key, value, rule, rule.admits(value) == Some(true))
+}
+
 /// Returns `value` if it is finite and strictly positive.
 pub(crate) fn positive(key: &'static str, value: f64) -> ThesisResult<f64> {
-    check(key, value, Rule::Positive, value.is_finite() && value > 0.0)
+    admitted(key, value, Rule::Positive)
 }
 
 /// Returns `value` if it is finite and not negative.
 pub(crate) fn non_negative(key: &'static str, value: f64) -> ThesisResult<f64> {
-    check(
-        key,
-        value,
-        Rule::NonNegative,
-        value.is_finite() && value >= 0.0,
-    )
+    admitted(key, value, Rule::NonNegative)
 }
 
 /// Returns `value` if it is finite.
 pub(crate) fn finite(key: &'static str, value: f64) -> ThesisResult<f64> {
-    check(key, value, Rule::Finite, value.is_finite())
+    admitted(key, value, Rule::Finite)
 }
 
 /// Returns `value` if it is a fraction of critical damping, in [0, 1).
 pub(crate) fn damping_ratio(key: &'static str, value: f64) -> ThesisResult<f64> {
-    check(key, value, Rule::DampingRatio, (0.0..1.0).contains(&value))
+    admitted(key, value, Rule::DampingRatio)
+}
+
+/// Returns `value` if it is a wind inclination in [−90°, 90°].
+pub(crate) fn inclination(key: &'static str, value: f64) -> ThesisResult<f64> {
+    admitted(key, value, Rule::Inclination)
 }
 
 /// Relative difference `(gallop - printed) / printed`.

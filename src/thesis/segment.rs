@@ -35,7 +35,8 @@
 
 use super::forces::{QuasiSteadyCoefficients, SectionAero, ThesisLinearised};
 use super::{
-    check, damping_ratio, finite, non_negative, positive, Rule, ThesisError, ThesisResult,
+    check, damping_ratio, finite, inclination, non_negative, positive, Rule, ThesisError,
+    ThesisResult,
 };
 use crate::error::IntegrateError;
 use crate::orbit;
@@ -200,12 +201,7 @@ impl SegmentParams {
         // Beyond ±90° the wind would blow from the downwind side: the same
         // case with the axes turned round, so it is refused, not wrapped.
         let beta = self.beta_deg;
-        check(
-            "beta_deg",
-            beta,
-            Rule::Inclination,
-            (-90.0..=90.0).contains(&beta),
-        )?;
+        inclination("beta_deg", beta)?;
         let linearised = self.force_model == ForceModel::ThesisLinearised;
         check(
             "beta_deg",

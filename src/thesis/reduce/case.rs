@@ -3,6 +3,7 @@
 
 use super::super::forces::TabulatedSection;
 use super::super::segment::{ForceModel, ModalTerms, SegmentParams};
+use super::super::Rule;
 use crate::aero::table::AeroTable;
 use crate::aero::Curve;
 use crate::error::{CaseError, Result};
@@ -47,30 +48,26 @@ impl SegmentTable {
     /// Every key in range, named as in the file (the model's own checks
     /// use its parameter names, which the file does not show).
     fn validate(&self, label: &str) -> Result<(), CaseError> {
-        let invalid = |key: &str, value: f64, rule: &str| CaseError::Invalid {
-            path: label.to_string(),
-            key: format!("segment.{key}"),
-            reason: format!("must be {rule}, got {value}"),
-        };
-        let check = |key: &str, value: f64, rule: &str, ok: fn(f64) -> bool| {
-            if ok(value) {
+        // The thesis's value rules, with the file's key names.
+        let check = |key: &str, value: f64, rule: Rule| {
+            if rule.admits(value) == Some(true) {
                 Ok(())
             } else {
-                Err(invalid(key, value, rule))
+                Err(CaseError::Invalid {
+                    path: label.to_string(),
+                    key: format!("segment.{key}"),
+                    reason: format!("{rule}, got {value}"),
+                })
             }
         };
-        let positive = |x: f64| x.is_finite() && x > 0.0;
-        let ratio = |x: f64| (0.0..1.0).contains(&x);
-        check("wind_speed", self.wind_speed, "finite and ≥ 0", |x| {
-            x.is_finite() && x >= 0.0
-        })?;
+        check("wind_speed", self.wind_speed, Rule::NonNegative)?;
         for (key, value) in [
             ("incidence_deg", self.incidence_deg),
             ("theta_deg", self.theta_deg),
             ("coupling_xy", self.coupling_xy),
             ("coupling_yx", self.coupling_yx),
         ] {
-            check(key, value, "finite", f64::is_finite)?;
+            check(key, value, Rule::Finite)?;
         }
         for (key, value) in [
             ("air_density", self.air_density),
@@ -80,16 +77,16 @@ impl SegmentTable {
             ("mass_x", self.mass_x),
             ("mass_y", self.mass_y),
         ] {
-            check(key, value, "positive and finite", positive)?;
+            check(key, value, Rule::Positive)?;
         }
         for (key, value) in [
             ("damping_ratio_x", self.damping_ratio_x),
             ("damping_ratio_y", self.damping_ratio_y),
         ] {
-            check(key, value, "in [0, 1)", ratio)?;
+            check(key, value, Rule::DampingRatio)?;
         }
         for (k, &value) in self.initial.iter().enumerate() {
-            check(&format!("initial[{k}]"), value, "finite", f64::is_finite)?;
+            check(&format!("initial[{k}]"), value, Rule::Finite)?;
         }
         Ok(())
     }
