@@ -345,17 +345,19 @@ impl Shapes {
         let zeros = vec![0.0; n];
         let mut fe_c = [[0.0; 2]; 2];
         let (mut fp, mut fm) = (vec![0.0; n], vec![0.0; n]);
-        for j in 0..2 {
-            let vp: Vec<f64> = self.dofs[j].iter().map(|v| FD_VELOCITY * v).collect();
+        for (j, shape) in self.dofs.iter().enumerate() {
+            let vp: Vec<f64> = shape.iter().map(|v| FD_VELOCITY * v).collect();
             let vm: Vec<f64> = vp.iter().map(|v| -v).collect();
             load.force(0.0, &zeros, &vp, &mut fp);
             load.force(0.0, &zeros, &vm, &mut fm);
-            for i in 0..2 {
-                let projected: f64 = (0..n)
-                    .map(|d| self.dofs[i][d] * (fp[d] - fm[d]))
+            for (row, (psi, length)) in fe_c.iter_mut().zip(self.dofs.iter().zip(self.lengths)) {
+                let projected: f64 = psi
+                    .iter()
+                    .zip(fp.iter().zip(&fm))
+                    .map(|(s, (p, m))| s * (p - m))
                     .sum::<f64>()
                     / (2.0 * FD_VELOCITY);
-                fe_c[i][j] = -projected / self.lengths[i];
+                row[j] = -projected / length;
             }
         }
         fe_c
