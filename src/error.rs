@@ -37,8 +37,102 @@ pub enum SolveError {
         iterations: usize,
         residual: f64,
     },
-    #[error("{0}")]
-    Impossible(String),
+    /// A factorisation found a matrix that must be positive definite not so.
+    #[error("{matrix} is not positive definite (a DOF without stiffness or mass?)")]
+    NotPositiveDefinite { matrix: String },
+    /// The stability scan's Ritz-projected mass or stiffness (`matrix`) is
+    /// not positive definite.
+    #[error("the projected {matrix} matrix is not positive definite")]
+    ProjectedNotPositiveDefinite { matrix: &'static str },
+    #[error("the low-rank damping term gives a capacitance matrix that is not positive definite")]
+    CapacitanceNotPositiveDefinite,
+    /// The sparse Cholesky's symbolic analysis of `matrix` failed.
+    #[error("sparse factorisation of {matrix}: {cause:?}")]
+    SparseAnalysis {
+        matrix: String,
+        cause: faer::sparse::FaerError,
+    },
+    /// A refactorisation given values outside the pattern it was built for.
+    #[error("{matrix}: couplings outside the blocks it was factorised with")]
+    PatternChanged { matrix: String },
+    /// A dense eigensolver (`problem`) that did not converge.
+    #[error("{problem}: {cause:?}")]
+    Eigensolver {
+        problem: &'static str,
+        cause: faer::linalg::evd::EvdError,
+    },
+    #[error("the model has no stiffness: no natural frequency to limit the step")]
+    NoStiffness,
+    #[error("K - sigma M is singular at sigma = {sigma:e}")]
+    SingularShift { sigma: f64 },
+    #[error("the shift must be finite and not positive, got {shift}")]
+    InvalidShift { shift: f64 },
+    #[error("cannot compute {count} modes of a model with {dofs} DOFs (ask for 1 to {dofs})")]
+    ModeCount { count: usize, dofs: usize },
+    #[error("cannot follow {modes} modes on a basis of {basis} (the model has {dofs} DOFs)")]
+    ModesExceedBasis {
+        modes: usize,
+        basis: usize,
+        dofs: usize,
+    },
+    #[error("only {found} of the {requested} requested modes have finite frequency")]
+    TooFewFiniteModes { found: usize, requested: usize },
+    #[error(
+        "the Lanczos basis of {vectors} vectors of {dofs} DOFs needs {:.1} GB, which cannot \
+         be allocated: fewer elements or a smaller basis",
+        (.dofs * .vectors * 8) as f64 / 1e9
+    )]
+    BasisTooLarge { vectors: usize, dofs: usize },
+    /// `span` is 1-based.
+    #[error("span {span}: the clamps do not follow each other along the line")]
+    ClampsOutOfOrder { span: usize },
+    #[error(
+        "section equilibrium: the strings would swing past horizontal; the unstretched lengths \
+         cannot hang between these supports"
+    )]
+    StringsPastHorizontal,
+    #[error("singular Jacobian in the section solve")]
+    SingularSectionJacobian,
+    /// `span` is 1-based; `strain` and `limit` are T/EA (dimensionless).
+    #[error(
+        "span {span}: the maximum tension {tension:.6e} N strains the conductor by {:.3} % \
+         (T/EA), beyond the {} % any conductor survives; check conductor.ea and [tension]",
+        100.0 * .strain,
+        100.0 * .limit
+    )]
+    Overstrained {
+        span: usize,
+        tension: f64,
+        strain: f64,
+        limit: f64,
+    },
+    /// No horizontal tension of `what` (a span) hangs it with mid-span sag
+    /// `sag` (m); `cause` is the tension's own failure, if any.
+    #[error(
+        "{what}: no horizontal tension gives a mid-span sag of {sag} m{}",
+        .cause.as_ref().map_or_else(String::new, |e| format!(" ({e})"))
+    )]
+    NoSagTension {
+        what: String,
+        sag: f64,
+        cause: Option<Box<SolveError>>,
+    },
+    /// `error`, explained by strings in compression at the static state:
+    /// `strings` holds (1-based support, static axial force in N) of each;
+    /// `remedy` says what would model it.
+    #[error(
+        "{error}: the string of support {} is in compression at the static state (uplift), and \
+         the linear model's pendulum takes that as a negative stiffness; {remedy}",
+        .strings.iter().map(|(s, n)| format!("{s} ({:.1} kN)", n / 1e3)).collect::<Vec<_>>().join(", ")
+    )]
+    Uplift {
+        error: Box<Error>,
+        strings: Vec<(usize, f64)>,
+        remedy: &'static str,
+    },
+    /// A failure at one mean wind speed (m/s) of a scan.
+    #[error("at the mean wind speed {speed} m/s: {source}")]
+    AtSpeed { speed: f64, source: Box<SolveError> },
 }
 
 /// A time integration that cannot start or cannot go on.

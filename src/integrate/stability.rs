@@ -150,9 +150,7 @@ fn highest_eigenpair(
     }
     let m = alpha.len();
     if m == 0 || alpha.iter().all(|a| *a <= 0.0) {
-        return Err(SolveError::Impossible(
-            "the model has no stiffness: no natural frequency to limit the step".into(),
-        ));
+        return Err(SolveError::NoStiffness);
     }
     let tri = faer::Mat::<f64>::from_fn(m, m, |i, j| {
         if i == j {
@@ -163,9 +161,12 @@ fn highest_eigenpair(
             0.0
         }
     });
-    let eig = tri
-        .self_adjoint_eigen(faer::Side::Lower)
-        .map_err(|_| SolveError::Impossible("Lanczos tridiagonal eigenproblem failed".into()))?;
+    let eig =
+        tri.self_adjoint_eigen(faer::Side::Lower)
+            .map_err(|cause| SolveError::Eigensolver {
+                problem: "Lanczos tridiagonal eigenproblem",
+                cause,
+            })?;
     let values = eig.S().column_vector();
     let (top, lambda) =
         (0..m).map(|k| (k, values[k])).fold(

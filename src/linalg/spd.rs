@@ -50,7 +50,7 @@ impl SpdSolver {
     /// sides of up to `max_cols` columns.
     ///
     /// # Errors
-    /// [`SolveError::Impossible`] naming `what` if A (r = 0) or A + U Uᵀ
+    /// [`SolveError::NotPositiveDefinite`] naming `what` if A (r = 0) or A + U Uᵀ
     /// (r > 0) is not positive definite.
     ///
     /// # Panics
@@ -78,8 +78,9 @@ impl SpdSolver {
                 SymmetricOrdering::Amd,
                 Default::default(),
             )
-            .map_err(|e| {
-                SolveError::Impossible(format!("sparse factorisation of {what}: {e:?}"))
+            .map_err(|cause| SolveError::SparseAnalysis {
+                matrix: what.to_owned(),
+                cause,
             })?;
             let par = Par::Seq;
             let buffer = MemBuffer::new(
@@ -116,9 +117,9 @@ impl SpdSolver {
     /// pattern, U unchanged.
     ///
     /// # Errors
-    /// [`SolveError::Impossible`] if A (r = 0) or A + U Uᵀ is not positive
-    /// definite, or, for a factorisation chosen block diagonal at
-    /// [`Self::new`], if the new values couple rows outside its blocks (the
+    /// [`SolveError::NotPositiveDefinite`] if A (r = 0) or A + U Uᵀ is not
+    /// positive definite, or `PatternChanged`, for a factorisation chosen block
+    /// diagonal at [`Self::new`], if the new values couple rows outside its blocks (the
     /// factor is then left as it was).
     ///
     /// # Panics
@@ -129,10 +130,8 @@ impl SpdSolver {
             Factor::Blocks(blocks) => {
                 let fresh = Blocks::of(&self.pattern, values)
                     .filter(|b| b.partner == blocks.partner)
-                    .ok_or_else(|| {
-                        SolveError::Impossible(format!(
-                            "{what}: couplings outside the blocks it was factorised with"
-                        ))
+                    .ok_or_else(|| SolveError::PatternChanged {
+                        matrix: what.to_owned(),
                     })?;
                 if !fresh.is_positive_definite() {
                     return Err(not_spd(what));
@@ -315,9 +314,9 @@ impl Blocks {
 }
 
 fn not_spd(what: &str) -> SolveError {
-    SolveError::Impossible(format!(
-        "{what} is not positive definite (a DOF without stiffness or mass?)"
-    ))
+    SolveError::NotPositiveDefinite {
+        matrix: what.to_owned(),
+    }
 }
 
 impl std::fmt::Debug for SpdSolver {

@@ -29,7 +29,7 @@ impl LowRankSolver {
     /// Prepares the solve with `solver` (of A) and `w` (n × r, r may be 0).
     ///
     /// # Errors
-    /// [`SolveError::Impossible`] if S is not positive definite (a
+    /// [`SolveError::CapacitanceNotPositiveDefinite`] if S is not positive definite (a
     /// non-finite W).
     ///
     /// # Panics
@@ -53,13 +53,7 @@ impl LowRankSolver {
         let s = Mat::<f64>::from_fn(r, r, |a, b| 0.5 * (s[(a, b)] + s[(b, a)]));
         let inverse = s
             .llt(Side::Lower)
-            .map_err(|_| {
-                SolveError::Impossible(
-                    "the low-rank damping term gives a capacitance matrix that is not \
-                     positive definite"
-                        .into(),
-                )
-            })?
+            .map_err(|_| SolveError::CapacitanceNotPositiveDefinite)?
             .inverse();
         let mut capacitance = Vec::with_capacity(r * r);
         for a in 0..r {

@@ -28,14 +28,16 @@ pub fn dense_matrices(model: &LinearModel) -> (Mat<f64>, Mat<f64>) {
 /// K φ = λ M φ with M-orthonormal φ (n × count).
 ///
 /// # Errors
-/// [`SolveError::Impossible`] if K is not positive definite or fewer than
-/// `count` DOFs carry mass.
+/// [`SolveError::NotPositiveDefinite`] if K is not positive definite or fewer than
+/// `count` DOFs carry mass ([`SolveError::TooFewFiniteModes`]).
 pub fn lowest(model: &LinearModel, count: usize) -> Result<(Vec<f64>, Mat<f64>), SolveError> {
     let (k, m) = dense_matrices(model);
     let n = k.nrows();
-    let llt = k.llt(Side::Lower).map_err(|_| {
-        SolveError::Impossible("the stiffness matrix is not positive definite".into())
-    })?;
+    let llt = k
+        .llt(Side::Lower)
+        .map_err(|_| SolveError::NotPositiveDefinite {
+            matrix: "the stiffness matrix".to_owned(),
+        })?;
     let l = llt.L();
     // A = L⁻¹ M L⁻ᵀ.
     let mut a = m.clone();
@@ -44,7 +46,10 @@ pub fn lowest(model: &LinearModel, count: usize) -> Result<(Vec<f64>, Mat<f64>),
     faer::linalg::triangular_solve::solve_lower_triangular_in_place(l, a.as_mut(), Par::Seq);
     let evd = a
         .self_adjoint_eigen(Side::Lower)
-        .map_err(|e| SolveError::Impossible(format!("dense eigensolver: {e:?}")))?;
+        .map_err(|cause| SolveError::Eigensolver {
+            problem: "dense eigensolver",
+            cause,
+        })?;
     let (s, y) = (evd.S(), evd.U());
     let scale = (0..n).map(|i| s[i]).fold(0.0, f64::max);
     let wanted: Vec<usize> = (0..n)
@@ -53,10 +58,10 @@ pub fn lowest(model: &LinearModel, count: usize) -> Result<(Vec<f64>, Mat<f64>),
         .take(count)
         .collect();
     if wanted.len() < count {
-        return Err(SolveError::Impossible(format!(
-            "only {} of the {count} requested modes have finite frequency",
-            wanted.len()
-        )));
+        return Err(SolveError::TooFewFiniteModes {
+            found: wanted.len(),
+            requested: count,
+        });
     }
     let mut phi = Mat::<f64>::zeros(n, count);
     for (c, &i) in wanted.iter().enumerate() {

@@ -169,13 +169,11 @@ impl Basis<'_> {
 /// basis needs when it cannot be had (faer's `Mat::zeros` would abort).
 fn zeros_or_refuse(n: usize, cap: usize) -> Result<Mat<f64>, SolveError> {
     let mut m = Mat::new();
-    m.try_reserve(n, cap).map_err(|_| {
-        SolveError::Impossible(format!(
-            "the Lanczos basis of {cap} vectors of {n} DOFs needs {:.1} GB, which cannot \
-             be allocated: fewer elements or a smaller basis",
-            (n * cap * 8) as f64 / 1e9
-        ))
-    })?;
+    m.try_reserve(n, cap)
+        .map_err(|_| SolveError::BasisTooLarge {
+            vectors: cap,
+            dofs: n,
+        })?;
     m.resize_with(n, cap, |_, _| 0.0);
     Ok(m)
 }
@@ -282,7 +280,10 @@ pub fn largest(
             MemStack::new(&mut evd_buffer),
             Default::default(),
         )
-        .map_err(|e| SolveError::Impossible(format!("projected eigenproblem: {e:?}")))?;
+        .map_err(|cause| SolveError::Eigensolver {
+            problem: "projected eigenproblem",
+            cause,
+        })?;
         // Eigenvalues ascend: the wanted ones are the last `count`.
         let beta = t.as_ref().submatrix(end, start, b, b);
         worst = 0.0;

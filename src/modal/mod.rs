@@ -126,22 +126,19 @@ pub struct Modes {
 /// The lowest `options.count` modes of `model`.
 ///
 /// # Errors
-/// [`SolveError::Impossible`] for a count outside 1..=DOFs, a positive shift,
-/// or a matrix that is not positive definite; [`SolveError::NoConvergence`]
+/// [`SolveError::ModeCount`] for a count outside 1..=DOFs, `InvalidShift`
+/// for a positive shift, `NotPositiveDefinite`; [`SolveError::NoConvergence`]
 /// if Lanczos does not converge.
 pub fn solve(model: &LinearModel, options: &ModalOptions) -> Result<Modes, SolveError> {
     let n = model.dof_count();
     let count = options.count;
     if count == 0 || count > n {
-        return Err(SolveError::Impossible(format!(
-            "cannot compute {count} modes of a model with {n} DOFs (ask for 1 to {n})"
-        )));
+        return Err(SolveError::ModeCount { count, dofs: n });
     }
     if !(options.shift <= 0.0 && options.shift.is_finite()) {
-        return Err(SolveError::Impossible(format!(
-            "the shift must be finite and not positive, got {}",
-            options.shift
-        )));
+        return Err(SolveError::InvalidShift {
+            shift: options.shift,
+        });
     }
     let dense = match options.method {
         Method::Dense => true,

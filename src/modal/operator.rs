@@ -33,7 +33,7 @@ impl ShiftInvert {
     /// `max_cols` columns.
     ///
     /// # Errors
-    /// [`SolveError::Impossible`] if K − σM is not positive definite (σ
+    /// [`SolveError::NotPositiveDefinite`] if K − σM is not positive definite (σ
     /// above the lowest eigenvalue, or a DOF without stiffness).
     ///
     /// # Panics
@@ -66,13 +66,13 @@ impl ShiftInvert {
 /// neg(K − σM) = neg(B) − r. O(n) for any number of spans r.
 ///
 /// # Errors
-/// [`SolveError::Impossible`] if a pivot vanishes (σ on an eigenvalue, to
+/// [`SolveError::SingularShift`] if a pivot vanishes (σ on an eigenvalue, to
 /// round-off).
 pub fn count_below(model: &LinearModel, sigma: f64) -> Result<usize, SolveError> {
     let mut bordered = Bordered::new(model.pattern.symbolic(), &model.lowrank);
-    let negative = bordered.factorize(&shifted(model, sigma)).ok_or_else(|| {
-        SolveError::Impossible(format!("K - sigma M is singular at sigma = {sigma:e}"))
-    })?;
+    let negative = bordered
+        .factorize(&shifted(model, sigma))
+        .ok_or(SolveError::SingularShift { sigma })?;
     // Exact arithmetic gives negative ≥ r; guard round-off all the same.
     Ok(negative.saturating_sub(bordered.rank()))
 }

@@ -217,10 +217,11 @@ impl Stability {
         let model = LinearModel::new(&section, &state);
         let n = model.dof_count();
         if options.modes == 0 || options.modes > n || options.basis < options.modes {
-            return Err(SolveError::Impossible(format!(
-                "cannot follow {} modes on a basis of {} (the model has {n} DOFs)",
-                options.modes, options.basis
-            ))
+            return Err(SolveError::ModesExceedBasis {
+                modes: options.modes,
+                basis: options.basis,
+                dofs: n,
+            }
             .into());
         }
         let damped = section
@@ -294,7 +295,7 @@ impl Stability {
     /// ratio ω_k / ω_(N+1) at the cost of one banded factorisation.
     ///
     /// # Errors
-    /// [`SolveError::Impossible`] if K is not positive definite.
+    /// [`SolveError::NotPositiveDefinite`] if K is not positive definite.
     pub fn basis_at(&self, model: &LinearModel) -> Result<Mat<f64>, SolveError> {
         let (n, size) = self.mass_basis.shape();
         let mut z = Mat::<f64>::zeros(n, size);
@@ -523,9 +524,11 @@ pub fn stability_map(
 /// case itself may be fine at the others.
 fn at_speed(e: Error, speed: f64) -> Error {
     match e {
-        Error::Solve(e) => {
-            SolveError::Impossible(format!("at the mean wind speed {speed} m/s: {e}")).into()
+        Error::Solve(e) => SolveError::AtSpeed {
+            speed,
+            source: Box::new(e),
         }
+        .into(),
         other => other,
     }
 }

@@ -133,7 +133,7 @@ pub enum StructuralDamping {
 /// the structural damping `damping`.
 ///
 /// # Errors
-/// [`SolveError::Impossible`] if M_r or K_r is not positive definite or the
+/// [`SolveError::AtSpeed`] if M_r or K_r is not positive definite or the
 /// dense eigensolver fails.
 pub fn solve(
     reduced: &Reduced,
@@ -141,11 +141,14 @@ pub fn solve(
     speed: f64,
 ) -> Result<Spectrum, SolveError> {
     let n = reduced.len();
-    let fail = |what: &str| SolveError::Impossible(format!("stability at U = {speed} m/s: {what}"));
+    let fail = |e: SolveError| SolveError::AtSpeed {
+        speed,
+        source: Box::new(e),
+    };
     let llt = reduced
         .mass
         .llt(Side::Lower)
-        .map_err(|_| fail("the projected mass matrix is not positive definite"))?;
+        .map_err(|_| fail(SolveError::ProjectedNotPositiveDefinite { matrix: "mass" }))?;
     let l = llt.L();
     // X ↦ L⁻¹ X L⁻ᵀ.
     let congruence = |x: &Mat<f64>| {
@@ -156,15 +159,18 @@ pub fn solve(
         y
     };
     let k = congruence(&reduced.stiffness);
-    let evd = k
-        .self_adjoint_eigen(Side::Lower)
-        .map_err(|e| fail(&format!("undamped eigensolver: {e:?}")))?;
+    let evd = k.self_adjoint_eigen(Side::Lower).map_err(|cause| {
+        fail(SolveError::Eigensolver {
+            problem: "undamped eigensolver",
+            cause,
+        })
+    })?;
     let s = evd.S();
     let undamped: Vec<f64> = (0..n).map(|i| s[i].max(0.0).sqrt()).collect();
     if s[0].is_nan() || s[0] <= 0.0 {
-        return Err(fail(
-            "the projected stiffness matrix is not positive definite",
-        ));
+        return Err(fail(SolveError::ProjectedNotPositiveDefinite {
+            matrix: "stiffness",
+        }));
     }
     // Per Ritz mode, 2 ζ_i ω_i: the structural damping is diagonal in the
     // Ritz modes V of L⁻¹ K_r L⁻ᵀ, C_s = V diag(2 ζ_i ω_i) Vᵀ (both models
@@ -228,7 +234,12 @@ pub fn solve(
         MemStack::new(&mut MemBuffer::new(scratch)),
         Default::default(),
     )
-    .map_err(|e| fail(&format!("state-space eigensolver: {e:?}")))?;
+    .map_err(|cause| {
+        fail(SolveError::Eigensolver {
+            problem: "state-space eigensolver",
+            cause,
+        })
+    })?;
     // Real roots have one real vector; a conjugate pair at (j, j + 1) has
     // the vectors u_j ± i u_(j+1). Keep the root with Im λ ≥ 0.
     let mut kept = Vec::with_capacity(2 * n);

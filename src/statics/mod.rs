@@ -258,13 +258,12 @@ pub fn solve_with(
         let (tension, _) = span.max_tension();
         let strain = tension / section.conductor.ea;
         if !(strain.is_finite() && strain <= MAX_ELASTIC_STRAIN) {
-            return Err(SolveError::Impossible(format!(
-                "span {}: the maximum tension {tension:.6e} N strains the conductor by {:.3} % \
-                 (T/EA), beyond the {} % any conductor survives; check conductor.ea and [tension]",
-                j + 1,
-                100.0 * strain,
-                100.0 * MAX_ELASTIC_STRAIN
-            ))
+            return Err(SolveError::Overstrained {
+                span: j + 1,
+                tension,
+                strain,
+                limit: MAX_ELASTIC_STRAIN,
+            }
             .into());
         }
     }

@@ -150,10 +150,7 @@ impl Problem<'_> {
         let level = sub(chord, scaled(up, rise));
         let run = norm(level);
         if run.is_nan() || run <= 0.0 || level[0] <= 0.0 {
-            return Err(SolveError::Impossible(format!(
-                "span {}: the clamps do not follow each other along the line",
-                j + 1
-            )));
+            return Err(SolveError::ClampsOutOfOrder { span: j + 1 });
         }
         let geometry = SpanGeometry {
             dx: run,
@@ -285,11 +282,7 @@ pub fn solve_section(
             }
             t *= 0.5;
             if t < 1e-6 {
-                return Err(SolveError::Impossible(
-                    "section equilibrium: the strings would swing past horizontal; \
-                     the unstretched lengths cannot hang between these supports"
-                        .into(),
-                ));
+                return Err(SolveError::StringsPastHorizontal);
             }
         }
     }
@@ -383,9 +376,7 @@ fn mul_vec(a: &Block, v: [f64; 2]) -> [f64; 2] {
 fn inverse(a: &Block) -> Result<Block, SolveError> {
     let det = a[0][0] * a[1][1] - a[0][1] * a[1][0];
     if det == 0.0 || !det.is_finite() {
-        return Err(SolveError::Impossible(
-            "singular Jacobian in the section solve".into(),
-        ));
+        return Err(SolveError::SingularSectionJacobian);
     }
     Ok([
         [a[1][1] / det, -a[0][1] / det],

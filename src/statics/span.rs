@@ -162,11 +162,13 @@ impl SpanGeometry {
     /// [`SolveError::NoConvergence`] if the secant iteration stalls.
     pub fn with_sag(&self, sag: f64, what: &str) -> Result<Catenary, SolveError> {
         let mismatch = |h: f64| -> Result<(Catenary, f64), SolveError> {
-            let cat = self.with_horizontal_tension(h, what).map_err(|e| {
-                SolveError::Impossible(format!(
-                    "{what}: no horizontal tension gives a mid-span sag of {sag} m ({e})"
-                ))
-            })?;
+            let cat =
+                self.with_horizontal_tension(h, what)
+                    .map_err(|e| SolveError::NoSagTension {
+                        what: what.to_owned(),
+                        sag,
+                        cause: Some(Box::new(e)),
+                    })?;
             Ok((cat, cat.midspan_sag() - sag))
         };
         let (mut h0, _) = self.parabola(sag);
@@ -182,9 +184,11 @@ impl SpanGeometry {
             }
             let h2 = h1 - f1 * (h1 - h0) / (f1 - f0);
             if !h2.is_finite() {
-                return Err(SolveError::Impossible(format!(
-                    "{what}: no horizontal tension gives a mid-span sag of {sag} m"
-                )));
+                return Err(SolveError::NoSagTension {
+                    what: what.to_owned(),
+                    sag,
+                    cause: None,
+                });
             }
             (h0, f0, h1) = (h1, f1, h2.max(0.1 * h1));
         }

@@ -191,17 +191,17 @@ pub fn scan_validity(section: &Section, scan: &Scan) -> Result<ScanValidity, Err
 /// compression there: its rigid pendulum's stiffness N/L is then negative.
 /// Any other failure is returned as it is.
 pub fn explain_uplift(section: &Section, state: &StaticState, e: Error) -> Error {
-    let lifted: Vec<String> = (string_axial_forces(section, state).iter())
+    let lifted: Vec<(usize, f64)> = (string_axial_forces(section, state).iter())
         .filter(|s| s.static_axial <= 0.0)
-        .map(|s| format!("{} ({:.1} kN)", s.support + 1, s.static_axial / 1e3))
+        .map(|s| (s.support + 1, s.static_axial))
         .collect();
     if lifted.is_empty() {
         return e;
     }
-    crate::error::SolveError::Impossible(format!(
-        "{e}: the string of support {} is in compression at the static state (uplift), and \
-         the linear model's pendulum takes that as a negative stiffness; {NONLINEAR}",
-        lifted.join(", ")
-    ))
+    crate::error::SolveError::Uplift {
+        error: Box::new(e),
+        strings: lifted,
+        remedy: NONLINEAR,
+    }
     .into()
 }
