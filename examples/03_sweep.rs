@@ -42,7 +42,7 @@ fn main() -> Result<(), gallop::Error> {
         let pool = rayon::ThreadPoolBuilder::new()
             .num_threads(threads)
             .build()
-            .map_err(|e| gallop::Error::Output(e.to_string()))?;
+            .map_err(gallop::error::OutputError::from)?;
         let start = std::time::Instant::now();
         let table = pool.install(|| sweep.run(Shard::ALL, || {}, &stop));
         println!(
@@ -83,7 +83,11 @@ fn main() -> Result<(), gallop::Error> {
         );
     }
     let dir = std::env::temp_dir().join("gallop-example-03");
-    std::fs::create_dir_all(&dir).map_err(|e| gallop::Error::Output(e.to_string()))?;
+    std::fs::create_dir_all(&dir).map_err(|source| gallop::error::OutputError::Io {
+        path: dir.clone(),
+        action: "create",
+        source,
+    })?;
     table.write(&dir.join("sweep.csv"))?;
     for (stem, map) in heat_maps(table, &title) {
         let path = dir.join(format!("{stem}.png"));

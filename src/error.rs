@@ -4,6 +4,8 @@
 //! problem: the case-file key, the span, the residual. [`Error`](enum@Error) wraps them so the
 //! CLI can print one line and exit non-zero.
 
+use std::path::PathBuf;
+
 use thiserror::Error;
 
 /// A problem with the case file: it cannot be read, parsed, or describes
@@ -177,6 +179,45 @@ pub enum IntegrateError {
     Solve(#[from] SolveError),
 }
 
+/// A result that cannot be written or read back, found while or after the
+/// work ran (a full disk, a file without what a reader needs).
+#[derive(Debug, Error)]
+pub enum OutputError {
+    /// A file-system call on `path` failed; `action` names it ("create",
+    /// "write", "rename into", "remove").
+    #[error("{}: cannot {action}: {source}", path.display())]
+    Io {
+        path: PathBuf,
+        action: &'static str,
+        source: std::io::Error,
+    },
+    /// `path` is not a folder results can be written into; `why` says what
+    /// it is instead.
+    #[error("output folder {} {why}", path.display())]
+    NotAFolder { path: PathBuf, why: &'static str },
+    /// A results file (or plot) that cannot be written or read as it should:
+    /// `reason` is the writer's or reader's own account.
+    #[error("{}: {reason}", path.display())]
+    File { path: PathBuf, reason: String },
+    /// `error` stopped a results file, which was then moved to `moved`.
+    #[error("{error}; the file is left as {}", moved.display())]
+    LeftAs { error: Box<Error>, moved: PathBuf },
+    /// A summary that cannot be turned into JSON.
+    #[error("cannot write the JSON summary: {0}")]
+    Json(#[from] serde_json::Error),
+    /// Mode `index` (1-based) of a result came out with a non-finite
+    /// frequency or damping ratio.
+    #[error("mode {index} is not finite")]
+    NonFiniteMode { index: usize },
+    #[error("mode {index}: the damping ratio is not finite")]
+    NonFiniteDamping { index: usize },
+    /// A stability scan that followed no mode has no row to report.
+    #[error("the scan followed no mode")]
+    NoModeFollowed,
+    #[error("cannot start the thread pool: {0}")]
+    ThreadPool(#[from] rayon::ThreadPoolBuildError),
+}
+
 /// Any error of gallop.
 #[derive(Debug, Error)]
 pub enum Error {
@@ -187,8 +228,8 @@ pub enum Error {
     #[error(transparent)]
     Integrate(#[from] IntegrateError),
     /// Writing a result failed while or after the work ran (a full disk).
-    #[error("{0}")]
-    Output(String),
+    #[error(transparent)]
+    Output(#[from] OutputError),
     /// An output path the user gave that cannot be used (a missing folder,
     /// a directory, the input file itself, an extension no writer takes),
     /// found before any work starts.
@@ -214,3 +255,45 @@ pub enum Error {
 }
 
 pub type Result<T, E = Error> = std::result::Result<T, E>;
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn typed_errors_format_their_data_as_the_messages_did() {
+        let strained = SolveError::Overstrained {
+            span: 2,
+            tension: 1.5e5,
+            strain: 0.0125,
+            limit: 0.01,
+        };
+        assert_eq!(
+            strained.to_string(),
+            "span 2: the maximum tension 1.500000e5 N strains the conductor by 1.250 % (T/EA), \
+             beyond the 1 % any conductor survives; check conductor.ea and [tension]"
+        );
+        let uplift = SolveError::Uplift {
+            error: Box::new(SolveError::NoStiffness.into()),
+            strings: vec![(2, -1234.0), (3, -50.0)],
+            remedy: "a nonlinear model",
+        };
+        assert!(uplift
+            .to_string()
+            .contains("the string of support 2 (-1.2 kN), 3 (-0.1 kN) is in compression"));
+        let sag = SolveError::NoSagTension {
+            what: "span 1".into(),
+            sag: 3.0,
+            cause: Some(Box::new(SolveError::NoStiffness)),
+        };
+        assert!(sag.to_string().ends_with(
+            "sag of 3 m (the model has no stiffness: no natural frequency to limit the step)"
+        ));
+        let io = OutputError::Io {
+            path: "out/x.csv".into(),
+            action: "create",
+            source: std::io::Error::from(std::io::ErrorKind::NotFound),
+        };
+        assert!(io.to_string().starts_with("out/x.csv: cannot create: "));
+    }
+}

@@ -7,6 +7,7 @@
 
 use super::LinearModel;
 use crate::error::Error;
+use crate::error::OutputError;
 use crate::linalg::ColumnBlocks;
 use faer::sparse::SparseColMat;
 use std::io::Write;
@@ -100,10 +101,11 @@ pub fn write_dir(model: &LinearModel, dir: &Path) -> Result<(), Error> {
         } else {
             "does not exist"
         };
-        return Err(Error::Output(format!(
-            "output folder {} {why}",
-            dir.display()
-        )));
+        return Err(OutputError::NotAFolder {
+            path: dir.to_path_buf(),
+            why,
+        }
+        .into());
     }
     let n = model.dof_count();
     let damping = &model.structural_damping;
@@ -117,8 +119,11 @@ pub fn write_dir(model: &LinearModel, dir: &Path) -> Result<(), Error> {
     let result = (|| -> Result<(), Error> {
         for name in FILES {
             let path = temp(name);
-            let file = std::fs::File::create(&path)
-                .map_err(|e| Error::Output(format!("cannot create {}: {e}", path.display())))?;
+            let file = std::fs::File::create(&path).map_err(|source| OutputError::Io {
+                path: path.clone(),
+                action: "create",
+                source,
+            })?;
             written.push(path.clone());
             let mut out = std::io::BufWriter::new(file);
             let r = match name {
@@ -157,14 +162,17 @@ pub fn write_dir(model: &LinearModel, dir: &Path) -> Result<(), Error> {
                 _ => write_dofs(&mut out, model),
             };
             r.and_then(|()| out.flush())
-                .map_err(|e| Error::Output(format!("cannot write {}: {e}", path.display())))?;
+                .map_err(|source| OutputError::Io {
+                    path: path.clone(),
+                    action: "write",
+                    source,
+                })?;
         }
         for name in FILES {
-            std::fs::rename(temp(name), dir.join(name)).map_err(|e| {
-                Error::Output(format!(
-                    "cannot rename into {}: {e}",
-                    dir.join(name).display()
-                ))
+            std::fs::rename(temp(name), dir.join(name)).map_err(|source| OutputError::Io {
+                path: dir.join(name),
+                action: "rename into",
+                source,
             })?;
         }
         Ok(())

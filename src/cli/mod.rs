@@ -13,6 +13,7 @@ mod sweep_cmd;
 mod thesis_cmd;
 
 use crate::error::Error;
+use crate::error::OutputError;
 use clap::{Parser, Subcommand};
 use std::path::PathBuf;
 
@@ -195,10 +196,12 @@ fn remove_plot_source(
     for path in [out.to_path_buf(), crate::output::xdmf::sidecar_path(out)] {
         match std::fs::remove_file(&path) {
             Err(e) if e.kind() != std::io::ErrorKind::NotFound => {
-                return Err(Error::Output(format!(
-                    "{}: cannot remove: {e}",
-                    path.display()
-                )))
+                return Err(OutputError::Io {
+                    path,
+                    action: "remove",
+                    source: e,
+                }
+                .into())
             }
             _ => {}
         }

@@ -2,6 +2,7 @@
 //! ratio `gallop run` gives each of them.
 
 use crate::assemble::LinearModel;
+use crate::error::OutputError;
 use crate::error::{Error, Result};
 use crate::mesh::Family;
 use crate::modal::{self, Symmetry};
@@ -75,7 +76,7 @@ pub fn run(case: &Path, count: usize, json: bool, out: Option<&Path>) -> Result<
         .iter()
         .find(|m| !(m.omega.is_finite() && m.modal_mass.is_finite() && m.damping_ratio.is_finite()))
     {
-        return Err(Error::Output(format!("mode {} is not finite", bad.index)));
+        return Err(OutputError::NonFiniteMode { index: bad.index }.into());
     }
     if let Some(path) = out {
         let header =
@@ -83,8 +84,7 @@ pub fn run(case: &Path, count: usize, json: bool, out: Option<&Path>) -> Result<
         crate::output::write_results(path, &header)?;
     }
     if json {
-        let text =
-            serde_json::to_string_pretty(&report).map_err(|e| Error::Output(e.to_string()))?;
+        let text = serde_json::to_string_pretty(&report).map_err(OutputError::from)?;
         println!("{text}");
         return Ok(());
     }

@@ -2,6 +2,7 @@
 //! `[[monitor]]`) orbits and their metrics, the support reactions; result
 //! files on request.
 
+use crate::error::OutputError;
 use crate::error::{Error, Result};
 use crate::integrate::newmark::LoadCoupling;
 use crate::model::Section;
@@ -189,13 +190,24 @@ fn csv_prefix(label: &str, span: usize, midspan: bool) -> String {
 impl CsvSink {
     /// `monitors`: (column prefix) per monitor, in recording order.
     fn create(dir: &Path, spans: usize, prefixes: &[String], nodes: usize) -> Result<Self> {
-        let fail = |e: std::io::Error| Error::Output(format!("{}: {e}", dir.display()));
+        let fail = |source| OutputError::Io {
+            path: dir.to_path_buf(),
+            action: "write",
+            source,
+        };
         std::fs::create_dir_all(dir).map_err(fail)?;
         let open = |name: &str| -> Result<std::io::BufWriter<std::fs::File>> {
             let path = dir.join(format!("{name}.tmp"));
             std::fs::File::create(&path)
                 .map(std::io::BufWriter::new)
-                .map_err(|e| Error::Output(format!("{}: {e}", path.display())))
+                .map_err(|source| {
+                    OutputError::Io {
+                        path,
+                        action: "create",
+                        source,
+                    }
+                    .into()
+                })
         };
         let mut monitors = open(CSV_FILES[0])?;
         let mut tension = open(CSV_FILES[1])?;
@@ -233,7 +245,13 @@ impl CsvSink {
         map: &NodalMap,
         nodes: &[usize],
     ) -> Result<()> {
-        let fail = |e: std::io::Error| Error::Output(format!("{}: {e}", self.dir.display()));
+        let fail = |source| {
+            Error::from(OutputError::Io {
+                path: self.dir.clone(),
+                action: "write",
+                source,
+            })
+        };
         map.nodal_into(q, &mut self.scratch);
         write!(self.monitors, "{t}").map_err(fail)?;
         for &n in nodes {
@@ -256,7 +274,13 @@ impl CsvSink {
     /// Renames the files into place (complete) or to `*.incomplete.csv`,
     /// removing the other name's file of an earlier run.
     fn close(mut self, complete: bool) -> Result<Vec<PathBuf>> {
-        let fail = |e: std::io::Error| Error::Output(format!("{}: {e}", self.dir.display()));
+        let fail = |source| {
+            Error::from(OutputError::Io {
+                path: self.dir.clone(),
+                action: "write",
+                source,
+            })
+        };
         // A file that did not flush (a full disk) is renamed incomplete too.
         let flushed = [
             self.monitors.flush(),
@@ -700,7 +724,7 @@ pub fn run(args: RunArgs) -> Result<()> {
             eprintln!("gallop: warning: {line}");
         }
         if args.json {
-            let text = serde_json::to_string_pretty(s).map_err(|e| Error::Output(e.to_string()))?;
+            let text = serde_json::to_string_pretty(s).map_err(OutputError::from)?;
             println!("{text}");
         } else {
             print_table(s);

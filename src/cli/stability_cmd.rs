@@ -2,6 +2,7 @@
 //! onset speeds, the Den Hartog chart and, over a range of ice angles, the
 //! stability map.
 
+use crate::error::OutputError;
 use crate::error::{Error, Result};
 use crate::mesh::Family;
 use crate::model::Section;
@@ -363,7 +364,7 @@ pub fn run(args: StabilityArgs) -> Result<()> {
         .iter()
         .find(|m| !(m.omega.is_finite() && m.min_damping_ratio.is_finite()))
     {
-        return Err(Error::Output(format!("mode {} is not finite", bad.index)));
+        return Err(OutputError::NonFiniteMode { index: bad.index }.into());
     }
     if let Some(path) = &out {
         let dh = DenHartogData {
@@ -376,8 +377,7 @@ pub fn run(args: StabilityArgs) -> Result<()> {
         eprintln!("gallop: warning: {line}");
     }
     if args.json {
-        let text =
-            serde_json::to_string_pretty(&report).map_err(|e| Error::Output(e.to_string()))?;
+        let text = serde_json::to_string_pretty(&report).map_err(OutputError::from)?;
         println!("{text}");
     } else {
         print_tables(&report);

@@ -1,6 +1,7 @@
 //! `gallop static`: the sag-tension table of a section.
 
-use crate::error::{Error, Result};
+use crate::error::OutputError;
+use crate::error::Result;
 use crate::model::{Section, SupportKind};
 use crate::statics::{self, SpanEnd, StaticState};
 use serde::Serialize;
@@ -203,7 +204,7 @@ pub fn run(case: &Path, json: bool) -> Result<()> {
         }
     }
     if json {
-        let text = serde_json::to_string_pretty(&r).map_err(|e| Error::Output(e.to_string()))?;
+        let text = serde_json::to_string_pretty(&r).map_err(OutputError::from)?;
         println!("{text}");
     } else {
         print_table(&r);

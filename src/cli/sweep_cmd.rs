@@ -2,6 +2,7 @@
 //! for cluster schedulers, the joined table and its heat maps.
 
 use super::stability_cmd::parse_range;
+use crate::error::OutputError;
 use crate::error::{Error, Result};
 use crate::model::Section;
 use crate::output::plot::heat_map;
@@ -180,7 +181,7 @@ pub fn run(args: SweepArgs) -> Result<()> {
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(args.threads.map_or(0, |t| t as usize))
         .build()
-        .map_err(|e| Error::Output(format!("cannot start the thread pool: {e}")))?;
+        .map_err(OutputError::from)?;
     // Every case runs on one thread (faer's kernels too): the rows then do
     // not depend on how many threads share the grid.
     faer::set_global_parallelism(faer::Par::Seq);

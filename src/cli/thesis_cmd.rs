@@ -1,5 +1,6 @@
 //! `gallop thesis rod|segment` and `gallop scale`: the seed thesis's own models.
 
+use crate::error::OutputError;
 use crate::error::{Error, Result};
 use crate::model::Section;
 use crate::thesis::forces::QuasiSteadyCoefficients;
@@ -159,7 +160,7 @@ pub struct ScaleArgs {
 
 fn print<T: Serialize + std::fmt::Display>(value: &T, json: bool) -> Result<()> {
     if json {
-        let text = serde_json::to_string_pretty(value).map_err(|e| Error::Output(e.to_string()))?;
+        let text = serde_json::to_string_pretty(value).map_err(OutputError::from)?;
         println!("{text}");
     } else {
         println!("{value}");
@@ -285,8 +286,7 @@ pub fn run_scale(a: ScaleArgs) -> Result<()> {
         }
     };
     if a.json {
-        let text =
-            serde_json::to_string_pretty(&results).map_err(|e| Error::Output(e.to_string()))?;
+        let text = serde_json::to_string_pretty(&results).map_err(OutputError::from)?;
         println!("{text}");
     } else {
         for r in &results {

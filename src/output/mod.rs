@@ -31,6 +31,7 @@ pub use hdf5::{
 };
 
 use crate::error::Error;
+use crate::error::OutputError;
 use std::path::{Path, PathBuf};
 
 /// A parsed case parameter, stored as an attribute of `/case`.
@@ -179,7 +180,11 @@ pub struct TransientSetup {
 
 /// `Error::Output` naming the path.
 pub(crate) fn output_error(path: &Path, what: impl std::fmt::Display) -> Error {
-    Error::Output(format!("{}: {what}", path.display()))
+    OutputError::File {
+        path: path.to_path_buf(),
+        reason: what.to_string(),
+    }
+    .into()
 }
 
 /// `Error::OutputPath` naming the path: found before any work starts.

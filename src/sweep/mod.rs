@@ -28,6 +28,7 @@ pub use maps::heat_maps;
 pub use table::{merge, Cell, Identity, Table};
 
 use crate::error::Error;
+use crate::error::OutputError;
 use crate::model::Section;
 use crate::stability::{Stability, StabilityOptions};
 use crate::transient::{Outcome, Sink, StartSummary, StartsReport, Transient};
@@ -485,12 +486,12 @@ fn stability_case(
         .branches
         .iter()
         .min_by(|a, b| a.min_damping_ratio.total_cmp(&b.min_damping_ratio))
-        .ok_or_else(|| Error::Output("the scan followed no mode".into()))?;
+        .ok_or(OutputError::NoModeFollowed)?;
     if !least.min_damping_ratio.is_finite() {
-        return Err(Error::Output(format!(
-            "mode {}: the damping ratio is not finite",
-            least.mode.index
-        )));
+        return Err(OutputError::NonFiniteDamping {
+            index: least.mode.index,
+        }
+        .into());
     }
     let onset = match first {
         Some((u, b)) => [

@@ -29,6 +29,7 @@
 
 use super::segment::{simulate_segment, ForceModel, SegmentParams};
 use crate::aero::{Coefficients, Wind};
+use crate::error::OutputError;
 use crate::error::{Error, Result};
 use crate::mesh::Mesh;
 use crate::model::solver::{InitialKind, Scheme, Solver};
@@ -510,8 +511,11 @@ pub fn run_study(grid: &StudyGrid, fe_case: &Path, out: &Path) -> Result<StudyRe
         )));
     }
     let plots_dir = out.join("plots");
-    std::fs::create_dir_all(&plots_dir)
-        .map_err(|e| Error::Output(format!("{}: cannot create: {e}", plots_dir.display())))?;
+    std::fs::create_dir_all(&plots_dir).map_err(|source| OutputError::Io {
+        path: plots_dir.clone(),
+        action: "create",
+        source,
+    })?;
     let mut jobs = Vec::new();
     for &coefficients in &grid.coefficients {
         for &wind_m_s in &grid.wind_m_s {

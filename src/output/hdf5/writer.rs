@@ -8,7 +8,8 @@ use super::{
     string_dataset, summary, vstr, write_atomically, write_sidecar, WrittenFiles, CHUNK_VALUES,
     DEFLATE_LEVEL, ELEMENT_ADDED_TENSION, MAX_CHUNK_VALUES, SPAN_ADDED_TENSION,
 };
-use crate::error::{Error, Result};
+use crate::error::OutputError;
+use crate::error::Result;
 use crate::orbit::Extremes;
 use crate::output::xdmf;
 use crate::output::{output_error, ParamValue, ResultsHeader, TransientSetup};
@@ -394,7 +395,11 @@ impl ResultWriter {
             // run in progress, nor for a finished one.
             let moved = incomplete_path(&path);
             return Err(match std::fs::rename(&path, &moved) {
-                Ok(()) => Error::Output(format!("{e}; the file is left as {}", moved.display())),
+                Ok(()) => OutputError::LeftAs {
+                    error: Box::new(e),
+                    moved,
+                }
+                .into(),
                 Err(_) => e,
             });
         }

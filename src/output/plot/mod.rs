@@ -200,7 +200,7 @@ pub fn standard_set(h5: &Path, dir: &Path) -> Result<Vec<PathBuf>> {
         from_file(h5, what, None, &out).map_err(|e| match e {
             PlotError::Other(e) => e,
             // Not raised without a span.
-            other => Error::Output(other.to_string()),
+            other => output_error(&out, other),
         })?;
         written.push(out);
         Ok(())
