@@ -93,7 +93,7 @@ fn grid(args: &SweepArgs, run: bool) -> Result<Grid> {
     ];
     for (axis, text) in options {
         if let Some(text) = text {
-            axes.push((axis, parse_range(text, axis.option())?));
+            axes.push((axis, parse_range(text, option(axis))?));
         }
     }
     // Counted without overflow: each axis has at most 100,000 points.
@@ -104,7 +104,7 @@ fn grid(args: &SweepArgs, run: bool) -> Result<Grid> {
     if cases.is_none() {
         let sizes: Vec<String> = axes
             .iter()
-            .map(|(a, v)| format!("{} {}", a.option(), v.len()))
+            .map(|(a, v)| format!("{} {}", option(*a), v.len()))
             .collect();
         return Err(Error::Usage(format!(
             "the grid ({}) has more than {MAX_CASES} cases; split it or coarsen a range",
@@ -112,6 +112,36 @@ fn grid(args: &SweepArgs, run: bool) -> Result<Grid> {
         )));
     }
     Ok(Grid::new(axes))
+}
+
+/// The command-line option that sets `axis`.
+fn option(axis: Axis) -> &'static str {
+    match axis {
+        Axis::WindSpeed => "--wind",
+        Axis::IceAngle => "--theta",
+        Axis::Incidence => "--beta",
+        Axis::Damping => "--damping",
+        Axis::IceThickness => "--ice-thickness",
+    }
+}
+
+/// Parses `--shard K/N` with 1 ≤ K ≤ N.
+///
+/// # Errors
+/// [`Error::Usage`] naming `--shard`.
+fn parse_shard(text: &str) -> Result<Shard> {
+    let bad = || {
+        Error::Usage(format!(
+            "--shard {text:?}: expected K/N with 1 <= K <= N, e.g. 3/16"
+        ))
+    };
+    let (k, n) = text.split_once('/').ok_or_else(bad)?;
+    let index: usize = k.trim().parse().map_err(|_| bad())?;
+    let count: usize = n.trim().parse().map_err(|_| bad())?;
+    if index == 0 || index > count {
+        return Err(bad());
+    }
+    Ok(Shard { index, count })
 }
 
 /// Cases a sweep may have: the whole table is held in memory, and a million
@@ -123,7 +153,7 @@ pub fn run(args: SweepArgs) -> Result<()> {
     let shard = args
         .shard
         .as_deref()
-        .map(Shard::parse)
+        .map(parse_shard)
         .transpose()?
         .unwrap_or(Shard::ALL);
     let analysis = if args.analysis == "run" {
@@ -371,4 +401,17 @@ fn plots(table: &Table, dir: &Path, title: &str) -> Result<()> {
         }
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn shards_parse_as_k_of_n() {
+        assert_eq!(parse_shard("2/5").unwrap(), Shard { index: 2, count: 5 });
+        for bad in ["0/3", "4/3", "3", "a/b", "1/0"] {
+            assert!(parse_shard(bad).is_err(), "{bad}");
+        }
+    }
 }

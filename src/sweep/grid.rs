@@ -41,17 +41,6 @@ impl Axis {
         }
     }
 
-    /// The command-line option that sets it.
-    pub fn option(self) -> &'static str {
-        match self {
-            Axis::WindSpeed => "--wind",
-            Axis::IceAngle => "--theta",
-            Axis::Incidence => "--beta",
-            Axis::Damping => "--damping",
-            Axis::IceThickness => "--ice-thickness",
-        }
-    }
-
     /// The axis whose table column is `name`.
     pub fn from_column(name: &str) -> Option<Axis> {
         Axis::ALL.into_iter().find(|a| a.column() == name)
@@ -71,7 +60,7 @@ impl Axis {
     /// Whether the case has what this axis varies, else the error naming the
     /// missing table.
     pub fn check(self, section: &Section) -> Result<(), CaseError> {
-        let why = format!("a sweep over {} needs", self.option());
+        let why = format!("a sweep over {} needs", self.column());
         match self {
             Axis::WindSpeed | Axis::Incidence if section.wind.is_none() => {
                 Err(section.missing("wind", &format!("{why} a [wind] table")))
@@ -244,25 +233,6 @@ impl Shard {
     /// The whole grid.
     pub const ALL: Shard = Shard { index: 1, count: 1 };
 
-    /// Parses `K/N` with 1 ≤ K ≤ N.
-    ///
-    /// # Errors
-    /// [`Error::Usage`] naming `--shard`.
-    pub fn parse(text: &str) -> Result<Shard, Error> {
-        let bad = || {
-            Error::Usage(format!(
-                "--shard {text:?}: expected K/N with 1 <= K <= N, e.g. 3/16"
-            ))
-        };
-        let (k, n) = text.split_once('/').ok_or_else(bad)?;
-        let index: usize = k.trim().parse().map_err(|_| bad())?;
-        let count: usize = n.trim().parse().map_err(|_| bad())?;
-        if index == 0 || index > count {
-            return Err(bad());
-        }
-        Ok(Shard { index, count })
-    }
-
     /// The case indices of this shard in a grid of `cases`.
     pub fn cases(self, cases: usize) -> impl Iterator<Item = usize> {
         (self.index - 1..cases).step_by(self.count)
@@ -303,10 +273,6 @@ mod tests {
             }
         }
         assert!(seen.iter().all(|&s| s == 1));
-        assert_eq!(Shard::parse("2/5").unwrap(), Shard { index: 2, count: 5 });
-        for bad in ["0/3", "4/3", "3", "a/b", "1/0"] {
-            assert!(Shard::parse(bad).is_err(), "{bad}");
-        }
     }
 
     #[test]
