@@ -12,7 +12,7 @@ use gallop::integrate::stability;
 use gallop::mesh::Family;
 use gallop::modal::Symmetry;
 use gallop::model::Section;
-use gallop::transient::export::NodalMap;
+use gallop::output::model_data::NodalMap;
 use gallop::transient::time_step::STEPS_PER_PERIOD;
 use gallop::transient::{Discard, Sink, Transient};
 

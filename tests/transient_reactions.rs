@@ -15,8 +15,8 @@ use gallop::linalg::shared_pattern_mul;
 use gallop::mesh::{Family, Mesh};
 use gallop::modal::{self, ModalOptions, Symmetry};
 use gallop::model::{MassKind, Section, SupportKind};
+use gallop::output::model_data::NodalMap;
 use gallop::statics;
-use gallop::transient::export::NodalMap;
 use gallop::transient::{Accelerations, AeroLoad, Sink, SupportReactions, Transient};
 use std::path::Path;
 

@@ -80,7 +80,7 @@ pub fn run(case: &Path, count: usize, json: bool, out: Option<&Path>) -> Result<
     }
     if let Some(path) = out {
         let header =
-            crate::transient::export::results_header(&section, case, &state, &model, &modes);
+            crate::output::model_data::results_header(&section, case, &state, &model, &modes);
         crate::output::write_results(path, &header)?;
     }
     if json {

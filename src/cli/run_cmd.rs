@@ -6,11 +6,11 @@ use crate::error::OutputError;
 use crate::error::{Error, Result};
 use crate::integrate::newmark::LoadCoupling;
 use crate::model::Section;
+use crate::output::csv::{column_prefix, CsvSink};
+use crate::output::model_data::{results_header, NodalMap};
 use crate::output::{self, MonitorInfo, ParamValue, ResultWriter, TransientSetup};
-use crate::transient::export::{results_header, NodalMap};
 use crate::transient::{Outcome, ReactionSummary, Sink, SpanEnvelope, Transient, METRIC_CYCLES};
 use serde::Serialize;
-use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicBool, Ordering};
 
@@ -124,6 +124,93 @@ struct Files {
     interrupted: &'static AtomicBool,
 }
 
+impl Files {
+    /// The result file at `out` (if any) and the CSV files of `--csv` (if
+    /// given), with the nodal buffers of `transient`'s mesh.
+    fn open(transient: &Transient, args: &RunArgs, out: Option<&Path>) -> Result<Self> {
+        let mesh = &transient.model.mesh;
+        let monitor_points = transient.monitors();
+        let monitor_nodes: Vec<usize> = monitor_points.iter().map(|m| m.node).collect();
+        let supports = transient.section.supports.len();
+        let h5 = match out {
+            Some(path) => {
+                let header = results_header(
+                    &transient.section,
+                    &args.case,
+                    &transient.state,
+                    &transient.model,
+                    &transient.modes,
+                );
+                let setup = TransientSetup {
+                    monitors: monitor_points
+                        .iter()
+                        .map(|m| MonitorInfo {
+                            label: m.label.clone(),
+                            node: m.node,
+                            span: m.span,
+                        })
+                        .collect(),
+                    supports,
+                    metrics_after: 0.0,
+                };
+                Some(ResultWriter::create(path, &header, &setup)?)
+            }
+            None => None,
+        };
+        let map = NodalMap::new(mesh);
+        let prefixes: Vec<String> = monitor_points
+            .iter()
+            .enumerate()
+            .map(|(k, m)| column_prefix(&m.label, m.span, k < mesh.spans.len()))
+            .collect();
+        let csv = args
+            .csv
+            .as_ref()
+            .map(|dir| CsvSink::create(dir, mesh.spans.len(), &prefixes, map.len()))
+            .transpose()?;
+        let nodes = map.len();
+        Ok(Self {
+            h5,
+            csv,
+            map,
+            monitors: vec![[0.0; 3]; monitor_nodes.len()],
+            monitor_nodes,
+            displacement: vec![[0.0; 3]; nodes],
+            velocity: vec![[0.0; 3]; nodes],
+            reactions: vec![[0.0; 3]; supports],
+            interrupted: super::interrupt::stop_flag(),
+        })
+    }
+
+    /// Closes the CSV files and the result file: finished with `summary`,
+    /// or marked incomplete with `failure`. Returns whether the result file
+    /// was finished.
+    fn close(mut self, summary: Option<&RunSummary>, failure: Option<&str>) -> Result<bool> {
+        if let Some(csv) = self.csv.take() {
+            csv.close(failure.is_none())?;
+        }
+        let Some(mut writer) = self.h5.take() else {
+            return Ok(false);
+        };
+        summary.map(|s| writer.set_summary(s)).transpose()?;
+        match (failure, summary) {
+            (None, Some(s)) => {
+                let attrs = vec![
+                    ("steps".to_string(), ParamValue::Integer(s.steps as i64)),
+                    ("max_tension".to_string(), ParamValue::Number(s.max_tension)),
+                    ("time".to_string(), ParamValue::Number(s.time)),
+                ];
+                writer.finish(&attrs)?;
+                Ok(true)
+            }
+            (reason, _) => {
+                writer.mark_incomplete(reason.unwrap_or("the run stopped"))?;
+                Ok(false)
+            }
+        }
+    }
+}
+
 impl Sink for Files {
     fn sample(&mut self, t: f64, q: &[f64], v: &[f64], h: &[f64]) -> Result<()> {
         if self.interrupted.load(Ordering::Relaxed) {
@@ -153,166 +240,6 @@ impl Sink for Files {
     fn reactions(&mut self, _t: f64, reactions: &[[f64; 3]]) -> Result<()> {
         self.reactions.copy_from_slice(reactions);
         Ok(())
-    }
-}
-
-/// `monitors.csv`, `span_tension.csv` and `support_reactions.csv`, written
-/// under temporary names and renamed when the run completes.
-struct CsvSink {
-    dir: PathBuf,
-    monitors: std::io::BufWriter<std::fs::File>,
-    tension: std::io::BufWriter<std::fs::File>,
-    reactions: std::io::BufWriter<std::fs::File>,
-    scratch: Vec<[f64; 3]>,
-}
-
-const CSV_FILES: [&str; 3] = ["monitors.csv", "span_tension.csv", "support_reactions.csv"];
-
-/// A monitor's column prefix in `monitors.csv`: `span{j}` for a mid-span,
-/// else its label with every character but letters, digits, `-` and `.`
-/// turned into `_`.
-fn csv_prefix(label: &str, span: usize, midspan: bool) -> String {
-    if midspan {
-        return format!("span{}", span + 1);
-    }
-    label
-        .chars()
-        .map(|c| {
-            if c.is_ascii_alphanumeric() || c == '-' || c == '.' {
-                c
-            } else {
-                '_'
-            }
-        })
-        .collect()
-}
-
-impl CsvSink {
-    /// `monitors`: (column prefix) per monitor, in recording order.
-    fn create(dir: &Path, spans: usize, prefixes: &[String], nodes: usize) -> Result<Self> {
-        let fail = |source| OutputError::Io {
-            path: dir.to_path_buf(),
-            action: "write",
-            source,
-        };
-        std::fs::create_dir_all(dir).map_err(fail)?;
-        let open = |name: &str| -> Result<std::io::BufWriter<std::fs::File>> {
-            let path = dir.join(format!("{name}.tmp"));
-            std::fs::File::create(&path)
-                .map(std::io::BufWriter::new)
-                .map_err(|source| {
-                    OutputError::Io {
-                        path,
-                        action: "create",
-                        source,
-                    }
-                    .into()
-                })
-        };
-        let mut monitors = open(CSV_FILES[0])?;
-        let mut tension = open(CSV_FILES[1])?;
-        let mut reactions = open(CSV_FILES[2])?;
-        let mut header_m = String::from("t_s");
-        let mut header_t = String::from("t_s");
-        let mut header_r = String::from("t_s");
-        for p in prefixes {
-            header_m += &format!(",{p}_horizontal_m,{p}_vertical_m");
-        }
-        for j in 1..=spans {
-            header_t += &format!(",span{j}_h_N");
-        }
-        for i in 1..=spans + 1 {
-            header_r += &format!(",support{i}_Rx_N,support{i}_Ry_N,support{i}_Rz_N");
-        }
-        writeln!(monitors, "{header_m}").map_err(fail)?;
-        writeln!(tension, "{header_t}").map_err(fail)?;
-        writeln!(reactions, "{header_r}").map_err(fail)?;
-        Ok(Self {
-            dir: dir.to_path_buf(),
-            monitors,
-            tension,
-            reactions,
-            scratch: vec![[0.0; 3]; nodes],
-        })
-    }
-
-    fn sample(
-        &mut self,
-        t: f64,
-        q: &[f64],
-        h: &[f64],
-        reactions: &[[f64; 3]],
-        map: &NodalMap,
-        nodes: &[usize],
-    ) -> Result<()> {
-        let fail = |source| {
-            Error::from(OutputError::Io {
-                path: self.dir.clone(),
-                action: "write",
-                source,
-            })
-        };
-        map.nodal_into(q, &mut self.scratch);
-        write!(self.monitors, "{t}").map_err(fail)?;
-        for &n in nodes {
-            let d = self.scratch[n];
-            write!(self.monitors, ",{},{}", d[1], d[2]).map_err(fail)?;
-        }
-        writeln!(self.monitors).map_err(fail)?;
-        write!(self.tension, "{t}").map_err(fail)?;
-        for x in h {
-            write!(self.tension, ",{x}").map_err(fail)?;
-        }
-        writeln!(self.tension).map_err(fail)?;
-        write!(self.reactions, "{t}").map_err(fail)?;
-        for r in reactions {
-            write!(self.reactions, ",{},{},{}", r[0], r[1], r[2]).map_err(fail)?;
-        }
-        writeln!(self.reactions).map_err(fail)
-    }
-
-    /// Renames the files into place (complete) or to `*.incomplete.csv`,
-    /// removing the other name's file of an earlier run.
-    fn close(mut self, complete: bool) -> Result<Vec<PathBuf>> {
-        let fail = |source| {
-            Error::from(OutputError::Io {
-                path: self.dir.clone(),
-                action: "write",
-                source,
-            })
-        };
-        // A file that did not flush (a full disk) is renamed incomplete too.
-        let flushed = [
-            self.monitors.flush(),
-            self.tension.flush(),
-            self.reactions.flush(),
-        ]
-        .into_iter()
-        .collect::<std::io::Result<()>>();
-        let complete = complete && flushed.is_ok();
-        let renamed = CSV_FILES
-            .iter()
-            .map(|name| {
-                let from = self.dir.join(format!("{name}.tmp"));
-                let finished = self.dir.join(name);
-                let stopped = self.dir.join(name.replace(".csv", ".incomplete.csv"));
-                let (to, stale) = if complete {
-                    (finished, stopped)
-                } else {
-                    (stopped, finished)
-                };
-                std::fs::rename(&from, &to).map_err(fail)?;
-                // The other name, left by an earlier run in this folder,
-                // would pass for this run's result.
-                match std::fs::remove_file(&stale) {
-                    Err(e) if e.kind() != std::io::ErrorKind::NotFound => return Err(fail(e)),
-                    _ => {}
-                }
-                Ok(to)
-            })
-            .collect();
-        flushed.map_err(fail)?;
-        renamed
     }
 }
 
@@ -546,6 +473,69 @@ fn warn_above_rated_strength(s: &RunSummary) {
     }
 }
 
+/// Prints the summary `s` (JSON or tables) and its warnings.
+fn report(s: &RunSummary, json: bool) -> Result<()> {
+    warn_above_rated_strength(s);
+    for line in &s.validity.warnings {
+        eprintln!("gallop: warning: {line}");
+    }
+    if json {
+        let text = serde_json::to_string_pretty(s).map_err(OutputError::from)?;
+        println!("{text}");
+    } else {
+        print_table(s);
+        if let Some(report) = &s.starts {
+            super::starts::print(report);
+        }
+    }
+    Ok(())
+}
+
+/// The summary of `transient`'s run that gave `o`, reaching `time` (s).
+fn summarise(
+    transient: &Transient,
+    o: &Outcome,
+    time: f64,
+    failure: &Option<String>,
+    starts: &Option<crate::transient::StartsReport>,
+) -> RunSummary {
+    let rated_strength = transient.section.conductor.rated_strength;
+    RunSummary {
+        title: transient.section.title.clone(),
+        monitors: o.summaries(),
+        spans: o.envelope.spans(),
+        envelope_from: o.envelope.window_start(),
+        max_tension: o.max_tension(),
+        max_tension_per_span: o.max_tension.clone(),
+        max_tension_ratio: rated_strength.map(|r| o.max_tension() / r),
+        rated_strength,
+        supports: o.reactions.clone(),
+        steps: o.steps,
+        dt: transient.dt,
+        dt_choice: transient.step_choice,
+        free_vibration: transient.load.is_none(),
+        scheme: transient.solver.scheme.name(),
+        load_passes_per_step: o
+            .load_passes
+            .filter(|_| o.steps > 0)
+            .map(|p| p as f64 / o.steps as f64),
+        aero_load: o.load_passes.map(|_| match transient.solver.load {
+            LoadCoupling::Implicit { .. } => "implicit",
+            LoadCoupling::Explicit => "explicit",
+        }),
+        load_tolerance: o.load_passes.and(match transient.solver.load {
+            LoadCoupling::Implicit { tolerance } => Some(tolerance),
+            LoadCoupling::Explicit => None,
+        }),
+        time,
+        complete: failure.is_none(),
+        failure: failure.clone(),
+        metric_cycles: METRIC_CYCLES,
+        validity: o.validity.clone(),
+        starts: starts.clone(),
+    }
+}
+
 /// Runs `gallop run`.
 pub fn run(args: RunArgs) -> Result<()> {
     let section = Section::from_file(&args.case)?;
@@ -578,59 +568,7 @@ pub fn run(args: RunArgs) -> Result<()> {
         .map(|k| super::starts::run(&mut transient, k, args.quiet || args.json))
         .transpose()?;
     let mut stepper = transient.stepper()?;
-    let interrupted = super::interrupt::stop_flag();
-    let mesh = &transient.model.mesh;
-    let monitor_points = transient.monitors();
-    let monitor_nodes: Vec<usize> = monitor_points.iter().map(|m| m.node).collect();
-    let supports = transient.section.supports.len();
-    let h5 = match &out {
-        Some(path) => {
-            let header = results_header(
-                &transient.section,
-                &args.case,
-                &transient.state,
-                &transient.model,
-                &transient.modes,
-            );
-            let setup = TransientSetup {
-                monitors: monitor_points
-                    .iter()
-                    .map(|m| MonitorInfo {
-                        label: m.label.clone(),
-                        node: m.node,
-                        span: m.span,
-                    })
-                    .collect(),
-                supports,
-                metrics_after: 0.0,
-            };
-            Some(ResultWriter::create(path, &header, &setup)?)
-        }
-        None => None,
-    };
-    let map = NodalMap::new(mesh);
-    let prefixes: Vec<String> = monitor_points
-        .iter()
-        .enumerate()
-        .map(|(k, m)| csv_prefix(&m.label, m.span, k < mesh.spans.len()))
-        .collect();
-    let csv = args
-        .csv
-        .as_ref()
-        .map(|dir| CsvSink::create(dir, mesh.spans.len(), &prefixes, map.len()))
-        .transpose()?;
-    let nodes = map.len();
-    let mut files = Files {
-        h5,
-        csv,
-        map,
-        monitors: vec![[0.0; 3]; monitor_nodes.len()],
-        monitor_nodes,
-        displacement: vec![[0.0; 3]; nodes],
-        velocity: vec![[0.0; 3]; nodes],
-        reactions: vec![[0.0; 3]; supports],
-        interrupted,
-    };
+    let mut files = Files::open(&transient, &args, out.as_deref())?;
     let progress = output::progress::Progress::simulated(
         transient.solver.duration,
         "gallop run",
@@ -655,83 +593,16 @@ pub fn run(args: RunArgs) -> Result<()> {
         .as_ref()
         .and_then(|o| o.monitors.first().and_then(|m| m.time.last().copied()))
         .unwrap_or(0.0);
-    let rated_strength = transient.section.conductor.rated_strength;
-    let summary = outcome.as_ref().map(|o| RunSummary {
-        title: transient.section.title.clone(),
-        monitors: o.summaries(),
-        spans: o.envelope.spans(),
-        envelope_from: o.envelope.window_start(),
-        max_tension: o.max_tension(),
-        max_tension_per_span: o.max_tension.clone(),
-        max_tension_ratio: rated_strength.map(|r| o.max_tension() / r),
-        rated_strength,
-        supports: o.reactions.clone(),
-        steps: o.steps,
-        dt: transient.dt,
-        dt_choice: transient.step_choice,
-        free_vibration: transient.load.is_none(),
-        scheme: transient.solver.scheme.name(),
-        load_passes_per_step: o
-            .load_passes
-            .filter(|_| o.steps > 0)
-            .map(|p| p as f64 / o.steps as f64),
-        aero_load: o.load_passes.map(|_| match transient.solver.load {
-            LoadCoupling::Implicit { .. } => "implicit",
-            LoadCoupling::Explicit => "explicit",
-        }),
-        load_tolerance: o.load_passes.and(match transient.solver.load {
-            LoadCoupling::Implicit { tolerance } => Some(tolerance),
-            LoadCoupling::Explicit => None,
-        }),
-        time,
-        complete,
-        failure: failure.clone(),
-        metric_cycles: METRIC_CYCLES,
-        validity: o.validity.clone(),
-        starts: starts.clone(),
-    });
-    if let Some(csv) = files.csv.take() {
-        csv.close(complete)?;
-    }
-    if let Some(mut writer) = files.h5.take() {
-        summary
-            .as_ref()
-            .map(|s| writer.set_summary(s))
-            .transpose()?;
-        match (&failure, &summary) {
-            (None, Some(s)) => {
-                let attrs = vec![
-                    ("steps".to_string(), ParamValue::Integer(s.steps as i64)),
-                    ("max_tension".to_string(), ParamValue::Number(s.max_tension)),
-                    ("time".to_string(), ParamValue::Number(s.time)),
-                ];
-                writer.finish(&attrs)?;
-                if let (true, Some(path)) = (args.meshio, &out) {
-                    let (h5, xdmf) = output::hdf5::write_meshio_series(path)?;
-                    if !args.json {
-                        println!("wrote {} and {}", h5.display(), xdmf.display());
-                    }
-                }
-            }
-            (reason, _) => {
-                writer.mark_incomplete(reason.as_deref().unwrap_or("the run stopped"))?;
-            }
+    let summary = (outcome.as_ref()).map(|o| summarise(&transient, o, time, &failure, &starts));
+    let finished = files.close(summary.as_ref(), failure.as_deref())?;
+    if let (true, true, Some(path)) = (finished, args.meshio, &out) {
+        let (h5, xdmf) = output::hdf5::write_meshio_series(path)?;
+        if !args.json {
+            println!("wrote {} and {}", h5.display(), xdmf.display());
         }
     }
     if let Some(s) = &summary {
-        warn_above_rated_strength(s);
-        for line in &s.validity.warnings {
-            eprintln!("gallop: warning: {line}");
-        }
-        if args.json {
-            let text = serde_json::to_string_pretty(s).map_err(OutputError::from)?;
-            println!("{text}");
-        } else {
-            print_table(s);
-            if let Some(report) = &s.starts {
-                super::starts::print(report);
-            }
-        }
+        report(s, args.json)?;
     }
     match (&args.plot, &out, complete) {
         (Some(dir), Some(path), true) => {

@@ -6,9 +6,9 @@ use crate::error::OutputError;
 use crate::error::{Error, Result};
 use crate::mesh::Family;
 use crate::model::Section;
+use crate::output::model_data::{mesh_data, modes_data, static_series};
 use crate::output::{self, CaseInfo, DenHartogData, ResultsHeader};
 use crate::stability::{self, den_hartog_chart, Scan, Stability, StabilityOptions};
-use crate::transient::export::{mesh_data, modes_data, static_series};
 use serde::Serialize;
 use std::path::{Path, PathBuf};
 

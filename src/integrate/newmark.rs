@@ -68,28 +68,9 @@ impl NewmarkParams {
 /// Largest number of fixed-point passes per step.
 const MAX_ITERATIONS: usize = 30;
 
-/// Default tolerance of [`LoadCoupling::Implicit`].
-pub const DEFAULT_LOAD_TOLERANCE: f64 = 1e-10;
-
-/// How a load that depends on the state enters the step.
-#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
-#[serde(rename_all = "lowercase", tag = "kind")]
-pub enum LoadCoupling {
-    /// F₁ at the new state, by fixed point until the increment of q is
-    /// below `tolerance` relative to q.
-    Implicit { tolerance: f64 },
-    /// F₁ once, at the predicted state: one load evaluation and one solve
-    /// per step.
-    Explicit,
-}
-
-impl Default for LoadCoupling {
-    fn default() -> Self {
-        Self::Implicit {
-            tolerance: DEFAULT_LOAD_TOLERANCE,
-        }
-    }
-}
+// The case setting (`[solver] aero_load`), defined with the case so the
+// model does not depend on the integrator.
+pub use crate::model::solver::{LoadCoupling, DEFAULT_LOAD_TOLERANCE};
 
 /// The Newmark/HHT integrator with its factorised K_eff and workspace.
 #[derive(Debug)]

@@ -2,12 +2,34 @@
 //! what it writes. Units: s, m.
 
 use crate::error::CaseError;
-use crate::integrate::newmark::{LoadCoupling, DEFAULT_LOAD_TOLERANCE};
 use serde::Deserialize;
 
 /// Most time steps a run may take (10⁹: hours of stepping even for a single
 /// span); a larger count is a mistyped dt or duration.
 pub const MAX_STEPS: f64 = 1e9;
+
+/// Default tolerance of [`LoadCoupling::Implicit`].
+pub const DEFAULT_LOAD_TOLERANCE: f64 = 1e-10;
+
+/// How a load that depends on the state enters a Newmark or HHT step.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+#[serde(rename_all = "lowercase", tag = "kind")]
+pub enum LoadCoupling {
+    /// F₁ at the new state, by fixed point until the increment of q is
+    /// below `tolerance` relative to q.
+    Implicit { tolerance: f64 },
+    /// F₁ once, at the predicted state: one load evaluation and one solve
+    /// per step.
+    Explicit,
+}
+
+impl Default for LoadCoupling {
+    fn default() -> Self {
+        Self::Implicit {
+            tolerance: DEFAULT_LOAD_TOLERANCE,
+        }
+    }
+}
 
 /// Integration scheme names of the case file.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, serde::Serialize)]

@@ -1,14 +1,18 @@
 //! Results that post-processors open: HDF5 files with an XDMF sidecar for
 //! ParaView, plots, and progress bars.
 //!
-//! Everything here works on plain data ([`ResultsHeader`], slices of
-//! `[f64; 3]`), not on the finite-element model, so the solver stages fill
-//! these structs and the writers never need to know how they were computed.
+//! The writers work on plain data ([`ResultsHeader`], slices of `[f64; 3]`),
+//! not on the finite-element model, so they never need to know how it was
+//! computed; [`model_data`] alone turns the model (mesh, static state,
+//! modes, DOF vectors) into that data.
 //!
 //! * [`hdf5`]: [`ResultWriter`] streams a transient to disk step by step;
 //!   [`write_results`] writes a file without a transient (modes, stability);
 //!   [`read_transient`], [`read_modes`], [`read_stability`] and
 //!   [`read_den_hartog`] read them back for `gallop plot`.
+//! * [`model_data`]: DOF vectors to nodal vectors ([`model_data::NodalMap`]),
+//!   the mesh, static and modal tables and the results header of a section.
+//! * [`csv`]: the CSV time series of `gallop run --csv`.
 //! * [`xdmf`]: the sidecar that lets ParaView open the conductor as a
 //!   polyline with time series of displacement and tension.
 //! * [`plot`]: orbit, histories, mode shapes, stability and Den Hartog charts
@@ -20,7 +24,9 @@
 //! (downwind positive), z up. The file layout is documented in
 //! `docs/output.md`.
 
+pub mod csv;
 pub mod hdf5;
+pub mod model_data;
 pub mod plot;
 pub mod progress;
 pub mod xdmf;

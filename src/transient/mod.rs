@@ -15,7 +15,6 @@
 
 pub mod aero_load;
 pub mod envelope;
-pub mod export;
 pub mod monitor;
 pub mod peaks;
 pub mod reaction;

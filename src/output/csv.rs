@@ -1,0 +1,173 @@
+//! The CSV time series of `gallop run --csv`: `monitors.csv` (m, per
+//! monitor its horizontal y and vertical z displacement), `span_tension.csv`
+//! (N, per span the horizontal tension) and `support_reactions.csv` (N, per
+//! support the force on it along x, y, z), one row a sample, time in s.
+
+use crate::error::{Error, OutputError, Result};
+use crate::output::model_data::NodalMap;
+use std::io::Write;
+use std::path::{Path, PathBuf};
+
+/// `monitors.csv`, `span_tension.csv` and `support_reactions.csv`, written
+/// under temporary names and renamed when the run completes.
+pub struct CsvSink {
+    dir: PathBuf,
+    monitors: std::io::BufWriter<std::fs::File>,
+    tension: std::io::BufWriter<std::fs::File>,
+    reactions: std::io::BufWriter<std::fs::File>,
+    scratch: Vec<[f64; 3]>,
+}
+
+const CSV_FILES: [&str; 3] = ["monitors.csv", "span_tension.csv", "support_reactions.csv"];
+
+/// A monitor's column prefix in `monitors.csv`: `span{j}` for a mid-span,
+/// else its label with every character but letters, digits, `-` and `.`
+/// turned into `_`.
+pub fn column_prefix(label: &str, span: usize, midspan: bool) -> String {
+    if midspan {
+        return format!("span{}", span + 1);
+    }
+    label
+        .chars()
+        .map(|c| {
+            if c.is_ascii_alphanumeric() || c == '-' || c == '.' {
+                c
+            } else {
+                '_'
+            }
+        })
+        .collect()
+}
+
+impl CsvSink {
+    /// `monitors`: (column prefix) per monitor, in recording order.
+    pub fn create(dir: &Path, spans: usize, prefixes: &[String], nodes: usize) -> Result<Self> {
+        let fail = |source| OutputError::Io {
+            path: dir.to_path_buf(),
+            action: "write",
+            source,
+        };
+        std::fs::create_dir_all(dir).map_err(fail)?;
+        let open = |name: &str| -> Result<std::io::BufWriter<std::fs::File>> {
+            let path = dir.join(format!("{name}.tmp"));
+            std::fs::File::create(&path)
+                .map(std::io::BufWriter::new)
+                .map_err(|source| {
+                    OutputError::Io {
+                        path,
+                        action: "create",
+                        source,
+                    }
+                    .into()
+                })
+        };
+        let mut monitors = open(CSV_FILES[0])?;
+        let mut tension = open(CSV_FILES[1])?;
+        let mut reactions = open(CSV_FILES[2])?;
+        let mut header_m = String::from("t_s");
+        let mut header_t = String::from("t_s");
+        let mut header_r = String::from("t_s");
+        for p in prefixes {
+            header_m += &format!(",{p}_horizontal_m,{p}_vertical_m");
+        }
+        for j in 1..=spans {
+            header_t += &format!(",span{j}_h_N");
+        }
+        for i in 1..=spans + 1 {
+            header_r += &format!(",support{i}_Rx_N,support{i}_Ry_N,support{i}_Rz_N");
+        }
+        writeln!(monitors, "{header_m}").map_err(fail)?;
+        writeln!(tension, "{header_t}").map_err(fail)?;
+        writeln!(reactions, "{header_r}").map_err(fail)?;
+        Ok(Self {
+            dir: dir.to_path_buf(),
+            monitors,
+            tension,
+            reactions,
+            scratch: vec![[0.0; 3]; nodes],
+        })
+    }
+
+    pub fn sample(
+        &mut self,
+        t: f64,
+        q: &[f64],
+        h: &[f64],
+        reactions: &[[f64; 3]],
+        map: &NodalMap,
+        nodes: &[usize],
+    ) -> Result<()> {
+        let fail = |source| {
+            Error::from(OutputError::Io {
+                path: self.dir.clone(),
+                action: "write",
+                source,
+            })
+        };
+        map.nodal_into(q, &mut self.scratch);
+        write!(self.monitors, "{t}").map_err(fail)?;
+        for &n in nodes {
+            let d = self.scratch[n];
+            write!(self.monitors, ",{},{}", d[1], d[2]).map_err(fail)?;
+        }
+        writeln!(self.monitors).map_err(fail)?;
+        write!(self.tension, "{t}").map_err(fail)?;
+        for x in h {
+            write!(self.tension, ",{x}").map_err(fail)?;
+        }
+        writeln!(self.tension).map_err(fail)?;
+        write!(self.reactions, "{t}").map_err(fail)?;
+        for r in reactions {
+            write!(self.reactions, ",{},{},{}", r[0], r[1], r[2]).map_err(fail)?;
+        }
+        writeln!(self.reactions).map_err(fail)
+    }
+
+    /// Renames the files into place (complete) or to `*.incomplete.csv`,
+    /// removing the other name's file of an earlier run.
+    pub fn close(mut self, complete: bool) -> Result<Vec<PathBuf>> {
+        let fail = |source| {
+            Error::from(OutputError::Io {
+                path: self.dir.clone(),
+                action: "write",
+                source,
+            })
+        };
+        // A file that did not flush (a full disk) is renamed incomplete too.
+        let flushed = [
+            self.monitors.flush(),
+            self.tension.flush(),
+            self.reactions.flush(),
+        ]
+        .into_iter()
+        .collect::<std::io::Result<()>>();
+        let complete = complete && flushed.is_ok();
+        let renamed = CSV_FILES
+            .iter()
+            .map(|name| {
+                let from = self.dir.join(format!("{name}.tmp"));
+                let finished = self.dir.join(name);
+                let stopped = self.dir.join(name.replace(".csv", ".incomplete.csv"));
+                let (to, stale) = if complete {
+                    (finished, stopped)
+                } else {
+                    (stopped, finished)
+                };
+                std::fs::rename(&from, &to).map_err(|source| OutputError::Io {
+                    path: to.clone(),
+                    action: "rename into",
+                    source,
+                })?;
+                // The other name, left by an earlier run in this folder,
+                // would pass for this run's result.
+                match std::fs::remove_file(&stale) {
+                    Err(e) if e.kind() != std::io::ErrorKind::NotFound => return Err(fail(e)),
+                    _ => {}
+                }
+                Ok(to)
+            })
+            .collect();
+        flushed.map_err(fail)?;
+        renamed
+    }
+}
