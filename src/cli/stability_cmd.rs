@@ -2,12 +2,13 @@
 //! onset speeds, the Den Hartog chart and, over a range of ice angles, the
 //! stability map.
 
+use crate::error::OutputError;
 use crate::error::{Error, Result};
 use crate::mesh::Family;
 use crate::model::Section;
+use crate::output::model_data::{mesh_data, modes_data, static_series};
 use crate::output::{self, CaseInfo, DenHartogData, ResultsHeader};
 use crate::stability::{self, den_hartog_chart, Scan, Stability, StabilityOptions};
-use crate::transient::export::{mesh_data, modes_data, static_series};
 use serde::Serialize;
 use std::path::{Path, PathBuf};
 
@@ -363,7 +364,7 @@ pub fn run(args: StabilityArgs) -> Result<()> {
         .iter()
         .find(|m| !(m.omega.is_finite() && m.min_damping_ratio.is_finite()))
     {
-        return Err(Error::Output(format!("mode {} is not finite", bad.index)));
+        return Err(OutputError::NonFiniteMode { index: bad.index }.into());
     }
     if let Some(path) = &out {
         let dh = DenHartogData {
@@ -376,8 +377,7 @@ pub fn run(args: StabilityArgs) -> Result<()> {
         eprintln!("gallop: warning: {line}");
     }
     if args.json {
-        let text =
-            serde_json::to_string_pretty(&report).map_err(|e| Error::Output(e.to_string()))?;
+        let text = serde_json::to_string_pretty(&report).map_err(OutputError::from)?;
         println!("{text}");
     } else {
         print_tables(&report);

@@ -203,13 +203,11 @@ impl<'a> Basis<'a> {
 /// abort).
 fn reserve_or_refuse(n: usize, cap: usize) -> Result<Mat<f64>, SolveError> {
     let mut m = Mat::new();
-    m.try_reserve(n, cap).map_err(|_| {
-        SolveError::Impossible(format!(
-            "the Lanczos basis of {cap} vectors of {n} DOFs needs {:.1} GB, which cannot \
-             be allocated: fewer elements or a smaller basis",
-            (n * cap * 8) as f64 / 1e9
-        ))
-    })?;
+    m.try_reserve(n, cap)
+        .map_err(|_| SolveError::BasisTooLarge {
+            vectors: cap,
+            dofs: n,
+        })?;
     m.resize_with(n, 0, |_, _| 0.0);
     Ok(m)
 }
@@ -260,7 +258,10 @@ impl Projected {
             MemStack::new(&mut self.evd_buffer),
             Default::default(),
         )
-        .map_err(|e| SolveError::Impossible(format!("projected eigenproblem: {e:?}")))
+        .map_err(|cause| SolveError::Eigensolver {
+            problem: "projected eigenproblem",
+            cause,
+        })
     }
 
     /// The largest relative residual ‖Op y − θ y‖_M / θ of the wanted

@@ -38,7 +38,7 @@ impl ShiftInvert {
     /// `max_cols` columns.
     ///
     /// # Errors
-    /// [`SolveError::Impossible`] if K − σM is not positive definite (σ
+    /// [`SolveError::NotPositiveDefinite`] if K − σM is not positive definite (σ
     /// above the lowest eigenvalue, or a DOF without stiffness).
     ///
     /// # Panics
@@ -71,7 +71,7 @@ impl ShiftInvert {
 /// neg(K − σM) = neg(B) − r. O(n) for any number of spans r.
 ///
 /// # Errors
-/// [`SolveError::Impossible`] if a pivot vanishes (σ on an eigenvalue, to
+/// [`SolveError::SingularShift`] if a pivot vanishes (σ on an eigenvalue, to
 /// round-off).
 pub fn count_below(model: &LinearModel, sigma: f64) -> Result<usize, SolveError> {
     SturmCount::new(model).below(model, sigma)
@@ -101,9 +101,8 @@ impl SturmCount {
     /// As [`count_below`].
     pub fn below(&mut self, model: &LinearModel, sigma: f64) -> Result<usize, SolveError> {
         shift_into(model, sigma, &mut self.values);
-        let negative = self.bordered.factorize(&self.values).ok_or_else(|| {
-            SolveError::Impossible(format!("K - sigma M is singular at sigma = {sigma:e}"))
-        })?;
+        let negative = (self.bordered.factorize(&self.values))
+            .ok_or(SolveError::SingularShift { sigma })?;
         // Exact arithmetic gives negative ≥ r; guard round-off all the same.
         Ok(negative.saturating_sub(self.bordered.rank()))
     }
