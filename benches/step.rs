@@ -20,11 +20,12 @@ use gallop::integrate::newmark::{LoadCoupling, Newmark, NewmarkParams};
 use gallop::integrate::rk4::Rk4;
 use gallop::integrate::{Forcing, State};
 use gallop::linalg::SpdSolver;
+use gallop::load::AeroLoad;
 use gallop::modal::{self, ModalOptions};
 use gallop::model::damping::DampingModel;
 use gallop::model::MassKind;
 use gallop::statics;
-use gallop::transient::{half_sine, AeroLoad};
+use gallop::transient::half_sine;
 use std::hint::black_box;
 
 fn bench_steps(c: &mut Criterion) {

@@ -17,6 +17,7 @@ pub mod element;
 pub mod error;
 pub mod integrate;
 pub mod linalg;
+pub mod load;
 pub mod mesh;
 pub mod modal;
 pub mod model;

@@ -14,12 +14,12 @@ mod stability_support;
 
 use faer::c64;
 use gallop::integrate::Forcing;
+use gallop::load::AeroLoad;
 use gallop::modal;
 use gallop::modal::dense::{dense_damping, dense_matrices};
 use gallop::model::damping::DampingModel;
 use gallop::model::Section;
 use gallop::stability::{damping_ratio, den_hartog_chart, Stability, StabilityOptions};
-use gallop::transient::AeroLoad;
 use stability_support::{full_eigenvalues, level_span, sine_lift};
 
 const THREE_SPANS: &str = include_str!("../meshes/three-span-section.toml");

@@ -4,7 +4,7 @@
 //!
 //! Reference: the linear theory of the scan itself (Re λ of the damped
 //! system about the static state at that wind); the transient integrates
-//! the nonlinear quasi-steady load (`transient::AeroLoad`) with
+//! the nonlinear quasi-steady load (`load::AeroLoad`) with
 //! average-acceleration Newmark, started in the undamped mode shape at
 //! 1 mm, where the load is linear to about 1e-4.
 //!

@@ -12,12 +12,13 @@ use gallop::error::Error;
 use gallop::integrate::newmark::{Newmark, NewmarkParams};
 use gallop::integrate::{FreeVibration, State};
 use gallop::linalg::shared_pattern_mul;
+use gallop::load::AeroLoad;
 use gallop::mesh::{Family, Mesh};
 use gallop::modal::{self, ModalOptions, Symmetry};
 use gallop::model::{MassKind, Section, SupportKind};
 use gallop::statics;
 use gallop::transient::export::NodalMap;
-use gallop::transient::{Accelerations, AeroLoad, Sink, SupportReactions, Transient};
+use gallop::transient::{Accelerations, Sink, SupportReactions, Transient};
 use std::path::Path;
 
 type Vec3 = [f64; 3];

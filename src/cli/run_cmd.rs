@@ -645,7 +645,7 @@ pub fn run(args: RunArgs) -> Result<()> {
         steps: o.steps,
         dt: transient.dt,
         dt_choice: transient.step_choice,
-        free_vibration: transient.load.is_none(),
+        free_vibration: transient.loads.is_empty(),
         scheme: transient.solver.scheme.name(),
         load_passes_per_step: o
             .load_passes

@@ -20,6 +20,9 @@ pub mod newmark;
 pub mod rk4;
 pub mod stability;
 
+/// The load interface the schemes step under (defined with the loads).
+pub use crate::load::{Forcing, FreeVibration};
+
 use crate::error::SolveError;
 use crate::linalg::{shared_pattern_mul, ColumnBlocks, PackedProduct, RowBlock, SpdSolver};
 use faer::sparse::SymbolicSparseColMat;
@@ -268,32 +271,5 @@ impl State {
             .iter()
             .chain(&self.v)
             .fold(true, |finite, x| finite & x.is_finite())
-    }
-}
-
-/// External load on the DOFs: aerodynamics, or anything else.
-pub trait Forcing {
-    /// Writes into `f` the generalised force (N) on every DOF at time `t` (s)
-    /// for displacements `q` and velocities `v`.
-    fn force(&mut self, t: f64, q: &[f64], v: &[f64], f: &mut [f64]);
-
-    /// Whether the force depends on q or v (the implicit schemes then iterate
-    /// within each step).
-    fn depends_on_state(&self) -> bool {
-        true
-    }
-}
-
-/// No load: free vibration.
-#[derive(Debug, Clone, Copy, Default)]
-pub struct FreeVibration;
-
-impl Forcing for FreeVibration {
-    fn force(&mut self, _: f64, _: &[f64], _: &[f64], f: &mut [f64]) {
-        f.fill(0.0);
-    }
-
-    fn depends_on_state(&self) -> bool {
-        false
     }
 }

@@ -13,7 +13,7 @@
 //! modes as `gallop run` builds it from the modes of its own state) and
 //! C_a(U) (N·s/m) the exact linearisation
 //! of the transient's aerodynamic load about zero velocity
-//! ([`aero_damping`]): per node the velocity Jacobian of the quasi-steady
+//! ([`forcing_damping`]): per node the velocity Jacobian of the quasi-steady
 //! force in its span's frame, spread by the consistent element weights. At
 //! rest in a horizontal wind its vertical part per unit length is
 //! ½ρDU (dC_L/dα + C_D). There is no aerodynamic stiffness: without a
@@ -49,19 +49,19 @@ pub mod reduced;
 pub mod track;
 
 pub use chart::{den_hartog_chart, DenHartogChart};
-pub use damping::aero_damping;
+pub use damping::forcing_damping;
 pub use reduced::{damping_ratio, Reduced, Spectrum, StructuralDamping};
 
 use crate::aero::{den_hartog_coefficient, onset_speed, span_aerodynamics};
 use crate::assemble::{Damping, LinearModel};
 use crate::error::{Error, SolveError};
 use crate::linalg::SpdSolver;
+use crate::load::AeroLoad;
 use crate::mesh::Family;
 use crate::modal::{self, ModalOptions, Mode, Modes};
 use crate::model::damping::DampingModel;
 use crate::model::Section;
 use crate::statics::{self, StaticState};
-use crate::transient::AeroLoad;
 use faer::linalg::matmul::matmul;
 use faer::sparse::linalg::matmul::sparse_dense_matmul;
 use faer::{c64, Accum, Mat, Par};
@@ -283,7 +283,7 @@ impl Stability {
         let mut model = self.model.clone();
         model.refill(&section, &state);
         let load = AeroLoad::new(&section, &state, &model.mesh).expect("aero and wind checked");
-        let ca = aero_damping(&model, &load);
+        let ca = forcing_damping(&model, &load);
         Ok((model, state, ca))
     }
 

@@ -10,10 +10,9 @@
 //! Newmark / HHT steps, each output sample handed to a [`Sink`].
 //!
 //! A case without `[wind]` and `[aero]` runs as free vibration: no
-//! aerodynamic load ([`Transient::load`] is `None`), structural damping
+//! aerodynamic load ([`Transient::loads`] is empty), structural damping
 //! only; nothing aerodynamic is evaluated per step.
 
-pub mod aero_load;
 pub mod envelope;
 pub mod export;
 pub mod monitor;
@@ -22,7 +21,6 @@ pub mod reaction;
 pub mod starts;
 pub mod time_step;
 
-pub use aero_load::AeroLoad;
 pub use envelope::{Envelope, SpanEnvelope, WindowEnvelope};
 pub use monitor::Monitor;
 pub use peaks::{ReactionPeaks, ReactionRecord, ReactionSummary, SettledPeaks};
@@ -34,7 +32,8 @@ use crate::assemble::LinearModel;
 use crate::error::{CaseError, Error, IntegrateError};
 use crate::integrate::newmark::{Newmark, NewmarkParams};
 use crate::integrate::rk4::Rk4;
-use crate::integrate::{stability, FreeVibration, State, Structure};
+use crate::integrate::{stability, State, Structure};
+use crate::load::{AeroLoad, Forcing, Loads};
 use crate::mesh::{DofKind, Mesh};
 use crate::modal::{self, Modes};
 use crate::model::solver::{InitialKind, Scheme, Solver};
@@ -105,9 +104,9 @@ pub struct Transient {
     pub state: StaticState,
     pub model: LinearModel,
     pub modes: Modes,
-    /// The aerodynamic load; `None` without `[wind]` and `[aero]` (free
-    /// vibration).
-    pub load: Option<AeroLoad>,
+    /// The forcings of the run, applied in turn: the aerodynamic load, none
+    /// without `[wind]` and `[aero]` (free vibration).
+    pub loads: Loads,
     /// s, the step of the run: `[solver] dt`, or the one chosen.
     pub dt: f64,
     /// How the step was chosen; `None` when the case gives `[solver] dt`.
@@ -198,17 +197,11 @@ impl Stepper {
         }
     }
 
-    /// One step under the aerodynamic `load`, or free (no load).
-    fn step(
-        &mut self,
-        state: &mut State,
-        load: Option<&mut AeroLoad>,
-    ) -> Result<(), IntegrateError> {
-        match (self, load) {
-            (Stepper::Rk4(s), Some(load)) => s.step(state, load),
-            (Stepper::Newmark(s), Some(load)) => s.step(state, load),
-            (Stepper::Rk4(s), None) => s.step(state, &mut FreeVibration),
-            (Stepper::Newmark(s), None) => s.step(state, &mut FreeVibration),
+    /// One step under `loads`.
+    fn step(&mut self, state: &mut State, loads: &mut Loads) -> Result<(), IntegrateError> {
+        match self {
+            Stepper::Rk4(s) => s.step(state, loads),
+            Stepper::Newmark(s) => s.step(state, loads),
         }
     }
 }
@@ -319,7 +312,10 @@ impl Transient {
         let (modes, damping) = modal::with_damping(&model, &section, count, count)
             .map_err(|e| crate::validity::explain_uplift(&section, &state, e))?;
         model.set_damping(damping);
-        let load = AeroLoad::new(&section, &state, &model.mesh);
+        let mut loads = Loads::new(model.dof_count());
+        if let Some(aero) = AeroLoad::new(&section, &state, &model.mesh) {
+            loads.push(aero);
+        }
         let (dt, step_choice) = match solver.dt {
             Some(dt) => (dt, None),
             None => {
@@ -345,7 +341,7 @@ impl Transient {
             state,
             model,
             modes,
-            load,
+            loads,
             dt,
             step_choice,
             monitor_window: None,
@@ -492,142 +488,209 @@ impl Transient {
         sink: &mut dyn Sink,
         mut progress: impl FnMut(f64),
     ) -> Result<Outcome, Error> {
-        let sample_time = self.dt * self.solver.output_every as f64;
-        let window = self
+        let mut sampler = Sampler::new(self, stepper)?;
+        let mut tensions = SpanTensions::new(&self.model, &self.state);
+        let mut state = State::at_rest(self.model.dof_count());
+        state.q = self.initial_displacement();
+        let (limit, steps, every) = (
+            self.divergence_limit(),
+            self.steps(),
+            self.solver.output_every,
+        );
+        tensions.update(&state.q);
+        sampler.record(&state, &tensions.h, &mut self.loads, sink)?;
+        let mut failure = None;
+        let mut done = 0;
+        for step in 1..=steps {
+            if let Err(e) = stepper.step(&mut state, &mut self.loads) {
+                failure = Some(e);
+                break;
+            }
+            done = step;
+            if let Err(e) = check_divergence(&state, limit) {
+                failure = Some(e);
+                break;
+            }
+            if step % every == 0 || step == steps {
+                tensions.update(&state.q);
+                sampler.record(&state, &tensions.h, &mut self.loads, sink)?;
+                progress(state.t);
+            }
+        }
+        Ok(sampler.finish(self, stepper, tensions, done, failure))
+    }
+}
+
+/// [`IntegrateError::Diverged`] if a displacement of `state` exceeds
+/// `limit` (m).
+fn check_divergence(state: &State, limit: f64) -> Result<(), IntegrateError> {
+    let largest = state.q.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+    if largest <= limit {
+        return Ok(());
+    }
+    Err(IntegrateError::Diverged {
+        t: state.t,
+        cause: format!(
+            "a displacement of {largest:.3} m exceeds the divergence limit {limit:.3} m \
+             (solver.divergence_limit)"
+        ),
+    })
+}
+
+/// The spans' additional horizontal tension h (N) at a sample and the
+/// largest end tension (N) reached so far.
+struct SpanTensions<'a> {
+    lowrank: &'a crate::linalg::ColumnBlocks,
+    /// √(EA/L_e) per span: h_j = √(EA/L_e) (U_jᵀ q), U's column j being
+    /// √(EA/L_e) b_j.
+    scale: Vec<f64>,
+    /// T_end / H of the static state per span.
+    end_ratio: Vec<f64>,
+    /// N, static largest end tension per span.
+    static_max: Vec<f64>,
+    max: Vec<f64>,
+    h: Vec<f64>,
+}
+
+impl<'a> SpanTensions<'a> {
+    fn new(model: &'a LinearModel, state: &StaticState) -> Self {
+        let scale = (model.mesh.spans.iter())
+            .map(|s| (s.ea / s.effective_length).sqrt())
+            .collect();
+        let end_ratio = (state.spans.iter())
+            .map(|s| s.max_tension().0 / s.catenary.horizontal)
+            .collect();
+        let static_max: Vec<f64> = state.spans.iter().map(|s| s.max_tension().0).collect();
+        Self {
+            lowrank: &model.lowrank,
+            scale,
+            end_ratio,
+            max: static_max.clone(),
+            h: vec![0.0; static_max.len()],
+            static_max,
+        }
+    }
+
+    /// h at displacements `q`, and the largest end tensions with it.
+    fn update(&mut self, q: &[f64]) {
+        for j in 0..self.h.len() {
+            self.h[j] = self.scale[j] * self.lowrank.col_dot(j, q);
+            let end = self.static_max[j] + self.h[j] * self.end_ratio[j];
+            self.max[j] = self.max[j].max(end);
+        }
+    }
+}
+
+/// What a run records at every output sample: the monitors, the envelope,
+/// the support reactions and their peaks, the validity guards, and the
+/// sink.
+struct Sampler {
+    monitors: Vec<Monitor>,
+    envelope: Envelope,
+    reactions: SupportReactions,
+    support_nodes: Vec<usize>,
+    accelerations: Accelerations,
+    /// N, per support, the load's share carried there directly.
+    support_loads: Vec<[f64; 3]>,
+    /// N, per support, its reaction at the sample.
+    support_reactions: Vec<[f64; 3]>,
+    peaks: ReactionRecord,
+    guards: RunTracker,
+}
+
+impl Sampler {
+    /// Monitors (keeping [`Transient::monitor_window`]) and records for
+    /// `run` stepped by `stepper`.
+    fn new(run: &Transient, stepper: &Stepper) -> Result<Self, Error> {
+        let sample_time = run.dt * run.solver.output_every as f64;
+        let window = run
             .monitor_window
             .map(|w| (w / sample_time).ceil() as usize + 1);
-        let mut monitors: Vec<Monitor> = self
-            .monitors()
-            .into_iter()
+        let monitors = (run.monitors().into_iter())
             .map(|m| match window {
                 Some(w) => m.with_window(w),
                 None => m,
             })
             .collect();
-        let mesh = &self.model.mesh;
-        let reactions = SupportReactions::new(&self.section, &self.state, &self.model);
-        let support_nodes: Vec<usize> = reactions.nodes().collect();
-        let mut accelerations = Accelerations::new(stepper.structure().clone())?;
-        let mut support_loads = vec![[0.0; 3]; reactions.len()];
-        let mut support_reactions = vec![[0.0; 3]; reactions.len()];
-        let mut peaks = ReactionRecord::new(&reactions.kinds, &reactions.statics, window);
-        let mut guards = RunTracker::new(&self.section, &self.state, mesh);
-        let left_supports = self.section.supports[..mesh.spans.len()].iter();
-        let mut envelope = Envelope::new(
+        let mesh = &run.model.mesh;
+        let reactions = SupportReactions::new(&run.section, &run.state, &run.model);
+        let left_supports = run.section.supports[..mesh.spans.len()].iter();
+        let envelope = Envelope::new(
             mesh,
             left_supports.map(|s| s.x).collect(),
-            self.solver.duration - self.envelope_window(),
+            run.solver.duration - run.envelope_window(),
         );
-        let n = self.model.dof_count();
-        let mut state = State::at_rest(n);
-        state.q = self.initial_displacement();
-        // h_j = √(EA/L_e) (U_jᵀ q): U's column j is √(EA/L_e) b_j.
-        let spans = mesh.spans.len();
-        let scale: Vec<f64> = mesh
-            .spans
-            .iter()
-            .map(|s| (s.ea / s.effective_length).sqrt())
-            .collect();
-        let end_ratio: Vec<f64> = self
-            .state
-            .spans
-            .iter()
-            .map(|s| s.max_tension().0 / s.catenary.horizontal)
-            .collect();
-        let static_max: Vec<f64> = self.state.spans.iter().map(|s| s.max_tension().0).collect();
-        let mut max_tension = static_max.clone();
-        let mut h = vec![0.0; spans];
-        let lowrank = &self.model.lowrank;
-        let tension = |q: &[f64], h: &mut [f64], max: &mut [f64]| {
-            for j in 0..spans {
-                h[j] = scale[j] * lowrank.col_dot(j, q);
-                max[j] = max[j].max(static_max[j] + h[j] * end_ratio[j]);
-            }
-        };
-        let limit = self.divergence_limit();
-        let steps = self.steps();
-        let every = self.solver.output_every;
-        // The monitors, the envelope and the sink are the sampler's own; the
-        // load is lent by the time loop between steps.
-        let mut record = |state: &State, h: &[f64], load: Option<&mut AeroLoad>| {
-            for m in monitors.iter_mut() {
-                m.record(state.t, &state.q);
-            }
-            envelope.record(state.t, &state.q);
-            // The acceleration of the equation of motion at the sample, and
-            // the load's share at the support nodes from the same evaluation
-            // (none in free vibration).
-            let a = match load {
-                Some(load) => {
-                    let a = accelerations.solve(load, state.t, &state.q, &state.v);
-                    for (l, &k) in support_loads.iter_mut().zip(&support_nodes) {
-                        *l = load.nodal_load(k);
-                    }
-                    a
-                }
-                None => accelerations.solve(&mut FreeVibration, state.t, &state.q, &state.v),
-            };
-            reactions.dynamic_into(
-                &state.q,
-                &state.v,
-                a,
-                h,
-                &support_loads,
-                &mut support_reactions,
-            );
-            reactions.add_static(&mut support_reactions);
-            peaks.record(state.t, &support_reactions);
-            guards.record(state.t, &state.q, h, &support_reactions);
-            sink.reactions(state.t, &support_reactions)?;
-            sink.sample(state.t, &state.q, &state.v, h)
-        };
-        tension(&state.q, &mut h, &mut max_tension);
-        record(&state, &h, self.load.as_mut())?;
-        let mut failure = None;
-        let mut done = 0;
-        for step in 1..=steps {
-            if let Err(e) = stepper.step(&mut state, self.load.as_mut()) {
-                failure = Some(e);
-                break;
-            }
-            done = step;
-            let largest = state.q.iter().fold(0.0f64, |m, x| m.max(x.abs()));
-            if largest > limit {
-                failure = Some(IntegrateError::Diverged {
-                    t: state.t,
-                    cause: format!(
-                        "a displacement of {largest:.3} m exceeds the divergence limit {limit:.3} m \
-                         (solver.divergence_limit)"
-                    ),
-                });
-                break;
-            }
-            if step % every == 0 || step == steps {
-                tension(&state.q, &mut h, &mut max_tension);
-                record(&state, &h, self.load.as_mut())?;
-                progress(state.t);
-            }
-        }
-        if failure.is_none() {
-            peaks.settle(&monitors, METRIC_CYCLES);
-        }
-        let validity = guards.finish(
-            &self.section,
-            &self.solver,
-            self.dt,
-            &self.state,
-            &envelope,
-            &monitors,
-        );
-        Ok(Outcome {
+        Ok(Self {
             monitors,
-            reactions: peaks.summaries,
             envelope,
-            max_tension,
-            steps: done,
-            load_passes: stepper.load_passes().filter(|_| self.load.is_some()),
+            support_nodes: reactions.nodes().collect(),
+            accelerations: Accelerations::new(stepper.structure().clone())?,
+            support_loads: vec![[0.0; 3]; reactions.len()],
+            support_reactions: vec![[0.0; 3]; reactions.len()],
+            peaks: ReactionRecord::new(&reactions.kinds, &reactions.statics, window),
+            guards: RunTracker::new(&run.section, &run.state, mesh),
+            reactions,
+        })
+    }
+
+    /// Records `state` with the spans' tensions `h` (N) under `loads`.
+    fn record(
+        &mut self,
+        state: &State,
+        h: &[f64],
+        loads: &mut Loads,
+        sink: &mut dyn Sink,
+    ) -> Result<(), Error> {
+        for m in self.monitors.iter_mut() {
+            m.record(state.t, &state.q);
+        }
+        self.envelope.record(state.t, &state.q);
+        // The acceleration of the equation of motion at the sample, and the
+        // loads' share at the support nodes from the same evaluation.
+        let a = self.accelerations.solve(loads, state.t, &state.q, &state.v);
+        for (l, &k) in self.support_loads.iter_mut().zip(&self.support_nodes) {
+            *l = [0.0; 3];
+            loads.add_nodal_load(k, l);
+        }
+        let reactions = &mut self.support_reactions;
+        (self.reactions).dynamic_into(&state.q, &state.v, a, h, &self.support_loads, reactions);
+        self.reactions.add_static(reactions);
+        self.peaks.record(state.t, reactions);
+        self.guards.record(state.t, &state.q, h, reactions);
+        sink.reactions(state.t, reactions)?;
+        sink.sample(state.t, &state.q, &state.v, h)
+    }
+
+    /// The outcome of `run` after `steps` steps, stopped by `failure` if
+    /// it was.
+    fn finish(
+        mut self,
+        run: &Transient,
+        stepper: &Stepper,
+        tensions: SpanTensions,
+        steps: usize,
+        failure: Option<IntegrateError>,
+    ) -> Outcome {
+        if failure.is_none() {
+            self.peaks.settle(&self.monitors, METRIC_CYCLES);
+        }
+        let validity = self.guards.finish(
+            &run.section,
+            &run.solver,
+            run.dt,
+            &run.state,
+            &self.envelope,
+            &self.monitors,
+        );
+        Outcome {
+            monitors: self.monitors,
+            reactions: self.peaks.summaries,
+            envelope: self.envelope,
+            max_tension: tensions.max,
+            steps,
+            load_passes: stepper.load_passes().filter(|_| !run.loads.is_empty()),
             failure,
             validity,
-        })
+        }
     }
 }

@@ -14,21 +14,22 @@
 //! projected on either frame), so every element's load lies in its span's
 //! plane. Dead-end nodes do not move but still load their neighbours.
 //!
-//! Each span is a *segment*: its nodes, both ends included, at consecutive
-//! positions of flat arrays (a support between two spans has a position in
-//! each). Inside a segment everything stays in the span's frame, where an
-//! interior node's two DOFs are the frame's own axes, in-plane then
-//! out-of-plane at consecutive indices: velocities and loads move between
-//! the DOF vector and the segment's arrays without projection, and the
-//! consistent loads are a three-point stencil. Only the span ends project
-//! (`benches/README.md`, issue 4). Every array is sized once;
-//! [`AeroLoad::force`] allocates nothing.
+//! Each span is a *segment*: its nodes (`mesh.spans[j].nodes`), both ends
+//! included, at consecutive positions of flat arrays (a support between two
+//! spans has a position in each). Inside a segment everything stays in the
+//! span's frame, where an interior node's in-plane and out-of-plane DOFs are
+//! the frame's own axes: velocities and loads move between the DOF vector
+//! and the segment's arrays without projection, through index arrays taken
+//! once from the mesh's DOF map, and the consistent loads are a three-point
+//! stencil. Only the span ends project (`benches/README.md`, issue 4).
+//! Every array is sized once; [`AeroLoad::force`] allocates nothing.
 
+use super::Forcing;
 use crate::aero::{span_aerodynamics, QuasiSteady};
-use crate::integrate::Forcing;
 use crate::mesh::{DofKind, Mesh, NodeKind};
 use crate::model::Section;
 use crate::statics::StaticState;
+use std::ops::Range;
 
 type Vec3 = [f64; 3];
 
@@ -81,34 +82,34 @@ struct SpanKernel {
     mean: [f64; 2],
     /// Frame axes y' and z' (global unit vectors).
     axes: [Vec3; 2],
+    /// The span's mesh nodes, both ends included.
+    nodes: Range<usize>,
     /// The segment's first position; its nodes take positions
-    /// `start..=start + elements`.
+    /// `start..start + nodes.len()`.
     start: usize,
-    elements: usize,
-    /// The in-plane DOF of the first interior node: interior node i
-    /// (1 ≤ i < elements) has DOFs `interior + 2 (i − 1)` (in-plane, along
-    /// z') and the next one (out-of-plane, along y').
-    interior: usize,
+    /// Per interior node in order, its DOFs [in-plane (along z'),
+    /// out-of-plane (along y')].
+    interior: Vec<[usize; 2]>,
     /// The first and the last node.
     ends: [End; 2],
 }
 
 impl SpanKernel {
     /// Positions of the segment.
-    fn positions(&self) -> std::ops::Range<usize> {
-        self.start..self.start + self.elements + 1
+    fn positions(&self) -> Range<usize> {
+        self.start..self.start + self.nodes.len()
     }
 
-    /// The interior nodes' DOFs, two per node.
-    fn interior_dofs(&self) -> std::ops::Range<usize> {
-        self.interior..self.interior + 2 * (self.elements - 1)
+    /// The segment's last local index (its number of elements).
+    fn last(&self) -> usize {
+        self.nodes.len() - 1
     }
 }
 
 /// The aerodynamic load of a section's mesh.
 #[derive(Debug, Clone)]
 pub struct AeroLoad {
-    /// One kernel per span, all with the same number of elements.
+    /// One kernel per span, in span (and node) order.
     spans: Vec<SpanKernel>,
     /// Per node, its two DOFs (in-plane or longitudinal, out-of-plane).
     dofs: Vec<[usize; 2]>,
@@ -147,41 +148,30 @@ impl AeroLoad {
                 [along, across].map(|d| d.unwrap_or(NONE))
             })
             .collect();
-        let directions: Vec<[Vec3; 2]> = mesh
-            .nodes
-            .iter()
-            .map(|node| [node.in_plane, node.out_of_plane])
-            .collect();
+        let directions: Vec<[Vec3; 2]> = (0..n).map(|k| dof_directions(mesh, k)).collect();
         let interior: Vec<bool> = mesh
             .nodes
             .iter()
             .map(|node| node.kind == NodeKind::Interior)
             .collect();
-        let elements_per_span = mesh.spans.first().map_or(0, |s| s.nodes.len() - 1);
         let mut weights = Vec::with_capacity(n + mesh.spans.len());
         let mut spans = Vec::with_capacity(mesh.spans.len());
         for (j, (span, a)) in mesh.spans.iter().zip(&aero).enumerate() {
             let model = a.in_swung_plane(wind, state.spans[j].swing_angle());
             let axes = [span.out_of_plane, span.in_plane];
             let (first, last) = (span.nodes.start, span.nodes.end - 1);
-            assert_eq!(last - first, elements_per_span, "equal elements per span");
             let end = |k: usize| End {
                 dofs: dofs[k],
                 gather: dofs[k].map(|d| if d == NONE { 0 } else { d }),
                 projection: projection(&dofs[k], &directions[k], false, axes),
             };
-            let interior_dof = if last > first + 1 {
-                dofs[first + 1][0]
-            } else {
-                0
-            };
-            for (i, k) in (first + 1..last).enumerate() {
-                let expected = [interior_dof + 2 * i, interior_dof + 2 * i + 1];
+            for k in first + 1..last {
                 assert!(
-                    interior[k] && dofs[k] == expected && directions[k] == [axes[1], axes[0]],
+                    interior[k] && !dofs[k].contains(&NONE) && directions[k] == [axes[1], axes[0]],
                     "node {k} inside span {j} moves along its span's axes"
                 );
             }
+            let start = weights.len();
             weights.extend(span.nodes.clone().map(|k| {
                 if k == last {
                     return 0.0;
@@ -195,30 +185,26 @@ impl AeroLoad {
                 mean: model.mean_force(),
                 model,
                 axes,
-                start: first + j,
-                elements: elements_per_span,
-                interior: interior_dof,
+                nodes: span.nodes.clone(),
+                start,
+                interior: (first + 1..last).map(|k| dofs[k]).collect(),
                 ends: [end(first), end(last)],
             });
         }
         let positions = weights.len();
-        let zeros = || vec![0.0; positions];
+        let longest = mesh.spans.iter().map(|s| s.nodes.len()).max().unwrap_or(0);
+        let zeros = |len: usize| vec![0.0; len];
         Some(Self {
             spans,
             dofs,
             directions,
             interior,
             weights,
-            vel_y: vec![0.0; elements_per_span + 1],
-            vel_z: vec![0.0; elements_per_span + 1],
-            force_y: zeros(),
-            force_z: zeros(),
+            vel_y: zeros(longest),
+            vel_z: zeros(longest),
+            force_y: zeros(positions),
+            force_z: zeros(positions),
         })
-    }
-
-    /// Elements in every span.
-    fn elements_per_span(&self) -> usize {
-        self.spans.first().map_or(0, |s| s.elements)
     }
 
     /// Components on `axes` (y', z') of node `k`'s DOF directions.
@@ -251,17 +237,16 @@ impl AeroLoad {
     /// like the force, then spread by the same consistent element weights
     /// l/6 (2, 1; 1, 2), so C_a couples the two nodes of every element and
     /// lies within the pattern of M and K.
-    pub fn velocity_jacobian(&self, mut entry: impl FnMut(usize, usize, f64)) {
-        let per_span = self.elements_per_span();
-        for (j, span) in self.spans.iter().enumerate() {
+    pub fn velocity_jacobian(&self, entry: &mut dyn FnMut(usize, usize, f64)) {
+        for span in &self.spans {
             let jac = span.model.jacobian(0.0, 0.0);
             // Per node of the segment, ∂g_k/∂v_(k, slot): the global force
             // density per unit velocity of each of its DOFs (N·s/m² per m/s).
-            let first = j * per_span;
-            let slope: Vec<[Vec3; 2]> = (first..=first + per_span)
+            let first = span.nodes.start;
+            let slope: Vec<[Vec3; 2]> = (span.nodes.clone())
                 .map(|k| frame_slopes(&jac, span.axes, &self.node_projection(k, span.axes)))
                 .collect();
-            for e in 0..per_span {
+            for e in 0..span.last() {
                 let (a, b, l6) = (first + e, first + e + 1, self.weights[span.start + e]);
                 for (i, k, weight) in [(a, a, 2.0 * l6), (a, b, l6), (b, a, l6), (b, b, 2.0 * l6)] {
                     for (s, &row) in self.dofs[i].iter().enumerate() {
@@ -285,22 +270,15 @@ impl AeroLoad {
     /// the node has DOFs: at a support it is the share the support carries
     /// directly.
     pub fn nodal_load(&self, k: usize) -> Vec3 {
-        let per_span = self.elements_per_span();
         let mut load = [0.0; 3];
-        let mut add = |j: usize, local: usize| {
-            let span = &self.spans[j];
-            let [gy, gz] = self.frame_load(span, local);
+        // The spans whose segments hold node k: one, or two at a support.
+        let from = self.spans.partition_point(|s| s.nodes.end <= k);
+        for span in self.spans[from..].iter().take_while(|s| s.nodes.start <= k) {
+            let [gy, gz] = self.frame_load(span, k - span.nodes.start);
             let [ey, ez] = span.axes;
             for c in 0..3 {
                 load[c] += gy * ey[c] + gz * ez[c];
             }
-        };
-        let (j, local) = (k / per_span, k % per_span);
-        if j < self.spans.len() {
-            add(j, local);
-        }
-        if local == 0 && j > 0 {
-            add(j - 1, per_span);
         }
         load
     }
@@ -310,7 +288,7 @@ impl AeroLoad {
     #[inline(always)]
     fn frame_load(&self, span: &SpanKernel, local: usize) -> [f64; 2] {
         let p = span.start + local;
-        let last = local == span.elements;
+        let last = local == span.last();
         let (left, right) = (
             if local == 0 { 0.0 } else { self.weights[p - 1] },
             self.weights[p],
@@ -321,6 +299,13 @@ impl AeroLoad {
             consistent(left, right, previous, f[p], next)
         })
     }
+}
+
+/// Node `k`'s DOF directions (global unit vectors) [in-plane or
+/// longitudinal, out-of-plane], as the mesh gives them.
+fn dof_directions(mesh: &Mesh, k: usize) -> [Vec3; 2] {
+    let node = &mesh.nodes[k];
+    [node.in_plane, node.out_of_plane]
 }
 
 /// Components on `axes` (y', z') of the DOF directions of a node with
@@ -368,6 +353,17 @@ impl Forcing for AeroLoad {
             || self.load_into(v, f),
         );
     }
+
+    fn velocity_jacobian(&self, entry: &mut dyn FnMut(usize, usize, f64)) {
+        AeroLoad::velocity_jacobian(self, entry);
+    }
+
+    fn add_nodal_load(&self, node: usize, load: &mut Vec3) {
+        let own = self.nodal_load(node);
+        for (l, o) in load.iter_mut().zip(own) {
+            *l += o;
+        }
+    }
 }
 
 impl AeroLoad {
@@ -390,23 +386,22 @@ impl AeroLoad {
         for span in &self.spans {
             let r = span.positions();
             let (vel_y, vel_z) = (&mut self.vel_y[..r.len()], &mut self.vel_z[..r.len()]);
-            for (end, p) in span.ends.iter().zip([0, span.elements]) {
+            for (end, p) in span.ends.iter().zip([0, span.last()]) {
                 (vel_y[p], vel_z[p]) = end.velocity(v);
             }
-            let inside = v[span.interior_dofs()].chunks_exact(2);
-            for ((y, z), pair) in vel_y[1..].iter_mut().zip(&mut vel_z[1..]).zip(inside) {
-                (*z, *y) = (pair[0], pair[1]);
+            let inside = vel_y[1..].iter_mut().zip(&mut vel_z[1..]);
+            for ((y, z), &[along, across]) in inside.zip(&span.interior) {
+                (*z, *y) = (v[along], v[across]);
             }
             let (fy, fz) = (&mut self.force_y[r.clone()], &mut self.force_z[r.clone()]);
             span.model.densities_into(vel_y, vel_z, span.mean, fy, fz);
-            let w = &self.weights[r];
-            let inside = f[span.interior_dofs()].chunks_exact_mut(2);
-            for (i, pair) in inside.enumerate() {
-                let (left, right) = (w[i], w[i + 1]);
-                pair[0] = consistent(left, right, fz[i], fz[i + 1], fz[i + 2]);
-                pair[1] = consistent(left, right, fy[i], fy[i + 1], fy[i + 2]);
+            let w = self.weights[r].windows(2);
+            let stencils = fz.windows(3).zip(fy.windows(3)).zip(w);
+            for (((z, y), w), &[along, across]) in stencils.zip(&span.interior) {
+                f[along] = consistent(w[0], w[1], z[0], z[1], z[2]);
+                f[across] = consistent(w[0], w[1], y[0], y[1], y[2]);
             }
-            for (end, local) in span.ends.iter().zip([0, span.elements]) {
+            for (end, local) in span.ends.iter().zip([0, span.last()]) {
                 let [gy, gz] = self.frame_load(span, local);
                 for (slot, &d) in end.dofs.iter().enumerate() {
                     if d != NONE {
