@@ -87,7 +87,7 @@ fn slope(points: &[(f64, f64)]) -> f64 {
 #[test]
 fn a_released_span_swings_at_the_taut_string_frequency_and_decays_at_its_damping() {
     let mut t = prepared("scheme = \"newmark\"\nduration = 90.0");
-    assert!(t.load.is_none(), "no [wind] and [aero]: free vibration");
+    assert!(t.loads.is_empty(), "no [wind] and [aero]: free vibration");
     let mode = t.modes.modes[0];
     assert_eq!(mode.family, Family::OutOfPlane);
     let outcome = t.run(&mut Discard, |_| ()).unwrap();

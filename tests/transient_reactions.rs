@@ -334,7 +334,7 @@ fn balance(mass: MassKind) {
     let mut sink = Balance {
         map: NodalMap::new(&mesh),
         velocity: vec![[0.0; 3]; mesh.nodes.len()],
-        load: t.load.clone().expect("the case has wind"),
+        load: AeroLoad::new(&t.section, &t.state, &mesh).expect("the case has wind"),
         strings,
         mesh,
         pattern: t.model.pattern.symbolic().clone(),
