@@ -15,13 +15,18 @@
 //! - [`newmark::Newmark`]: Newmark-β (average acceleration by default) and its
 //!   HHT-α variant, implicit, the effective matrix factorised once; a
 //!   state-dependent load is iterated to convergence within each step.
+//!
+//! Both evaluate C v + K q through [`InternalForce`] (the linear
+//! [`Structure`] by default) and the load through [`Forcing`].
 
+pub mod internal;
 pub mod newmark;
 pub mod rk4;
 pub mod stability;
 
 /// The load interface the schemes step under (defined with the loads).
 pub use crate::load::{Forcing, FreeVibration};
+pub use internal::{InternalForce, Tangent};
 
 use crate::error::SolveError;
 use crate::linalg::{shared_pattern_mul, ColumnBlocks, PackedProduct, RowBlock, SpdSolver};

@@ -29,7 +29,7 @@
 //! order (measured in `tests/transient_galloping.rs`); HHT then reuses that
 //! load as F₀ of the next step, one evaluation per step in all.
 
-use super::{Forcing, State, Structure};
+use super::{Forcing, InternalForce, State, Structure};
 use crate::error::IntegrateError;
 use crate::linalg::{wide, LowRankSolver, PackedProduct, SpdSolver};
 use std::sync::Arc;
@@ -91,11 +91,13 @@ impl Default for LoadCoupling {
     }
 }
 
-/// The Newmark/HHT integrator with its factorised K_eff and workspace.
+/// The Newmark/HHT integrator with its factorised K_eff and workspace, on
+/// the internal force `R`.
 #[derive(Debug)]
-pub struct Newmark {
+pub struct Newmark<R = Structure> {
     /// Shared (`Arc`): one copy of the matrices however many hold it.
     structure: Arc<Structure>,
+    internal: Arc<R>,
     params: NewmarkParams,
     dt: f64,
     solver: LowRankSolver,
@@ -139,6 +141,26 @@ impl Newmark {
         dt: f64,
     ) -> Result<Self, IntegrateError> {
         let structure: Arc<Structure> = structure.into();
+        Self::with_internal_force(structure.clone(), structure, params, dt)
+    }
+}
+
+impl<R: InternalForce> Newmark<R> {
+    /// The same with the internal force `internal` instead of the linear
+    /// structure's own: K_eff takes its tangent at rest, M and C_sparse stay
+    /// `structure`'s.
+    ///
+    /// # Errors
+    /// As [`Newmark::new`].
+    ///
+    /// # Panics
+    /// As [`Newmark::new`].
+    pub fn with_internal_force(
+        structure: Arc<Structure>,
+        internal: Arc<R>,
+        params: NewmarkParams,
+        dt: f64,
+    ) -> Result<Self, IntegrateError> {
         assert!(dt > 0.0 && dt.is_finite() && params.beta > 0.0 && params.gamma > 0.0);
         let NewmarkParams { gamma, beta, alpha } = params;
         let c = [
@@ -150,13 +172,14 @@ impl Newmark {
             dt * (0.5 * gamma / beta - 1.0),
         ];
         let w = 1.0 - alpha;
+        let n = structure.len();
+        let tangent = internal.tangent(&vec![0.0; n]);
         let values: Vec<f64> = (0..structure.mass.len())
             .map(|p| {
-                c[0] * structure.mass[p]
-                    + w * (c[1] * structure.damping[p] + structure.stiffness[p])
+                c[0] * structure.mass[p] + w * (c[1] * structure.damping[p] + tangent.sparse[p])
             })
             .collect();
-        let mut u = structure.lowrank.clone();
+        let mut u = tangent.lowrank.into_owned();
         u.scale((w * (1.0 + c[1] * structure.span_damping)).sqrt());
         let banded = SpdSolver::new(
             &structure.pattern,
@@ -167,7 +190,6 @@ impl Newmark {
         )?;
         let modal = structure.modal_damping().scaled((w * c[1]).sqrt());
         let solver = LowRankSolver::new(banded, modal)?;
-        let n = structure.len();
         let zeros = || vec![0.0; n];
         Ok(Self {
             params,
@@ -190,10 +212,11 @@ impl Newmark {
             mq: zeros(),
             cq: zeros(),
             rhs: zeros(),
-            scratch: vec![0.0; structure.scratch_len()],
+            scratch: vec![0.0; internal.scratch_len()],
             initialised: false,
             passes: 0,
             structure,
+            internal,
         })
     }
 
@@ -223,7 +246,7 @@ impl Newmark {
         let n = self.structure.len();
         let mut mass = self.structure.mass_solver()?;
         forcing.force(state.t, &state.q, &state.v, &mut self.force_old);
-        self.structure.internal_force(
+        self.internal.internal_force(
             &state.q,
             &state.v,
             &mut self.scratch,
@@ -361,7 +384,7 @@ impl Newmark {
             });
         }
         if self.params.alpha != 0.0 {
-            self.structure.internal_force(
+            self.internal.internal_force(
                 &state.q,
                 &state.v,
                 &mut self.scratch,

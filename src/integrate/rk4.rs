@@ -4,16 +4,17 @@
 //! ([`Structure::mass_solver`], O(n) per solve; block by block for the
 //! lumped mass).
 
-use super::{stability, Forcing, State, Structure};
+use super::{stability, Forcing, InternalForce, State, Structure};
 use crate::error::IntegrateError;
 use crate::linalg::{wide, SpdSolver};
 use std::sync::Arc;
 
-/// RK4 with its workspace, sized once.
+/// RK4 with its workspace, sized once, on the internal force `R`.
 #[derive(Debug)]
-pub struct Rk4 {
+pub struct Rk4<R = Structure> {
     /// Shared (`Arc`): one copy of the matrices however many hold it.
     structure: Arc<Structure>,
+    internal: Arc<R>,
     mass: SpdSolver,
     dt: f64,
     /// Stage slopes of q and v; the slope of q is the stage velocity, so
@@ -34,6 +35,21 @@ impl Rk4 {
     /// [`crate::error::SolveError`] if M is not positive definite.
     pub fn new(structure: impl Into<Arc<Structure>>, dt: f64) -> Result<Self, IntegrateError> {
         let structure: Arc<Structure> = structure.into();
+        Self::with_internal_force(structure.clone(), structure, dt)
+    }
+}
+
+impl<R: InternalForce> Rk4<R> {
+    /// The same with the internal force `internal` instead of the linear
+    /// structure's own (M, and the stability limit, stay `structure`'s).
+    ///
+    /// # Errors
+    /// As [`Rk4::new`].
+    pub fn with_internal_force(
+        structure: Arc<Structure>,
+        internal: Arc<R>,
+        dt: f64,
+    ) -> Result<Self, IntegrateError> {
         let n = structure.len();
         let mut mass = structure.mass_solver()?;
         let limit = stability::rk4_limit(&structure, &mut mass)?;
@@ -52,8 +68,9 @@ impl Rk4 {
             kq: [zeros(), zeros(), zeros(), zeros()],
             kv: [zeros(), zeros(), zeros(), zeros()],
             q: zeros(),
-            scratch: vec![0.0; structure.scratch_len()],
+            scratch: vec![0.0; internal.scratch_len()],
             structure,
+            internal,
         })
     }
 
@@ -72,7 +89,7 @@ impl Rk4 {
     fn slope<F: Forcing>(&mut self, stage: usize, t: f64, forcing: &mut F) {
         let (v, kv) = (&self.kq[stage], &mut self.kv[stage]);
         forcing.force(t, &self.q, v, kv);
-        self.structure
+        self.internal
             .sub_internal_force(&self.q, v, &mut self.scratch, kv);
         self.mass.solve_vec(kv);
     }
