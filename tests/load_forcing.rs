@@ -178,6 +178,9 @@ fn counted(structure: &Arc<Structure>) -> Arc<Counted> {
     })
 }
 
+/// One step of a scheme under the aerodynamic load.
+type Step<'a> = Box<dyn FnMut(&mut State, &mut AeroLoad) + 'a>;
+
 #[test]
 fn the_schemes_step_through_the_internal_force_interface() {
     let (_, _, model, aero) = three_spans();
@@ -185,40 +188,51 @@ fn the_schemes_step_through_the_internal_force_interface() {
     let mut start = State::at_rest(model.dof_count());
     start.q = half_sine(&model.mesh, 0.05);
     let steps = 25;
-    // RK4: four stage slopes per step, each one internal force.
-    let internal = counted(&structure);
-    let mut plain = Rk4::new(structure.clone(), 1e-3).unwrap();
-    let mut wrapped = Rk4::with_internal_force(structure.clone(), internal.clone(), 1e-3).unwrap();
-    let (mut a, mut b) = (start.clone(), start.clone());
-    let (mut load_a, mut load_b) = (aero.clone(), aero.clone());
-    for _ in 0..steps {
-        plain.step(&mut a, &mut load_a).unwrap();
-        wrapped.step(&mut b, &mut load_b).unwrap();
-    }
-    assert_eq!(a, b, "RK4 through the interface");
-    assert_eq!(internal.calls.load(Ordering::Relaxed), 4 * steps);
-    // HHT: the initial acceleration, then the new state's force once per
-    // step for the α-weighted history; plain Newmark only the first.
-    for (params, per_step) in [
-        (NewmarkParams::hht(0.1), 1),
-        (NewmarkParams::AVERAGE_ACCELERATION, 0),
-    ] {
-        let internal = counted(&structure);
-        let mut plain = Newmark::new(structure.clone(), params, 0.02).unwrap();
-        let mut wrapped =
-            Newmark::with_internal_force(structure.clone(), internal.clone(), params, 0.02)
-                .unwrap();
+    let hht = NewmarkParams::hht(0.1);
+    let newmark = NewmarkParams::AVERAGE_ACCELERATION;
+    let counters = [(); 3].map(|_| counted(&structure));
+    let mut rk4 = Rk4::new(structure.clone(), 1e-3).unwrap();
+    let mut rk4_wrapped =
+        Rk4::with_internal_force(structure.clone(), counters[0].clone(), 1e-3).unwrap();
+    let implicit = |params, internal: &Arc<Counted>| {
+        let plain = Newmark::new(structure.clone(), params, 0.02).unwrap();
+        let wrapped =
+            Newmark::with_internal_force(structure.clone(), internal.clone(), params, 0.02);
+        (plain, wrapped.unwrap())
+    };
+    let (mut hht_plain, mut hht_wrapped) = implicit(hht, &counters[1]);
+    let (mut nm_plain, mut nm_wrapped) = implicit(newmark, &counters[2]);
+    // Internal-force calls per run: RK4 one per stage slope, four per step;
+    // HHT the initial acceleration, then the new state's force once per step
+    // for the α-weighted history; plain Newmark only the first.
+    let cases: [(&str, Step, Step, usize); 3] = [
+        (
+            "RK4",
+            Box::new(|s, l| rk4.step(s, l).unwrap()),
+            Box::new(|s, l| rk4_wrapped.step(s, l).unwrap()),
+            4 * steps,
+        ),
+        (
+            "HHT",
+            Box::new(|s, l| hht_plain.step(s, l).unwrap()),
+            Box::new(|s, l| hht_wrapped.step(s, l).unwrap()),
+            1 + steps,
+        ),
+        (
+            "Newmark",
+            Box::new(|s, l| nm_plain.step(s, l).unwrap()),
+            Box::new(|s, l| nm_wrapped.step(s, l).unwrap()),
+            1,
+        ),
+    ];
+    for ((name, mut plain, mut wrapped, calls), internal) in cases.into_iter().zip(&counters) {
         let (mut a, mut b) = (start.clone(), start.clone());
         let (mut load_a, mut load_b) = (aero.clone(), aero.clone());
         for _ in 0..steps {
-            plain.step(&mut a, &mut load_a).unwrap();
-            wrapped.step(&mut b, &mut load_b).unwrap();
+            plain(&mut a, &mut load_a);
+            wrapped(&mut b, &mut load_b);
         }
-        assert_eq!(a, b, "{params:?} through the interface");
-        assert_eq!(
-            internal.calls.load(Ordering::Relaxed),
-            1 + per_step * steps,
-            "{params:?}"
-        );
+        assert_eq!(a, b, "{name} through the interface");
+        assert_eq!(internal.calls.load(Ordering::Relaxed), calls, "{name}");
     }
 }
