@@ -74,6 +74,98 @@ impl End {
     }
 }
 
+/// The DOFs of a span's interior nodes as the mesh numbers them (node by
+/// node, the same kinds at every node): interior node i owns DOFs
+/// `first + stride·i ..` `first + stride·(i + 1)`, its in-plane one (along
+/// z') at offset `along`, its out-of-plane one (along y') at `across`. The
+/// hot loop walks them as blocks of `stride`, which a third DOF per node
+/// (torsion) widens without changing the code.
+#[derive(Debug, Clone)]
+struct InteriorDofs {
+    first: usize,
+    stride: usize,
+    along: usize,
+    across: usize,
+    count: usize,
+}
+
+impl InteriorDofs {
+    /// Of the interior nodes whose [in-plane, out-of-plane] DOFs are
+    /// `dofs`, in order.
+    ///
+    /// # Panics
+    /// If the numbering is not node by node with one stride.
+    fn new(dofs: &[[usize; 2]]) -> Self {
+        let Some(&[a, b]) = dofs.first() else {
+            return Self {
+                first: 0,
+                stride: 1,
+                along: 0,
+                across: 0,
+                count: 0,
+            };
+        };
+        let first = a.min(b);
+        let (along, across) = (a - first, b - first);
+        let stride = dofs
+            .get(1)
+            .map_or(along.max(across) + 1, |next| next[0] - a);
+        let layout = Self {
+            first,
+            stride,
+            along,
+            across,
+            count: dofs.len(),
+        };
+        for (i, node) in dofs.iter().enumerate() {
+            let start = first + stride * i;
+            assert!(
+                stride > along.max(across) && *node == [start + along, start + across],
+                "interior DOFs numbered node by node with one stride"
+            );
+        }
+        layout
+    }
+
+    /// [stride, along, across].
+    fn layout(&self) -> [usize; 3] {
+        [self.stride, self.along, self.across]
+    }
+
+    /// The DOF range the interior nodes own.
+    fn range(&self) -> Range<usize> {
+        self.first..self.first + self.stride * self.count
+    }
+}
+
+/// m/s, the interior nodes' velocities on the span's axes (`vel_y`,
+/// `vel_z`) from their DOFs' `block` laid out as `[stride, along, across]`.
+#[inline(always)]
+fn gather(block: &[f64], layout: [usize; 3], vel_y: &mut [f64], vel_z: &mut [f64]) {
+    let [stride, along, across] = layout;
+    let nodes = block.chunks_exact(stride);
+    for ((y, z), node) in vel_y.iter_mut().zip(vel_z.iter_mut()).zip(nodes) {
+        (*z, *y) = (node[along], node[across]);
+    }
+}
+
+/// N, the interior nodes' consistent loads from the segment's densities
+/// (`fy`, `fz`, N/m) and element weights `w` (m) into their DOFs' `block`
+/// laid out as `[stride, along, across]`; a node's other DOFs (none with
+/// two per node) take no load.
+#[inline(always)]
+fn scatter(w: &[f64], fy: &[f64], fz: &[f64], layout: [usize; 3], block: &mut [f64]) {
+    let [stride, along, across] = layout;
+    let stencils = fz.windows(3).zip(fy.windows(3)).zip(w.windows(2));
+    for (((z, y), w), node) in stencils.zip(block.chunks_exact_mut(stride)) {
+        if stride > 2 {
+            node.fill(0.0);
+        }
+        node[along] = consistent(w[0], w[1], z[0], z[1], z[2]);
+        node[across] = consistent(w[0], w[1], y[0], y[1], y[2]);
+    }
+}
+
 /// One span's force model and its segment.
 #[derive(Debug, Clone)]
 struct SpanKernel {
@@ -87,9 +179,8 @@ struct SpanKernel {
     /// The segment's first position; its nodes take positions
     /// `start..start + nodes.len()`.
     start: usize,
-    /// Per interior node in order, its DOFs [in-plane (along z'),
-    /// out-of-plane (along y')].
-    interior: Vec<[usize; 2]>,
+    /// Where the interior nodes' DOFs lie in the DOF vector.
+    interior: InteriorDofs,
     /// The first and the last node.
     ends: [End; 2],
 }
@@ -134,8 +225,8 @@ impl AeroLoad {
     /// no `[aero]` and `[wind]` tables.
     ///
     /// # Panics
-    /// If an interior node's DOFs are not its span's axes at consecutive
-    /// indices (the mesh guarantees it).
+    /// If an interior node's DOFs are not its span's axes, numbered node by
+    /// node with one stride (the mesh guarantees it).
     pub fn new(section: &Section, state: &StaticState, mesh: &Mesh) -> Option<Self> {
         let aero = span_aerodynamics(section)?;
         let wind = section.wind.as_ref()?;
@@ -187,7 +278,7 @@ impl AeroLoad {
                 axes,
                 nodes: span.nodes.clone(),
                 start,
-                interior: (first + 1..last).map(|k| dofs[k]).collect(),
+                interior: InteriorDofs::new(&dofs[first + 1..last]),
                 ends: [end(first), end(last)],
             });
         }
@@ -389,17 +480,23 @@ impl AeroLoad {
             for (end, p) in span.ends.iter().zip([0, span.last()]) {
                 (vel_y[p], vel_z[p]) = end.velocity(v);
             }
-            let inside = vel_y[1..].iter_mut().zip(&mut vel_z[1..]);
-            for ((y, z), &[along, across]) in inside.zip(&span.interior) {
-                (*z, *y) = (v[along], v[across]);
+            let interior = &span.interior;
+            let block = &v[interior.range()];
+            let (vy, vz) = (&mut vel_y[1..], &mut vel_z[1..]);
+            // The mesh's two DOFs per node [v, w] as constants, so that the
+            // walk compiles to the contiguous pair loop; any other layout
+            // takes the same code with its own.
+            match interior.layout() {
+                [2, 0, 1] => gather(block, [2, 0, 1], vy, vz),
+                layout => gather(block, layout, vy, vz),
             }
             let (fy, fz) = (&mut self.force_y[r.clone()], &mut self.force_z[r.clone()]);
             span.model.densities_into(vel_y, vel_z, span.mean, fy, fz);
-            let w = self.weights[r].windows(2);
-            let stencils = fz.windows(3).zip(fy.windows(3)).zip(w);
-            for (((z, y), w), &[along, across]) in stencils.zip(&span.interior) {
-                f[along] = consistent(w[0], w[1], z[0], z[1], z[2]);
-                f[across] = consistent(w[0], w[1], y[0], y[1], y[2]);
+            let w = &self.weights[r];
+            let block = &mut f[interior.range()];
+            match interior.layout() {
+                [2, 0, 1] => scatter(w, fy, fz, [2, 0, 1], block),
+                layout => scatter(w, fy, fz, layout, block),
             }
             for (end, local) in span.ends.iter().zip([0, span.last()]) {
                 let [gy, gz] = self.frame_load(span, local);
