@@ -12,12 +12,13 @@ use gallop::error::Error;
 use gallop::integrate::newmark::{Newmark, NewmarkParams};
 use gallop::integrate::{FreeVibration, State};
 use gallop::linalg::shared_pattern_mul;
+use gallop::load::AeroLoad;
 use gallop::mesh::{Family, Mesh};
 use gallop::modal::{self, ModalOptions, Symmetry};
 use gallop::model::{MassKind, Section, SupportKind};
 use gallop::output::model_data::NodalMap;
 use gallop::statics;
-use gallop::transient::{Accelerations, AeroLoad, Sink, SupportReactions, Transient};
+use gallop::transient::{Accelerations, Sink, SupportReactions, Transient};
 use std::path::Path;
 
 type Vec3 = [f64; 3];
@@ -333,7 +334,7 @@ fn balance(mass: MassKind) {
     let mut sink = Balance {
         map: NodalMap::new(&mesh),
         velocity: vec![[0.0; 3]; mesh.nodes.len()],
-        load: t.load.clone().expect("the case has wind"),
+        load: AeroLoad::new(&t.section, &t.state, &mesh).expect("the case has wind"),
         strings,
         mesh,
         pattern: t.model.pattern.symbolic().clone(),

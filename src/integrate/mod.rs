@@ -15,10 +15,18 @@
 //! - [`newmark::Newmark`]: Newmark-β (average acceleration by default) and its
 //!   HHT-α variant, implicit, the effective matrix factorised once; a
 //!   state-dependent load is iterated to convergence within each step.
+//!
+//! Both evaluate C v + K q through [`InternalForce`] (the linear
+//! [`Structure`] by default) and the load through [`Forcing`].
 
+pub mod internal;
 pub mod newmark;
 pub mod rk4;
 pub mod stability;
+
+/// The load interface the schemes step under (defined with the loads).
+pub use crate::load::{Forcing, FreeVibration};
+pub use internal::{InternalForce, Tangent};
 
 use crate::error::SolveError;
 use crate::linalg::{
@@ -297,32 +305,5 @@ impl State {
             .iter()
             .chain(&self.v)
             .fold(true, |finite, x| finite & x.is_finite())
-    }
-}
-
-/// External load on the DOFs: aerodynamics, or anything else.
-pub trait Forcing {
-    /// Writes into `f` the generalised force (N) on every DOF at time `t` (s)
-    /// for displacements `q` and velocities `v`.
-    fn force(&mut self, t: f64, q: &[f64], v: &[f64], f: &mut [f64]);
-
-    /// Whether the force depends on q or v (the implicit schemes then iterate
-    /// within each step).
-    fn depends_on_state(&self) -> bool {
-        true
-    }
-}
-
-/// No load: free vibration.
-#[derive(Debug, Clone, Copy, Default)]
-pub struct FreeVibration;
-
-impl Forcing for FreeVibration {
-    fn force(&mut self, _: f64, _: &[f64], _: &[f64], f: &mut [f64]) {
-        f.fill(0.0);
-    }
-
-    fn depends_on_state(&self) -> bool {
-        false
     }
 }

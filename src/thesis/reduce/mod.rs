@@ -56,11 +56,12 @@ use crate::assemble::LinearModel;
 use crate::error::{CaseError, Error, Result};
 use crate::integrate::Forcing;
 use crate::linalg::shared_pattern_mul;
+use crate::load::AeroLoad;
 use crate::mesh::Family;
 use crate::modal::{self, Symmetry};
 use crate::model::Section;
 use crate::statics;
-use crate::transient::{AeroLoad, Monitor};
+use crate::transient::Monitor;
 use faer::ColRef;
 use serde::Serialize;
 
