@@ -3,7 +3,7 @@
 //! when quiet. Checked in child processes whose stderr is a pipe: this test
 //! binary's own helper, and `gallop run` itself.
 
-use gallop::output::progress::Progress;
+use gallop::cli::progress::Progress;
 use std::process::{Command, Stdio};
 
 mod cli_common;

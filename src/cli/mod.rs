@@ -4,6 +4,7 @@
 mod assemble_cmd;
 mod interrupt;
 mod modes_cmd;
+pub mod progress;
 mod resources;
 mod run_cmd;
 mod stability_cmd;

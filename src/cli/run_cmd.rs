@@ -569,7 +569,7 @@ pub fn run(args: RunArgs) -> Result<()> {
         .transpose()?;
     let mut stepper = transient.stepper()?;
     let mut files = Files::open(&transient, &args, out.as_deref())?;
-    let progress = output::progress::Progress::simulated(
+    let progress = super::progress::Progress::simulated(
         transient.solver.duration,
         "gallop run",
         args.quiet || args.json,

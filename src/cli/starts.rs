@@ -2,7 +2,7 @@
 //! different initial shapes, their orbits side by side and the worst one.
 
 use crate::error::{Error, Result};
-use crate::output::progress::Progress;
+use super::progress::Progress;
 use crate::transient::{Start, StartSummary, StartsReport, Transient};
 
 /// The first `k` starts of `transient`.

@@ -6,7 +6,7 @@ use crate::error::OutputError;
 use crate::error::{Error, Result};
 use crate::model::Section;
 use crate::output::plot::heat_map;
-use crate::output::progress::Progress;
+use super::progress::Progress;
 use crate::stability::StabilityOptions;
 use crate::sweep::{merge, Analysis, Axis, Cell, Grid, Shard, Sweep, Table};
 use std::path::{Path, PathBuf};

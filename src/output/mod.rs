@@ -1,5 +1,5 @@
 //! Results that post-processors open: HDF5 files with an XDMF sidecar for
-//! ParaView, plots, and progress bars.
+//! ParaView, CSV series and plots.
 //!
 //! The writers work on plain data ([`ResultsHeader`], slices of `[f64; 3]`),
 //! not on the finite-element model, so they never need to know how it was
@@ -17,8 +17,6 @@
 //!   polyline with time series of displacement and tension.
 //! * [`plot`]: orbit, histories, mode shapes, stability and Den Hartog charts
 //!   (PNG or SVG by extension, embedded font).
-//! * [`progress`]: a progress bar on stderr, hidden when stderr is not a
-//!   terminal.
 //!
 //! Units are SI throughout; axes are x along the line, y horizontal across
 //! (downwind positive), z up. The file layout is documented in
@@ -28,7 +26,6 @@ pub mod csv;
 pub mod hdf5;
 pub mod model_data;
 pub mod plot;
-pub mod progress;
 pub mod xdmf;
 
 pub use hdf5::{
