@@ -1,8 +1,8 @@
 //! `--starts K` of `gallop run` and `gallop sweep`: K runs of the case from
 //! different initial shapes, their orbits side by side and the worst one.
 
-use crate::error::{Error, Result};
 use super::progress::Progress;
+use crate::error::{Error, Result};
 use crate::transient::{Start, StartSummary, StartsReport, Transient};
 
 /// The first `k` starts of `transient`.

@@ -1,12 +1,12 @@
 //! `gallop sweep` and `gallop merge`: grids of cases on every core, shards
 //! for cluster schedulers, the joined table and its heat maps.
 
+use super::progress::Progress;
 use super::stability_cmd::parse_range;
 use crate::error::OutputError;
 use crate::error::{Error, Result};
 use crate::model::Section;
 use crate::output::plot::heat_map;
-use super::progress::Progress;
 use crate::stability::StabilityOptions;
 use crate::sweep::{merge, Analysis, Axis, Cell, Grid, Shard, Sweep, Table};
 use std::path::{Path, PathBuf};
