@@ -246,7 +246,7 @@ pub enum Error {
     #[error("interrupted by the user (Ctrl-C){}", if .0.is_empty() { String::new() } else { format!("; {}", .0) })]
     Interrupted(String),
     /// A failure with the likely cause found in the input (a unit slip,
-    /// [`crate::model::plausibility`]).
+    /// [`crate::validity::plausibility`]).
     #[error("{error}; likely cause: {hint}")]
     Hinted { error: Box<Error>, hint: String },
     /// A run that stopped before its end; what it wrote is marked incomplete.

@@ -24,10 +24,6 @@ use super::LinearModel;
 use faer::sparse::linalg::matmul::sparse_dense_matmul;
 use faer::{Accum, ColRef, Mat, MatRef, Par};
 
-/// Fewest modes the modal model damps at the ratio when the case does not
-/// say (`damping.modes`): the band of galloping modes of a few spans.
-pub const MIN_DAMPED_MODES: usize = 20;
-
 /// The Rayleigh part C = α M + β K (K = K_sparse + U Uᵀ).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Rayleigh {

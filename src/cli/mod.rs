@@ -164,7 +164,7 @@ pub fn exit_code(e: &Error) -> u8 {
 /// given its static state, of a string longer than the sag. Called once
 /// the solve succeeded; a failed one carries them as its likely cause.
 fn warn_implausible(section: &crate::model::Section, state: Option<&crate::statics::StaticState>) {
-    use crate::model::plausibility;
+    use crate::validity::plausibility;
     let mut found = plausibility::check(section);
     if let Some(state) = state {
         found.extend(plausibility::check_statics(section, state));

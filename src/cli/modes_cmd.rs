@@ -41,7 +41,7 @@ pub fn run(case: &Path, count: usize, json: bool, out: Option<&Path>) -> Result<
         crate::output::check_output_path(path)?;
     }
     let state =
-        statics::solve(&section).map_err(|e| crate::model::plausibility::hint(e, &section))?;
+        statics::solve(&section).map_err(|e| crate::validity::plausibility::hint(e, &section))?;
     super::warn_implausible(&section, Some(&state));
     let model = LinearModel::new(&section, &state);
     if count > model.dof_count() {

@@ -560,7 +560,7 @@ pub fn run(args: RunArgs) -> Result<()> {
             "--meshio copies the results file: give --out FILE.h5 (or `[output] file`)".into(),
         ));
     }
-    let hint = |e: Error| crate::model::plausibility::hint(e, &section);
+    let hint = |e: Error| crate::validity::plausibility::hint(e, &section);
     let mut transient = Transient::prepare(section.clone()).map_err(hint)?;
     super::warn_implausible(&transient.section, Some(&transient.state));
     transient.bounded_monitors();

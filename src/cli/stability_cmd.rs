@@ -311,7 +311,7 @@ pub fn run(args: StabilityArgs) -> Result<()> {
             stability::stability_map(&section, &speeds, &angles, options)
         })
         .transpose()?;
-    let hint = |e: Error| crate::model::plausibility::hint(e, &section);
+    let hint = |e: Error| crate::validity::plausibility::hint(e, &section);
     let analysis = Stability::prepare(section.clone(), speeds[0], options).map_err(hint)?;
     super::warn_implausible(&analysis.section, Some(&analysis.state));
     let scan = analysis.scan(&speeds)?;

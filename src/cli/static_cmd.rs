@@ -190,7 +190,7 @@ fn print_table(r: &StaticReport) {
 pub fn run(case: &Path, json: bool) -> Result<()> {
     let section = Section::from_file(case)?;
     let state =
-        statics::solve(&section).map_err(|e| crate::model::plausibility::hint(e, &section))?;
+        statics::solve(&section).map_err(|e| crate::validity::plausibility::hint(e, &section))?;
     super::warn_implausible(&section, Some(&state));
     let r = report(&section, &state);
     for s in &r.spans {

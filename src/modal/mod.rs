@@ -289,7 +289,7 @@ pub fn damping_for(
 /// The lowest `wanted` modes (or more) of `model` and the structural
 /// damping of `section` as an analysis that computes `computed` modes
 /// applies it (`damping.modes`, else all `computed`, at least
-/// [`crate::assemble::damping::MIN_DAMPED_MODES`]).
+/// [`crate::model::damping::MIN_DAMPED_MODES`]).
 ///
 /// # Errors
 /// [`crate::error::CaseError`] naming `damping.modes` if it exceeds the

@@ -5,6 +5,10 @@
 use super::case::DampingTable;
 use crate::error::CaseError;
 
+/// Fewest modes the modal model damps at the ratio when the case does not
+/// say (`damping.modes`): the band of galloping modes of a few spans.
+pub const MIN_DAMPED_MODES: usize = 20;
+
 /// Most modes `damping.modes` may name (a mistyped count beyond it would
 /// ask for a modal solve of hours).
 pub const MAX_DAMPED_MODES: i64 = 10_000;
@@ -15,7 +19,7 @@ pub const MAX_DAMPED_MODES: i64 = 10_000;
 pub enum DampingModel {
     /// Every one of the lowest `modes` modes gets exactly the ratio; above
     /// them the ratio grows as ζ ω / ω_N. `None`: all the modes the
-    /// analysis computes, at least [`crate::assemble::damping::MIN_DAMPED_MODES`].
+    /// analysis computes, at least [`MIN_DAMPED_MODES`].
     Modal { modes: Option<usize> },
     /// C = α M + β K matched to the ratio at two frequencies (Hz).
     Rayleigh { anchors_hz: [f64; 2] },
@@ -31,7 +35,7 @@ impl DampingModel {
     /// How many of the lowest modes an analysis must damp at the ratio
     /// (0 for Rayleigh): `damping.modes`, else `computed` (all the modes the
     /// analysis computes) but at least
-    /// [`crate::assemble::damping::MIN_DAMPED_MODES`], at most the `dofs`.
+    /// [`MIN_DAMPED_MODES`], at most the `dofs`.
     ///
     /// # Errors
     /// [`CaseError::Invalid`] naming `damping.modes` if it asks for more
@@ -53,9 +57,7 @@ impl DampingModel {
                 ),
             }),
             Self::Modal { modes: Some(m) } => Ok(m),
-            Self::Modal { modes: None } => Ok(computed
-                .max(crate::assemble::damping::MIN_DAMPED_MODES)
-                .min(dofs)),
+            Self::Modal { modes: None } => Ok(computed.max(MIN_DAMPED_MODES).min(dofs)),
         }
     }
 }

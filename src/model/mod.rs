@@ -7,7 +7,6 @@
 pub mod case;
 pub mod damping;
 pub mod devices;
-pub mod plausibility;
 pub mod solver;
 
 use crate::aero::{Coefficients, Wind};

@@ -227,7 +227,7 @@ impl Sweep {
     /// sample once `stop` is set.
     fn evaluate(&self, index: usize, stop: &AtomicBool) -> Result<Evaluated, Error> {
         let section = self.grid.case(&self.base, index)?;
-        let hint = |e| crate::model::plausibility::hint(e, &section);
+        let hint = |e| crate::validity::plausibility::hint(e, &section);
         match &self.analysis {
             Analysis::Run => run_case(section.clone(), self.starts, stop).map_err(hint),
             Analysis::Stability { speeds, options } => {

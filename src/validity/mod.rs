@@ -20,6 +20,7 @@
 //! the static state at each speed ([`scan_validity`]). Only `src/cli`
 //! prints the [`Validity::warnings`].
 
+pub mod plausibility;
 mod statics;
 mod tracker;
 

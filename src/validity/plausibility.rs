@@ -4,8 +4,8 @@
 //! Returned as findings naming the key; the CLI prints them as warnings and
 //! adds them to the message of a solve that fails.
 
-use super::{Section, SupportKind, TensionTarget};
 use crate::error::{Error, IntegrateError};
+use crate::model::{Section, SupportKind, TensionTarget};
 use crate::statics::StaticState;
 
 /// m/s: above the 3-second gusts of the strongest design codes' maps.
