@@ -146,7 +146,7 @@ fn the_damper_element_gives_the_exact_string_eigenvalue() {
     for element in damper::place(&section, &model.mesh) {
         let n = element.at.dofs().len();
         let mut block = vec![0.0; n * n];
-        element.damping_into(&mut block);
+        element.block_into(&mut block);
         scatter(element.at.dofs(), &block, &mut c);
     }
     assert_exact(

@@ -134,7 +134,7 @@ fn the_point_mass_element_gives_the_loaded_string() {
         for element in point_mass::place(&section, &model.mesh) {
             let n = element.at.dofs().len();
             let mut block = vec![0.0; n * n];
-            element.mass_into(&mut block);
+            element.block_into(&mut block);
             scatter(element.at.dofs(), &block, &mut m);
         }
         let (k, m) = (

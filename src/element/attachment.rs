@@ -9,6 +9,7 @@
 //! B_ij = N_p N_q d_iᵀ T d_j, i of node p, j of node q: the consistent
 //! point matrix N Nᵀ ⊗ T projected on the DOFs.
 
+use super::{Element, Matrix};
 use crate::mesh::{DofKind, Mesh, NodeKind};
 use crate::model::Section;
 use std::sync::Arc;
@@ -140,15 +141,63 @@ pub fn along(c: f64, e: Vec3) -> Tensor {
     [0, 1, 2].map(|r| [0, 1, 2].map(|s| c * e[r] * e[s]))
 }
 
-/// Builds every device a builder of `section` places on `mesh`, shared.
-pub fn shared<E: super::Element + 'static>(
+/// A device at a point of a span: where it sits, its 3 × 3 tensor and the
+/// matrix it enters (M for a point mass, C for a dashpot).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Device {
+    pub at: Attachment,
+    /// kg or N s/m, in global (x, y, z).
+    pub tensor: Tensor,
+    pub matrix: Matrix,
+}
+
+impl Device {
+    /// Writes the local block N Nᵀ ⊗ T on the DOFs into `out` (n × n
+    /// row-major).
+    pub fn block_into(&self, out: &mut [f64]) {
+        self.at.block_into(&self.tensor, out);
+    }
+}
+
+impl Element for Device {
+    fn nodes(&self) -> &[usize] {
+        &self.at.nodes
+    }
+
+    fn dofs(&self) -> &[Option<usize>] {
+        self.at.dofs()
+    }
+
+    fn couples(&self, a: usize, b: usize) -> bool {
+        self.at.couples(a, b)
+    }
+
+    fn writes(&self, matrix: Matrix) -> bool {
+        matrix == self.matrix
+    }
+
+    fn matrix_into(&self, _: Matrix, out: &mut [f64]) {
+        self.block_into(out);
+    }
+
+    /// The device's consistent share at a node of its element: the
+    /// conductor carries it to that node, and a support node hands it on.
+    fn node_force(&self, matrix: Matrix, node: usize, x: &[f64]) -> Option<Vec3> {
+        (matrix == self.matrix)
+            .then(|| self.at.node_force(&self.tensor, node, x))
+            .flatten()
+    }
+}
+
+/// Builds every device `place` finds in `section`, shared for the mesh.
+pub fn shared(
     section: &Section,
     mesh: &Mesh,
-    build: fn(&Section, &Mesh) -> Vec<E>,
-) -> Vec<Arc<dyn super::Element>> {
-    build(section, mesh)
+    place: fn(&Section, &Mesh) -> Vec<Device>,
+) -> Vec<Arc<dyn Element>> {
+    place(section, mesh)
         .into_iter()
-        .map(|e| Arc::new(e) as Arc<dyn super::Element>)
+        .map(|e| Arc::new(e) as Arc<dyn Element>)
         .collect()
 }
 
