@@ -95,21 +95,6 @@ pub trait Element: std::fmt::Debug + Send + Sync {
     fn stretch(&self) -> Option<(usize, &[f64])> {
         None
     }
-
-    /// Adds the local internal force K_e q_e (N) of local displacements `q`
-    /// (m) into `f`: the linear element's; a geometrically nonlinear one
-    /// overrides it with its own force and the tangent as its stiffness.
-    fn add_internal_force(&self, q: &[f64], f: &mut [f64]) {
-        let n = self.dofs().len();
-        if !self.writes(Matrix::Stiffness) {
-            return;
-        }
-        let mut k = [0.0; MAX_DOFS * MAX_DOFS];
-        self.matrix_into(Matrix::Stiffness, &mut k[..n * n]);
-        for (a, f) in f.iter_mut().enumerate().take(n) {
-            *f += (0..n).map(|b| k[a * n + b] * q[b]).sum::<f64>();
-        }
-    }
 }
 
 /// Builds one attachment kind's elements on a meshed section (DOFs, node

@@ -126,13 +126,19 @@ impl SupportReactions {
         let mut statics = Vec::with_capacity(spans + 1);
         let mut kinds = Vec::with_capacity(spans + 1);
         let attached = |node: usize| -> Vec<Arc<dyn Element>> {
-            let cables = mesh.cables.iter().map(|e| Arc::new(*e) as Arc<dyn Element>);
-            let longitudinal = mesh.longitudinal.iter().map(|e| Arc::new(*e) as _);
-            let attachments = mesh.attachments.iter().cloned();
+            // The cables and spans touching the node, copied into shared
+            // elements (only those: a section has many cables).
+            let touches = |e: &dyn Element| e.nodes().contains(&node);
+            let cables = (mesh.cables.iter())
+                .filter(|e| touches(*e))
+                .map(|e| Arc::new(*e) as Arc<dyn Element>);
+            let longitudinal = (mesh.longitudinal.iter())
+                .filter(|e| touches(*e))
+                .map(|e| Arc::new(*e) as Arc<dyn Element>);
+            let attachments = (mesh.attachments.iter()).filter(|e| touches(e.as_ref()));
             cables
                 .chain(longitudinal)
-                .chain(attachments)
-                .filter(|e| e.nodes().contains(&node))
+                .chain(attachments.cloned())
                 .collect()
         };
         for (i, support) in section.supports.iter().enumerate() {
