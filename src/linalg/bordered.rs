@@ -228,6 +228,22 @@ impl Bordered {
     /// # Panics
     /// If `values` does not match the pattern.
     pub fn factorize(&mut self, values: &[f64]) -> Option<usize> {
+        self.fill(values);
+        self.factor.factorize()
+    }
+
+    /// [`Self::factorize`] for B's number of negative pivots alone: the
+    /// factor cannot solve until the next [`Self::factorize`].
+    ///
+    /// # Panics
+    /// If `values` does not match the pattern.
+    pub fn inertia(&mut self, values: &[f64]) -> Option<usize> {
+        self.fill(values);
+        self.factor.factorize_inertia()
+    }
+
+    /// Stores B for A's `values` in the factor's profile.
+    fn fill(&mut self, values: &[f64]) {
         let symbolic = &*self.symbolic;
         assert_eq!(values.len(), symbolic.slots.len());
         let stored = self.factor.values_mut();
@@ -246,7 +262,6 @@ impl Bordered {
         {
             stored[slot] = v;
         }
-        self.factor.factorize()
     }
 
     /// Overwrites `x` (length n) with (A + U Uᵀ)⁻¹ x. Allocates nothing.

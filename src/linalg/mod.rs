@@ -13,6 +13,7 @@ pub mod profile;
 pub mod row_block;
 pub mod simd_state;
 pub mod spd;
+pub mod tall;
 pub mod woodbury;
 
 pub use bordered::{symbolic_analyses, BorderedSymbolic};

@@ -87,6 +87,8 @@ pub struct ProfileLdlt {
     /// from the run's last row down: row i takes the value of row i + 2
     /// with −l_(i+2) (the entry of row i + 2), and so on up the block.
     backward_carry: Vec<f64>,
+    /// Whether the solve records belong to the stored factor.
+    solvable: bool,
 }
 
 /// The rows of an interleaved pair of chains (two DOF families of a span's
@@ -159,6 +161,7 @@ impl ProfileLdlt {
             chain: Vec::new(),
             forward_carry: Vec::new(),
             backward_carry: Vec::new(),
+            solvable: false,
             shape,
         }
     }
@@ -186,6 +189,23 @@ impl ProfileLdlt {
     /// Overwrites the stored matrix with L and D. Returns the number of
     /// negative pivots, or `None` at a zero or non-finite pivot.
     pub fn factorize(&mut self) -> Option<usize> {
+        let negative = self.eliminate(true)?;
+        self.find_chains();
+        self.solvable = true;
+        Some(negative)
+    }
+
+    /// [`Self::factorize`] for the inertia alone (a Sturm count): the rows'
+    /// solve records are not made, and the factor cannot solve until the
+    /// next [`Self::factorize`].
+    pub fn factorize_inertia(&mut self) -> Option<usize> {
+        self.solvable = false;
+        self.eliminate(false)
+    }
+
+    /// The elimination of [`Self::factorize`], with the solve records of
+    /// the rows if `record`.
+    fn eliminate(&mut self, record: bool) -> Option<usize> {
         let mut negative = 0;
         let ProfileShape { first, offset } = &*self.shape;
         for i in 0..self.len() {
@@ -214,6 +234,9 @@ impl ProfileLdlt {
             negative += usize::from(d < 0.0);
             row[i - f] = d;
             self.inverse_pivots[i] = 1.0 / d;
+            if !record {
+                continue;
+            }
             let negligible = NEGLIGIBLE * diagonal.abs().sqrt();
             let pivot = |j: usize| done[offset[f + j + 1] - 1].abs();
             let significant = |j: usize| row[j].abs() * pivot(j).sqrt() > negligible;
@@ -228,7 +251,6 @@ impl ProfileLdlt {
             });
             self.solve_rows[i] = SolveRow { parts };
         }
-        self.find_chains();
         Some(negative)
     }
 
@@ -284,6 +306,7 @@ impl ProfileLdlt {
     #[inline(always)]
     pub fn solve_in_place(&self, x: &mut [f64]) {
         assert_eq!(x.len(), self.len());
+        assert!(self.solvable, "solve with a factor of the inertia alone");
         for run in &self.runs {
             match run.chain {
                 Some(at) => self.forward_chain(at, run.rows.clone(), x),
@@ -509,8 +532,10 @@ mod tests {
         let first: Vec<usize> = (0..n)
             .map(|i| if i == 5 { 0 } else { i.saturating_sub(1) })
             .collect();
+        let mut inertia_only = profile_of(&dense, first.clone());
         let mut p = profile_of(&dense, first);
         let negative = p.factorize().unwrap();
+        assert_eq!(inertia_only.factorize_inertia(), Some(negative));
         let eig = dense.clone().symmetric_eigen();
         assert_eq!(
             negative,

@@ -14,6 +14,7 @@
 
 use super::operator::ShiftInvert;
 use crate::error::SolveError;
+use crate::linalg::tall;
 use faer::dyn_stack::{MemBuffer, MemStack};
 use faer::linalg::evd::{self, ComputeEigenvectors};
 use faer::linalg::matmul::matmul;
@@ -111,29 +112,20 @@ impl<'a> Basis<'a> {
     /// coeff[0..len, 0..k] = (M Q[:, range])ᵀ w.
     fn project(&mut self, w: MatRef<'_, f64>, range: Range<usize>) {
         let k = w.ncols();
-        matmul(
-            self.coeff.as_mut().submatrix_mut(0, 0, range.len(), k),
-            Accum::Replace,
-            self.mq
-                .as_ref()
-                .subcols(range.start, range.len())
-                .transpose(),
+        tall::transpose_mul(
+            self.mq.as_ref().subcols(range.start, range.len()),
             w,
-            1.0,
-            Par::Seq,
+            self.coeff.as_mut().submatrix_mut(0, 0, range.len(), k),
         );
     }
 
     /// w −= Q[:, range] coeff[0..len, 0..k].
     fn subtract(&mut self, w: MatMut<'_, f64>, range: Range<usize>) {
         let k = w.ncols();
-        matmul(
+        tall::sub_mul(
             w,
-            Accum::Add,
             self.q.as_ref().subcols(range.start, range.len()),
             self.coeff.as_ref().submatrix(0, 0, range.len(), k),
-            -1.0,
-            Par::Seq,
         );
     }
 
@@ -330,13 +322,10 @@ fn expand(
     basis.subtract(w.as_mut(), 0..end);
     basis.orthogonalise(w.as_mut(), 0..end);
     basis.append(w.as_mut(), mw.as_mut(), end);
-    matmul(
-        t.as_mut().submatrix_mut(end, start, b, b),
-        Accum::Replace,
-        basis.mq.as_ref().subcols(end, b).transpose(),
+    tall::transpose_mul(
+        basis.mq.as_ref().subcols(end, b),
         w0.as_ref(),
-        1.0,
-        Par::Seq,
+        t.as_mut().submatrix_mut(end, start, b, b),
     );
 }
 

@@ -168,8 +168,10 @@ pub fn solve(model: &LinearModel, options: &ModalOptions) -> Result<Modes, Solve
 }
 
 /// Relative distance below the lowest eigenvalue at which the Lanczos shift
-/// is placed ([`shift_below_lowest`]).
-const SHIFT_GAP: f64 = 1e-3;
+/// is placed ([`shift_below_lowest`]). 1 % needs four counts fewer than
+/// 0.1 % and no more Lanczos steps on the ten-span benchmark case: 5 % fewer
+/// instructions for `gallop modes --count 20` (callgrind, benches/README.md).
+const SHIFT_GAP: f64 = 1e-2;
 
 /// (rad/s)², a shift σ ≥ `lower` just below the lowest eigenvalue λ₁
 /// (within [`SHIFT_GAP`] of it), found by Sturm counts alone: factor-4 steps
@@ -177,7 +179,7 @@ const SHIFT_GAP: f64 = 1e-3;
 /// positive definite, and shift-invert then separates the lowest modes of a
 /// tight cluster (many similar spans) far better than σ = 0: the relative
 /// gap between the wanted θ = 1/(λ − σ) and the next one grows by about
-/// λ / (λ − λ₁). About twenty O(n) factorisations.
+/// λ / (λ − λ₁). About ten O(n) factorisations, for the inertia alone.
 ///
 /// # Errors
 /// As [`operator::count_below`].

@@ -102,7 +102,7 @@ impl SturmCount {
     pub fn below(&mut self, model: &LinearModel, sigma: f64) -> Result<usize, SolveError> {
         shift_into(model, sigma, &mut self.values);
         let negative =
-            (self.bordered.factorize(&self.values)).ok_or(SolveError::SingularShift { sigma })?;
+            self.bordered.inertia(&self.values).ok_or(SolveError::SingularShift { sigma })?;
         // Exact arithmetic gives negative ≥ r; guard round-off all the same.
         Ok(negative.saturating_sub(self.bordered.rank()))
     }
