@@ -101,8 +101,10 @@ impl SturmCount {
     /// As [`count_below`].
     pub fn below(&mut self, model: &LinearModel, sigma: f64) -> Result<usize, SolveError> {
         shift_into(model, sigma, &mut self.values);
-        let negative =
-            self.bordered.inertia(&self.values).ok_or(SolveError::SingularShift { sigma })?;
+        let negative = self
+            .bordered
+            .inertia(&self.values)
+            .ok_or(SolveError::SingularShift { sigma })?;
         // Exact arithmetic gives negative ≥ r; guard round-off all the same.
         Ok(negative.saturating_sub(self.bordered.rank()))
     }
