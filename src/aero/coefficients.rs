@@ -4,10 +4,13 @@
 //! Coefficients are referred to the diameter D and the dynamic pressure
 //! ½ρ|U_r|² of the relative wind (see [`super::forces`] for the angle and
 //! force conventions). A column is either a constant (zero slope) or a table
-//! interpolated by a [`PeriodicSpline`]. The force kernel reads them through
-//! a [`super::direction::DirectionTable`].
+//! interpolated by a [`PeriodicSpline`] (the default) or, on request, by a
+//! [`PeriodicLinear`]. The force kernel reads them through a
+//! [`super::direction::DirectionTable`].
 
+use super::linear::PeriodicLinear;
 use super::spline::PeriodicSpline;
+use serde::Deserialize;
 use std::f64::consts::TAU;
 use std::fmt;
 
@@ -18,6 +21,8 @@ pub enum Curve {
     Constant(f64),
     /// A periodic cubic spline through tabulated values.
     Spline(PeriodicSpline),
+    /// Straight lines between tabulated values.
+    Linear(PeriodicLinear),
 }
 
 impl Curve {
@@ -26,6 +31,38 @@ impl Curve {
         match self {
             Curve::Constant(c) => (*c, 0.0),
             Curve::Spline(s) => s.eval(angle),
+            Curve::Linear(l) => l.eval(angle),
+        }
+    }
+
+    /// The tabulated knots (rad) and values, `None` for a constant.
+    pub fn table(&self) -> Option<(&[f64], &[f64])> {
+        match self {
+            Curve::Constant(_) => None,
+            Curve::Spline(s) => Some((s.knots(), s.values())),
+            Curve::Linear(l) => Some((l.knots(), l.values())),
+        }
+    }
+}
+
+/// How a tabulated column is interpolated between its angles
+/// (`[aero] interpolation`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Interpolation {
+    /// Periodic C² cubic spline ([`PeriodicSpline`]).
+    #[default]
+    Spline,
+    /// Piecewise linear, slope one-sided at the knots ([`PeriodicLinear`]).
+    Linear,
+}
+
+impl Interpolation {
+    /// The key's value in a case file.
+    pub fn name(self) -> &'static str {
+        match self {
+            Interpolation::Spline => "spline",
+            Interpolation::Linear => "linear",
         }
     }
 }
@@ -125,47 +162,77 @@ impl Coefficients {
         )
     }
 
-    /// Builds the curves from table columns. `angle_deg` (degrees of the angle
-    /// of attack α) is needed as soon as one column is a table; constant
-    /// columns next to a table stay constant.
+    /// Builds the curves from table columns, tables as periodic splines; see
+    /// [`Self::from_columns_with`].
     ///
     /// # Errors
-    /// [`ColumnError`] naming the column (and entry) for: a table column
-    /// without angles, unequal lengths, non-finite values, angles not strictly
-    /// increasing or spanning 360° or more, fewer than
-    /// [`PeriodicSpline::MIN_POINTS`] angles, a negative C_D.
+    /// As [`Self::from_columns_with`].
     pub fn from_columns(
         angle_deg: Option<&[f64]>,
         cd: ColumnValues<'_>,
         cl: ColumnValues<'_>,
         cm: ColumnValues<'_>,
     ) -> Result<Self, ColumnError> {
+        Self::from_columns_with(angle_deg, cd, cl, cm, Interpolation::Spline)
+    }
+
+    /// Builds the curves from table columns, tables interpolated as
+    /// `interpolation` says. `angle_deg` (degrees of the angle of attack α)
+    /// is needed as soon as one column is a table; constant columns next to
+    /// a table stay constant.
+    ///
+    /// # Errors
+    /// [`ColumnError`] naming the column (and entry) for: a table column
+    /// without angles, unequal lengths, non-finite values, angles not strictly
+    /// increasing or spanning 360° or more, fewer than
+    /// [`PeriodicSpline::MIN_POINTS`] angles, a negative C_D.
+    pub fn from_columns_with(
+        angle_deg: Option<&[f64]>,
+        cd: ColumnValues<'_>,
+        cl: ColumnValues<'_>,
+        cm: ColumnValues<'_>,
+        interpolation: Interpolation,
+    ) -> Result<Self, ColumnError> {
         let angles = match angle_deg {
             Some(a) => Some(check_angles(a)?),
             None => None,
         };
-        let drag = build(Column::Cd, angles.as_deref(), &cd)?;
-        let lift = build(Column::Cl, angles.as_deref(), &cl)?;
-        let moment = build(Column::Cm, angles.as_deref(), &cm)?;
+        let drag = build(Column::Cd, angles.as_deref(), &cd, interpolation)?;
+        let lift = build(Column::Cl, angles.as_deref(), &cl, interpolation)?;
+        let moment = build(Column::Cm, angles.as_deref(), &cm, interpolation)?;
         Ok(Self { drag, lift, moment })
     }
 
-    /// The drag curve (exact spline).
+    /// How the tabulated columns are interpolated (spline when none is
+    /// tabulated).
+    pub fn interpolation(&self) -> Interpolation {
+        let linear = [&self.drag, &self.lift, &self.moment]
+            .iter()
+            .any(|c| matches!(c, Curve::Linear(_)));
+        if linear {
+            Interpolation::Linear
+        } else {
+            Interpolation::Spline
+        }
+    }
+
+    /// The drag curve (exact interpolant).
     pub fn drag(&self) -> &Curve {
         &self.drag
     }
 
-    /// The lift curve (exact spline).
+    /// The lift curve (exact interpolant).
     pub fn lift(&self) -> &Curve {
         &self.lift
     }
 
-    /// The moment curve (exact spline).
+    /// The moment curve (exact interpolant).
     pub fn moment(&self) -> &Curve {
         &self.moment
     }
 
-    /// C_D, C_L with slopes (per rad) at `angle` (rad), from the splines.
+    /// C_D, C_L with slopes (per rad) at `angle` (rad), from the exact
+    /// interpolants (splines or straight lines).
     pub fn exact(&self, angle: f64) -> Sample {
         let (cd, cd_slope) = self.drag.eval(angle);
         let (cl, cl_slope) = self.lift.eval(angle);
@@ -238,6 +305,7 @@ fn build(
     column: Column,
     angles: Option<&[f64]>,
     values: &ColumnValues<'_>,
+    interpolation: Interpolation,
 ) -> Result<Curve, ColumnError> {
     let check = |i: Option<usize>, v: f64| -> Result<(), ColumnError> {
         if !v.is_finite() {
@@ -279,7 +347,10 @@ fn build(
             for (i, &v) in ys.iter().enumerate() {
                 check(Some(i + 1), v)?;
             }
-            Ok(Curve::Spline(PeriodicSpline::new(x, ys)))
+            Ok(match interpolation {
+                Interpolation::Spline => Curve::Spline(PeriodicSpline::new(x, ys)),
+                Interpolation::Linear => Curve::Linear(PeriodicLinear::new(x, ys)),
+            })
         }
     }
 }

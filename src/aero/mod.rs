@@ -4,6 +4,7 @@
 //! - [`table`]: the `[aero]` and `[wind]` case tables and coefficient files;
 //! - [`coefficients`]: C_D, C_L, C_M against the angle of attack;
 //! - [`spline`]: the periodic cubic spline;
+//! - [`linear`]: the periodic piecewise-linear interpolant;
 //! - [`direction`]: the coefficients tabulated against the relative-wind
 //!   direction, read by the force kernel;
 //! - [`wind`]: the steady mean wind;
@@ -18,12 +19,13 @@ pub mod coefficients;
 pub mod den_hartog;
 pub mod direction;
 pub mod forces;
+pub mod linear;
 pub mod section;
 pub mod spline;
 pub mod table;
 pub mod wind;
 
-pub use coefficients::{Coefficients, Curve};
+pub use coefficients::{Coefficients, Curve, Interpolation};
 pub use den_hartog::{
     den_hartog_coefficient, negative_intervals, onset_speed, unstable_ranges, AngleRange,
 };

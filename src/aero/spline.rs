@@ -88,29 +88,8 @@ impl PeriodicSpline {
 
     /// Value and slope (per rad) at `angle` (rad, any real number).
     pub fn eval(&self, angle: f64) -> (f64, f64) {
-        let n = self.x.len();
-        let t = wrap_from(angle, self.x[0]);
-        // Index of the last knot not after t; the last interval wraps to x[0] + 2π.
-        let i = self.x.partition_point(|&xi| xi <= t).saturating_sub(1);
-        let (x0, x1, y0, y1, m0, m1) = if i + 1 < n {
-            (
-                self.x[i],
-                self.x[i + 1],
-                self.y[i],
-                self.y[i + 1],
-                self.m[i],
-                self.m[i + 1],
-            )
-        } else {
-            (
-                self.x[i],
-                self.x[0] + TAU,
-                self.y[i],
-                self.y[0],
-                self.m[i],
-                self.m[0],
-            )
-        };
+        let Segment { i0, i1, x0, x1, t } = Segment::find(&self.x, angle);
+        let (y0, y1, m0, m1) = (self.y[i0], self.y[i1], self.m[i0], self.m[i1]);
         let h = x1 - x0;
         let a = x1 - t;
         let b = t - x0;
@@ -119,6 +98,42 @@ impl PeriodicSpline {
             + (y1 / h - m1 * h / 6.0) * b;
         let slope = (-m0 * a * a + m1 * b * b) / (2.0 * h) + (y1 - y0) / h - (m1 - m0) * h / 6.0;
         (value, slope)
+    }
+}
+
+/// The interval of a periodic table that holds an angle: knots `i0`, `i1`
+/// at `x0 <= t < x1` (rad), `t` the angle wrapped into the table's period.
+/// The last interval wraps: `i1 = 0`, `x1 = x[0] + 2π`. An angle on a knot
+/// belongs to the interval that starts there.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct Segment {
+    pub i0: usize,
+    pub i1: usize,
+    pub x0: f64,
+    pub x1: f64,
+    pub t: f64,
+}
+
+impl Segment {
+    /// Finds the interval of `angle` (rad, any real) among the strictly
+    /// increasing knots `x` (at least one, spanning less than 2π).
+    pub fn find(x: &[f64], angle: f64) -> Self {
+        let n = x.len();
+        let t = wrap_from(angle, x[0]);
+        // Index of the last knot not after t.
+        let i0 = x.partition_point(|&xi| xi <= t).saturating_sub(1);
+        let (i1, x1) = if i0 + 1 < n {
+            (i0 + 1, x[i0 + 1])
+        } else {
+            (0, x[0] + TAU)
+        };
+        Self {
+            i0,
+            i1,
+            x0: x[i0],
+            x1,
+            t,
+        }
     }
 }
 

@@ -9,6 +9,7 @@
 //! cm = [0.0, 0.01, 0.02]     # optional, 0 when absent
 //! # or constants:            cd = 1.0, cl = 0.65 (no angle_deg)
 //! # or a file:               table = "aero/thesis-bare.toml"
+//! interpolation = "spline"   # or "linear"; beside a table file too
 //!
 //! [wind]
 //! speed = 8.0                # m/s, required
@@ -20,9 +21,10 @@
 //! case text without a file, relative to the folder part of its label, i.e.
 //! the working directory for a bare name). A table file holds the keys
 //! `angle_deg`, `cd`, `cl`, `cm` at its top level and cannot name another
-//! table. Errors name the file and the key, with 1-based entries (`aero.cd[3]`).
+//! table, nor choose the interpolation (the case does). Errors name the file
+//! and the key, with 1-based entries (`aero.cd[3]`).
 
-use super::coefficients::{Coefficients, ColumnValues};
+use super::coefficients::{Coefficients, ColumnValues, Interpolation};
 use super::wind::{Wind, DEFAULT_AIR_DENSITY};
 use crate::error::CaseError;
 use serde::de::{self, Deserializer, SeqAccess, Visitor};
@@ -91,6 +93,9 @@ pub struct AeroTable {
     pub cl: Option<ColumnTable>,
     /// Moment coefficient C_M, default 0.
     pub cm: Option<ColumnTable>,
+    /// How tabulated columns are interpolated between their angles; the
+    /// periodic spline when absent. Case files only (beside `table` too).
+    pub interpolation: Option<Interpolation>,
 }
 
 impl AeroTable {
@@ -99,8 +104,9 @@ impl AeroTable {
     /// # Errors
     /// [`CaseError`] naming the file and the key.
     pub fn validate(&self, label: &str) -> Result<Coefficients, CaseError> {
+        let interpolation = self.interpolation.unwrap_or_default();
         let Some(file) = &self.table else {
-            return self.columns(label, "aero.");
+            return self.columns(label, "aero.", interpolation);
         };
         if self.angle_deg.is_some() || self.cd.is_some() || self.cl.is_some() || self.cm.is_some() {
             return Err(invalid(
@@ -109,7 +115,7 @@ impl AeroTable {
                 "give either a table file or inline coefficients, not both",
             ));
         }
-        Self::from_file(&table_base(label).join(file)).map_err(|e| match e {
+        Self::from_file_with(&table_base(label).join(file), interpolation).map_err(|e| match e {
             CaseError::Read { path, source } => invalid(
                 label,
                 "aero.table",
@@ -119,11 +125,24 @@ impl AeroTable {
         })
     }
 
-    /// Reads and validates a coefficient table file (keys at the top level).
+    /// Reads and validates a coefficient table file (keys at the top level),
+    /// its columns as periodic splines.
     ///
     /// # Errors
     /// [`CaseError`] naming the file and the key.
     pub fn from_file(path: &Path) -> Result<Coefficients, CaseError> {
+        Self::from_file_with(path, Interpolation::Spline)
+    }
+
+    /// Reads and validates a coefficient table file, its columns
+    /// interpolated as `interpolation` says.
+    ///
+    /// # Errors
+    /// [`CaseError`] naming the file and the key.
+    pub fn from_file_with(
+        path: &Path,
+        interpolation: Interpolation,
+    ) -> Result<Coefficients, CaseError> {
         let label = path.display().to_string();
         let text = std::fs::read_to_string(path).map_err(|source| CaseError::Read {
             path: label.clone(),
@@ -137,10 +156,22 @@ impl AeroTable {
                 "a table file cannot name another table file",
             ));
         }
-        table.columns(&label, "")
+        if table.interpolation.is_some() {
+            return Err(invalid(
+                &label,
+                "interpolation",
+                "the interpolation is chosen in the case's [aero] table, not in a table file",
+            ));
+        }
+        table.columns(&label, "", interpolation)
     }
 
-    fn columns(&self, label: &str, prefix: &str) -> Result<Coefficients, CaseError> {
+    fn columns(
+        &self,
+        label: &str,
+        prefix: &str,
+        interpolation: Interpolation,
+    ) -> Result<Coefficients, CaseError> {
         let missing = |key: &str, what: &str| {
             invalid(
                 label,
@@ -164,7 +195,7 @@ impl AeroTable {
             .cm
             .as_ref()
             .map_or(ColumnValues::Constant(0.0), ColumnTable::values);
-        Coefficients::from_columns(self.angle_deg.as_deref(), cd, cl, cm)
+        Coefficients::from_columns_with(self.angle_deg.as_deref(), cd, cl, cm, interpolation)
             .map_err(|e| invalid(label, format!("{prefix}{}", e.key()), e.reason))
     }
 }

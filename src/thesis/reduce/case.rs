@@ -5,7 +5,7 @@ use super::super::forces::TabulatedSection;
 use super::super::segment::{ForceModel, ModalTerms, SegmentParams};
 use super::super::Rule;
 use crate::aero::table::AeroTable;
-use crate::aero::Curve;
+use crate::aero::{Curve, Interpolation};
 use crate::error::{CaseError, Result};
 use serde::Deserialize;
 use std::fmt::Write as _;
@@ -252,23 +252,21 @@ impl SegmentCase {
         let c = &self.aero.coefficients;
         let angles = [c.drag(), c.lift(), c.moment()]
             .into_iter()
-            .find_map(|curve| match curve {
-                Curve::Spline(sp) => Some(
-                    sp.knots()
-                        .iter()
-                        .map(|a| a.to_degrees())
-                        .collect::<Vec<_>>(),
-                ),
-                Curve::Constant(_) => None,
-            });
+            .find_map(|curve| curve.table())
+            .map(|(knots, _)| knots.iter().map(|a| a.to_degrees()).collect::<Vec<_>>());
         if let Some(a) = angles {
             let _ = writeln!(s, "angle_deg = {a:?}");
         }
         for (name, curve) in [("cd", c.drag()), ("cl", c.lift()), ("cm", c.moment())] {
             let _ = match curve {
                 Curve::Constant(v) => writeln!(s, "{name} = {v:?}"),
-                Curve::Spline(sp) => writeln!(s, "{name} = {:?}", sp.values()),
+                Curve::Spline(_) | Curve::Linear(_) => {
+                    writeln!(s, "{name} = {:?}", curve.table().map_or(&[][..], |t| t.1))
+                }
             };
+        }
+        if c.interpolation() == Interpolation::Linear {
+            let _ = writeln!(s, "interpolation = \"linear\"");
         }
         s
     }

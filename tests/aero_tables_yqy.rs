@@ -1,0 +1,284 @@
+//! The YQY_BB coefficient tables of `meshes/aero/yqy-*.toml` and
+//! `[aero] interpolation`.
+//!
+//! Reference: the source's own Den Hartog screening of the same tables,
+//! printed in github.com/jiwangxia/YQY_BB, `docs/04_气动与舞动/气动模型与理论对照.md`
+//! (commit 765f65eb0e73cd34655f805af1246a7de7189255; "YQY.exe
+//! --verify-galloping-stability": 10 m/s 12 mm, "alpha_start=165 alpha_end=180
+//! min_H=-1.26473" and "alpha_start=185 alpha_end=195 min_H=-1.26473"; 10 m/s
+//! 18 mm, "35°～40°, 110°～127.293°, 150°～155°, 180°～185°, 205°～210°,
+//! 232.707°～250°, 320°～325°"), and `docs/04_气动与舞动/气动数据与稳定性判据.md`
+//! section 4 there: H = C_D + dC_L/dα per 5° segment, C_D linear in the
+//! segment, zeros by linear interpolation. That is gallop's `interpolation =
+//! "linear"`.
+//!
+//! Angles: gallop's angle of attack α is the source's, same origin and sense
+//! (docs/torsion.md, "Coefficient tables from YQY_BB"), so a source angle a°
+//! is gallop's α = a°. `unstable_ranges` starts its ranges in [−180°, 180°);
+//! they are wrapped into the source's [0°, 360°) below, nothing else.
+
+use gallop::aero::{
+    den_hartog_coefficient, unstable_ranges, AeroTable, Coefficients, Curve, Interpolation,
+};
+use gallop::error::CaseError;
+use gallop::model::Section;
+use std::path::{Path, PathBuf};
+
+const CASE: &str = r#"
+title = "YQY_BB table"
+[conductor]
+diameter = 0.0276
+mass_per_length = 1.732
+ea = 6.0e7
+[[support]]
+x = 0.0
+z = 30.0
+kind = "dead-end"
+[[support]]
+x = 200.0
+z = 30.0
+kind = "dead-end"
+[tension]
+horizontal = 20000.0
+[wind]
+speed = 10.0
+"#;
+
+fn meshes() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("meshes")
+}
+
+/// The case's `[aero]` block as text, with the table resolved from
+/// `meshes/` (the case file's folder).
+fn case_text(file: &str, interpolation: Option<&str>) -> String {
+    let line = interpolation.map_or(String::new(), |i| format!("interpolation = \"{i}\"\n"));
+    format!("{CASE}[aero]\ntable = \"aero/{file}\"\n{line}")
+}
+
+/// The coefficients of a shipped table as a case loads them: gallop's own
+/// path (case file → `[aero] table` → `Coefficients`).
+fn load(file: &str, interpolation: Option<&str>) -> Result<Coefficients, CaseError> {
+    let label = meshes().join("yqy-case.toml");
+    let section = Section::from_toml(&case_text(file, interpolation), &label.to_string_lossy())?;
+    Ok(section.aero.expect("the case has [aero]"))
+}
+
+/// Unstable ranges (H < 0) in the source's degrees, sorted.
+fn ranges_deg(c: &Coefficients) -> Vec<(f64, f64)> {
+    let mut out: Vec<(f64, f64)> = unstable_ranges(c, 3600)
+        .iter()
+        .map(|r| {
+            let start = r.start.to_degrees().rem_euclid(360.0);
+            (start, start + (r.end - r.start).to_degrees())
+        })
+        .collect();
+    out.sort_by(|a, b| a.0.total_cmp(&b.0));
+    out
+}
+
+fn assert_ranges(got: &[(f64, f64)], want: &[(f64, f64)], tolerance_deg: f64) {
+    assert_eq!(got.len(), want.len(), "ranges {got:?}, want {want:?}");
+    for (g, w) in got.iter().zip(want) {
+        assert!(
+            (g.0 - w.0).abs() < tolerance_deg && (g.1 - w.1).abs() < tolerance_deg,
+            "range {g:?}, want {w:?} (all: {got:?})"
+        );
+    }
+}
+
+/// The least H over [start, end] (degrees): H is linear between knots, so
+/// its infimum is a one-sided limit at a knot or a range end.
+fn least_h(c: &Coefficients, knots: &[f64], (start, end): (f64, f64)) -> f64 {
+    let eps = 1e-9; // rad, inside the range on each side of a knot
+    let mut points = vec![start.to_radians() + eps, end.to_radians() - eps];
+    for k in knots.iter().map(|k| k.to_degrees()) {
+        for shift in [0.0, 360.0] {
+            let a = k + shift;
+            if a > start && a < end {
+                points.extend([a.to_radians() - eps, a.to_radians() + eps]);
+            }
+        }
+    }
+    points
+        .into_iter()
+        .map(|a| den_hartog_coefficient(c, a))
+        .fold(f64::INFINITY, f64::min)
+}
+
+fn knots(c: &Coefficients) -> Vec<f64> {
+    c.lift().table().expect("a tabulated lift").0.to_vec()
+}
+
+#[test]
+fn single_10ms_12mm_linear_matches_the_source_screening() {
+    let c = load("yqy-single-10ms-12mm.toml", Some("linear")).unwrap();
+    let got = ranges_deg(&c);
+    // The source prints whole degrees here: its ends are knots.
+    assert_ranges(&got, &[(165.0, 180.0), (185.0, 195.0)], 1e-6);
+    // The source prints min_H = -1.26473 on both lines: the least H of the
+    // profile, reached at 165°+ (the segment 165°–170°). The mirrored
+    // 190°–195° segment reaches -1.26461, not -1.26473, because the file's
+    // 180°–360° rows are rounded to 4 decimals at this commit.
+    let k = knots(&c);
+    let first = least_h(&c, &k, got[0]);
+    let second = least_h(&c, &k, got[1]);
+    assert!(
+        (first - -1.26473).abs() < 5e-6,
+        "least H in 165–180: {first}"
+    );
+    assert!(
+        (second - -1.26461).abs() < 5e-6,
+        "least H in 185–195: {second}"
+    );
+}
+
+#[test]
+fn single_10ms_18mm_linear_matches_the_source_screening() {
+    let c = load("yqy-single-10ms-18mm.toml", Some("linear")).unwrap();
+    // The source prints 3 decimals where an end falls inside a segment.
+    assert_ranges(
+        &ranges_deg(&c),
+        &[
+            (35.0, 40.0),
+            (110.0, 127.293),
+            (150.0, 155.0),
+            (180.0, 185.0),
+            (205.0, 210.0),
+            (232.707, 250.0),
+            (320.0, 325.0),
+        ],
+        5e-4,
+    );
+}
+
+#[test]
+fn the_spline_reads_the_same_table_differently() {
+    // The default stays the periodic spline, and on these 5° tables it
+    // does not reproduce the source's screening: the choice matters.
+    let spline = load("yqy-single-10ms-12mm.toml", None).unwrap();
+    assert_eq!(spline.interpolation(), Interpolation::Spline);
+    assert!(matches!(spline.lift(), Curve::Spline(_)));
+    let explicit = load("yqy-single-10ms-12mm.toml", Some("spline")).unwrap();
+    assert_eq!(spline, explicit);
+    assert_ne!(
+        ranges_deg(&spline).len(),
+        0,
+        "the spline finds unstable angles too"
+    );
+    let linear = load("yqy-single-10ms-12mm.toml", Some("linear")).unwrap();
+    assert_ne!(ranges_deg(&spline), ranges_deg(&linear));
+}
+
+#[test]
+fn linear_interpolation_is_the_secant_with_the_right_hand_slope_on_a_knot() {
+    let c = load("yqy-single-10ms-12mm.toml", Some("linear")).unwrap();
+    let (x, cl) = c.lift().table().unwrap();
+    let (_, cd) = c.drag().table().unwrap();
+    let h = 5f64.to_radians();
+    for i in [0, 9, 33, 71] {
+        let j = (i + 1) % x.len();
+        let slope = (cl[j] - cl[i]) / h;
+        // On the knot: its value and the slope of the interval it starts.
+        let (v, s) = c.lift().eval(x[i]);
+        assert!(
+            (v - cl[i]).abs() < 1e-12 && (s - slope).abs() < 1e-9,
+            "knot {i}"
+        );
+        // Mid-interval: the mean of the ends.
+        let (v, _) = c.drag().eval(x[i] + 0.5 * h);
+        assert!((v - 0.5 * (cd[i] + cd[j])).abs() < 1e-12, "interval {i}");
+    }
+    // 355°–360° closes onto the 0° row (the source's 360° row is dropped).
+    let (v, _) = c.lift().eval(357.5f64.to_radians());
+    assert!((v - 0.5 * (cl[71] + cl[0])).abs() < 1e-12);
+}
+
+#[test]
+fn shipped_yqy_files_load_and_name_their_source() {
+    let files = [
+        (
+            "yqy-single-10ms-12mm.toml",
+            "261d695cd4f4b373e813496db2584d0b51d2d3f9",
+        ),
+        (
+            "yqy-single-10ms-18mm.toml",
+            "8003732c3934b59970313c2f5f1db2131c50586b",
+        ),
+        (
+            "yqy-quad-10ms-12mm-p1.toml",
+            "261d695cd4f4b373e813496db2584d0b51d2d3f9",
+        ),
+        (
+            "yqy-quad-10ms-12mm-p2.toml",
+            "261d695cd4f4b373e813496db2584d0b51d2d3f9",
+        ),
+        (
+            "yqy-quad-10ms-12mm-p3.toml",
+            "261d695cd4f4b373e813496db2584d0b51d2d3f9",
+        ),
+        (
+            "yqy-quad-10ms-12mm-p4.toml",
+            "261d695cd4f4b373e813496db2584d0b51d2d3f9",
+        ),
+    ];
+    for (file, commit) in files {
+        let path = meshes().join("aero").join(file);
+        let text = std::fs::read_to_string(&path).unwrap();
+        for needle in [
+            "github.com/jiwangxia/YQY_BB",
+            commit,
+            "without a citation",
+            "Seam",
+            "yqy_convert.py",
+        ] {
+            assert!(text.contains(needle), "{file} header lacks {needle:?}");
+        }
+        let c = AeroTable::from_file_with(&path, Interpolation::Linear).unwrap();
+        assert_eq!(knots(&c).len(), 72, "{file}: 0..355 deg in 5 deg steps");
+    }
+}
+
+#[test]
+fn bad_interpolation_names_the_key() {
+    let err = load("yqy-single-10ms-12mm.toml", Some("cubic")).unwrap_err();
+    let text = err.to_string();
+    assert!(text.contains("aero.interpolation"), "{text}");
+    assert!(text.contains("spline") && text.contains("linear"), "{text}");
+    // A table file does not choose its interpolation; the case does.
+    let dir = std::env::temp_dir().join(format!("gallop-yqy-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("t.toml");
+    std::fs::write(
+        &file,
+        "angle_deg = [0.0, 90.0, 180.0]\ncd = 1.0\ncl = [0.0, 1.0, 0.0]\ninterpolation = \"linear\"\n",
+    )
+    .unwrap();
+    match AeroTable::from_file(&file) {
+        Err(CaseError::Invalid { key, .. }) => assert_eq!(key, "interpolation"),
+        other => panic!("expected an Invalid error, got {other:?}"),
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn bad_interpolation_exits_2_from_the_cli() {
+    let dir = std::env::temp_dir().join(format!("gallop-yqy-cli-{}", std::process::id()));
+    std::fs::create_dir_all(dir.join("aero")).unwrap();
+    std::fs::copy(
+        meshes().join("aero/yqy-single-10ms-12mm.toml"),
+        dir.join("aero/yqy-single-10ms-12mm.toml"),
+    )
+    .unwrap();
+    let case = dir.join("case.toml");
+    std::fs::write(&case, case_text("yqy-single-10ms-12mm.toml", Some("cubic"))).unwrap();
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_gallop"))
+        .arg("static")
+        .arg(&case)
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{stderr}");
+    assert!(stderr.contains("aero.interpolation"), "{stderr}");
+    assert!(!stderr.contains("panicked"), "{stderr}");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
