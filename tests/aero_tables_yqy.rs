@@ -282,3 +282,44 @@ fn bad_interpolation_exits_2_from_the_cli() {
     assert!(!stderr.contains("panicked"), "{stderr}");
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+/// Largest |table − exact| of C_D and C_L over 200,000 wind directions, and
+/// the same away from the knots (more than one table cell, 0.25°, off).
+fn resampling_errors(c: &Coefficients, ice_angle: f64) -> (f64, f64) {
+    use gallop::aero::direction::DirectionTable;
+    use std::f64::consts::{PI, TAU};
+    let table = DirectionTable::new(c, ice_angle);
+    let knots = knots(c);
+    let (mut worst, mut off_knots): (f64, f64) = (0.0, 0.0);
+    for k in 0..200_000 {
+        let phi = -PI + TAU * k as f64 / 200_000.0 + 1e-7;
+        let (ry, rz) = (7.0 * phi.cos(), 7.0 * phi.sin());
+        let (cd, cl) = table.drag_lift(ry, rz);
+        let alpha = ice_angle + rz.atan2(ry);
+        let e = c.exact(alpha);
+        let error = (cd - e.cd).abs().max((cl - e.cl).abs());
+        worst = worst.max(error);
+        let near = knots.iter().any(|&x| {
+            let d = (alpha - x).rem_euclid(TAU);
+            d.min(TAU - d) < 0.25f64.to_radians()
+        });
+        if !near {
+            off_knots = off_knots.max(error);
+        }
+    }
+    (worst, off_knots)
+}
+
+#[test]
+fn the_force_kernels_resampling_of_a_linear_table_is_measured() {
+    // The force kernel reads C_D, C_L from cubic cells 0.11°–0.22° wide
+    // (src/aero/direction.rs). A kink of the linear table inside a cell is
+    // rounded off over that cell: the error is about the slope jump times
+    // an eighth of the cell, 8 per rad × 3.8e-3 rad / 8 ≈ 3.8e-3 at the 18 mm
+    // table's sharpest kink (40°). Measured: 3.81e-3 worst, 2.3e-11 more
+    // than 0.25° from every knot (the curvature of the direction map only).
+    let c = load("yqy-single-10ms-18mm.toml", Some("linear")).unwrap();
+    let (worst, off_knots) = resampling_errors(&c, 0.3);
+    assert!(worst < 4e-3, "resampling error at the kinks {worst:e}");
+    assert!(off_knots < 1e-10, "resampling error off the kinks {off_knots:e}");
+}
