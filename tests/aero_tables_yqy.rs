@@ -323,3 +323,26 @@ fn the_force_kernels_resampling_of_a_linear_table_is_measured() {
     assert!(worst < 4e-3, "resampling error at the kinks {worst:e}");
     assert!(off_knots < 1e-10, "resampling error off the kinks {off_knots:e}");
 }
+
+#[test]
+fn the_duan_case_reads_the_12mm_table_linearly_at_40_degrees() {
+    // meshes/lgj400-duan-200m.toml: alpha0 = 40° (Duan et al. 2026, Table 7,
+    // via YQY_BB's source_audit.json). That file's
+    // "small_velocity_vertical_damping_check" of the same table at 40°:
+    // CD_plus_slope_left = 2.38544902066318, CD_plus_slope_right =
+    // 1.2728795740781487 (one-sided, per rad). On the knot gallop takes the
+    // right-hand slope.
+    let path = meshes().join("lgj400-duan-200m.toml");
+    let section = Section::from_file(&path).unwrap();
+    let c = section.aero.as_ref().unwrap();
+    assert_eq!(c.interpolation(), Interpolation::Linear);
+    let ice = section.ice.as_ref().unwrap();
+    assert!((ice.angle.to_degrees() - 40.0).abs() < 1e-12);
+    // The table's reference length is the bare diameter (no [ice] diameter).
+    assert_eq!(ice.diameter, section.conductor.diameter);
+    let alpha = 40f64.to_radians();
+    let right = den_hartog_coefficient(c, alpha);
+    let left = den_hartog_coefficient(c, alpha - 1e-9);
+    assert!((right - 1.2728795740781487).abs() < 1e-8, "{right}");
+    assert!((left - 2.38544902066318).abs() < 1e-7, "{left}");
+}
