@@ -24,35 +24,21 @@ use gallop::error::CaseError;
 use gallop::model::Section;
 use std::path::{Path, PathBuf};
 
-const CASE: &str = r#"
-title = "YQY_BB table"
-[conductor]
-diameter = 0.0276
-mass_per_length = 1.732
-ea = 6.0e7
-[[support]]
-x = 0.0
-z = 30.0
-kind = "dead-end"
-[[support]]
-x = 200.0
-z = 30.0
-kind = "dead-end"
-[tension]
-horizontal = 20000.0
-[wind]
-speed = 10.0
-"#;
-
 fn meshes() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("meshes")
 }
 
-/// The case's `[aero]` block as text, with the table resolved from
-/// `meshes/` (the case file's folder).
+/// The shipped `meshes/lgj400-duan-200m.toml` with its `[aero]` block
+/// replaced: `file` of `meshes/aero/`, read as `interpolation` says.
 fn case_text(file: &str, interpolation: Option<&str>) -> String {
+    let duan = std::fs::read_to_string(meshes().join("lgj400-duan-200m.toml")).unwrap();
+    let (aero, wind) = (duan.find("[aero]").unwrap(), duan.find("[wind]").unwrap());
     let line = interpolation.map_or(String::new(), |i| format!("interpolation = \"{i}\"\n"));
-    format!("{CASE}[aero]\ntable = \"aero/{file}\"\n{line}")
+    format!(
+        "{}[aero]\ntable = \"aero/{file}\"\n{line}\n{}",
+        &duan[..aero],
+        &duan[wind..]
+    )
 }
 
 /// The coefficients of a shipped table as a case loads them: gallop's own
@@ -321,7 +307,10 @@ fn the_force_kernels_resampling_of_a_linear_table_is_measured() {
     let c = load("yqy-single-10ms-18mm.toml", Some("linear")).unwrap();
     let (worst, off_knots) = resampling_errors(&c, 0.3);
     assert!(worst < 4e-3, "resampling error at the kinks {worst:e}");
-    assert!(off_knots < 1e-10, "resampling error off the kinks {off_knots:e}");
+    assert!(
+        off_knots < 1e-10,
+        "resampling error off the kinks {off_knots:e}"
+    );
 }
 
 #[test]

@@ -7,64 +7,45 @@
 //! a knot the slope is one-sided: the slope of the interval that *starts* at
 //! the knot (the one towards increasing α), the value being continuous.
 
-use super::spline::Segment;
-use std::f64::consts::TAU;
+use super::knots::{PeriodicKnots, Segment};
 
 /// Straight lines between `(x_i, y_i)`, periodic with period 2π.
 #[derive(Debug, Clone, PartialEq)]
-pub struct PeriodicLinear {
-    /// rad, strictly increasing, spanning less than 2π.
-    x: Vec<f64>,
-    y: Vec<f64>,
-}
+pub struct PeriodicLinear(PeriodicKnots);
 
 impl PeriodicLinear {
-    /// The fewest knots this interpolant accepts (as the spline, so that
-    /// both read the same tables).
-    pub const MIN_POINTS: usize = super::spline::PeriodicSpline::MIN_POINTS;
-
     /// The interpolant through the knots `x` (rad) and values `y`.
     ///
     /// # Panics
-    /// If the lengths differ, there are fewer than [`Self::MIN_POINTS`] knots,
-    /// or `x` is not strictly increasing over less than one period. Case
-    /// input is checked before it gets here (see [`super::Coefficients::from_columns`]).
+    /// As [`PeriodicKnots::new`].
     pub fn new(x: &[f64], y: &[f64]) -> Self {
-        let n = x.len();
-        assert_eq!(n, y.len(), "PeriodicLinear: x and y lengths differ");
-        assert!(n >= Self::MIN_POINTS, "PeriodicLinear: too few knots");
-        assert!(
-            x.windows(2).all(|w| w[1] > w[0]) && x[n - 1] - x[0] < TAU,
-            "PeriodicLinear: knots must increase strictly within one period"
-        );
-        Self {
-            x: x.to_vec(),
-            y: y.to_vec(),
-        }
+        Self(PeriodicKnots::new(x, y, "PeriodicLinear"))
     }
 
     /// Knots (rad).
     pub fn knots(&self) -> &[f64] {
-        &self.x
+        self.0.knots()
     }
 
     /// Values at the knots.
     pub fn values(&self) -> &[f64] {
-        &self.y
+        self.0.values()
     }
 
     /// Value and slope (per rad) at `angle` (rad, any real number); on a
     /// knot, the slope of the interval that starts there.
     pub fn eval(&self, angle: f64) -> (f64, f64) {
-        let Segment { i0, i1, x0, x1, t } = Segment::find(&self.x, angle);
-        let slope = (self.y[i1] - self.y[i0]) / (x1 - x0);
-        (self.y[i0] + slope * (t - x0), slope)
+        let Segment { i0, i1, x0, x1, t } = self.0.segment(angle);
+        let y = self.0.values();
+        let slope = (y[i1] - y[i0]) / (x1 - x0);
+        (y[i0] + slope * (t - x0), slope)
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use std::f64::consts::TAU;
 
     #[test]
     fn secant_slopes_the_right_hand_one_on_a_knot_and_the_period_closes() {

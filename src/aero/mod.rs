@@ -5,6 +5,7 @@
 //! - [`coefficients`]: C_D, C_L, C_M against the angle of attack;
 //! - [`spline`]: the periodic cubic spline;
 //! - [`linear`]: the periodic piecewise-linear interpolant;
+//! - [`knots`]: the knots both interpolants share;
 //! - [`direction`]: the coefficients tabulated against the relative-wind
 //!   direction, read by the force kernel;
 //! - [`wind`]: the steady mean wind;
@@ -19,6 +20,7 @@ pub mod coefficients;
 pub mod den_hartog;
 pub mod direction;
 pub mod forces;
+pub mod knots;
 pub mod linear;
 pub mod section;
 pub mod spline;

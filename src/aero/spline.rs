@@ -6,6 +6,7 @@
 //! searches the knots; the force kernel reads a resampled table instead
 //! ([`super::direction`]).
 
+use super::knots::{PeriodicKnots, Segment};
 use std::f64::consts::TAU;
 
 /// Wraps an angle (rad) into `[start, start + 2π)`.
@@ -23,16 +24,14 @@ pub fn wrap_from(angle: f64, start: f64) -> f64 {
 /// A C² cubic spline through `(x_i, y_i)`, periodic with period 2π.
 #[derive(Debug, Clone, PartialEq)]
 pub struct PeriodicSpline {
-    /// rad, strictly increasing, spanning less than 2π.
-    x: Vec<f64>,
-    y: Vec<f64>,
+    table: PeriodicKnots,
     /// Second derivatives d²y/dx² at the knots (per rad²).
     m: Vec<f64>,
 }
 
 impl PeriodicSpline {
     /// The fewest knots this spline accepts.
-    pub const MIN_POINTS: usize = 3;
+    pub const MIN_POINTS: usize = PeriodicKnots::MIN_POINTS;
 
     /// Builds the spline through the knots `x` (rad) and values `y`.
     ///
@@ -41,13 +40,8 @@ impl PeriodicSpline {
     /// or `x` is not strictly increasing over less than one period. Case
     /// input is checked before it gets here (see [`super::Coefficients::from_columns`]).
     pub fn new(x: &[f64], y: &[f64]) -> Self {
+        let table = PeriodicKnots::new(x, y, "PeriodicSpline");
         let n = x.len();
-        assert_eq!(n, y.len(), "PeriodicSpline: x and y lengths differ");
-        assert!(n >= Self::MIN_POINTS, "PeriodicSpline: too few knots");
-        assert!(
-            x.windows(2).all(|w| w[1] > w[0]) && x[n - 1] - x[0] < TAU,
-            "PeriodicSpline: knots must increase strictly within one period"
-        );
         let h: Vec<f64> = (0..n)
             .map(|i| {
                 if i + 1 < n {
@@ -69,27 +63,24 @@ impl PeriodicSpline {
             })
             .collect();
         let m = solve_cyclic(&lower, &diag, &upper, &rhs);
-        Self {
-            x: x.to_vec(),
-            y: y.to_vec(),
-            m,
-        }
+        Self { table, m }
     }
 
     /// Knots (rad).
     pub fn knots(&self) -> &[f64] {
-        &self.x
+        self.table.knots()
     }
 
     /// Values at the knots.
     pub fn values(&self) -> &[f64] {
-        &self.y
+        self.table.values()
     }
 
     /// Value and slope (per rad) at `angle` (rad, any real number).
     pub fn eval(&self, angle: f64) -> (f64, f64) {
-        let Segment { i0, i1, x0, x1, t } = Segment::find(&self.x, angle);
-        let (y0, y1, m0, m1) = (self.y[i0], self.y[i1], self.m[i0], self.m[i1]);
+        let Segment { i0, i1, x0, x1, t } = self.table.segment(angle);
+        let y = self.table.values();
+        let (y0, y1, m0, m1) = (y[i0], y[i1], self.m[i0], self.m[i1]);
         let h = x1 - x0;
         let a = x1 - t;
         let b = t - x0;
@@ -98,42 +89,6 @@ impl PeriodicSpline {
             + (y1 / h - m1 * h / 6.0) * b;
         let slope = (-m0 * a * a + m1 * b * b) / (2.0 * h) + (y1 - y0) / h - (m1 - m0) * h / 6.0;
         (value, slope)
-    }
-}
-
-/// The interval of a periodic table that holds an angle: knots `i0`, `i1`
-/// at `x0 <= t < x1` (rad), `t` the angle wrapped into the table's period.
-/// The last interval wraps: `i1 = 0`, `x1 = x[0] + 2π`. An angle on a knot
-/// belongs to the interval that starts there.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub(crate) struct Segment {
-    pub i0: usize,
-    pub i1: usize,
-    pub x0: f64,
-    pub x1: f64,
-    pub t: f64,
-}
-
-impl Segment {
-    /// Finds the interval of `angle` (rad, any real) among the strictly
-    /// increasing knots `x` (at least one, spanning less than 2π).
-    pub fn find(x: &[f64], angle: f64) -> Self {
-        let n = x.len();
-        let t = wrap_from(angle, x[0]);
-        // Index of the last knot not after t.
-        let i0 = x.partition_point(|&xi| xi <= t).saturating_sub(1);
-        let (i1, x1) = if i0 + 1 < n {
-            (i0 + 1, x[i0 + 1])
-        } else {
-            (0, x[0] + TAU)
-        };
-        Self {
-            i0,
-            i1,
-            x0: x[i0],
-            x1,
-            t,
-        }
     }
 }
 
