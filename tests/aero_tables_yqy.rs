@@ -335,3 +335,33 @@ fn the_duan_case_reads_the_12mm_table_linearly_at_40_degrees() {
     assert!((right - 1.2728795740781487).abs() < 1e-8, "{right}");
     assert!((left - 2.38544902066318).abs() < 1e-7, "{left}");
 }
+
+#[test]
+fn a_reduced_segment_case_keeps_the_linear_interpolation() {
+    use gallop::thesis::reduce::{reduce_span, SegmentCase};
+    let section = Section::from_file(&meshes().join("lgj400-duan-200m.toml")).unwrap();
+    let case = reduce_span(&section, 0)
+        .unwrap()
+        .segment_case(2.0, 0.01, [0.0, 0.01]);
+    let text = case.to_toml();
+    assert!(text.contains("interpolation = \"linear\""), "{text}");
+    let dir = std::env::temp_dir().join(format!("gallop-yqy-reduce-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("segment.toml");
+    std::fs::write(&path, text).unwrap();
+    let back = SegmentCase::from_file(&path, 2.0, 0.01).unwrap();
+    let (old, new) = (&case.aero.coefficients, &back.aero.coefficients);
+    assert_eq!(new.interpolation(), Interpolation::Linear);
+    for (a, b) in [
+        (old.drag(), new.drag()),
+        (old.lift(), new.lift()),
+        (old.moment(), new.moment()),
+    ] {
+        let ((xa, ya), (xb, yb)) = (a.table().unwrap(), b.table().unwrap());
+        assert_eq!(ya, yb);
+        // The writer lists the angles in degrees: back to radians within
+        // round-off, not to the bit.
+        assert!(xa.iter().zip(xb).all(|(p, q)| (p - q).abs() < 1e-14));
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}

@@ -5,7 +5,7 @@ use super::super::forces::TabulatedSection;
 use super::super::segment::{ForceModel, ModalTerms, SegmentParams};
 use super::super::Rule;
 use crate::aero::table::AeroTable;
-use crate::aero::{Curve, Interpolation};
+use crate::aero::Interpolation;
 use crate::error::{CaseError, Result};
 use serde::Deserialize;
 use std::fmt::Write as _;
@@ -258,15 +258,14 @@ impl SegmentCase {
             let _ = writeln!(s, "angle_deg = {a:?}");
         }
         for (name, curve) in [("cd", c.drag()), ("cl", c.lift()), ("cm", c.moment())] {
-            let _ = match curve {
-                Curve::Constant(v) => writeln!(s, "{name} = {v:?}"),
-                Curve::Spline(_) | Curve::Linear(_) => {
-                    writeln!(s, "{name} = {:?}", curve.table().map_or(&[][..], |t| t.1))
-                }
+            // A constant has no table: its value at any angle.
+            let _ = match curve.table() {
+                Some((_, values)) => writeln!(s, "{name} = {values:?}"),
+                None => writeln!(s, "{name} = {:?}", curve.eval(0.0).0),
             };
         }
-        if c.interpolation() == Interpolation::Linear {
-            let _ = writeln!(s, "interpolation = \"linear\"");
+        if c.interpolation() != Interpolation::default() {
+            let _ = writeln!(s, "interpolation = \"{}\"", c.interpolation().name());
         }
         s
     }
