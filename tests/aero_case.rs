@@ -268,3 +268,20 @@ fn shipped_tables_hold_the_published_values() {
         assert_eq!(c.moment(), &Curve::Constant(0.0), "{file}");
     }
 }
+
+#[test]
+fn inline_columns_take_the_interpolation_key() {
+    let s = parse(
+        "[aero]\nangle_deg = [0.0, 10.0, 20.0]\ncd = [1.0, 1.1, 1.2]\ncl = [0.0, -0.3, -0.5]\n\
+         interpolation = \"linear\"\n[wind]\nspeed = 8.0\n",
+    )
+    .unwrap();
+    let aero = s.aero.unwrap();
+    assert!(matches!(aero.lift(), Curve::Linear(_)));
+    // Halfway between the 0° and 10° rows, on the straight line; the
+    // constant column stays constant.
+    let (cl, slope) = aero.lift().eval(5f64.to_radians());
+    assert!((cl + 0.15).abs() < 1e-14);
+    assert!((slope - -0.3 / 10f64.to_radians()).abs() < 1e-12);
+    assert_eq!(aero.moment(), &Curve::Constant(0.0));
+}
