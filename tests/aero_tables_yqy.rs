@@ -365,3 +365,27 @@ fn a_reduced_segment_case_keeps_the_linear_interpolation() {
     }
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn quad_subconductors_p1_and_p4_match_the_source_screening() {
+    // The source's table for 10 m/s, 12 mm (气动数据与稳定性判据.md, section 6,
+    // 2 decimals): P1 160–175, 185–200; P4 39.51–45, 50–58.85, 75–85,
+    // 170–175, 180–190. Its P2 and P3 ends 301.15 and 316.55 are not
+    // reproduced (301.138 and 316.526 here, from the same rows at this
+    // commit): that table comes from an earlier data version, as its text
+    // says. See docs/torsion.md.
+    let p1 = load("yqy-quad-10ms-12mm-p1.toml", Some("linear")).unwrap();
+    assert_ranges(&ranges_deg(&p1), &[(160.0, 175.0), (185.0, 200.0)], 5e-3);
+    let p4 = load("yqy-quad-10ms-12mm-p4.toml", Some("linear")).unwrap();
+    assert_ranges(
+        &ranges_deg(&p4),
+        &[
+            (39.51, 45.0),
+            (50.0, 58.85),
+            (75.0, 85.0),
+            (170.0, 175.0),
+            (180.0, 190.0),
+        ],
+        5e-3,
+    );
+}
