@@ -21,8 +21,8 @@
 //! the scalar β on U Uᵀ, the dense n × N block W): never an n × n matrix.
 
 use super::LinearModel;
-use faer::sparse::linalg::matmul::sparse_dense_matmul;
-use faer::{Accum, ColRef, Mat, MatRef, Par};
+use crate::linalg::{symmetric_mul, symmetric_quadratic};
+use faer::{ColRef, Mat, MatRef};
 
 /// The Rayleigh part C = α M + β K (K = K_sparse + U Uᵀ).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -131,16 +131,12 @@ impl Damping {
             .map(|&j| 2.0 * ratio * omegas[j] - beta * omegas[j] * omegas[j])
             .collect();
         let mut factor = Mat::<f64>::zeros(n, kept.len());
-        sparse_dense_matmul(
-            factor.as_mut(),
-            Accum::Replace,
-            model.mass.as_ref(),
-            phi.as_ref(),
-            1.0,
-            Par::Seq,
-        );
         for (k, c) in coefficients.iter().enumerate() {
-            factor.col_mut(k).iter_mut().for_each(|x| *x *= c.sqrt());
+            let shape = phi.col(k).try_as_col_major().expect("contiguous columns");
+            let out = factor.col_mut(k).try_as_col_major_mut();
+            let out = out.expect("contiguous columns").as_slice_mut();
+            symmetric_mul(model.mass.as_ref(), shape.as_slice(), out);
+            out.iter_mut().for_each(|x| *x *= c.sqrt());
         }
         Self {
             rayleigh,
@@ -161,18 +157,12 @@ impl Damping {
     /// φᵀ C φ / (2 ω φᵀ M φ) for a shape `phi` of circular frequency
     /// `omega` (rad/s) on `model`: the damping ratio of a mode.
     pub fn ratio_of(&self, model: &LinearModel, phi: ColRef<'_, f64>, omega: f64) -> f64 {
-        let quadratic = |a: &faer::sparse::SparseColMat<usize, f64>| {
-            let mut y = Mat::<f64>::zeros(phi.nrows(), 1);
-            sparse_dense_matmul(
-                y.as_mut(),
-                Accum::Replace,
-                a.as_ref(),
-                phi.as_mat(),
-                1.0,
-                Par::Seq,
-            );
-            (0..phi.nrows()).map(|i| phi[i] * y[(i, 0)]).sum::<f64>()
-        };
+        let x = phi
+            .try_as_col_major()
+            .expect("a mode shape is a contiguous column")
+            .as_slice();
+        let quadratic =
+            |a: &faer::sparse::SparseColMat<usize, f64>| symmetric_quadratic(a.as_ref(), x);
         let mass = quadratic(&model.mass);
         let stiffness = quadratic(&model.stiffness)
             + model.lowrank.tr_mul_dense(phi.as_mat()).squared_norm_l2();

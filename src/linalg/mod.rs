@@ -25,7 +25,7 @@ pub use simd_state::{clear_upper_state, wide};
 pub use spd::SpdSolver;
 pub use woodbury::LowRankSolver;
 
-use faer::sparse::SymbolicSparseColMat;
+use faer::sparse::{SparseColMatRef, SymbolicSparseColMat};
 
 /// y = Σ_k A_k x_k for symmetric matrices that share one CSC pattern, in one
 /// gathering pass (column j of a symmetric matrix is its row j, so every
@@ -38,9 +38,47 @@ pub fn shared_pattern_mul<const K: usize>(
     terms: &[(&[f64], &[f64]); K],
     y: &mut [f64],
 ) {
-    let n = pattern.ncols();
-    let col_ptr = pattern.col_ptr();
-    let rows = pattern.row_idx();
+    gather_mul(pattern.col_ptr(), pattern.row_idx(), terms, y);
+}
+
+/// y = A x for a symmetric `a` stored whole (both triangles), as
+/// [`shared_pattern_mul`]: about a third of the instructions of a general
+/// sparse-dense product, which scatters column by column.
+///
+/// # Panics
+/// If the sizes differ or `a` has uncompressed columns.
+pub fn symmetric_mul(a: SparseColMatRef<'_, usize, f64>, x: &[f64], y: &mut [f64]) {
+    let pattern = a.symbolic();
+    assert!(pattern.col_nnz().is_none(), "compressed columns expected");
+    gather_mul(pattern.col_ptr(), pattern.row_idx(), &[(a.val(), x)], y);
+}
+
+/// xᵀ A x for a symmetric `a` stored whole, without a product vector.
+///
+/// # Panics
+/// As [`symmetric_mul`].
+pub fn symmetric_quadratic(a: SparseColMatRef<'_, usize, f64>, x: &[f64]) -> f64 {
+    let pattern = a.symbolic();
+    assert!(pattern.col_nnz().is_none() && x.len() == a.ncols());
+    let (col_ptr, rows, values) = (pattern.col_ptr(), pattern.row_idx(), a.val());
+    (0..a.ncols())
+        .map(|j| {
+            let column: f64 = (col_ptr[j]..col_ptr[j + 1])
+                .map(|p| values[p] * x[rows[p]])
+                .sum();
+            x[j] * column
+        })
+        .sum()
+}
+
+/// The gathering product of [`shared_pattern_mul`] on a pattern's arrays.
+fn gather_mul<const K: usize>(
+    col_ptr: &[usize],
+    rows: &[usize],
+    terms: &[(&[f64], &[f64]); K],
+    y: &mut [f64],
+) {
+    let n = col_ptr.len() - 1;
     assert_eq!(y.len(), n);
     for (values, x) in terms {
         assert!(values.len() == rows.len() && x.len() == n);

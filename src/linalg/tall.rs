@@ -94,6 +94,14 @@ pub fn sub_mul(mut w: MatMut<'_, f64>, a: MatRef<'_, f64>, c: MatRef<'_, f64>) {
     );
 }
 
+/// aᵀb, in [`LANES`] partial sums added in a fixed order.
+pub fn dot(a: &[f64], b: &[f64]) -> f64 {
+    wide(
+        #[inline(always)]
+        || dot2(a, b, b)[0],
+    )
+}
+
 /// (aᵀx, aᵀy), each in [`LANES`] partial sums added in a fixed order.
 #[inline(always)]
 fn dot2(a: &[f64], x: &[f64], y: &[f64]) -> [f64; 2] {

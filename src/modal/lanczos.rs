@@ -14,12 +14,11 @@
 
 use super::operator::ShiftInvert;
 use crate::error::SolveError;
-use crate::linalg::tall;
+use crate::linalg::{symmetric_mul, tall};
 use faer::dyn_stack::{MemBuffer, MemStack};
 use faer::linalg::evd::{self, ComputeEigenvectors};
 use faer::linalg::matmul::matmul;
 use faer::reborrow::*;
-use faer::sparse::linalg::matmul::sparse_dense_matmul;
 use faer::sparse::SparseColMatRef;
 use faer::{Accum, Mat, MatMut, MatRef, Par};
 use std::ops::Range;
@@ -131,21 +130,9 @@ impl<'a> Basis<'a> {
 
     /// M-norm of column `c` of `w`, leaving M w in `mw[:, c]`.
     fn norm(&self, w: MatRef<'_, f64>, mut mw: MatMut<'_, f64>, c: usize) -> f64 {
-        sparse_dense_matmul(
-            mw.rb_mut().subcols_mut(c, 1),
-            Accum::Replace,
-            self.mass,
-            w.subcols(c, 1),
-            1.0,
-            Par::Seq,
-        );
-        let s: f64 = w
-            .col(c)
-            .iter()
-            .zip(mw.rb().col(c).iter())
-            .map(|(a, b)| a * b)
-            .sum();
-        s.max(0.0).sqrt()
+        let (w, mw) = (column(w, c), column_mut(mw.rb_mut(), c));
+        symmetric_mul(self.mass, w, mw);
+        tall::dot(w, mw).max(0.0).sqrt()
     }
 
     /// Appends the columns of `w` (already M-orthogonal to columns `0..end`)
@@ -157,13 +144,14 @@ impl<'a> Basis<'a> {
         let k = w.ncols();
         self.grow(end + k);
         for c in 0..k {
-            let mut reference = w.rb().col(c).norm_l2();
+            let mut reference = tall::dot(column(w.rb(), c), column(w.rb(), c)).sqrt();
             let mut from = end;
             for attempt in 0.. {
                 for _ in 0..2 {
                     self.orthogonalise(w.rb_mut().subcols_mut(c, 1), from..end + c);
                 }
-                let norm = if w.rb().col(c).norm_l2() > 1e-10 * reference {
+                let length = tall::dot(column(w.rb(), c), column(w.rb(), c)).sqrt();
+                let norm = if length > 1e-10 * reference {
                     self.norm(w.rb(), mw.rb_mut(), c)
                 } else {
                     0.0
@@ -183,11 +171,27 @@ impl<'a> Basis<'a> {
                 for x in w.rb_mut().col_mut(c).iter_mut() {
                     *x = self.random.next();
                 }
-                reference = w.rb().col(c).norm_l2();
+                reference = tall::dot(column(w.rb(), c), column(w.rb(), c)).sqrt();
                 from = 0;
             }
         }
     }
+}
+
+/// Column `c` of `m` as a slice.
+fn column<'m>(m: MatRef<'m, f64>, c: usize) -> &'m [f64] {
+    m.col(c)
+        .try_as_col_major()
+        .expect("faer stores matrix columns contiguously")
+        .as_slice()
+}
+
+/// Column `c` of `m` as a mutable slice.
+fn column_mut<'m>(m: MatMut<'m, f64>, c: usize) -> &'m mut [f64] {
+    m.col_mut(c)
+        .try_as_col_major_mut()
+        .expect("faer stores matrix columns contiguously")
+        .as_slice_mut()
 }
 
 /// An n × 0 matrix with room for n × cap, or an error saying how much
