@@ -94,6 +94,38 @@ pub enum InitialKind {
     Perturbation,
     /// At rest, displaced along a natural mode.
     Mode,
+    /// At the static state, moving with the velocity
+    /// `amplitude · sin(half_waves · π · x / l)` (m/s) on every span.
+    Velocity,
+}
+
+/// `initial.direction`: which DOFs of the interior nodes the velocity start
+/// moves.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, serde::Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum VelocityDirection {
+    /// Along the chord normal in the span's plane (up on a level span).
+    InPlane,
+    /// Along the normal of the span's plane (+y without wind).
+    OutOfPlane,
+}
+
+/// The shape of [`InitialKind::Velocity`]: `half_waves` half sines per span
+/// along `direction`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+pub struct VelocityShape {
+    /// n ≥ 1.
+    pub half_waves: usize,
+    pub direction: VelocityDirection,
+}
+
+impl Default for VelocityShape {
+    fn default() -> Self {
+        Self {
+            half_waves: 1,
+            direction: VelocityDirection::InPlane,
+        }
+    }
 }
 
 /// `[initial]` as written.
@@ -107,6 +139,10 @@ pub struct InitialTable {
     pub amplitude: f64,
     /// 1-based mode number (kind = "mode").
     pub mode: Option<i64>,
+    /// Half sines per span of the velocity (kind = "velocity"), default 1.
+    pub half_waves: Option<i64>,
+    /// DOFs the velocity moves (kind = "velocity"), default "in-plane".
+    pub direction: Option<VelocityDirection>,
 }
 
 impl InitialTable {
@@ -124,6 +160,8 @@ impl Default for InitialTable {
             kind: Self::default_kind(),
             amplitude: Self::default_amplitude(),
             mode: None,
+            half_waves: None,
+            direction: None,
         }
     }
 }
@@ -171,10 +209,12 @@ pub struct Solver {
     /// by RK4).
     pub load: LoadCoupling,
     pub initial: InitialKind,
-    /// m.
+    /// m; m/s for [`InitialKind::Velocity`].
     pub initial_amplitude: f64,
     /// 0-based mode index for [`InitialKind::Mode`].
     pub initial_mode: usize,
+    /// The shape of [`InitialKind::Velocity`] (unused by the other kinds).
+    pub initial_velocity: VelocityShape,
 }
 
 impl Solver {
@@ -312,14 +352,15 @@ impl Solver {
                     "missing: kind = \"mode\" needs the mode number".into(),
                 ))
             }
-            (InitialKind::Perturbation, Some(_)) => {
+            (InitialKind::Perturbation | InitialKind::Velocity, Some(_)) => {
                 return Err(invalid(
                     "initial.mode",
                     "applies only to kind = \"mode\"".into(),
                 ))
             }
-            (InitialKind::Perturbation, None) => 0,
+            (InitialKind::Perturbation | InitialKind::Velocity, None) => 0,
         };
+        let initial_velocity = velocity_shape(i, &invalid)?;
         Ok(Self {
             scheme,
             dt,
@@ -330,8 +371,42 @@ impl Solver {
             initial: i.kind,
             initial_amplitude: amplitude,
             initial_mode,
+            initial_velocity,
         })
     }
+}
+
+/// The velocity start's `half_waves` and `direction`, refused with any other
+/// kind.
+fn velocity_shape(
+    i: &InitialTable,
+    invalid: &impl Fn(&str, String) -> CaseError,
+) -> Result<VelocityShape, CaseError> {
+    if i.kind != InitialKind::Velocity {
+        for (key, given) in [
+            ("initial.half_waves", i.half_waves.is_some()),
+            ("initial.direction", i.direction.is_some()),
+        ] {
+            if given {
+                return Err(invalid(key, "applies only to kind = \"velocity\"".into()));
+            }
+        }
+        return Ok(VelocityShape::default());
+    }
+    let half_waves = match i.half_waves {
+        None => 1,
+        Some(n) if n >= 1 => n as usize,
+        Some(n) => {
+            return Err(invalid(
+                "initial.half_waves",
+                format!("must be a whole number of half sines, at least 1, got {n}"),
+            ))
+        }
+    };
+    Ok(VelocityShape {
+        half_waves,
+        direction: i.direction.unwrap_or(VelocityDirection::InPlane),
+    })
 }
 
 /// Refuses a given step longer than the duration, one that does not divide

@@ -14,6 +14,7 @@
 //! only; nothing aerodynamic is evaluated per step.
 
 pub mod envelope;
+pub mod initial;
 pub mod monitor;
 pub mod peaks;
 pub mod reaction;
@@ -222,7 +223,8 @@ fn check_initial_amplitude(
     state: &StaticState,
 ) -> Result<(), Error> {
     let (amplitude, limit) = (solver.initial_amplitude, divergence_limit(solver, state));
-    if amplitude < limit {
+    // A velocity start's amplitude is a speed (m/s), not a displacement.
+    if amplitude < limit || solver.initial == InitialKind::Velocity {
         return Ok(());
     }
     let whose = match solver.divergence_limit {
@@ -381,12 +383,26 @@ impl Transient {
         let amplitude = self.solver.initial_amplitude;
         match self.solver.initial {
             InitialKind::Perturbation => half_sine(&self.model.mesh, amplitude),
+            InitialKind::Velocity => vec![0.0; self.model.dof_count()],
             InitialKind::Mode => {
                 let shape = self.modes.shapes.col(self.solver.initial_mode);
                 let n = self.model.dof_count();
                 let largest = (0..n).map(|i| shape[i].abs()).fold(0.0, f64::max);
                 (0..n).map(|i| amplitude * shape[i] / largest).collect()
             }
+        }
+    }
+
+    /// The initial velocity (m/s) of every DOF: zero but for a velocity
+    /// start ([`initial::velocity`]).
+    pub fn initial_velocity(&self) -> Vec<f64> {
+        match self.solver.initial {
+            InitialKind::Velocity => initial::velocity(
+                &self.model.mesh,
+                self.solver.initial_amplitude,
+                self.solver.initial_velocity,
+            ),
+            InitialKind::Perturbation | InitialKind::Mode => vec![0.0; self.model.dof_count()],
         }
     }
 
@@ -491,6 +507,7 @@ impl Transient {
         let mut tensions = SpanTensions::new(&self.model, &self.state);
         let mut state = State::at_rest(self.model.dof_count());
         state.q = self.initial_displacement();
+        state.v = self.initial_velocity();
         let (limit, steps, every) = (
             self.divergence_limit(),
             self.steps(),

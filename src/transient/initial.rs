@@ -1,0 +1,32 @@
+//! The velocity start of a run (`[initial] kind = "velocity"`): the static
+//! state with a half-sine velocity field on every span.
+
+use crate::mesh::{DofKind, Mesh};
+use crate::model::solver::{VelocityDirection, VelocityShape};
+
+/// m/s per DOF: `amplitude · sin(n π s)` on the `shape.direction` DOF of
+/// every interior node, s = (node − left support) · e_c / l the node's
+/// static position along its span's chord as a fraction of the chord length.
+/// Support nodes (s = 0 or 1) and every other DOF stay at rest.
+pub fn velocity(mesh: &Mesh, amplitude: f64, shape: VelocityShape) -> Vec<f64> {
+    let kind = match shape.direction {
+        VelocityDirection::InPlane => DofKind::InPlane,
+        VelocityDirection::OutOfPlane => DofKind::OutOfPlane,
+    };
+    let waves = shape.half_waves as f64;
+    let mut v = vec![0.0; mesh.dofs.len()];
+    for span in &mesh.spans {
+        let left = mesh.nodes[span.nodes.start];
+        for node in span.nodes.clone() {
+            let Some(d) = mesh.dofs.dof(node, kind) else {
+                continue;
+            };
+            let p = mesh.nodes[node];
+            let along = [p.x - left.x, p.y - left.y, p.z - left.z];
+            let s = (along.iter().zip(&span.chord)).map(|(a, c)| a * c).sum::<f64>()
+                / span.chord_length;
+            v[d] = amplitude * (waves * std::f64::consts::PI * s).sin();
+        }
+    }
+    v
+}
