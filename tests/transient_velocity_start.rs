@@ -20,7 +20,8 @@ use std::f64::consts::PI;
 /// The issue-22 reference span (300 m level, H = 25 kN, m = 2.375 kg/m,
 /// EA = 1e8 N), no damping, at 100 elements.
 fn case(initial: &str) -> String {
-    include_str!("reference/span-300m.toml").replace("elements_per_span = 200", "elements_per_span = 100")
+    include_str!("reference/span-300m.toml")
+        .replace("elements_per_span = 200", "elements_per_span = 100")
         + "[solver]\nscheme = \"newmark\"\ndt = 0.005\nduration = 12.0\n"
         + initial
 }
@@ -32,7 +33,13 @@ struct Trace {
 }
 
 impl Sink for Trace {
-    fn sample(&mut self, _: f64, q: &[f64], _: &[f64], _: &[f64]) -> Result<(), gallop::error::Error> {
+    fn sample(
+        &mut self,
+        _: f64,
+        q: &[f64],
+        _: &[f64],
+        _: &[f64],
+    ) -> Result<(), gallop::error::Error> {
         self.values.push(q[self.dof]);
         Ok(())
     }
@@ -49,7 +56,10 @@ fn histories(text: &str, kind: DofKind, at: &[f64]) -> Vec<Vec<f64>> {
         .map(|&s| {
             let node = nodes.start + (s * elements).round() as usize;
             let dof = run.model.mesh.dofs.dof(node, kind).unwrap();
-            let mut trace = Trace { dof, values: Vec::new() };
+            let mut trace = Trace {
+                dof,
+                values: Vec::new(),
+            };
             let outcome = run.run(&mut trace, |_| {}).unwrap();
             assert!(outcome.failure.is_none(), "{:?}", outcome.failure);
             trace.values
@@ -83,7 +93,11 @@ fn antisymmetric_in_plane_start_is_one_mode() {
         (peak / expected - 1.0).abs() < 3e-3,
         "quarter-span peak {peak} m against V0/omega2 = {expected} m"
     );
-    assert!(largest(&h[1]) < 3e-3 * expected, "mid-span moved {} m", largest(&h[1]));
+    assert!(
+        largest(&h[1]) < 3e-3 * expected,
+        "mid-span moved {} m",
+        largest(&h[1])
+    );
     // Positive velocity on the first half-wave: the quarter point rises first.
     assert!(h[0][1] > 0.0);
 }
@@ -104,21 +118,30 @@ fn out_of_plane_start_is_the_swinging_mode() {
         (peak / expected - 1.0).abs() < 3e-3,
         "mid-span swing {peak} m against V0/omega1 = {expected} m"
     );
-    assert!(largest(&v[0]) < 1e-12, "in-plane moved {} m", largest(&v[0]));
+    assert!(
+        largest(&v[0]) < 1e-12,
+        "in-plane moved {} m",
+        largest(&v[0])
+    );
 }
 
 /// Goal: the velocity keys are checked and named.
 #[test]
 fn bad_velocity_keys_exit_2_naming_them() {
     // [initial] is validated with the [solver] it belongs to.
-    let three = concat!(include_str!("reference/span-300m.toml"), "[solver]\nduration = 1.0\n");
+    let three = concat!(
+        include_str!("reference/span-300m.toml"),
+        "[solver]\nduration = 1.0\n"
+    );
     cli_common::rejects(
         &format!("{three}\n[initial]\nkind = \"velocity\"\namplitude = 1.0\nhalf_waves = 0\n"),
         2,
         &["initial.half_waves", "at least 1"],
     );
     cli_common::rejects(
-        &format!("{three}\n[initial]\nkind = \"velocity\"\namplitude = 1.0\ndirection = \"sideways\"\n"),
+        &format!(
+            "{three}\n[initial]\nkind = \"velocity\"\namplitude = 1.0\ndirection = \"sideways\"\n"
+        ),
         2,
         &["direction", "in-plane", "out-of-plane"],
     );

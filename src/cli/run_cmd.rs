@@ -76,6 +76,15 @@ struct RunSummary {
     max_tension_ratio: Option<f64>,
     /// N, `conductor.rated_strength`.
     rated_strength: Option<f64>,
+    /// N, the least total tension of any element of any span (at or
+    /// below 0: the linear model's conductor is in compression, a cable
+    /// would be slack).
+    min_tension: f64,
+    /// N, per span.
+    min_tension_per_span: Vec<f64>,
+    /// Element-steps at or below zero tension, per span (counted at the
+    /// output samples: every step with `solver.output_every = 1`).
+    slack_per_span: Vec<usize>,
     /// Per support, its reaction's extremes (N, force on the support).
     supports: Vec<ReactionSummary>,
     steps: usize,
@@ -339,6 +348,7 @@ fn print_table(s: &RunSummary) {
         ),
         _ => println!("max tension {:.1} N", s.max_tension),
     }
+    print_min_tension(s);
     print_validity(&s.validity);
     println!();
     println!(
@@ -458,6 +468,24 @@ fn print_validity(v: &crate::validity::Validity) {
     }
 }
 
+/// The least tension and the slack element-steps, one line.
+fn print_min_tension(s: &RunSummary) {
+    let slack: usize = s.slack_per_span.iter().sum();
+    let per_span = if slack == 0 {
+        String::new()
+    } else {
+        let spans: Vec<String> = (s.slack_per_span.iter().enumerate())
+            .filter(|(_, &n)| n > 0)
+            .map(|(j, n)| format!("span {}: {n}", j + 1))
+            .collect();
+        format!(" ({})", spans.join(", "))
+    };
+    println!(
+        "min tension {:.1} N; slack element-steps (tension <= 0) {slack}{per_span}",
+        s.min_tension
+    );
+}
+
 /// A warning on stderr for every span whose largest tension of the run
 /// exceeds the conductor's rated strength.
 fn warn_above_rated_strength(s: &RunSummary) {
@@ -509,6 +537,9 @@ fn summarise(
         max_tension_per_span: o.max_tension.clone(),
         max_tension_ratio: rated_strength.map(|r| o.max_tension() / r),
         rated_strength,
+        min_tension: o.min_tension(),
+        min_tension_per_span: o.min_tension_per_span(),
+        slack_per_span: o.slack_per_span(),
         supports: o.reactions.clone(),
         steps: o.steps,
         dt: transient.dt,

@@ -62,7 +62,7 @@ pub const REASON: ColumnInfo = info(
 
 /// Results of `--analysis run`: the mid-span orbit of the span with the
 /// largest vertical peak-to-peak amplitude, over the last cycles.
-pub const RUN: [ColumnInfo; 23] = [
+pub const RUN: [ColumnInfo; 24] = [
     info(
         "span",
         Kind::Count,
@@ -167,6 +167,12 @@ pub const RUN: [ColumnInfo; 23] = [
         Kind::Num,
         "N",
         "least total tension of any element over the run (at or below 0: slack)",
+    ),
+    info(
+        "slack",
+        Kind::Count,
+        "1",
+        "element-steps of any span at or below zero tension (at the output samples)",
     ),
     info(
         "starts",

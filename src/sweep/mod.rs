@@ -395,9 +395,8 @@ fn run_case(
                 .filter_map(|s| s.peak_to_peak_over_sag)
                 .reduce(f64::max),
         ),
-        num((outcome.validity.spans.iter())
-            .map(|s| s.min_tension.value)
-            .fold(f64::INFINITY, f64::min)),
+        num(outcome.min_tension()),
+        num(outcome.slack_per_span().iter().sum::<usize>() as f64),
         Cell::Num(starts.map(|k| k as f64)),
         Cell::Num(compared.as_ref().map(|r| r.worst_start as f64)),
         text(

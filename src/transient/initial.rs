@@ -23,7 +23,9 @@ pub fn velocity(mesh: &Mesh, amplitude: f64, shape: VelocityShape) -> Vec<f64> {
             };
             let p = mesh.nodes[node];
             let along = [p.x - left.x, p.y - left.y, p.z - left.z];
-            let s = (along.iter().zip(&span.chord)).map(|(a, c)| a * c).sum::<f64>()
+            let s = (along.iter().zip(&span.chord))
+                .map(|(a, c)| a * c)
+                .sum::<f64>()
                 / span.chord_length;
             v[d] = amplitude * (waves * std::f64::consts::PI * s).sin();
         }

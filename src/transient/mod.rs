@@ -158,6 +158,28 @@ impl Outcome {
         self.max_tension.iter().copied().fold(0.0, f64::max)
     }
 
+    /// N, per span, the least total tension of any of its elements over the
+    /// run (the validity guard's, [`crate::validity::SpanValidity::min_tension`]:
+    /// the same linear tension as [`Self::max_tension`], at every element).
+    pub fn min_tension_per_span(&self) -> Vec<f64> {
+        (self.validity.spans.iter())
+            .map(|s| s.min_tension.value)
+            .collect()
+    }
+
+    /// N, the least total tension of any element of any span.
+    pub fn min_tension(&self) -> f64 {
+        (self.validity.spans.iter())
+            .map(|s| s.min_tension.value)
+            .fold(f64::INFINITY, f64::min)
+    }
+
+    /// Per span, its element-samples at or below zero tension
+    /// ([`crate::validity::SpanValidity::slack`]).
+    pub fn slack_per_span(&self) -> Vec<usize> {
+        self.validity.spans.iter().map(|s| s.slack).collect()
+    }
+
     /// Orbit metrics of every monitor.
     pub fn summaries(&self) -> Vec<MonitorSummary> {
         self.monitors

@@ -115,6 +115,11 @@ pub struct SpanValidity {
     /// s, the first sample at which an element's tension was at or below
     /// zero; `None` if never.
     pub slack_from: Option<f64>,
+    /// Element-samples at or below zero tension: at every output sample
+    /// (every step with `solver.output_every = 1`), the span's elements
+    /// whose total tension is ≤ 0. The linear model carries them in
+    /// compression; a cable would be slack there.
+    pub slack: usize,
     /// m, the static mid-chord sag in the span's plane.
     pub sag: f64,
     /// The largest vertical peak-to-peak of any node over the last window
@@ -305,6 +310,7 @@ mod tests {
             span: 2,
             min_tension: extreme,
             slack_from: slack,
+            slack: usize::from(slack.is_some()),
             sag: 10.0,
             peak_to_peak_over_sag: Some(ratio),
             above_chord: extreme,

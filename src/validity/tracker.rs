@@ -42,6 +42,7 @@ struct SpanTracker {
     nodes: Vec<NodeBelowChord>,
     min_tension: Extreme,
     slack_from: Option<f64>,
+    slack: usize,
     above_chord: Extreme,
     chord_from: Option<f64>,
 }
@@ -121,6 +122,7 @@ impl RunTracker {
                     nodes,
                     min_tension: empty(f64::INFINITY),
                     slack_from: None,
+                    slack: 0,
                     above_chord: empty(f64::NEG_INFINITY),
                     chord_from: None,
                 }
@@ -145,6 +147,7 @@ impl RunTracker {
             for e in &s.elements {
                 let tension = e.static_tension + e.gain * h;
                 keep(&mut s.min_tension, tension, t, e.at, |a, b| a < b);
+                s.slack += usize::from(tension <= 0.0);
             }
             if s.min_tension.value <= 0.0 && s.slack_from.is_none() {
                 s.slack_from = Some(t);
@@ -200,6 +203,7 @@ impl RunTracker {
                     span: j + 1,
                     min_tension: s.min_tension,
                     slack_from: s.slack_from,
+                    slack: s.slack,
                     sag,
                     peak_to_peak_over_sag: e.last.map(|w| w.vertical_peak_to_peak / sag),
                     above_chord: s.above_chord,

@@ -209,8 +209,17 @@ STARTS = [
     {"half_waves": 1, "amplitude": 3.0, "direction": "out-of-plane"},
 ]
 
-# (elements, dt): the table's resolution and the two around it.
-RESOLUTIONS = [(100, 0.01), (200, 0.005), (400, 0.0025)]
+# (elements, dt): every start at the table's resolution (200, 0.005) and at
+# half of it; the two large-amplitude table starts also with dt halved and
+# with the elements doubled, each alone, for the convergence.
+RESOLUTIONS = [(100, 0.01), (200, 0.005)]
+REFINED = [(200, 0.0025), (400, 0.005)]
+
+
+def resolutions(start):
+    if start["amplitude"] == 3.0 and start["direction"] == "in-plane":
+        return RESOLUTIONS + REFINED
+    return RESOLUTIONS
 
 
 def main():
@@ -221,15 +230,19 @@ def main():
     ops = load_opensees()
     p = read_case()
     duration = 6.0 if args.quick else 60.0
-    resolutions = RESOLUTIONS[:1] if args.quick else RESOLUTIONS
     runs = []
     for start in STARTS:
-        for elements, dt in resolutions:
+        for elements, dt in (RESOLUTIONS[:1] if args.quick else resolutions(start)):
             r = run(ops, p, start, elements, dt, duration)
             print(json.dumps({k: r[k] for k in ("start", "elements", "dt", "max_tension",
                                                  "min_tension", "antinode", "time_loop_seconds")}),
                   flush=True)
             runs.append(r)
+            write(args.out, ops, p, runs)
+
+
+def write(path, ops, p, runs):
+    """Writes the runs so far, atomically."""
     out = {
         "source": "tests/reference/opensees_span.py",
         "opensees": ops.version(),
@@ -239,11 +252,11 @@ def main():
         "units": "N, m, s; displacements from the static state, z up, y across",
         "runs": runs,
     }
-    tmp = args.out + ".tmp"
+    tmp = path + ".tmp"
     with open(tmp, "w") as f:
         json.dump(out, f, indent=1)
         f.write("\n")
-    os.replace(tmp, args.out)
+    os.replace(tmp, path)
 
 
 if __name__ == "__main__":
