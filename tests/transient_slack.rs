@@ -108,7 +108,10 @@ fn run_reports_min_tension_and_slack() {
     assert_eq!(code, 0, "{err}");
     let json: serde_json::Value = serde_json::from_str(&out).unwrap();
     let slack = json["slack_per_span"][0].as_u64().unwrap();
-    assert!(slack > 0 && slack % ELEMENTS as u64 == 0, "{slack}");
+    assert!(
+        slack > 0 && slack.is_multiple_of(ELEMENTS as u64),
+        "{slack}"
+    );
     let min = json["min_tension"].as_f64().unwrap();
     assert!(min < 0.0);
     assert_eq!(json["min_tension_per_span"][0].as_f64(), Some(min));
