@@ -156,3 +156,19 @@ fn bad_velocity_keys_exit_2_naming_them() {
         &["initial.amplitude"],
     );
 }
+
+/// Goal: more half sines than the mesh resolves (two elements each) are
+/// refused by `gallop run`, naming the key.
+#[test]
+fn unresolved_half_waves_exit_2() {
+    let dir = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("velocity_half_waves");
+    let text = case("[initial]\nkind = \"velocity\"\namplitude = 0.05\nhalf_waves = 51\n");
+    let path = cli_common::write_case(&dir, &text);
+    let (code, _, err) = cli_common::gallop(&["run", path.to_str().unwrap(), "--quiet"]);
+    assert_eq!(code, 2, "{err}");
+    assert!(
+        err.contains("initial.half_waves") && err.contains("elements_per_span is 100"),
+        "{err}"
+    );
+    assert!(!err.contains("panicked"), "{err}");
+}

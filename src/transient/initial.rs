@@ -17,7 +17,8 @@ pub fn velocity(mesh: &Mesh, amplitude: f64, shape: VelocityShape) -> Vec<f64> {
     let mut v = vec![0.0; mesh.dofs.len()];
     for span in &mesh.spans {
         let left = mesh.nodes[span.nodes.start];
-        for node in span.nodes.clone() {
+        // The interior nodes only: the supports stay exactly at rest.
+        for node in span.nodes.start + 1..span.nodes.end - 1 {
             let Some(d) = mesh.dofs.dof(node, kind) else {
                 continue;
             };

@@ -346,6 +346,19 @@ impl Transient {
                 (choice.dt, Some(choice))
             }
         };
+        let half_waves = solver.initial_velocity.half_waves;
+        if solver.initial == InitialKind::Velocity && 2 * half_waves > section.elements_per_span {
+            return Err(CaseError::Invalid {
+                path: section.label.clone(),
+                key: "initial.half_waves".into(),
+                reason: format!(
+                    "{half_waves} half sines need at least two elements each, and \
+                     mesh.elements_per_span is {}",
+                    section.elements_per_span
+                ),
+            }
+            .into());
+        }
         if solver.initial == InitialKind::Mode && solver.initial_mode >= modes.modes.len() {
             return Err(CaseError::Invalid {
                 path: section.label.clone(),
