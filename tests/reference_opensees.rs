@@ -10,9 +10,12 @@
 //! ignored test prints that table: `cargo test --release --test
 //! reference_opensees -- --ignored --nocapture`).
 
+mod dof_trace;
+
+use dof_trace::Trace;
 use gallop::mesh::DofKind;
 use gallop::model::Section;
-use gallop::transient::{Sink, Transient};
+use gallop::transient::Transient;
 use serde_json::Value;
 
 const REFERENCE: &str = include_str!("reference/opensees_span.json");
@@ -51,27 +54,6 @@ fn opensees(run: &Value) -> Extremes {
     }
 }
 
-/// The extremes of one DOF.
-struct Range {
-    dof: usize,
-    up: f64,
-    down: f64,
-}
-
-impl Sink for Range {
-    fn sample(
-        &mut self,
-        _: f64,
-        q: &[f64],
-        _: &[f64],
-        _: &[f64],
-    ) -> Result<(), gallop::error::Error> {
-        self.up = self.up.max(q[self.dof]);
-        self.down = self.down.min(q[self.dof]);
-        Ok(())
-    }
-}
-
 /// gallop's linear model from the start of `run`, at its elements, step and
 /// duration; up/down of the start's DOF at the node nearest l/(2n).
 fn linear(run: &Value) -> Extremes {
@@ -93,18 +75,14 @@ fn linear(run: &Value) -> Extremes {
         "in-plane" => DofKind::InPlane,
         _ => DofKind::OutOfPlane,
     };
-    let mut range = Range {
-        dof: mesh.dofs.dof(node, kind).unwrap(),
-        up: 0.0,
-        down: 0.0,
-    };
-    let outcome = transient.run(&mut range, |_| {}).unwrap();
+    let mut trace = Trace::new(mesh.dofs.dof(node, kind).unwrap());
+    let outcome = transient.run(&mut trace, |_| {}).unwrap();
     assert!(outcome.failure.is_none(), "{:?}", outcome.failure);
     Extremes {
         max_tension: outcome.max_tension(),
         min_tension: outcome.min_tension(),
-        up: range.up,
-        down: range.down,
+        up: trace.values.iter().copied().fold(0.0, f64::max),
+        down: trace.values.iter().copied().fold(0.0, f64::min),
     }
 }
 

@@ -11,10 +11,12 @@
 //! sampling (1 − cos(ω dt/2) < 1e-5 here).
 
 mod cli_common;
+mod dof_trace;
 
+use dof_trace::Trace;
 use gallop::mesh::DofKind;
 use gallop::model::Section;
-use gallop::transient::{Sink, Transient};
+use gallop::transient::Transient;
 use std::f64::consts::PI;
 
 /// The issue-22 reference span (300 m level, H = 25 kN, m = 2.375 kg/m,
@@ -24,25 +26,6 @@ fn case(initial: &str) -> String {
         .replace("elements_per_span = 200", "elements_per_span = 100")
         + "[solver]\nscheme = \"newmark\"\ndt = 0.005\nduration = 12.0\n"
         + initial
-}
-
-/// The history of one DOF.
-struct Trace {
-    dof: usize,
-    values: Vec<f64>,
-}
-
-impl Sink for Trace {
-    fn sample(
-        &mut self,
-        _: f64,
-        q: &[f64],
-        _: &[f64],
-        _: &[f64],
-    ) -> Result<(), gallop::error::Error> {
-        self.values.push(q[self.dof]);
-        Ok(())
-    }
 }
 
 /// Runs `text`; the histories (m) of the `kind` DOF at the nodes nearest
@@ -56,15 +39,20 @@ fn histories(text: &str, kind: DofKind, at: &[f64]) -> Vec<Vec<f64>> {
         .map(|&s| {
             let node = nodes.start + (s * elements).round() as usize;
             let dof = run.model.mesh.dofs.dof(node, kind).unwrap();
-            let mut trace = Trace {
-                dof,
-                values: Vec::new(),
-            };
+            let mut trace = Trace::new(dof);
             let outcome = run.run(&mut trace, |_| {}).unwrap();
             assert!(outcome.failure.is_none(), "{:?}", outcome.failure);
             trace.values
         })
         .collect()
+}
+
+/// Asserts the single mode's peak `peak` (m) is `expected` (m) within 0.3 %.
+fn assert_peak(peak: f64, expected: f64, what: &str) {
+    assert!(
+        (peak / expected - 1.0).abs() < 3e-3,
+        "{what} {peak} m against V0/omega = {expected} m"
+    );
 }
 
 fn largest(x: &[f64]) -> f64 {
@@ -88,11 +76,7 @@ fn antisymmetric_in_plane_start_is_one_mode() {
     ));
     let h = histories(&text, DofKind::InPlane, &[0.25, 0.5]);
     let expected = v0 / string_omega(2.0);
-    let peak = largest(&h[0]);
-    assert!(
-        (peak / expected - 1.0).abs() < 3e-3,
-        "quarter-span peak {peak} m against V0/omega2 = {expected} m"
-    );
+    assert_peak(largest(&h[0]), expected, "quarter-span peak");
     assert!(
         largest(&h[1]) < 3e-3 * expected,
         "mid-span moved {} m",
@@ -113,11 +97,7 @@ fn out_of_plane_start_is_the_swinging_mode() {
     let w = histories(&text, DofKind::OutOfPlane, &[0.5]);
     let v = histories(&text, DofKind::InPlane, &[0.5]);
     let expected = v0 / string_omega(1.0);
-    let peak = largest(&w[0]);
-    assert!(
-        (peak / expected - 1.0).abs() < 3e-3,
-        "mid-span swing {peak} m against V0/omega1 = {expected} m"
-    );
+    assert_peak(largest(&w[0]), expected, "mid-span swing");
     assert!(
         largest(&v[0]) < 1e-12,
         "in-plane moved {} m",
