@@ -94,7 +94,7 @@ def catenary(p, elements):
     return nodes, total / elements
 
 
-def run(ops, p, start, elements, dt, duration):
+def run(ops, p, start, elements, dt, duration, tension_only=False):
     n, v0, direction = start["half_waves"], start["amplitude"], start["direction"]
     nodes, lu = catenary(p, elements)
     m, ea, g = p["m"], p["ea"], p["g"]
@@ -107,7 +107,9 @@ def run(ops, p, start, elements, dt, duration):
     for e in range(elements):
         (xa, za), (xb, zb) = nodes[e], nodes[e + 1]
         lg = math.hypot(xb - xa, zb - za)
-        ops.uniaxialMaterial("Elastic", 2 * e + 1, ea * lg / lu)
+        # Tension-only: no stiffness (and no force) in compression.
+        negative = 0.0 if tension_only else ea * lg / lu
+        ops.uniaxialMaterial("Elastic", 2 * e + 1, ea * lg / lu, 0.0, negative)
         ops.uniaxialMaterial("InitStrainMaterial", 2 * e + 2, 2 * e + 1, (lg - lu) / lg)
         ops.element("corotTruss", e + 1, e + 1, e + 2, 1.0, 2 * e + 2, "-rho", m * lu / lg)
     ops.timeSeries("Constant", 1)
@@ -225,15 +227,23 @@ def resolutions(start):
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--quick", action="store_true", help="6 s runs at 100 elements only")
-    parser.add_argument("--out", default=os.path.join(HERE, "opensees_span.json"))
+    parser.add_argument("--tension-only", action="store_true",
+                        help="the 3 m/s n = 1 in-plane start with a tension-only material, "
+                             "into opensees_span_tension_only.json")
+    parser.add_argument("--out", default=None)
     args = parser.parse_args()
+    default = "opensees_span_tension_only.json" if args.tension_only else "opensees_span.json"
+    args.out = args.out or os.path.join(HERE, default)
     ops = load_opensees()
     p = read_case()
     duration = 6.0 if args.quick else 60.0
     runs = []
-    for start in STARTS:
-        for elements, dt in (RESOLUTIONS[:1] if args.quick else resolutions(start)):
-            r = run(ops, p, start, elements, dt, duration)
+    starts = [STARTS[2]] if args.tension_only else STARTS
+    for start in starts:
+        chosen = RESOLUTIONS if args.tension_only else resolutions(start)
+        for elements, dt in (RESOLUTIONS[:1] if args.quick else chosen):
+            r = run(ops, p, start, elements, dt, duration, args.tension_only)
+            r["material"] = "tension-only" if args.tension_only else "elastic"
             print(json.dumps({k: r[k] for k in ("start", "elements", "dt", "max_tension",
                                                  "min_tension", "antinode", "time_loop_seconds")}),
                   flush=True)
