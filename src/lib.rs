@@ -13,6 +13,7 @@
 pub mod aero;
 pub mod assemble;
 pub mod cli;
+pub mod design;
 pub mod element;
 pub mod error;
 pub mod integrate;

@@ -2,6 +2,7 @@
 //! Only this layer prints; the library returns values and errors.
 
 mod assemble_cmd;
+mod ellipses_cmd;
 mod interrupt;
 mod modes_cmd;
 pub mod progress;
@@ -108,6 +109,10 @@ pub enum Command {
     /// Joins the tables of the shards (`gallop sweep --shard K/N`) of one
     /// sweep into the table of the whole sweep.
     Merge(sweep_cmd::MergeArgs),
+    /// Design galloping ellipses (CIGRE, AESO, REA, Toye) of every span and
+    /// phase from the static state, without a simulation; see
+    /// docs/ellipses.md.
+    Ellipses(ellipses_cmd::EllipsesArgs),
     /// The seed thesis's own models: the wind-tunnel rod and the 2-DOF segment.
     #[command(subcommand)]
     Thesis(thesis_cmd::ThesisCommand),
@@ -310,6 +315,7 @@ pub fn run(cli: Cli) -> std::process::ExitCode {
         Command::Stability(args) => stability_cmd::run(args),
         Command::Sweep(args) => sweep_cmd::run(args),
         Command::Merge(args) => sweep_cmd::run_merge(args),
+        Command::Ellipses(args) => ellipses_cmd::run(args),
         Command::Thesis(command) => thesis_cmd::run(command),
         Command::Scale(args) => thesis_cmd::run_scale(args),
         Command::Reduce(args) => thesis_cmd::run_reduce(args),

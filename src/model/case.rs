@@ -109,6 +109,11 @@ pub struct CaseFile {
     /// Viscous dashpots to ground; see [`super::devices`].
     #[serde(default, rename = "damper")]
     pub dampers: Vec<DamperTable>,
+    // Ground and clearance (issue 23); see [`super::clearance`].
+    /// The ground under the line.
+    pub ground: Option<super::clearance::GroundTable>,
+    /// Required clearances.
+    pub clearance: Option<super::clearance::ClearanceTable>,
 }
 
 /// One `[[point_mass]]`: a concentrated mass fixed on a span.

@@ -5,6 +5,7 @@
 //! support, y horizontal across it (downwind positive), z up.
 
 pub mod case;
+pub mod clearance;
 pub mod damping;
 pub mod devices;
 pub mod solver;
@@ -149,6 +150,10 @@ pub struct Section {
     pub point_masses: Vec<PointMass>,
     /// Dashpots to ground (`[[damper]]`).
     pub dampers: Vec<Damper>,
+    /// The ground under the line (`[ground]`).
+    pub ground: Option<clearance::Ground>,
+    /// Required clearances (`[clearance]`).
+    pub clearance: clearance::Clearance,
     /// The case file's text, kept for result files.
     pub source: String,
     /// Where the case came from (a file path), for messages.
@@ -259,6 +264,18 @@ impl Section {
         let monitors = check.monitors(&case.monitors, span_count)?;
         let point_masses = devices::point_masses(&case.point_masses, span_count, label)?;
         let dampers = devices::dampers(&case.dampers, span_count, label)?;
+        let x_range = (supports[0].x, supports[span_count].x);
+        let ground = case
+            .ground
+            .as_ref()
+            .map(|g| clearance::ground(g, x_range, label))
+            .transpose()?;
+        let clearance = case
+            .clearance
+            .as_ref()
+            .map(|c| clearance::clearance(c, ground.is_some(), label))
+            .transpose()?
+            .unwrap_or_default();
         if case.output.file.as_deref().is_some_and(str::is_empty) {
             return Err(check.invalid("output.file", "must name a file, got an empty path"));
         }
@@ -281,6 +298,8 @@ impl Section {
             monitors,
             point_masses,
             dampers,
+            ground,
+            clearance,
             source: text.to_string(),
             label: label.to_string(),
         })

@@ -15,6 +15,7 @@
 //! about ([`Drawn`]) and typed errors ([`PlotError`]) the CLI phrases.
 
 mod draw;
+mod ellipses;
 mod envelope;
 mod heat_map;
 mod history;
@@ -22,6 +23,7 @@ mod modes;
 mod orbit;
 mod stability;
 
+pub use ellipses::{ellipses, EllipsesPlot, PlacedEllipse};
 pub use envelope::{envelope, EnvelopePlot};
 pub use heat_map::{cell_decimals, heat_map, HeatMap};
 pub use history::{history, HistoryPanel, HistoryPlot, ADDED_TENSION};
