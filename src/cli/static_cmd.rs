@@ -31,6 +31,41 @@ struct SpanReport {
     /// degrees, tilt of the span's plane from vertical by the mean wind
     /// (positive downwind); `sag` is measured in that plane.
     swing_angle_deg: f64,
+    /// The least static clearance to the ground, with a `[ground]` table.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    ground_clearance: Option<ClearanceReport>,
+}
+
+/// A span's least static clearance to the ground, m.
+#[derive(Debug, Serialize)]
+struct ClearanceReport {
+    /// m, conductor to ground (negative below it).
+    distance: f64,
+    /// m, global (x, y, z) of the conductor's closest point.
+    x: f64,
+    y: f64,
+    z: f64,
+    /// m, the ground's height below that point.
+    ground_z: f64,
+    /// m, `[clearance] phase_to_ground`, if given.
+    required: Option<f64>,
+    /// distance ≥ required, if required is given.
+    pass: Option<bool>,
+}
+
+fn clearance_report(section: &Section, span: &statics::SpanState) -> Option<ClearanceReport> {
+    let ground = section.ground.as_ref()?;
+    let c = crate::design::clearance::ground_clearance(span, ground);
+    let required = section.clearance.phase_to_ground;
+    Some(ClearanceReport {
+        distance: c.distance,
+        x: c.at[0],
+        y: c.at[1],
+        z: c.at[2],
+        ground_z: c.ground_z,
+        required,
+        pass: required.map(|r| c.distance >= r),
+    })
 }
 
 /// One support of the report.
@@ -82,6 +117,7 @@ fn report(section: &Section, state: &StaticState) -> StaticReport {
                 stretched_length: c.stretched_length(),
                 lambda_sq: c.lambda_sq(),
                 swing_angle_deg: s.swing_angle().to_degrees(),
+                ground_clearance: clearance_report(section, s),
             }
         })
         .collect();
@@ -165,6 +201,7 @@ fn print_table(r: &StaticReport) {
              the mean wind tilts from vertical by `tilt`; its vertical part is sag cos(tilt))"
         );
     }
+    print_clearances(r);
     println!();
     println!(
         "{:>7} {:>10} {:>9} {:>8} {:>11} {:>11} {:>11} {:>10} {:>10}",
@@ -186,6 +223,30 @@ fn print_table(r: &StaticReport) {
     }
 }
 
+/// The ground-clearance table, when the case has a `[ground]`.
+fn print_clearances(r: &StaticReport) {
+    if r.spans.iter().all(|s| s.ground_clearance.is_none()) {
+        return;
+    }
+    println!();
+    println!(
+        "{:>4} {:>13} {:>9} {:>9} {:>12} {:>9} {:>6}",
+        "span", "clearance [m]", "x [m]", "z [m]", "ground z [m]", "need [m]", "check"
+    );
+    for s in &r.spans {
+        let Some(c) = &s.ground_clearance else { continue };
+        let (need, check) = match (c.required, c.pass) {
+            (Some(r), Some(p)) => (format!("{r:.3}"), if p { "pass" } else { "FAIL" }),
+            _ => ("-".to_string(), "-"),
+        };
+        println!(
+            "{:>4} {:>13.3} {:>9.3} {:>9.3} {:>12.3} {:>9} {:>6}",
+            s.index, c.distance, c.x, c.z, c.ground_z, need, check
+        );
+    }
+    println!("(static clearance: least distance from the conductor to the ground, in the (x, z) plane)");
+}
+
 /// Runs `gallop static`.
 pub fn run(case: &Path, json: bool) -> Result<()> {
     let section = Section::from_file(case)?;
@@ -203,6 +264,18 @@ pub fn run(case: &Path, json: bool) -> Result<()> {
                     s.index, s.max_tension
                 );
             }
+        }
+    }
+    for s in &r.spans {
+        if let Some(c) = s.ground_clearance.as_ref().filter(|c| c.pass == Some(false)) {
+            eprintln!(
+                "gallop: warning: span {}: the static clearance to the ground {:.3} m at x = {:.3} m \
+                 is below the required {:.3} m ([clearance] phase_to_ground)",
+                s.index,
+                c.distance,
+                c.x,
+                c.required.unwrap_or_default()
+            );
         }
     }
     if json {
