@@ -234,7 +234,9 @@ fn print_clearances(r: &StaticReport) {
         "span", "clearance [m]", "x [m]", "z [m]", "ground z [m]", "need [m]", "check"
     );
     for s in &r.spans {
-        let Some(c) = &s.ground_clearance else { continue };
+        let Some(c) = &s.ground_clearance else {
+            continue;
+        };
         let (need, check) = match (c.required, c.pass) {
             (Some(r), Some(p)) => (format!("{r:.3}"), if p { "pass" } else { "FAIL" }),
             _ => ("-".to_string(), "-"),
@@ -244,7 +246,9 @@ fn print_clearances(r: &StaticReport) {
             s.index, c.distance, c.x, c.z, c.ground_z, need, check
         );
     }
-    println!("(static clearance: least distance from the conductor to the ground, in the (x, z) plane)");
+    println!(
+        "(static clearance: least distance from the conductor to the ground, in the (x, z) plane)"
+    );
 }
 
 /// Runs `gallop static`.
@@ -267,7 +271,11 @@ pub fn run(case: &Path, json: bool) -> Result<()> {
         }
     }
     for s in &r.spans {
-        if let Some(c) = s.ground_clearance.as_ref().filter(|c| c.pass == Some(false)) {
+        if let Some(c) = s
+            .ground_clearance
+            .as_ref()
+            .filter(|c| c.pass == Some(false))
+        {
             eprintln!(
                 "gallop: warning: span {}: the static clearance to the ground {:.3} m at x = {:.3} m \
                  is below the required {:.3} m ([clearance] phase_to_ground)",
