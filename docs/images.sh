@@ -30,6 +30,10 @@ done
 cp "$work/maps/vertical_peak_to_peak_m-over-wind_speed_m_s-ice_angle_deg.png" \
     docs/sweep-heat-map.png
 
+# The design galloping ellipses of the iced span (docs/ellipses.md).
+"$gallop" ellipses "$case" --plot "$work/ellipses" > /dev/null
+cp "$work/ellipses/ellipses-span-2.png" docs/ellipses-three-span.png
+
 # ParaView's view of a run and of the tests' synthetic line (docs/paraview.md):
 # needs pvpython and, for a screenshot, an X server (xvfb-run).
 if command -v pvpython > /dev/null && command -v xvfb-run > /dev/null; then

@@ -146,7 +146,8 @@ pub fn toye_major(sag: f64, length: f64) -> f64 {
 
 /// The ellipse of rule `method` for a span.
 pub fn ellipse(method: Method, span: &SpanData) -> Ellipse {
-    let half_swing = -0.5 * span.swing;
+    // 0 − x, not −x: a calm span's tilt is +0, never printed as −0.
+    let half_swing = 0.0 - 0.5 * span.swing;
     let (major, minor, offset, tilt, mirrored) = match method {
         Method::Cigre => {
             let a = cigre_amplitude(span.sag, span.diameter);

@@ -4,8 +4,8 @@
 //! above mid-span for scale, and the ground line when the case has one.
 
 use super::draw::{
-    beside_legend, bounds, caption, clip, colour, draw_line, e2s, entries, equal_axes, frame,
-    render, DrawResult, Entry, Figure, Frame, Line, Stroke, LEGEND_WIDTH, SIZE,
+    beside_legend, bounds, caption, clip, draw_line, e2s, entries, equal_axes, frame, render,
+    DrawResult, Entry, Figure, Frame, Line, Stroke, LEGEND_WIDTH, SIZE,
 };
 use crate::design::ellipses::Ellipse;
 use crate::error::Result;
@@ -37,8 +37,9 @@ pub struct EllipsesPlot {
 
 /// Points round each outline an ellipse is drawn with.
 const OUTLINE_POINTS: usize = 180;
-/// The ground line's colour (brown).
+/// The ground line's colour (brown) and the chord's mark (grey).
 const GROUND: RGBColor = RGBColor(120, 80, 40);
+const CHORD: RGBColor = RGBColor(150, 150, 150);
 
 impl EllipsesPlot {
     /// The outline of every ellipse (both of a mirrored pair), labelled
@@ -77,7 +78,7 @@ impl Figure for EllipsesPlot {
         let lines = self.lines();
         let mut legend = entries(&lines);
         legend.push(Entry::dot("static position", BLACK));
-        legend.push(Entry::dot("chord at mid-span", colour(6)));
+        legend.push(Entry::dot("chord at mid-span", CHORD));
         if self.ground_z.is_some() {
             legend.push(Entry::line("ground", Stroke::solid(GROUND, 3)));
         }
@@ -118,7 +119,7 @@ impl Figure for EllipsesPlot {
         let dot = |p: [f64; 2], col: RGBColor| Circle::new((p[0], p[1]), 5, col.filled());
         c.draw_series(self.ellipses.iter().map(|e| dot(e.at, BLACK)))
             .map_err(e2s)?;
-        c.draw_series([dot(self.chord, colour(6))]).map_err(e2s)?;
+        c.draw_series([dot(self.chord, CHORD)]).map_err(e2s)?;
         Ok(())
     }
 }
