@@ -122,9 +122,10 @@ fn build(
                     centre_y: at[0] + c[0],
                     centre_z: at[1] + c[1],
                 });
-                let label = match m.station() {
-                    p if p == 0.5 => m.name().to_uppercase(),
-                    p => format!("{} (at {p} of the span)", m.name().to_uppercase()),
+                let label = if m == Method::Toye {
+                    format!("TOYE (at {} of the span)", m.station())
+                } else {
+                    m.name().to_uppercase()
                 };
                 placed.push(PlacedEllipse {
                     label,
