@@ -20,7 +20,12 @@ pub enum CaseError {
     /// TOML syntax, a wrong type, a missing or an unknown key. The message of
     /// the TOML parser names the key and the line.
     #[error("{path}: {message}")]
-    Parse { path: String, message: String },
+    Parse {
+        path: String,
+        message: String,
+        /// The key path the message names (`conductor.ea`), when there is one.
+        key: Option<String>,
+    },
     /// A value that parses but is not acceptable (non-positive, non-finite, ...).
     #[error("{path}: key `{key}`: {reason}")]
     Invalid {
@@ -28,6 +33,18 @@ pub enum CaseError {
         key: String,
         reason: String,
     },
+}
+
+impl CaseError {
+    /// The key path (`conductor.ea`, `support[2].x`) the error is about;
+    /// `None` for an unreadable file or a syntax error outside any key.
+    pub fn key(&self) -> Option<&str> {
+        match self {
+            CaseError::Read { .. } => None,
+            CaseError::Parse { key, .. } => key.as_deref(),
+            CaseError::Invalid { key, .. } => Some(key),
+        }
+    }
 }
 
 /// A numerical solve that failed to deliver a trustworthy answer.

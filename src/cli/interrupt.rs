@@ -32,6 +32,19 @@ pub fn stop_flag() -> &'static AtomicBool {
     &REQUESTED
 }
 
+/// Sets the flag [`stop_flag`] returns, as a first Ctrl-C does: for a host
+/// that catches the interrupt itself (the Python module, whose interpreter
+/// owns SIGINT).
+pub fn request_stop() {
+    REQUESTED.store(true, Ordering::SeqCst);
+}
+
+/// Clears the flag, so that the next command of a long-lived host (the
+/// Python module) starts unstopped.
+pub fn clear_stop() {
+    REQUESTED.store(false, Ordering::SeqCst);
+}
+
 fn on_interrupt() {
     let cooperative = COOPERATIVE.load(Ordering::SeqCst);
     if cooperative && !REQUESTED.swap(true, Ordering::SeqCst) {

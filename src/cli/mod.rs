@@ -1,15 +1,19 @@
 //! The `gallop` command line: argument parsing and one module per command.
-//! Only this layer prints; the library returns values and errors.
+//! Only this layer prints; the library returns values and errors. The
+//! reports `--json` prints are built by public functions of the command
+//! modules (`static_cmd::report`, `modes_cmd::compute`,
+//! `stability_cmd::compute`, `run_cmd::simulate`), which the Python module
+//! (`python/`) calls too, so both give the same numbers.
 
 mod assemble_cmd;
-mod interrupt;
-mod modes_cmd;
+pub mod interrupt;
+pub mod modes_cmd;
 pub mod progress;
 mod resources;
-mod run_cmd;
-mod stability_cmd;
+pub mod run_cmd;
+pub mod stability_cmd;
 mod starts;
-mod static_cmd;
+pub mod static_cmd;
 mod sweep_cmd;
 mod thesis_cmd;
 

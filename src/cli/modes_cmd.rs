@@ -13,7 +13,7 @@ use std::path::Path;
 
 /// One mode of the report; `span` is 1-based as in `gallop static`.
 #[derive(Debug, Serialize)]
-struct ModeReport {
+pub struct ModeReport {
     index: usize,
     omega: f64,
     frequency: f64,
@@ -26,24 +26,35 @@ struct ModeReport {
     damping_ratio: f64,
 }
 
+/// What `gallop modes --json` prints.
 #[derive(Debug, Serialize)]
-struct ModesReport {
-    modes: Vec<ModeReport>,
+pub struct ModesReport {
+    pub modes: Vec<ModeReport>,
 }
 
-/// Runs `gallop modes`; with `out`, also writes the modes to an HDF5 file
-/// (with an XDMF sidecar, one grid per mode shape).
-pub fn run(case: &Path, count: usize, json: bool, out: Option<&Path>) -> Result<()> {
-    let section = Section::from_file(case)?;
-    super::resources::check(&section, super::resources::Work::Setup)?;
-    if let Some(path) = out {
-        crate::output::check_not_input(path, case)?;
-        crate::output::check_output_path(path)?;
-    }
-    let state =
-        statics::solve(&section).map_err(|e| crate::validity::plausibility::hint(e, &section))?;
-    super::warn_implausible(&section, Some(&state));
-    let model = LinearModel::new(&section, &state);
+/// The modes of a section as `gallop modes` computes them: the report, the
+/// static state and linear model they are about, the shapes.
+#[derive(Debug)]
+pub struct Computed {
+    pub report: ModesReport,
+    pub state: statics::StaticState,
+    pub model: LinearModel,
+    /// The lowest `count` modes, shapes included.
+    pub modes: crate::modal::Modes,
+    pub damping: crate::assemble::Damping,
+}
+
+/// The lowest `count` modes of `section` with the damping ratio a run
+/// gives each.
+///
+/// # Errors
+/// [`Error::Usage`] for more modes than DOFs; the statics' or the
+/// eigensolver's error; [`OutputError::NonFiniteMode`].
+pub fn compute(section: &Section, count: usize) -> Result<Computed> {
+    super::resources::check(section, super::resources::Work::Setup)?;
+    let state = super::static_cmd::solve(section)?;
+    super::warn_implausible(section, Some(&state));
+    let model = LinearModel::new(section, &state);
     if count > model.dof_count() {
         return Err(Error::Usage(format!(
             "--count {count}: the model has only {} degrees of freedom (raise \
@@ -52,7 +63,7 @@ pub fn run(case: &Path, count: usize, json: bool, out: Option<&Path>) -> Result<
         )));
     }
     let runs = crate::transient::MODES.min(model.dof_count());
-    let (modes, damping) = modal::with_damping(&model, &section, runs, count)?;
+    let (modes, damping) = modal::with_damping(&model, section, runs, count)?;
     let modes = modes.truncated(count);
     let report = ModesReport {
         modes: modes
@@ -78,6 +89,30 @@ pub fn run(case: &Path, count: usize, json: bool, out: Option<&Path>) -> Result<
     {
         return Err(OutputError::NonFiniteMode { index: bad.index }.into());
     }
+    Ok(Computed {
+        report,
+        state,
+        model,
+        modes,
+        damping,
+    })
+}
+
+/// Runs `gallop modes`; with `out`, also writes the modes to an HDF5 file
+/// (with an XDMF sidecar, one grid per mode shape).
+pub fn run(case: &Path, count: usize, json: bool, out: Option<&Path>) -> Result<()> {
+    let section = Section::from_file(case)?;
+    if let Some(path) = out {
+        crate::output::check_not_input(path, case)?;
+        crate::output::check_output_path(path)?;
+    }
+    let Computed {
+        report,
+        state,
+        model,
+        modes,
+        damping,
+    } = compute(&section, count)?;
     if let Some(path) = out {
         let header =
             crate::output::model_data::results_header(&section, case, &state, &model, &modes);

@@ -60,7 +60,7 @@ pub struct RunArgs {
 
 /// The JSON summary of a run.
 #[derive(Debug, Serialize)]
-struct RunSummary {
+pub struct RunSummary {
     title: String,
     monitors: Vec<crate::transient::MonitorSummary>,
     /// Per span, the envelope of all its nodes' motion.
@@ -127,7 +127,12 @@ struct Files {
 impl Files {
     /// The result file at `out` (if any) and the CSV files of `--csv` (if
     /// given), with the nodal buffers of `transient`'s mesh.
-    fn open(transient: &Transient, args: &RunArgs, out: Option<&Path>) -> Result<Self> {
+    fn open(
+        transient: &Transient,
+        case: &Path,
+        csv: Option<&Path>,
+        out: Option<&Path>,
+    ) -> Result<Self> {
         let mesh = &transient.model.mesh;
         let monitor_points = transient.monitors();
         let monitor_nodes: Vec<usize> = monitor_points.iter().map(|m| m.node).collect();
@@ -136,7 +141,7 @@ impl Files {
             Some(path) => {
                 let header = results_header(
                     &transient.section,
-                    &args.case,
+                    case,
                     &transient.state,
                     &transient.model,
                     &transient.modes,
@@ -163,9 +168,7 @@ impl Files {
             .enumerate()
             .map(|(k, m)| column_prefix(&m.label, m.span, k < mesh.spans.len()))
             .collect();
-        let csv = args
-            .csv
-            .as_ref()
+        let csv = csv
             .map(|dir| CsvSink::create(dir, mesh.spans.len(), &prefixes, map.len()))
             .transpose()?;
         let nodes = map.len();
@@ -241,6 +244,134 @@ impl Sink for Files {
         self.reactions.copy_from_slice(reactions);
         Ok(())
     }
+}
+
+/// The result files and the caller's own sink, fed the same samples.
+struct Both<'a> {
+    files: &'a mut Files,
+    extra: &'a mut dyn Sink,
+}
+
+impl Sink for Both<'_> {
+    fn sample(&mut self, t: f64, q: &[f64], v: &[f64], h: &[f64]) -> Result<()> {
+        self.files.sample(t, q, v, h)?;
+        self.extra.sample(t, q, v, h)
+    }
+
+    fn reactions(&mut self, t: f64, reactions: &[[f64; 3]]) -> Result<()> {
+        self.files.reactions(t, reactions)?;
+        self.extra.reactions(t, reactions)
+    }
+}
+
+/// Where a run writes: what `gallop run`'s options say.
+#[derive(Debug, Clone, Copy)]
+pub struct RunOptions<'a> {
+    /// The case file, recorded in the result file.
+    pub case: &'a Path,
+    /// The HDF5 result file, checked writable by the caller.
+    pub out: Option<&'a Path>,
+    /// The CSV directory, checked by the caller.
+    pub csv: Option<&'a Path>,
+    /// No progress bar.
+    pub quiet: bool,
+}
+
+/// A run set up as `gallop run` sets it up, its starts (`--starts K`) run.
+#[derive(Debug)]
+pub struct Prepared {
+    pub transient: Transient,
+    pub starts: Option<crate::transient::StartsReport>,
+}
+
+/// Statics, the linear model, the monitors and, with `starts`, the runs
+/// from K initial shapes whose worst start the run repeats.
+///
+/// # Errors
+/// The set-up's errors (statics, model, modes), hinted.
+pub fn prepare(section: Section, starts: Option<u32>, quiet: bool) -> Result<Prepared> {
+    let hint = |e: Error| crate::validity::plausibility::hint(e, &section);
+    let mut transient = Transient::prepare(section.clone()).map_err(hint)?;
+    super::warn_implausible(&transient.section, Some(&transient.state));
+    transient.bounded_monitors();
+    let starts = starts
+        .map(|k| super::starts::run(&mut transient, k, quiet))
+        .transpose()?;
+    Ok(Prepared { transient, starts })
+}
+
+/// What one run left: its summary (none when it failed before a step),
+/// why it stopped early, and whether the result file was finished.
+#[derive(Debug)]
+pub struct Simulated {
+    pub transient: Transient,
+    pub summary: Option<RunSummary>,
+    pub failure: Option<String>,
+    /// The stop flag ([`super::interrupt::stop_flag`]) ended it.
+    pub stopped_by_user: bool,
+    /// s, the simulated time reached.
+    pub reached: f64,
+    /// The result file was written to the end and closed as finished.
+    pub finished: bool,
+    pub starts: Option<crate::transient::StartsReport>,
+}
+
+/// The transient `prepared` as `gallop run` steps it, the result files of
+/// `options` written, every sample also handed to `extra`.
+///
+/// # Errors
+/// The integrator's set-up (the step); a result file that cannot be
+/// written or closed. A run that stops early is not an error here: see
+/// [`Simulated::failure`].
+pub fn simulate(
+    prepared: Prepared,
+    options: RunOptions,
+    extra: &mut dyn Sink,
+) -> Result<Simulated> {
+    let Prepared {
+        mut transient,
+        starts,
+    } = prepared;
+    let mut stepper = transient.stepper()?;
+    let mut files = Files::open(&transient, options.case, options.csv, options.out)?;
+    let progress = super::progress::Progress::simulated(
+        transient.solver.duration,
+        "gallop run",
+        options.quiet,
+    );
+    let reached = std::cell::Cell::new(0.0);
+    let mut sink = Both {
+        files: &mut files,
+        extra,
+    };
+    let result = transient.run_with(&mut stepper, &mut sink, |t| {
+        reached.set(t);
+        progress.set_time(t);
+    });
+    progress.finish();
+    let stopped_by_user = matches!(result, Err(Error::Interrupted(_)));
+    let (outcome, failure): (Option<Outcome>, Option<String>) = match result {
+        Ok(o) => {
+            let f = o.failure.as_ref().map(|e| e.to_string());
+            (Some(o), f)
+        }
+        Err(e) => (None, Some(e.to_string())),
+    };
+    let time = outcome
+        .as_ref()
+        .and_then(|o| o.monitors.first().and_then(|m| m.time.last().copied()))
+        .unwrap_or(0.0);
+    let summary = (outcome.as_ref()).map(|o| summarise(&transient, o, time, &failure, &starts));
+    let finished = files.close(summary.as_ref(), failure.as_deref())?;
+    Ok(Simulated {
+        transient,
+        summary,
+        failure,
+        stopped_by_user,
+        reached: reached.get(),
+        finished,
+        starts,
+    })
 }
 
 /// How a left-out `[solver] dt` was chosen, in one line.
@@ -560,41 +691,25 @@ pub fn run(args: RunArgs) -> Result<()> {
             "--meshio copies the results file: give --out FILE.h5 (or `[output] file`)".into(),
         ));
     }
-    let hint = |e: Error| crate::validity::plausibility::hint(e, &section);
-    let mut transient = Transient::prepare(section.clone()).map_err(hint)?;
-    super::warn_implausible(&transient.section, Some(&transient.state));
-    transient.bounded_monitors();
-    let starts = (args.starts)
-        .map(|k| super::starts::run(&mut transient, k, args.quiet || args.json))
-        .transpose()?;
-    let mut stepper = transient.stepper()?;
-    let mut files = Files::open(&transient, &args, out.as_deref())?;
-    let progress = super::progress::Progress::simulated(
-        transient.solver.duration,
-        "gallop run",
-        args.quiet || args.json,
-    );
-    let reached = std::cell::Cell::new(0.0);
-    let result = transient.run_with(&mut stepper, &mut files, |t| {
-        reached.set(t);
-        progress.set_time(t);
-    });
-    progress.finish();
-    let stopped_by_user = matches!(result, Err(Error::Interrupted(_)));
-    let (outcome, failure): (Option<Outcome>, Option<String>) = match result {
-        Ok(o) => {
-            let f = o.failure.as_ref().map(|e| e.to_string());
-            (Some(o), f)
-        }
-        Err(e) => (None, Some(e.to_string())),
-    };
+    let Simulated {
+        transient,
+        summary,
+        failure,
+        stopped_by_user,
+        reached,
+        finished,
+        starts,
+    } = simulate(
+        prepare(section, args.starts, args.quiet || args.json)?,
+        RunOptions {
+            case: &args.case,
+            out: out.as_deref(),
+            csv: args.csv.as_deref(),
+            quiet: args.quiet || args.json,
+        },
+        &mut crate::transient::Discard,
+    )?;
     let complete = failure.is_none();
-    let time = outcome
-        .as_ref()
-        .and_then(|o| o.monitors.first().and_then(|m| m.time.last().copied()))
-        .unwrap_or(0.0);
-    let summary = (outcome.as_ref()).map(|o| summarise(&transient, o, time, &failure, &starts));
-    let finished = files.close(summary.as_ref(), failure.as_deref())?;
     if let (true, true, Some(path)) = (finished, args.meshio, &out) {
         let (h5, xdmf) = output::hdf5::write_meshio_series(path)?;
         if !args.json {
@@ -622,7 +737,7 @@ pub fn run(args: RunArgs) -> Result<()> {
         None => Ok(()),
         Some(_) if stopped_by_user => Err(Error::Interrupted(format!(
             "stopped at t = {:.2} of {} s{}",
-            reached.get(),
+            reached,
             transient.solver.duration,
             if out.is_some() || args.csv.is_some() {
                 "; results written so far are marked incomplete"

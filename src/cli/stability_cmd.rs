@@ -88,7 +88,7 @@ pub fn parse_range(text: &str, option: &str) -> Result<Vec<f64>> {
 }
 
 #[derive(Debug, Serialize)]
-struct ModeReport {
+pub struct ModeReport {
     index: usize,
     /// rad/s, undamped, at the first wind speed.
     omega: f64,
@@ -105,26 +105,27 @@ struct ModeReport {
 }
 
 #[derive(Debug, Serialize)]
-struct ChartPoint {
+pub struct ChartPoint {
     angle_deg: f64,
     coefficient: f64,
 }
 
 #[derive(Debug, Serialize)]
-struct MapOnset {
+pub struct MapOnset {
     index: usize,
     onset_speed: Option<f64>,
     min_damping_ratio: f64,
 }
 
 #[derive(Debug, Serialize)]
-struct MapPoint {
+pub struct MapPoint {
     theta_deg: f64,
     modes: Vec<MapOnset>,
 }
 
+/// What `gallop stability --json` prints.
 #[derive(Debug, Serialize)]
-struct Report {
+pub struct Report {
     title: String,
     /// Ice angle of the case, degrees.
     theta_deg: f64,
@@ -276,45 +277,47 @@ fn write_file(
     output::write_results(path, &header).map(|_| ())
 }
 
-/// Runs `gallop stability`.
-pub fn run(args: StabilityArgs) -> Result<()> {
-    let speeds = parse_range(&args.wind, "--wind")?;
-    if speeds[0] < 0.0 {
-        return Err(Error::Usage(format!(
-            "--wind {:?}: wind speeds must not be negative",
-            args.wind
-        )));
-    }
-    let thetas = args
-        .theta
-        .as_deref()
-        .map(|t| parse_range(t, "--theta"))
-        .transpose()?;
-    if args.basis < args.modes {
-        return Err(Error::Usage(format!(
-            "--basis {} is smaller than --modes {}",
-            args.basis, args.modes
-        )));
-    }
-    let section = Section::from_file(&args.case)?;
-    super::resources::check(&section, super::resources::Work::Setup)?;
-    let out = super::output_paths(args.out.clone(), args.plot.as_deref(), &args.case)?;
+/// A stability scan as `gallop stability` computes it: the report, the
+/// analysis (state, model, basis) and the scan with every branch's damping
+/// curve.
+#[derive(Debug)]
+pub struct Computed {
+    pub report: Report,
+    pub analysis: Stability,
+    pub scan: Scan,
+    pub chart: crate::stability::DenHartogChart,
+}
+
+/// The stability of `section` over `speeds` (m/s, ascending, not negative),
+/// `modes` modes followed on a basis of `basis`; with `thetas_deg`, the
+/// onsets over those ice angles too (the map).
+///
+/// # Errors
+/// A case without `[aero]`, `[wind]` (or `[ice]` for the map); the
+/// statics' or the eigensolvers' error; [`OutputError::NonFiniteMode`].
+pub fn compute(
+    section: &Section,
+    speeds: &[f64],
+    thetas_deg: Option<&[f64]>,
+    modes: usize,
+    basis: usize,
+) -> Result<Computed> {
     let options = StabilityOptions {
-        modes: args.modes as usize,
-        basis: args.basis as usize,
+        modes,
+        basis,
         ..StabilityOptions::default()
     };
     // The map first: a case without [ice] fails before any other work.
-    let map = thetas
+    let map = thetas_deg
         .map(|t| {
             let angles: Vec<f64> = t.iter().map(|d| d.to_radians()).collect();
-            stability::stability_map(&section, &speeds, &angles, options)
+            stability::stability_map(section, speeds, &angles, options)
         })
         .transpose()?;
-    let hint = |e: Error| crate::validity::plausibility::hint(e, &section);
+    let hint = |e: Error| crate::validity::plausibility::hint(e, section);
     let analysis = Stability::prepare(section.clone(), speeds[0], options).map_err(hint)?;
     super::warn_implausible(&analysis.section, Some(&analysis.state));
-    let scan = analysis.scan(&speeds)?;
+    let scan = analysis.scan(speeds)?;
     let validity = crate::validity::scan_validity(&analysis.section, &scan)?;
     let section = &analysis.section;
     let coefficients = section.aero.as_ref().expect("checked by prepare");
@@ -324,7 +327,7 @@ pub fn run(args: StabilityArgs) -> Result<()> {
         title: section.title.clone(),
         theta_deg: scan.ice_angle.to_degrees(),
         mean_angle_deg: (scan.ice_angle + incidence).to_degrees(),
-        wind_speeds: speeds.clone(),
+        wind_speeds: speeds.to_vec(),
         modes: mode_reports(&scan),
         den_hartog: chart
             .alpha
@@ -366,6 +369,49 @@ pub fn run(args: StabilityArgs) -> Result<()> {
     {
         return Err(OutputError::NonFiniteMode { index: bad.index }.into());
     }
+    Ok(Computed {
+        report,
+        analysis,
+        scan,
+        chart,
+    })
+}
+
+/// Runs `gallop stability`.
+pub fn run(args: StabilityArgs) -> Result<()> {
+    let speeds = parse_range(&args.wind, "--wind")?;
+    if speeds[0] < 0.0 {
+        return Err(Error::Usage(format!(
+            "--wind {:?}: wind speeds must not be negative",
+            args.wind
+        )));
+    }
+    let thetas = args
+        .theta
+        .as_deref()
+        .map(|t| parse_range(t, "--theta"))
+        .transpose()?;
+    if args.basis < args.modes {
+        return Err(Error::Usage(format!(
+            "--basis {} is smaller than --modes {}",
+            args.basis, args.modes
+        )));
+    }
+    let section = Section::from_file(&args.case)?;
+    super::resources::check(&section, super::resources::Work::Setup)?;
+    let out = super::output_paths(args.out.clone(), args.plot.as_deref(), &args.case)?;
+    let Computed {
+        report,
+        analysis,
+        scan,
+        chart,
+    } = compute(
+        &section,
+        &speeds,
+        thetas.as_deref(),
+        args.modes as usize,
+        args.basis as usize,
+    )?;
     if let Some(path) = &out {
         let dh = DenHartogData {
             alpha: chart.alpha.clone(),

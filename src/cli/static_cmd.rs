@@ -9,7 +9,7 @@ use std::path::Path;
 
 /// One span of the report; all values SI (N, m).
 #[derive(Debug, Serialize)]
-struct SpanReport {
+pub struct SpanReport {
     index: usize,
     length: f64,
     iced: bool,
@@ -35,7 +35,7 @@ struct SpanReport {
 
 /// One support of the report.
 #[derive(Debug, Serialize)]
-struct SupportReport {
+pub struct SupportReport {
     index: usize,
     kind: &'static str,
     x: f64,
@@ -48,15 +48,17 @@ struct SupportReport {
     swing_transverse: f64,
 }
 
+/// What `gallop static --json` prints.
 #[derive(Debug, Serialize)]
-struct StaticReport {
+pub struct StaticReport {
     title: String,
     spans: Vec<SpanReport>,
     supports: Vec<SupportReport>,
     iterations: usize,
 }
 
-fn report(section: &Section, state: &StaticState) -> StaticReport {
+/// The report of `section`'s static state `state`.
+pub fn report(section: &Section, state: &StaticState) -> StaticReport {
     let iced = |j: usize| section.ice.as_ref().is_some_and(|ice| ice.iced[j]);
     let spans = state
         .spans
@@ -186,11 +188,19 @@ fn print_table(r: &StaticReport) {
     }
 }
 
+/// The static state of `section`, a failure carrying the implausible
+/// values that likely caused it.
+///
+/// # Errors
+/// The solve's error, hinted.
+pub fn solve(section: &Section) -> Result<StaticState> {
+    statics::solve(section).map_err(|e| crate::validity::plausibility::hint(e, section))
+}
+
 /// Runs `gallop static`.
 pub fn run(case: &Path, json: bool) -> Result<()> {
     let section = Section::from_file(case)?;
-    let state =
-        statics::solve(&section).map_err(|e| crate::validity::plausibility::hint(e, &section))?;
+    let state = solve(&section)?;
     super::warn_implausible(&section, Some(&state));
     let r = report(&section, &state);
     for s in &r.spans {

@@ -49,6 +49,7 @@ pub fn parse_toml<T: serde::de::DeserializeOwned>(text: &str, label: &str) -> Re
                 },
                 e.message().trim_end().replace('\n', " ")
             ),
+            key: (!key.is_empty()).then_some(key),
         }
     })
 }
