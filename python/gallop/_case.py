@@ -201,14 +201,17 @@ class Case:
 
     @classmethod
     def from_text(cls, text: str, label: str = "<text>") -> "Case":
-        """Validates case text (TOML); `label` names it in messages."""
+        """Validates case text (TOML); `label` names it in messages and is
+        the path relative file names (`[aero] table`) are found from."""
         return cls(_gallop.Case.from_text(text, label))
 
     @classmethod
     def from_dict(cls, tables: Mapping[str, Any], label: str = "<dict>") -> "Case":
         """Validates a case given as nested dicts and lists, the tables of a
         case file (`{"title": ..., "conductor": {"ea": 1e8, ...}, "support":
-        [...]}`); `label` names it in messages."""
+        [...]}`); `label` names it in messages and is the path relative
+        file names (`[aero] table`) are found from, as a case file's own
+        path is."""
         return cls(_gallop.Case.from_json(json.dumps(tables), label))
 
     def with_(self, **parameters: float) -> "Case":

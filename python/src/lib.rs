@@ -266,13 +266,14 @@ fn sweep<'py>(
     })?;
     let columns = PyDict::new(py);
     for (j, name) in table.columns.iter().enumerate() {
-        let values: Vec<Py<PyAny>> = (table.rows.iter())
-            .map(|row| match &row[j] {
-                Cell::Int(i) => i.into_pyobject(py).map(|v| v.into_any().unbind()),
-                Cell::Num(x) => x.into_pyobject(py).map(|v| v.into_any().unbind()),
-                Cell::Text(s) => s.into_pyobject(py).map(|v| v.into_any().unbind()),
-            })
-            .collect::<PyResult<_>>()?;
+        let mut values: Vec<Py<PyAny>> = Vec::with_capacity(table.rows.len());
+        for row in &table.rows {
+            values.push(match &row[j] {
+                Cell::Int(i) => i.into_pyobject(py)?.into_any().unbind(),
+                Cell::Num(x) => x.into_pyobject(py)?.into_any().unbind(),
+                Cell::Text(s) => s.into_pyobject(py)?.into_any().unbind(),
+            });
+        }
         columns.set_item(name, values)?;
     }
     Ok((table.columns.clone(), columns))
