@@ -54,6 +54,6 @@ def test_run_histories_agree_with_the_report():
         assert r.monitor_displacement[:, j, 2].max() <= r.spans.max_up[j] + 1e-12
         assert -r.monitor_displacement[:, j, 2].min() <= r.spans.max_down[j] + 1e-12
     for k, support in enumerate(r.report["supports"]):
-        assert np.all(r.reactions[:, k, :].max(axis=0) <= np.array(support["run"]["max"]) + 1e-9)
-        assert np.all(r.reactions[:, k, :].min(axis=0) >= np.array(support["run"]["min"]) - 1e-9)
+        assert np.all(r.reactions[:, k, :].max(axis=0) <= np.array(support["max"]) + 1e-9)
+        assert np.all(r.reactions[:, k, :].min(axis=0) >= np.array(support["min"]) - 1e-9)
     assert r.monitors.vertical_peak_to_peak.shape == (3,)

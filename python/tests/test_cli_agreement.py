@@ -47,7 +47,13 @@ def test_run_equals_cli_and_writes_the_same_file(tmp_path):
     assert r.report == cli_json("run", THREE_SPAN, "--quiet")
     data = gallop.read(out)
     assert data["attrs"]["complete"] in (1, True)
-    assert float(data["attrs"]["max_tension"]) == r.max_tension
+    tr = data["transient"]
+    assert float(tr["attrs"]["max_tension"]) == r.max_tension
+    # The histories are the samples the CLI's writer stores, bit for bit.
+    np.testing.assert_array_equal(tr["time"], r.t)
+    np.testing.assert_array_equal(np.ravel(tr["support_reaction"]), r.reactions.ravel())
+    np.testing.assert_array_equal(np.ravel(tr["monitors"]["displacement"]), r.monitor_displacement.ravel())
+    np.testing.assert_array_equal(np.ravel(tr["span_added_tension"]), r.tension_added.ravel())
 
 
 def test_with_equals_an_edited_case_file(tmp_path):
@@ -56,7 +62,11 @@ def test_with_equals_an_edited_case_file(tmp_path):
     text = THREE_SPAN.read_text()
     assert "speed = 15.0" in text and "angle_deg = 10.0" in text
     edited = tmp_path / "edited.toml"
-    edited.write_text(text.replace("speed = 15.0", "speed = 11.0").replace("angle_deg = 10.0", "angle_deg = 25.0"))
+    edited.write_text(
+        text.replace("speed = 15.0", "speed = 11.0")
+        .replace("angle_deg = 10.0", "angle_deg = 25.0")
+        .replace('table = "aero/', f'table = "{THREE_SPAN.parent}/aero/')
+    )
     mine = gallop.Case.from_toml(THREE_SPAN).with_(wind_speed=11.0, ice_angle_deg=25.0).static().report
     assert mine == cli_json("static", edited)
 

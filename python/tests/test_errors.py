@@ -28,7 +28,7 @@ def test_invalid_value_names_the_key_like_the_cli(tmp_path):
     "edit, key",
     [
         (lambda t: t["conductor"].update(ea="stiff"), "conductor.ea"),
-        (lambda t: t["conductor"].update(colour=3.0), "conductor"),
+        (lambda t: t["conductor"].update(colour=3.0), "conductor.colour"),
         (lambda t: t["support"][1].update(x=-5.0), None),
         (lambda t: t["wind"].update(speed=-1.0), "wind.speed"),
         (lambda t: t.pop("conductor"), None),
