@@ -35,7 +35,7 @@ def subprocess_loop(command: str) -> list:
         for theta in ANGLES:
             path = pathlib.Path(tmp) / f"theta-{theta:g}.toml"
             path.write_text(
-                text.replace("angle_deg = 10.0", f"angle_deg = {theta!r}").replace(
+                text.replace("angle_deg = 10.0", f"angle_deg = {float(theta)!r}").replace(
                     'table = "aero/', f'table = "{CASE.parent}/aero/'
                 )
             )

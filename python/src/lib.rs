@@ -29,8 +29,7 @@ struct PyCase {
 }
 
 fn json_text<T: serde::Serialize>(value: &T) -> gallop::Result<String> {
-    serde_json::to_string_pretty(value)
-        .map_err(|e| gallop::error::OutputError::from(e).into())
+    serde_json::to_string_pretty(value).map_err(|e| gallop::error::OutputError::from(e).into())
 }
 
 #[pymethods]
@@ -110,12 +109,19 @@ impl PyCase {
         let (json, shapes, dofs) = work::interruptible(py, || {
             let c = modes_cmd::compute(section, count)?;
             let shapes = c.modes.shapes.clone();
-            Ok((json_text(&c.report)?, shapes, history::DofTable::of(&c.model.mesh)))
+            Ok((
+                json_text(&c.report)?,
+                shapes,
+                history::DofTable::of(&c.model.mesh),
+            ))
         })?;
         let out = PyDict::new(py);
         out.set_item("json", json)?;
         let (n, k) = (shapes.nrows(), shapes.ncols());
-        let flat: Vec<f64> = (0..n).flat_map(|i| (0..k).map(move |j| (i, j))).map(|(i, j)| shapes[(i, j)]).collect();
+        let flat: Vec<f64> = (0..n)
+            .flat_map(|i| (0..k).map(move |j| (i, j)))
+            .map(|(i, j)| shapes[(i, j)])
+            .collect();
         out.set_item("shapes", PyArray1::from_vec(py, flat).reshape([n, k])?)?;
         dofs.into_dict(&out)?;
         Ok(out)
@@ -137,13 +143,22 @@ impl PyCase {
         let (json, curves) = work::interruptible(py, || {
             let c = stability_cmd::compute(section, &speeds, thetas_deg.as_deref(), modes, basis)?;
             let curves: Vec<[Vec<f64>; 3]> = (c.scan.branches.iter())
-                .map(|b| [b.damping_ratio.clone(), b.growth_rate.clone(), b.damped_omega.clone()])
+                .map(|b| {
+                    [
+                        b.damping_ratio.clone(),
+                        b.growth_rate.clone(),
+                        b.damped_omega.clone(),
+                    ]
+                })
                 .collect();
             Ok((json_text(&c.report)?, curves))
         })?;
         let out = PyDict::new(py);
         out.set_item("json", json)?;
-        for (k, name) in ["damping_ratio", "growth_rate", "damped_omega"].iter().enumerate() {
+        for (k, name) in ["damping_ratio", "growth_rate", "damped_omega"]
+            .iter()
+            .enumerate()
+        {
             let rows: Vec<Vec<f64>> = curves.iter().map(|c| c[k].clone()).collect();
             out.set_item(*name, PyArray2::from_vec2(py, &rows)?)?;
         }
@@ -196,7 +211,10 @@ impl PyCase {
     }
 
     fn __repr__(&self) -> String {
-        format!("Case({:?}, from {:?})", self.section.title, self.section.label)
+        format!(
+            "Case({:?}, from {:?})",
+            self.section.title, self.section.label
+        )
     }
 }
 
@@ -244,7 +262,12 @@ fn sweep<'py>(
     };
     let section = &case.section;
     let table = work::interruptible(py, || {
-        let mut sweep = Sweep::new(section.clone(), Grid::new(grid_axes), analysis, &section.label)?;
+        let mut sweep = Sweep::new(
+            section.clone(),
+            Grid::new(grid_axes),
+            analysis,
+            &section.label,
+        )?;
         if let Some(k) = starts {
             sweep = sweep.with_starts(k.max(1));
         }
