@@ -28,6 +28,17 @@ ROOT = pathlib.Path(__file__).resolve().parents[2]
 CASE = ROOT / "meshes" / "three-span-section.toml"
 
 
+def finish(fig, ax, path: pathlib.Path, xlabel: str, ylabel: str, title: str, legend: bool = True) -> None:
+    """Labels one figure's axes and writes it to `path`."""
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    ax.set_title(title)
+    if legend:
+        ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--out", type=pathlib.Path, default=pathlib.Path("galloping-study"))
@@ -53,12 +64,14 @@ def main() -> None:
             label=f"mode {scan.modes.index[k]} ({scan.modes.family[k]}, span {scan.modes.span[k]})" if unstable else None,
         )
     ax.axhline(0.0, color="k", lw=0.8)
-    ax.set_xlabel("mean wind speed U [m/s]")
-    ax.set_ylabel("damping ratio ζ [1]")
-    ax.set_title(f"{case.title}: the {scan.modes.rows} lowest modes")
-    ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(args.out / "python-damping.png", dpi=110)
+    finish(
+        fig,
+        ax,
+        args.out / "python-damping.png",
+        "mean wind speed U [m/s]",
+        "damping ratio ζ [1]",
+        f"{case.title}: the {scan.modes.rows} lowest modes",
+    )
 
     # 2. The onset over the ice angle.
     t0 = time.perf_counter()
@@ -68,12 +81,16 @@ def main() -> None:
     print(f"onset map: {len(angles)} ice angles in {time.perf_counter() - t0:.2f} s")
     fig, ax = plt.subplots(figsize=(7, 4))
     ax.plot(sweep.map_theta_deg, onset, "o-")
-    ax.set_xlabel("ice angle θ [°]")
-    ax.set_ylabel("lowest onset speed [m/s]")
-    ax.set_title("onset of galloping against the ice angle (NaN: stable to 20 m/s)")
     ax.grid(alpha=0.3)
-    fig.tight_layout()
-    fig.savefig(args.out / "python-onset-vs-ice-angle.png", dpi=110)
+    finish(
+        fig,
+        ax,
+        args.out / "python-onset-vs-ice-angle.png",
+        "ice angle θ [°]",
+        "lowest onset speed [m/s]",
+        "onset of galloping against the ice angle (gaps: stable to 20 m/s)",
+        legend=False,
+    )
 
     # 3. The worst ice angle's transient at the case's 15 m/s.
     worst = float(sweep.map_theta_deg[np.nanargmin(onset)])
@@ -91,12 +108,7 @@ def main() -> None:
     ax.plot(mid[~last, 1], mid[~last, 2], color="0.8", lw=0.5, label="start-up")
     ax.plot(mid[last, 1], mid[last, 2], color="C0", lw=1.0, label=f"t ≥ {0.8 * run.t[-1]:.0f} s")
     ax.set_aspect("equal")
-    ax.set_xlabel("y, downwind [m]")
-    ax.set_ylabel("z, up [m]")
-    ax.set_title(f"span 2 mid-span orbit, θ = {worst:.0f}°")
-    ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(args.out / "python-orbit.png", dpi=110)
+    finish(fig, ax, args.out / "python-orbit.png", "y, downwind [m]", "z, up [m]", f"span 2 mid-span orbit, θ = {worst:.0f}°")
 
     # The envelope: every node's extremes over the last fifth of the run.
     modes = case.modes(1)
@@ -116,12 +128,7 @@ def main() -> None:
     fig, ax = plt.subplots(figsize=(8, 4))
     for k, kind in enumerate(run.supports.kind):
         ax.plot(run.t, np.linalg.norm(run.reactions[:, k, :], axis=1) / 1e3, lw=0.8, label=f"support {k + 1} ({kind})")
-    ax.set_xlabel("t [s]")
-    ax.set_ylabel("|R| [kN]")
-    ax.set_title("force of the conductors on each support")
-    ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(args.out / "python-reactions.png", dpi=110)
+    finish(fig, ax, args.out / "python-reactions.png", "t [s]", "|R| [kN]", "force of the conductors on each support")
     print(f"figures in {args.out}/")
 
 

@@ -24,6 +24,14 @@ PARAMETERS: Dict[str, str] = {
 }
 
 
+def _plain(value: Any) -> Any:
+    """numpy scalars and arrays in a case dict as the JSON numbers and lists
+    they hold."""
+    if isinstance(value, (np.generic, np.ndarray)):
+        return value.tolist()
+    raise TypeError(f"{type(value).__name__} is not a case value (numbers, strings, booleans, lists, tables)")
+
+
 class Static:
     """The static state, as `gallop static --json` reports it.
 
@@ -212,7 +220,7 @@ class Case:
         [...]}`); `label` names it in messages and is the path relative
         file names (`[aero] table`) are found from, as a case file's own
         path is."""
-        return cls(_gallop.Case.from_json(json.dumps(tables), label))
+        return cls(_gallop.Case.from_json(json.dumps(tables, default=_plain), label))
 
     def with_(self, **parameters: float) -> "Case":
         """A copy with sweep parameters changed, as `gallop sweep` changes

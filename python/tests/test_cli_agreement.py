@@ -76,6 +76,7 @@ def test_from_dict_equals_from_toml():
 
     tables = tomllib.loads(THREE_SPAN.read_text())
     # The label says where relative paths (the [aero] table) are found from.
+    tables["tension"]["horizontal"] = np.float64(tables["tension"]["horizontal"])
     a = gallop.Case.from_dict(tables, label=str(THREE_SPAN)).static().report
     b = gallop.Case.from_toml(THREE_SPAN).static().report
     assert a == b
