@@ -1,6 +1,7 @@
 #!/bin/sh
 # Draws every image under docs/ from the current code: the worked example's
-# plots (README.md), the sweep heat map (README.md, docs/sweeps.md) and, when
+# plots (README.md), the sweep heat map (README.md, docs/sweeps.md), the
+# Python study's figures (docs/python.md) and, when
 # ParaView is installed, the ParaView screenshots (docs/paraview.md).
 #
 # Run from anywhere: sh docs/images.sh   (a release build, then about 30 s)
@@ -29,6 +30,14 @@ done
     --plot "$work/maps" --quiet 2> /dev/null
 cp "$work/maps/vertical_peak_to_peak_m-over-wind_speed_m_s-ice_angle_deg.png" \
     docs/sweep-heat-map.png
+
+# The Python study's figures (docs/python.md): needs the module installed
+# (pip install "./python[examples]").
+if python3 -c "import gallop, matplotlib" 2> /dev/null; then
+    python3 python/examples/galloping_study.py --out docs > /dev/null
+else
+    echo "docs/images.sh: the gallop Python module or matplotlib not installed; docs/python-*.png left as they are" >&2
+fi
 
 # ParaView's view of a run and of the tests' synthetic line (docs/paraview.md):
 # needs pvpython and, for a screenshot, an X server (xvfb-run).
