@@ -11,7 +11,7 @@ import time
 import numpy as np
 
 import gallop
-from conftest import ROOT, THREE_SPAN
+from conftest import ROOT, THREE_SPAN, cli
 
 GRID = {"wind_speed": [8.0, 14.0], "ice_angle_deg": [0.0, 20.0]}
 
@@ -96,3 +96,33 @@ def test_ctrl_c_raises_keyboard_interrupt_and_marks_the_file(tmp_path):
     assert "interrupted" in rest and p.returncode == 0
     data = gallop.read(out)
     assert data["attrs"]["complete"] in (0, False)
+
+
+def test_sweep_equals_the_cli_table(tmp_path):
+    """The table equals `gallop sweep`'s CSV (numbers written with Rust's
+    shortest round-trip digits, so float() gives back the same f64)."""
+    import csv
+
+    case_file = tmp_path / "short.toml"
+    case_file.write_text(
+        THREE_SPAN.read_text()
+        .replace("duration = 300.0", "duration = 60.0")
+        .replace('table = "aero/', f'table = "{THREE_SPAN.parent}/aero/')
+    )
+    out = tmp_path / "sweep.csv"
+    cli("sweep", case_file, "--wind", "8:14:6", "--theta", "0:20:20", "--out", out, "--quiet")
+    with open(out, newline="") as f:
+        rows = [r for r in csv.reader(f) if r and not r[0].startswith("#")]
+    header, rows = rows[0], rows[1:]
+    assert len(rows) == 4
+    table = gallop.sweep(gallop.Case.from_toml(case_file), GRID, threads=2)
+    assert header == list(table)
+    for j, name in enumerate(header):
+        mine = table[name]
+        for i, text in enumerate(r[j] for r in rows):
+            if mine.dtype.kind == "U":
+                assert mine[i] == text, name
+            elif text == "":
+                assert np.isnan(mine[i]), name
+            else:
+                assert mine[i] == float(text), name
