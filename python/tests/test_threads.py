@@ -126,3 +126,30 @@ def test_sweep_equals_the_cli_table(tmp_path):
                 assert np.isnan(mine[i]), name
             else:
                 assert mine[i] == float(text), name
+
+
+def test_ctrl_c_stops_a_sweep():
+    script = textwrap.dedent(
+        f"""
+        import time, gallop
+        text = open({str(THREE_SPAN)!r}).read().replace("duration = 300.0", "duration = 20000.0")
+        case = gallop.Case.from_text(text, label={str(THREE_SPAN)!r})
+        print("ready", flush=True)
+        start = time.perf_counter()
+        try:
+            gallop.sweep(case, {{"wind_speed": [8.0, 14.0]}}, threads=2)
+        except KeyboardInterrupt:
+            print("interrupted", time.perf_counter() - start, flush=True)
+        """
+    )
+    p = subprocess.Popen([sys.executable, "-c", script], stdout=subprocess.PIPE, text=True, cwd=ROOT)
+    assert p.stdout.readline().strip() == "ready"
+    time.sleep(2.0)
+    p.send_signal(signal.SIGINT)
+    try:
+        rest, _ = p.communicate(timeout=60)
+    finally:
+        p.kill()
+    words = rest.split()
+    # Two runs of 20000 s each take minutes; the interrupt ends them at once.
+    assert words[0] == "interrupted" and float(words[1]) < 30.0, rest
