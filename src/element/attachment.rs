@@ -67,7 +67,9 @@ impl Attachment {
         let mut locals = Vec::with_capacity(MAX_LOCAL);
         for (end, node) in [a, b].into_iter().enumerate() {
             let n = &mesh.nodes[node];
-            for (dof, direction) in mesh.dofs.with_directions(node) {
+            // A device at a point acts on translations only, not the twist.
+            let translations = mesh.dofs.with_directions(node);
+            for (dof, direction) in translations.filter(|&(d, _)| mesh.dofs.kind(d) != DofKind::Twist) {
                 let kind = mesh.dofs.kind(dof);
                 let clamp = matches!(n.kind, NodeKind::Clamp { .. });
                 locals.push(Local {

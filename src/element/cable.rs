@@ -57,6 +57,17 @@ const MASS: [[f64; 2]; 2] = [[5.0, 1.0], [1.0, 5.0]];
 /// The same of the lumped mass.
 const LUMPED_MASS: [[f64; 2]; 2] = [[6.0, 0.0], [0.0, 6.0]];
 
+/// The two-node mass pattern per unit (mass)/12, lumped or averaged: entry
+/// `[a][b]` couples the element's nodes a and b (the twist's polar inertia
+/// uses it too, [`super::torsion`]).
+pub fn mass_pattern(lumped: bool) -> [[f64; 2]; 2] {
+    if lumped {
+        LUMPED_MASS
+    } else {
+        MASS
+    }
+}
+
 impl Cable {
     /// The 4 × 4 stiffness in local DOF order (N/m).
     pub fn stiffness_into(&self, k: &mut [[f64; 4]; 4]) {
@@ -72,11 +83,7 @@ impl Cable {
     /// The mass's component-space pattern, per unit m·ΔL0/12: entry `[a][b]`
     /// couples the element's nodes a and b.
     pub fn mass_pattern(&self) -> [[f64; 2]; 2] {
-        if self.lumped {
-            LUMPED_MASS
-        } else {
-            MASS
-        }
+        mass_pattern(self.lumped)
     }
 
     /// `scale · pattern` on each of the components (e_n, e_y), pulled back to

@@ -11,7 +11,9 @@
 //! The kinds: the [`cable`] element of a span, the suspension string's
 //! [`pendulum`], a span's [`longitudinal`] inertia, its condensed
 //! [`stretch`] (a column of the low-rank factor U, not a sparse block) and
-//! the attachments anywhere on a span: a [`point_mass`] and a [`damper`].
+//! the attachments anywhere on a span: a [`point_mass`] and a [`damper`];
+//! with torsion on (issue 21), the twist of each element and a clamp's
+//! twist spring ([`torsion`]).
 //! Attachments are built from the case by the builders in [`ATTACHMENTS`];
 //! a new kind is one file and one line there (docs/architecture.md).
 
@@ -22,11 +24,13 @@ pub mod longitudinal;
 pub mod pendulum;
 pub mod point_mass;
 pub mod stretch;
+pub mod torsion;
 
 pub use cable::{Cable, CableElement};
 pub use longitudinal::LongitudinalInertia;
 pub use pendulum::{Pendulum, StringPendulum};
 pub use stretch::SpanStretch;
+pub use torsion::{TorsionElement, TwistSpring};
 
 use crate::mesh::Mesh;
 use crate::model::Section;

@@ -32,7 +32,7 @@ pub struct PackedProduct<const K: usize> {
     /// order.
     diagonal: [Vec<f64>; K],
     /// Per matrix and stencil run, the entries at −s of the run's first s
-    /// rows, then the entry at +s of every row: by symmetry the entry at −s
+    /// rows (all its rows if it has fewer), then the entry at +s of every row: by symmetry the entry at −s
     /// of row i is the one at +s of row i − s, so
     /// each is stored once (a third less matrix data to read per product).
     off_diagonal: [Vec<f64>; K],
@@ -213,8 +213,10 @@ impl<const K: usize> PackedProduct<K> {
         let stride = self.stride.expect("stencil rows have a stride");
         let diagonal = self.diagonal.each_ref().map(|d| &d[run.at..run.at + len]);
         let below = (self.off_diagonal.each_ref()).map(|d| &d[run.off_at..run.off_at + len]);
+        // A run shorter than the stride stored only its own rows' −s entries.
+        let first = stride.min(len);
         let above = (self.off_diagonal.each_ref())
-            .map(|d| &d[run.off_at + stride..run.off_at + stride + len]);
+            .map(|d| &d[run.off_at + first..run.off_at + first + len]);
         let neighbours = x.map(|x| {
             [
                 &x[rows.start - stride..rows.end - stride],
@@ -345,6 +347,43 @@ mod tests {
                     "{y:?} {expected:?}"
                 );
             }
+        }
+    }
+
+    #[test]
+    fn a_stencil_run_shorter_than_the_stride_multiplies_exactly() {
+        // Three interleaved chains of 5 nodes (DOFs 3i, 3i + 1, 3i + 2, a
+        // twist DOF per node), the first two coupled to each other at node
+        // 2 as at a clamp: the third chain's row 8 is a stencil row alone
+        // between non-stencil rows (a run of 1 < stride 3).
+        let n = 15;
+        let coupled = |i: usize, j: usize| {
+            let same_chain = i % 3 == j % 3 && i.abs_diff(j) <= 3;
+            let clamp = |k: usize| k % 3 < 2 && (3..=9).contains(&k);
+            same_chain || (clamp(i) && clamp(j) && i.abs_diff(j) <= 4)
+        };
+        let mut col_ptr = vec![0];
+        let mut rows = Vec::new();
+        for j in 0..n {
+            rows.extend((0..n).filter(|&i| coupled(i, j)));
+            col_ptr.push(rows.len());
+        }
+        let pattern = SymbolicSparseColMat::new_checked(n, n, col_ptr.clone(), None, rows.clone());
+        let a: Vec<f64> = (0..n)
+            .flat_map(|j| {
+                let r = &rows[col_ptr[j]..col_ptr[j + 1]];
+                r.iter().map(move |&i| 1.0 / (1.0 + (i + j) as f64))
+            })
+            .collect();
+        let x: Vec<f64> = (0..n).map(|i| (i as f64 * 0.7).sin()).collect();
+        let packed = PackedProduct::new(&pattern, Some(3), [&a]);
+        assert!(packed.runs.iter().any(|r| r.stencil && r.rows.len() < 3));
+        let mut expected = vec![0.0; n];
+        shared_pattern_mul(&pattern, &[(&a, &x)], &mut expected);
+        let mut y = vec![0.0; n];
+        packed.mul([&x], &mut y);
+        for (got, want) in y.iter().zip(&expected) {
+            assert!((got - want).abs() <= 1e-14 * want.abs().max(1.0), "{y:?} {expected:?}");
         }
     }
 }

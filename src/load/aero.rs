@@ -218,6 +218,9 @@ pub struct AeroLoad {
     /// removed.
     force_y: Vec<f64>,
     force_z: Vec<f64>,
+    /// The DOFs neither an interior block nor a span end covers (a clamp's
+    /// twist, issue 21): the load writes zero there.
+    unloaded: Vec<usize>,
 }
 
 impl AeroLoad {
@@ -284,6 +287,16 @@ impl AeroLoad {
                 ends: [end(first), end(last)],
             });
         }
+        let mut covered = vec![false; mesh.dof_count()];
+        for span in &spans {
+            covered[span.interior.range()].fill(true);
+            for &d in span.ends.iter().flat_map(|e| &e.dofs) {
+                if d != NONE {
+                    covered[d] = true;
+                }
+            }
+        }
+        let unloaded = (0..covered.len()).filter(|&d| !covered[d]).collect();
         let positions = weights.len();
         let longest = mesh.spans.iter().map(|s| s.nodes.len()).max().unwrap_or(0);
         let zeros = |len: usize| vec![0.0; len];
@@ -297,6 +310,7 @@ impl AeroLoad {
             vel_z: zeros(longest),
             force_y: zeros(positions),
             force_z: zeros(positions),
+            unloaded,
         })
     }
 
@@ -460,6 +474,9 @@ impl AeroLoad {
     fn load_into(&mut self, v: &[f64], f: &mut [f64]) {
         if v.is_empty() {
             return;
+        }
+        for &d in &self.unloaded {
+            f[d] = 0.0;
         }
         // A support's DOFs gather the loads of both spans' end elements.
         for end in self.spans.iter().flat_map(|s| &s.ends) {

@@ -19,9 +19,14 @@ pub enum DofKind {
     /// nodes, perpendicular to string and u at a clamp (+y, downwind, without
     /// wind).
     OutOfPlane,
+    /// Twist ϑ (rad) of the conductor about the line's +x (counter-clockwise
+    /// looking from +x towards the origin: +y turns towards +z), at interior
+    /// nodes and at the clamps that let it run on (issue 21). A rotation: its
+    /// [`DofMap::direction`] is zero (it moves its node nowhere).
+    Twist,
 }
 
-/// The two families a mode can belong to.
+/// The families a mode can belong to.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum Family {
@@ -29,14 +34,18 @@ pub enum Family {
     InPlane,
     /// Motion across them (w).
     OutOfPlane,
+    /// Twist about the line (ϑ).
+    Torsional,
 }
 
 impl Family {
-    /// 0 in-plane, 1 out-of-plane: the index of per-family arrays.
+    /// 0 in-plane, 1 out-of-plane, 2 torsional: the index of per-family
+    /// arrays.
     pub fn index(self) -> usize {
         match self {
             Family::InPlane => 0,
             Family::OutOfPlane => 1,
+            Family::Torsional => 2,
         }
     }
 
@@ -45,6 +54,7 @@ impl Family {
         match self {
             Family::InPlane => "in-plane",
             Family::OutOfPlane => "out-of-plane",
+            Family::Torsional => "torsional",
         }
     }
 }
@@ -55,6 +65,7 @@ impl DofKind {
         match self {
             DofKind::InPlane | DofKind::Longitudinal => Family::InPlane,
             DofKind::OutOfPlane => Family::OutOfPlane,
+            DofKind::Twist => Family::Torsional,
         }
     }
 
@@ -64,6 +75,7 @@ impl DofKind {
             DofKind::InPlane => "in-plane",
             DofKind::Longitudinal => "longitudinal",
             DofKind::OutOfPlane => "out-of-plane",
+            DofKind::Twist => "twist",
         }
     }
 }
@@ -104,7 +116,8 @@ impl DofMap {
     }
 
     /// The unit vector (global x, y, z) along which global DOF `i` moves
-    /// its node, at the static state the mesh was built for.
+    /// its node, at the static state the mesh was built for (zero for a
+    /// twist, which moves no node).
     pub fn direction(&self, i: usize) -> [f64; 3] {
         self.directions[i]
     }

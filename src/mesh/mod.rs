@@ -31,7 +31,8 @@ use crate::element::{
     Cable, CableElement, Element, LongitudinalInertia, Pendulum, SpanStretch, StringPendulum,
     ATTACHMENTS,
 };
-use crate::model::{MassKind, Section, SupportKind};
+use crate::element::{TorsionElement, TwistSpring};
+use crate::model::{MassKind, Section, SupportKind, TwistHold};
 use crate::statics::StaticState;
 use std::ops::Range;
 use std::sync::Arc;
@@ -56,6 +57,16 @@ impl NodeKind {
             NodeKind::DeadEnd => &[],
             NodeKind::Clamp { .. } => &[DofKind::Longitudinal, DofKind::OutOfPlane],
             NodeKind::Interior => &[DofKind::InPlane, DofKind::OutOfPlane],
+        }
+    }
+
+    /// The node's DOFs with the twist after its translations (issue 21), in
+    /// numbering order; a dead-end has none.
+    pub fn dofs_with_twist(self) -> &'static [DofKind] {
+        match self {
+            NodeKind::DeadEnd => &[],
+            NodeKind::Clamp { .. } => &[DofKind::Longitudinal, DofKind::OutOfPlane, DofKind::Twist],
+            NodeKind::Interior => &[DofKind::InPlane, DofKind::OutOfPlane, DofKind::Twist],
         }
     }
 }
@@ -137,6 +148,11 @@ pub struct Mesh {
     pub stretches: Vec<SpanStretch>,
     /// The attachments built by [`ATTACHMENTS`] (point masses, dampers).
     pub attachments: Vec<Arc<dyn Element>>,
+    /// The twist of every cable element, span by span (empty without
+    /// torsion).
+    pub torsion: Vec<TorsionElement>,
+    /// The twist springs of the clamps with `twist = k`.
+    pub twist_springs: Vec<TwistSpring>,
     pub dofs: DofMap,
     /// The mass matrix of the elements and of the spans' longitudinal
     /// inertia.
@@ -195,7 +211,18 @@ impl Mesh {
                 }
             })
             .collect();
-        let dofs = DofMap::new(kinds.iter().map(|k| k.dofs()));
+        let twist = |kind: NodeKind| match (&section.torsion, kind) {
+            (None, _) => false,
+            (Some(t), NodeKind::Clamp { support }) => t.holds[support] != TwistHold::Held,
+            (Some(_), _) => true,
+        };
+        let dofs = DofMap::new(kinds.iter().map(|&kind| {
+            if twist(kind) {
+                kind.dofs_with_twist()
+            } else {
+                kind.dofs()
+            }
+        }));
         let mut mesh = Self {
             nodes: Vec::with_capacity(node_count),
             cables: Vec::with_capacity(spans * ne),
@@ -204,6 +231,8 @@ impl Mesh {
             longitudinal: Vec::with_capacity(spans),
             stretches: Vec::with_capacity(spans),
             attachments: Vec::new(),
+            torsion: Vec::new(),
+            twist_springs: Vec::new(),
             dofs,
             mass: section.mass,
         };
@@ -227,6 +256,8 @@ impl Mesh {
         self.longitudinal.clear();
         self.stretches.clear();
         self.attachments.clear();
+        self.torsion.clear();
+        self.twist_springs.clear();
         self.build(section, state, &kinds);
     }
 
@@ -239,18 +270,22 @@ impl Mesh {
     }
 
     /// Every element, in assembly order: cables, strings, the spans'
-    /// longitudinal inertia and stretch, then the attachments.
+    /// longitudinal inertia and stretch, the attachments, then the twist's.
     pub fn elements(&self) -> impl Iterator<Item = &dyn Element> {
         let cables = self.cables.iter().map(|e| e as &dyn Element);
         let pendulums = self.pendulums.iter().map(|e| e as &dyn Element);
         let longitudinal = self.longitudinal.iter().map(|e| e as &dyn Element);
         let stretches = self.stretches.iter().map(|e| e as &dyn Element);
         let attachments = self.attachments.iter().map(|e| e.as_ref());
+        let torsion = self.torsion.iter().map(|e| e as &dyn Element);
+        let springs = self.twist_springs.iter().map(|e| e as &dyn Element);
         cables
             .chain(pendulums)
             .chain(longitudinal)
             .chain(stretches)
             .chain(attachments)
+            .chain(torsion)
+            .chain(springs)
     }
 
     fn build(&mut self, section: &Section, state: &StaticState, kinds: &[NodeKind]) {
@@ -332,6 +367,8 @@ impl Mesh {
                 pendulum: Pendulum::new(length, mass, axial),
             });
         }
+
+        self.add_twist(section, state);
 
         let attachments: Vec<_> = ATTACHMENTS
             .iter()
@@ -426,6 +463,54 @@ impl Mesh {
         });
         self.stretches.push(self.stretch(j, &span));
         self.spans.push(span);
+    }
+
+    /// The twist elements of every span and the clamps' twist springs
+    /// (nothing without torsion), about the static twist of `state`.
+    fn add_twist(&mut self, section: &Section, state: &StaticState) {
+        let Some(t) = &section.torsion else {
+            return;
+        };
+        let ne = section.elements_per_span;
+        let ice = section.ice.as_ref();
+        for (j, s) in state.spans.iter().enumerate() {
+            let length = s.catenary.unstretched_length / ne as f64;
+            let first_moment = t.first_moment(ice, j);
+            for e in 0..ne {
+                let nodes = [j * ne + e, j * ne + e + 1];
+                let psi = t.eccentricity_angle + 0.5 * (state.twist[nodes[0]] + state.twist[nodes[1]]);
+                let offset_direction = [0.0, -psi.sin(), psi.cos()];
+                let [pa, wa] = self.transverse_dofs(nodes[0]);
+                let [pb, wb] = self.transverse_dofs(nodes[1]);
+                let twist = |k: usize| self.dofs.dof(k, DofKind::Twist);
+                self.torsion.push(TorsionElement {
+                    span: j,
+                    nodes,
+                    dofs: [pa, wa, twist(nodes[0]), pb, wb, twist(nodes[1])],
+                    lever: nodes.map(|k| self.translations(k).map(|d| dot(d, offset_direction))),
+                    offset_direction,
+                    twist: crate::element::torsion::Twist {
+                        stiffness: t.stiffness / length,
+                        length,
+                        inertia: t.inertia(ice, j),
+                        first_moment,
+                        gravity_stiffness: -first_moment * section.gravity * psi.sin(),
+                        lumped: section.mass == MassKind::Lumped,
+                    },
+                });
+            }
+        }
+        for (support, hold) in t.holds.iter().enumerate() {
+            if let TwistHold::Spring(stiffness) = *hold {
+                let node = self.support_node(support);
+                self.twist_springs.push(TwistSpring {
+                    support,
+                    node,
+                    dofs: [self.dofs.dof(node, DofKind::Twist)],
+                    stiffness,
+                });
+            }
+        }
     }
 
     /// The condensed stretch of span `j` from its cables and ends.

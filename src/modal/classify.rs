@@ -2,25 +2,29 @@
 //! span and modal mass.
 
 use super::{Mode, Symmetry};
-use crate::mesh::{Family, Mesh};
+use crate::mesh::{DofKind, Family, Mesh};
 use faer::ColRef;
 
-/// Kinetic-energy shares of an M-normalised shape (they sum to 1).
+/// Kinetic-energy shares of an M-normalised shape, per family (indexed by
+/// [`Family::index`]): they sum to 1, less the twist–translation cross terms
+/// of eccentric ice (which belong to no family).
 #[derive(Debug, Clone, PartialEq)]
 pub struct EnergyShares {
-    /// Per span, [in-plane, out-of-plane], from the span's cable elements.
-    pub spans: Vec<[f64; 2]>,
-    /// Carried by the strings' pendulum masses, [in-plane, out-of-plane].
-    pub strings: [f64; 2],
+    /// Per span, [in-plane, out-of-plane, torsional], from the span's cable
+    /// and twist elements.
+    pub spans: Vec<[f64; 3]>,
+    /// Carried by the strings' pendulum masses (no twist).
+    pub strings: [f64; 3],
 }
 
 impl EnergyShares {
     /// Energy of each family, over spans and strings.
-    pub fn families(&self) -> [f64; 2] {
+    pub fn families(&self) -> [f64; 3] {
         let mut f = self.strings;
         for s in &self.spans {
             f[0] += s[0];
             f[1] += s[1];
+            f[2] += s[2];
         }
         f
     }
@@ -28,14 +32,17 @@ impl EnergyShares {
 
 /// φᵀ M φ split by span and family, element by element.
 pub fn energy_shares(mesh: &Mesh, phi: ColRef<'_, f64>) -> EnergyShares {
-    let mut spans = vec![[0.0; 2]; mesh.spans.len()];
+    let mut spans = vec![[0.0; 3]; mesh.spans.len()];
     for e in &mesh.cables {
         let q = e.dofs.map(|d| d.map_or(0.0, |d| phi[d]));
         let [n, y] = e.cable.energy_by_component(q);
         spans[e.span][0] += n;
         spans[e.span][1] += y;
     }
-    let mut strings = [0.0; 2];
+    for e in &mesh.torsion {
+        spans[e.span][2] += e.twist_energy(phi.as_ref());
+    }
+    let mut strings = [0.0; 3];
     for p in &mesh.pendulums {
         for d in p.dofs.iter().flatten() {
             let family = mesh.dofs.kind(*d).family().index();
@@ -46,12 +53,16 @@ pub fn energy_shares(mesh: &Mesh, phi: ColRef<'_, f64>) -> EnergyShares {
 }
 
 /// Displacement of `node` along the family's direction of `span`: the chord
-/// normal e_n (in-plane) or the plane normal e_y (out-of-plane).
+/// normal e_n (in-plane) or the plane normal e_y (out-of-plane); its twist
+/// (torsional).
 fn component(mesh: &Mesh, phi: ColRef<'_, f64>, span: usize, node: usize, family: Family) -> f64 {
     let s = &mesh.spans[span];
     let target = match family {
         Family::InPlane => s.in_plane,
         Family::OutOfPlane => s.out_of_plane,
+        Family::Torsional => {
+            return (mesh.dofs.dof(node, DofKind::Twist)).map_or(0.0, |d| phi[d]);
+        }
     };
     let dot = |a: [f64; 3]| a[0] * target[0] + a[1] * target[1] + a[2] * target[2];
     mesh.dofs
@@ -105,8 +116,10 @@ pub fn mirror_correlation(mesh: &Mesh, phi: ColRef<'_, f64>, span: usize, family
 /// Classifies the M-normalised shape `phi` of eigenvalue `lambda` ((rad/s)²).
 pub fn classify(mesh: &Mesh, phi: ColRef<'_, f64>, lambda: f64, index: usize) -> Mode {
     let shares = energy_shares(mesh, phi);
-    let [in_plane, out_of_plane] = shares.families();
-    let family = if in_plane >= out_of_plane {
+    let [in_plane, out_of_plane, torsional] = shares.families();
+    let family = if torsional > in_plane.max(out_of_plane) {
+        Family::Torsional
+    } else if in_plane >= out_of_plane {
         Family::InPlane
     } else {
         Family::OutOfPlane
@@ -115,7 +128,7 @@ pub fn classify(mesh: &Mesh, phi: ColRef<'_, f64>, lambda: f64, index: usize) ->
         .spans
         .iter()
         .enumerate()
-        .map(|(j, s)| (j, s[0] + s[1]))
+        .map(|(j, s)| (j, s[0] + s[1] + s[2]))
         .fold((0, f64::NEG_INFINITY), |best, (j, e)| {
             if e > best.1 {
                 (j, e)

@@ -166,6 +166,11 @@ pub struct ConductorTable {
     pub ea: f64,
     /// N, optional; used to report tension as a fraction of strength.
     pub rated_strength: Option<f64>,
+    // Torsion (issue 21; validated in `super::torsion`).
+    /// N·m²/rad, GJ; its presence switches the twist DOF on.
+    pub torsional_stiffness: Option<f64>,
+    /// kg·m²/m about the axis; a solid rod m D²/8 when absent.
+    pub polar_inertia: Option<f64>,
 }
 
 /// `[ice]`: an ice accretion carried by some or all spans.
@@ -186,6 +191,14 @@ pub struct IceTable {
     pub angle_deg: f64,
     /// 1-based indices of the iced spans; all spans when absent.
     pub spans: Option<Vec<i64>>,
+    // Torsion (issue 21; validated in `super::torsion`).
+    /// kg·m²/m, the ice's polar inertia about its own mass centre; 0 when absent.
+    pub polar_inertia: Option<f64>,
+    /// m, offset e of the ice's mass centre from the conductor's axis; 0 when absent.
+    pub eccentricity: Option<f64>,
+    /// degrees, ψ₀: direction of that offset, counter-clockwise from +y
+    /// (towards +z) at the untwisted state; 0 when absent.
+    pub eccentricity_angle_deg: Option<f64>,
 }
 
 /// `kind` of a support.
@@ -218,6 +231,10 @@ pub struct SupportTable {
     /// facing the wind (C_D A); 0 when absent (the string's own wind load
     /// neglected).
     pub insulator_drag_area: Option<f64>,
+    // Torsion (issue 21; validated in `super::torsion`).
+    /// How a suspension clamp holds the twist: `"continuous"`, `"fixed"` or
+    /// a spring (N·m/rad).
+    pub twist: Option<super::torsion::TwistKey>,
 }
 
 /// `[tension]`: exactly one of the keys fixes the unstretched lengths.
@@ -287,6 +304,9 @@ pub struct DampingTable {
     pub modes: Option<i64>,
     /// Hz, the two frequencies of the Rayleigh match (model = "rayleigh").
     pub anchors_hz: Option<Vec<f64>>,
+    // Torsion (issue 21; validated in `super::torsion`).
+    /// Fraction of critical damping of the torsional modes; `ratio` when absent.
+    pub torsion_ratio: Option<f64>,
 }
 
 impl DampingTable {
@@ -302,6 +322,7 @@ impl Default for DampingTable {
             model: None,
             modes: None,
             anchors_hz: None,
+            torsion_ratio: None,
         }
     }
 }

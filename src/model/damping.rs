@@ -140,6 +140,7 @@ mod tests {
             model: model.map(str::to_string),
             modes,
             anchors_hz: anchors,
+            torsion_ratio: None,
         }
     }
 

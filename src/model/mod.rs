@@ -8,12 +8,14 @@ pub mod case;
 pub mod damping;
 pub mod devices;
 pub mod solver;
+pub mod torsion;
 
 use crate::aero::{Coefficients, Wind};
 use crate::error::CaseError;
 pub use case::MassKind;
 use case::{CaseFile, SupportKindName};
 pub use devices::{Damper, PointMass};
+pub use torsion::{Torsion, TwistHold};
 use std::path::Path;
 
 /// N, the conductor axial stiffness from which a case is refused.
@@ -149,6 +151,9 @@ pub struct Section {
     pub point_masses: Vec<PointMass>,
     /// Dashpots to ground (`[[damper]]`).
     pub dampers: Vec<Damper>,
+    /// The twist DOF (`[conductor] torsional_stiffness` and the other
+    /// torsion keys), if switched on.
+    pub torsion: Option<Torsion>,
     /// The case file's text, kept for result files.
     pub source: String,
     /// Where the case came from (a file path), for messages.
@@ -259,6 +264,7 @@ impl Section {
         let monitors = check.monitors(&case.monitors, span_count)?;
         let point_masses = devices::point_masses(&case.point_masses, span_count, label)?;
         let dampers = devices::dampers(&case.dampers, span_count, label)?;
+        let torsion = torsion::validate(&case, &conductor, ice.as_ref(), damping_ratio, label)?;
         if case.output.file.as_deref().is_some_and(str::is_empty) {
             return Err(check.invalid("output.file", "must name a file, got an empty path"));
         }
@@ -281,6 +287,7 @@ impl Section {
             monitors,
             point_masses,
             dampers,
+            torsion,
             source: text.to_string(),
             label: label.to_string(),
         })

@@ -14,6 +14,7 @@
 pub mod catenary;
 pub mod section;
 pub mod span;
+pub mod twist;
 
 use crate::error::{CaseError, Error, SolveError};
 use crate::model::{Section, TensionTarget};
@@ -130,6 +131,10 @@ pub struct StaticState {
     pub supports: Vec<SupportState>,
     /// Newton iterations of the section solve.
     pub iterations: usize,
+    /// rad, the static twist ϑ at every mesh node (spans ·
+    /// elements_per_span + 1, along the line); empty without torsion
+    /// ([`twist::solve`]).
+    pub twist: Vec<f64>,
 }
 
 /// Unstretched lengths (m) of every span from `[tension]`, at the reference
@@ -267,9 +272,11 @@ pub fn solve_with(
             .into());
         }
     }
+    let twist = twist::solve(section, &spans)?;
     Ok(StaticState {
         spans,
         supports,
         iterations,
+        twist,
     })
 }
