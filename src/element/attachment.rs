@@ -69,7 +69,9 @@ impl Attachment {
             let n = &mesh.nodes[node];
             // A device at a point acts on translations only, not the twist.
             let translations = mesh.dofs.with_directions(node);
-            for (dof, direction) in translations.filter(|&(d, _)| mesh.dofs.kind(d) != DofKind::Twist) {
+            for (dof, direction) in
+                translations.filter(|&(d, _)| mesh.dofs.kind(d) != DofKind::Twist)
+            {
                 let kind = mesh.dofs.kind(dof);
                 let clamp = matches!(n.kind, NodeKind::Clamp { .. });
                 locals.push(Local {

@@ -219,9 +219,7 @@ mod tests {
         }
         // A uniform twist: no GJ energy, k_g l and I l of the whole element.
         let q = [0.0, 0.0, 1.0, 0.0, 0.0, 1.0];
-        let quad = |a: &[f64; 36]| -> f64 {
-            (0..36).map(|k| q[k / 6] * a[k] * q[k % 6]).sum()
-        };
+        let quad = |a: &[f64; 36]| -> f64 { (0..36).map(|k| q[k / 6] * a[k] * q[k % 6]).sum() };
         assert!((quad(&k) - 0.3 * 2.0).abs() < 1e-14);
         assert!((quad(&m) - 1e-3 * 2.0).abs() < 1e-17);
         // A uniform twist with a uniform translation along o = the lever:

@@ -383,7 +383,10 @@ mod tests {
         let mut y = vec![0.0; n];
         packed.mul([&x], &mut y);
         for (got, want) in y.iter().zip(&expected) {
-            assert!((got - want).abs() <= 1e-14 * want.abs().max(1.0), "{y:?} {expected:?}");
+            assert!(
+                (got - want).abs() <= 1e-14 * want.abs().max(1.0),
+                "{y:?} {expected:?}"
+            );
         }
     }
 }

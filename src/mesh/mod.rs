@@ -478,7 +478,8 @@ impl Mesh {
             let first_moment = t.first_moment(ice, j);
             for e in 0..ne {
                 let nodes = [j * ne + e, j * ne + e + 1];
-                let psi = t.eccentricity_angle + 0.5 * (state.twist[nodes[0]] + state.twist[nodes[1]]);
+                let psi =
+                    t.eccentricity_angle + 0.5 * (state.twist[nodes[0]] + state.twist[nodes[1]]);
                 let offset_direction = [0.0, -psi.sin(), psi.cos()];
                 let [pa, wa] = self.transverse_dofs(nodes[0]);
                 let [pb, wb] = self.transverse_dofs(nodes[1]);

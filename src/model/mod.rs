@@ -15,8 +15,8 @@ use crate::error::CaseError;
 pub use case::MassKind;
 use case::{CaseFile, SupportKindName};
 pub use devices::{Damper, PointMass};
-pub use torsion::{Torsion, TwistHold};
 use std::path::Path;
+pub use torsion::{Torsion, TwistHold};
 
 /// N, the conductor axial stiffness from which a case is refused.
 const MAX_EA: f64 = 1e12;

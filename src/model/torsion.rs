@@ -96,13 +96,22 @@ pub fn validate(
             [
                 ("ice.polar_inertia", i.polar_inertia.is_some()),
                 ("ice.eccentricity", i.eccentricity.is_some()),
-                ("ice.eccentricity_angle_deg", i.eccentricity_angle_deg.is_some()),
+                (
+                    "ice.eccentricity_angle_deg",
+                    i.eccentricity_angle_deg.is_some(),
+                ),
             ]
         });
         let supports = case.supports.iter().enumerate();
         let given = [
-            ("conductor.polar_inertia", case.conductor.polar_inertia.is_some()),
-            ("damping.torsion_ratio", case.damping.torsion_ratio.is_some()),
+            (
+                "conductor.polar_inertia",
+                case.conductor.polar_inertia.is_some(),
+            ),
+            (
+                "damping.torsion_ratio",
+                case.damping.torsion_ratio.is_some(),
+            ),
         ]
         .into_iter()
         .chain(ice_keys.into_iter().flatten())
@@ -123,14 +132,20 @@ pub fn validate(
         if v.is_finite() && v > 0.0 {
             Ok(v)
         } else {
-            Err(invalid(key, format!("must be positive and finite, got {v}")))
+            Err(invalid(
+                key,
+                format!("must be positive and finite, got {v}"),
+            ))
         }
     };
     let non_negative = |key: &str, v: f64| {
         if v.is_finite() && v >= 0.0 {
             Ok(v)
         } else {
-            Err(invalid(key, format!("must be finite and not negative, got {v}")))
+            Err(invalid(
+                key,
+                format!("must be finite and not negative, got {v}"),
+            ))
         }
     };
     let stiffness = positive("conductor.torsional_stiffness", gj)?;

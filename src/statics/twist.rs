@@ -101,7 +101,11 @@ pub fn solve(section: &Section, spans: &[SpanState]) -> Result<Vec<f64>, SolveEr
         residual = rhs.iter().fold(0.0, |m: f64, r| m.max(r.abs()));
         solve_tridiagonal(&mut diag, &off, &mut rhs);
         let largest = rhs.iter().fold(0.0, |m: f64, d| m.max(d.abs()));
-        let scale = if largest > MAX_STEP { MAX_STEP / largest } else { 1.0 };
+        let scale = if largest > MAX_STEP {
+            MAX_STEP / largest
+        } else {
+            1.0
+        };
         for (x, d) in twist.iter_mut().zip(&rhs) {
             *x += scale * d;
         }
