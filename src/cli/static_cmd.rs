@@ -31,6 +31,12 @@ struct SpanReport {
     /// degrees, tilt of the span's plane from vertical by the mean wind
     /// (positive downwind); `sag` is measured in that plane.
     swing_angle_deg: f64,
+    /// rad, static twist at mid-span (torsion on only).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    twist_mid: Option<f64>,
+    /// rad, the span's largest static twist, signed (torsion on only).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    twist_max: Option<f64>,
 }
 
 /// One support of the report.
@@ -65,6 +71,7 @@ fn report(section: &Section, state: &StaticState) -> StaticReport {
         .map(|(j, s)| {
             let c = &s.catenary;
             let (max_tension, max_tension_at) = s.max_tension();
+            let twist = state.span_twist(j, section.elements_per_span);
             SpanReport {
                 index: j + 1,
                 length: s.length(),
@@ -82,6 +89,8 @@ fn report(section: &Section, state: &StaticState) -> StaticReport {
                 stretched_length: c.stretched_length(),
                 lambda_sq: c.lambda_sq(),
                 swing_angle_deg: s.swing_angle().to_degrees(),
+                twist_mid: twist.map(|t| t[0]),
+                twist_max: twist.map(|t| t[1]),
             }
         })
         .collect();
@@ -163,6 +172,28 @@ fn print_table(r: &StaticReport) {
         println!(
             "(sag: from the chord at mid-chord along the load, in the span's plane, which \
              the mean wind tilts from vertical by `tilt`; its vertical part is sag cos(tilt))"
+        );
+    }
+    if r.spans.iter().any(|s| s.twist_mid.is_some()) {
+        println!();
+        println!(
+            "{:>4} {:>15} {:>15} {:>15} {:>15}",
+            "span", "twist mid [rad]", "twist max [rad]", "mid [deg]", "max [deg]"
+        );
+        for s in &r.spans {
+            let (mid, max) = (s.twist_mid.unwrap_or(0.0), s.twist_max.unwrap_or(0.0));
+            println!(
+                "{:>4} {:>15.6} {:>15.6} {:>15.3} {:>15.3}",
+                s.index,
+                mid,
+                max,
+                mid.to_degrees(),
+                max.to_degrees()
+            );
+        }
+        println!(
+            "(twist: about +x, counter-clockwise looking from +x; under the eccentric ice's \
+             weight only, without the mean aerodynamic moment)"
         );
     }
     println!();

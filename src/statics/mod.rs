@@ -137,6 +137,21 @@ pub struct StaticState {
     pub twist: Vec<f64>,
 }
 
+impl StaticState {
+    /// rad, span `j`'s static twist at mid-span (the middle node, or the
+    /// mean of the two middle nodes) and its largest magnitude (signed), for
+    /// a mesh of `elements` per span; `None` without torsion.
+    pub fn span_twist(&self, j: usize, elements: usize) -> Option<[f64; 2]> {
+        let nodes = self.twist.get(j * elements..=(j + 1) * elements)?;
+        let mid = 0.5 * (nodes[elements / 2] + nodes[elements.div_ceil(2)]);
+        let max = nodes
+            .iter()
+            .copied()
+            .fold(0.0, |m: f64, t| if t.abs() > m.abs() { t } else { m });
+        Some([mid, max])
+    }
+}
+
 /// Unstretched lengths (m) of every span from `[tension]`, at the reference
 /// state: bare conductor, suspension strings vertical.
 ///
