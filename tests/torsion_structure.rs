@@ -268,3 +268,71 @@ fn torsion_keys_are_validated_and_name_the_key() {
     );
     assert!(refused(&dead_end).starts_with("support[1].twist"));
 }
+
+/// The in-plane displacement (m) of every span's middle node after `steps`
+/// RK4 steps of the shipped three-span section in its 15 m/s wind.
+/// `damped`: with the case's structural damping (else none); `twist_limit`
+/// (rad) bounds the twist at the end.
+fn three_span_response(torsion: bool, damped: bool, steps: usize, twist_limit: f64) -> Vec<f64> {
+    let path = "meshes/three-span-section.toml";
+    let mut text = std::fs::read_to_string(path).expect("shipped case");
+    if torsion {
+        text = text.replacen(
+            "[conductor]\n",
+            "[conductor]\ntorsional_stiffness = 100.0\n",
+            1,
+        );
+    }
+    text = text.replace("scheme = \"newmark\"", "scheme = \"rk4\"");
+    text = text.replace("dt = 0.02 ", "dt = 0.004 ");
+    if !damped {
+        text = text.replace("ratio = 0.005 ", "ratio = 0.0 ");
+    }
+    let s = Section::from_toml(&text, path).expect("valid case");
+    assert_eq!(s.torsion.is_some(), torsion);
+    let mut run = gallop::transient::Transient::prepare(s).expect("prepared");
+    let n = run.model.dof_count();
+    let mut rk4 = gallop::integrate::rk4::Rk4::new(run.model.structure(), 0.004).expect("RK4");
+    let mut state = gallop::integrate::State::at_rest(n);
+    state.q = run.initial_displacement();
+    for _ in 0..steps {
+        rk4.step(&mut state, &mut run.loads).expect("finite");
+    }
+    let mesh = &run.model.mesh;
+    let twist = (0..n).filter(|&i| mesh.dofs.kind(i) == gallop::mesh::DofKind::Twist);
+    let largest = twist.map(|i| state.q[i].abs()).fold(0.0, f64::max);
+    assert!(largest <= twist_limit, "twist of {largest} rad");
+    (mesh.spans.iter())
+        .map(|span| {
+            let mid = (span.nodes.start + span.nodes.end) / 2;
+            let d = mesh
+                .dofs
+                .dof(mid, gallop::mesh::DofKind::InPlane)
+                .expect("interior");
+            state.q[d]
+        })
+        .collect()
+}
+
+#[test]
+fn a_windy_transient_with_an_uncoupled_twist_keeps_the_translational_response() {
+    // Clamps with a twist DOF in wind (a lone twist row among a clamp's
+    // rows once made the packed product read the wrong entries and the run
+    // diverge): without eccentricity the twist is uncoupled and the
+    // mid-spans move as in the 2-DOF model.
+    let steps = 500;
+    // Undamped (the modal damping of the lowest modes would differ: the
+    // twist takes some of them), nothing excites the uncoupled twist.
+    let (a, b) = (
+        three_span_response(false, false, steps, 0.0),
+        three_span_response(true, false, steps, 1e-12),
+    );
+    for (x, y) in a.iter().zip(&b) {
+        assert!(
+            x.abs() > 1e-3 && (x - y).abs() < 1e-9 * x.abs().max(1e-3),
+            "{a:?} {b:?}"
+        );
+    }
+    // Damped, the modal term touches the twist slightly; it stays small.
+    three_span_response(true, true, steps, 1e-3);
+}
