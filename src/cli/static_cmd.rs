@@ -9,7 +9,7 @@ use std::path::Path;
 
 /// One span of the report; all values SI (N, m).
 #[derive(Debug, Serialize)]
-struct SpanReport {
+pub struct SpanReport {
     index: usize,
     length: f64,
     iced: bool,
@@ -37,11 +37,46 @@ struct SpanReport {
     /// rad, the span's largest static twist, signed (torsion on only).
     #[serde(skip_serializing_if = "Option::is_none")]
     twist_max: Option<f64>,
+    /// The least static clearance to the ground, with a `[ground]` table.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    ground_clearance: Option<ClearanceReport>,
+}
+
+/// A span's least static clearance to the ground, m.
+#[derive(Debug, Serialize)]
+struct ClearanceReport {
+    /// m, conductor to ground (negative below it).
+    distance: f64,
+    /// m, global (x, y, z) of the conductor's closest point.
+    x: f64,
+    y: f64,
+    z: f64,
+    /// m, the ground's height below that point.
+    ground_z: f64,
+    /// m, `[clearance] phase_to_ground`, if given.
+    required: Option<f64>,
+    /// distance ≥ required, if required is given.
+    pass: Option<bool>,
+}
+
+fn clearance_report(section: &Section, span: &statics::SpanState) -> Option<ClearanceReport> {
+    let ground = section.ground.as_ref()?;
+    let c = crate::design::clearance::ground_clearance(span, ground);
+    let required = section.clearance.phase_to_ground;
+    Some(ClearanceReport {
+        distance: c.distance,
+        x: c.at[0],
+        y: c.at[1],
+        z: c.at[2],
+        ground_z: c.ground_z,
+        required,
+        pass: required.map(|r| c.distance >= r),
+    })
 }
 
 /// One support of the report.
 #[derive(Debug, Serialize)]
-struct SupportReport {
+pub struct SupportReport {
     index: usize,
     kind: &'static str,
     x: f64,
@@ -54,15 +89,17 @@ struct SupportReport {
     swing_transverse: f64,
 }
 
+/// What `gallop static --json` prints.
 #[derive(Debug, Serialize)]
-struct StaticReport {
+pub struct StaticReport {
     title: String,
     spans: Vec<SpanReport>,
     supports: Vec<SupportReport>,
     iterations: usize,
 }
 
-fn report(section: &Section, state: &StaticState) -> StaticReport {
+/// The report of `section`'s static state `state`.
+pub fn report(section: &Section, state: &StaticState) -> StaticReport {
     let iced = |j: usize| section.ice.as_ref().is_some_and(|ice| ice.iced[j]);
     let spans = state
         .spans
@@ -91,6 +128,7 @@ fn report(section: &Section, state: &StaticState) -> StaticReport {
                 swing_angle_deg: s.swing_angle().to_degrees(),
                 twist_mid: twist.map(|t| t[0]),
                 twist_max: twist.map(|t| t[1]),
+                ground_clearance: clearance_report(section, s),
             }
         })
         .collect();
@@ -196,6 +234,7 @@ fn print_table(r: &StaticReport) {
              weight only, without the mean aerodynamic moment)"
         );
     }
+    print_clearances(r);
     println!();
     println!(
         "{:>7} {:>10} {:>9} {:>8} {:>11} {:>11} {:>11} {:>10} {:>10}",
@@ -217,11 +256,47 @@ fn print_table(r: &StaticReport) {
     }
 }
 
+/// The ground-clearance table, when the case has a `[ground]`.
+fn print_clearances(r: &StaticReport) {
+    if r.spans.iter().all(|s| s.ground_clearance.is_none()) {
+        return;
+    }
+    println!();
+    println!(
+        "{:>4} {:>13} {:>9} {:>9} {:>12} {:>9} {:>6}",
+        "span", "clearance [m]", "x [m]", "z [m]", "ground z [m]", "need [m]", "check"
+    );
+    for s in &r.spans {
+        let Some(c) = &s.ground_clearance else {
+            continue;
+        };
+        let (need, check) = match (c.required, c.pass) {
+            (Some(r), Some(p)) => (format!("{r:.3}"), if p { "pass" } else { "FAIL" }),
+            _ => ("-".to_string(), "-"),
+        };
+        println!(
+            "{:>4} {:>13.3} {:>9.3} {:>9.3} {:>12.3} {:>9} {:>6}",
+            s.index, c.distance, c.x, c.z, c.ground_z, need, check
+        );
+    }
+    println!(
+        "(static clearance: least distance from the conductor to the ground, in the (x, z) plane)"
+    );
+}
+
+/// The static state of `section`, a failure carrying the implausible
+/// values that likely caused it.
+///
+/// # Errors
+/// The solve's error, hinted.
+pub fn solve(section: &Section) -> Result<StaticState> {
+    statics::solve(section).map_err(|e| crate::validity::plausibility::hint(e, section))
+}
+
 /// Runs `gallop static`.
 pub fn run(case: &Path, json: bool) -> Result<()> {
     let section = Section::from_file(case)?;
-    let state =
-        statics::solve(&section).map_err(|e| crate::validity::plausibility::hint(e, &section))?;
+    let state = solve(&section)?;
     super::warn_implausible(&section, Some(&state));
     let r = report(&section, &state);
     for s in &r.spans {
@@ -234,6 +309,22 @@ pub fn run(case: &Path, json: bool) -> Result<()> {
                     s.index, s.max_tension
                 );
             }
+        }
+    }
+    for s in &r.spans {
+        if let Some(c) = s
+            .ground_clearance
+            .as_ref()
+            .filter(|c| c.pass == Some(false))
+        {
+            eprintln!(
+                "gallop: warning: span {}: the static clearance to the ground {:.3} m at x = {:.3} m \
+                 is below the required {:.3} m ([clearance] phase_to_ground)",
+                s.index,
+                c.distance,
+                c.x,
+                c.required.unwrap_or_default()
+            );
         }
     }
     if json {

@@ -49,6 +49,7 @@ pub fn parse_toml<T: serde::de::DeserializeOwned>(text: &str, label: &str) -> Re
                 },
                 e.message().trim_end().replace('\n', " ")
             ),
+            key: (!key.is_empty()).then_some(key),
         }
     })
 }
@@ -109,6 +110,11 @@ pub struct CaseFile {
     /// Viscous dashpots to ground; see [`super::devices`].
     #[serde(default, rename = "damper")]
     pub dampers: Vec<DamperTable>,
+    // Ground and clearance (issue 23); see [`super::clearance`].
+    /// The ground under the line.
+    pub ground: Option<super::clearance::GroundTable>,
+    /// Required clearances.
+    pub clearance: Option<super::clearance::ClearanceTable>,
 }
 
 /// One `[[point_mass]]`: a concentrated mass fixed on a span.

@@ -5,6 +5,7 @@
 //! support, y horizontal across it (downwind positive), z up.
 
 pub mod case;
+pub mod clearance;
 pub mod damping;
 pub mod devices;
 pub mod solver;
@@ -154,6 +155,10 @@ pub struct Section {
     /// The twist DOF (`[conductor] torsional_stiffness` and the other
     /// torsion keys), if switched on.
     pub torsion: Option<Torsion>,
+    /// The ground under the line (`[ground]`).
+    pub ground: Option<clearance::Ground>,
+    /// Required clearances (`[clearance]`).
+    pub clearance: clearance::Clearance,
     /// The case file's text, kept for result files.
     pub source: String,
     /// Where the case came from (a file path), for messages.
@@ -265,6 +270,18 @@ impl Section {
         let point_masses = devices::point_masses(&case.point_masses, span_count, label)?;
         let dampers = devices::dampers(&case.dampers, span_count, label)?;
         let torsion = torsion::validate(&case, &conductor, ice.as_ref(), damping_ratio, label)?;
+        let x_range = (supports[0].x, supports[span_count].x);
+        let ground = case
+            .ground
+            .as_ref()
+            .map(|g| clearance::ground(g, x_range, label))
+            .transpose()?;
+        let clearance = case
+            .clearance
+            .as_ref()
+            .map(|c| clearance::clearance(c, ground.is_some(), label))
+            .transpose()?
+            .unwrap_or_default();
         if case.output.file.as_deref().is_some_and(str::is_empty) {
             return Err(check.invalid("output.file", "must name a file, got an empty path"));
         }
@@ -288,6 +305,8 @@ impl Section {
             point_masses,
             dampers,
             torsion,
+            ground,
+            clearance,
             source: text.to_string(),
             label: label.to_string(),
         })

@@ -14,6 +14,7 @@
 //! only; nothing aerodynamic is evaluated per step.
 
 pub mod envelope;
+pub mod initial;
 pub mod monitor;
 pub mod peaks;
 pub mod reaction;
@@ -157,6 +158,28 @@ impl Outcome {
         self.max_tension.iter().copied().fold(0.0, f64::max)
     }
 
+    /// N, per span, the least total tension of any of its elements over the
+    /// run (the validity guard's, [`crate::validity::SpanValidity::min_tension`]:
+    /// the same linear tension as [`Self::max_tension`], at every element).
+    pub fn min_tension_per_span(&self) -> Vec<f64> {
+        (self.validity.spans.iter())
+            .map(|s| s.min_tension.value)
+            .collect()
+    }
+
+    /// N, the least total tension of any element of any span.
+    pub fn min_tension(&self) -> f64 {
+        (self.validity.spans.iter())
+            .map(|s| s.min_tension.value)
+            .fold(f64::INFINITY, f64::min)
+    }
+
+    /// Per span, its element-samples at or below zero tension
+    /// ([`crate::validity::SpanValidity::slack`]).
+    pub fn slack_per_span(&self) -> Vec<usize> {
+        self.validity.spans.iter().map(|s| s.slack).collect()
+    }
+
     /// Orbit metrics of every monitor.
     pub fn summaries(&self) -> Vec<MonitorSummary> {
         self.monitors
@@ -222,7 +245,8 @@ fn check_initial_amplitude(
     state: &StaticState,
 ) -> Result<(), Error> {
     let (amplitude, limit) = (solver.initial_amplitude, divergence_limit(solver, state));
-    if amplitude < limit {
+    // A velocity start's amplitude is a speed (m/s), not a displacement.
+    if amplitude < limit || solver.initial == InitialKind::Velocity {
         return Ok(());
     }
     let whose = match solver.divergence_limit {
@@ -322,6 +346,19 @@ impl Transient {
                 (choice.dt, Some(choice))
             }
         };
+        let half_waves = solver.initial_velocity.half_waves;
+        if solver.initial == InitialKind::Velocity && 2 * half_waves > section.elements_per_span {
+            return Err(CaseError::Invalid {
+                path: section.label.clone(),
+                key: "initial.half_waves".into(),
+                reason: format!(
+                    "{half_waves} half sines need at least two elements each, and \
+                     mesh.elements_per_span is {}",
+                    section.elements_per_span
+                ),
+            }
+            .into());
+        }
         if solver.initial == InitialKind::Mode && solver.initial_mode >= modes.modes.len() {
             return Err(CaseError::Invalid {
                 path: section.label.clone(),
@@ -381,12 +418,26 @@ impl Transient {
         let amplitude = self.solver.initial_amplitude;
         match self.solver.initial {
             InitialKind::Perturbation => half_sine(&self.model.mesh, amplitude),
+            InitialKind::Velocity => vec![0.0; self.model.dof_count()],
             InitialKind::Mode => {
                 let shape = self.modes.shapes.col(self.solver.initial_mode);
                 let n = self.model.dof_count();
                 let largest = (0..n).map(|i| shape[i].abs()).fold(0.0, f64::max);
                 (0..n).map(|i| amplitude * shape[i] / largest).collect()
             }
+        }
+    }
+
+    /// The initial velocity (m/s) of every DOF: zero but for a velocity
+    /// start ([`initial::velocity`]).
+    pub fn initial_velocity(&self) -> Vec<f64> {
+        match self.solver.initial {
+            InitialKind::Velocity => initial::velocity(
+                &self.model.mesh,
+                self.solver.initial_amplitude,
+                self.solver.initial_velocity,
+            ),
+            InitialKind::Perturbation | InitialKind::Mode => vec![0.0; self.model.dof_count()],
         }
     }
 
@@ -491,6 +542,7 @@ impl Transient {
         let mut tensions = SpanTensions::new(&self.model, &self.state);
         let mut state = State::at_rest(self.model.dof_count());
         state.q = self.initial_displacement();
+        state.v = self.initial_velocity();
         let (limit, steps, every) = (
             self.divergence_limit(),
             self.steps(),
