@@ -9,6 +9,7 @@ pub mod clearance;
 pub mod damping;
 pub mod devices;
 pub mod solver;
+pub mod torsion;
 
 use crate::aero::{Coefficients, Wind};
 use crate::error::CaseError;
@@ -16,6 +17,7 @@ pub use case::MassKind;
 use case::{CaseFile, SupportKindName};
 pub use devices::{Damper, PointMass};
 use std::path::Path;
+pub use torsion::{Torsion, TwistHold};
 
 /// N, the conductor axial stiffness from which a case is refused.
 const MAX_EA: f64 = 1e12;
@@ -150,6 +152,9 @@ pub struct Section {
     pub point_masses: Vec<PointMass>,
     /// Dashpots to ground (`[[damper]]`).
     pub dampers: Vec<Damper>,
+    /// The twist DOF (`[conductor] torsional_stiffness` and the other
+    /// torsion keys), if switched on.
+    pub torsion: Option<Torsion>,
     /// The ground under the line (`[ground]`).
     pub ground: Option<clearance::Ground>,
     /// Required clearances (`[clearance]`).
@@ -264,6 +269,7 @@ impl Section {
         let monitors = check.monitors(&case.monitors, span_count)?;
         let point_masses = devices::point_masses(&case.point_masses, span_count, label)?;
         let dampers = devices::dampers(&case.dampers, span_count, label)?;
+        let torsion = torsion::validate(&case, &conductor, ice.as_ref(), damping_ratio, label)?;
         let x_range = (supports[0].x, supports[span_count].x);
         let ground = case
             .ground
@@ -298,6 +304,7 @@ impl Section {
             monitors,
             point_masses,
             dampers,
+            torsion,
             ground,
             clearance,
             source: text.to_string(),

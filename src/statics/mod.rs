@@ -14,6 +14,7 @@
 pub mod catenary;
 pub mod section;
 pub mod span;
+pub mod twist;
 
 use crate::error::{CaseError, Error, SolveError};
 use crate::model::{Section, TensionTarget};
@@ -130,6 +131,25 @@ pub struct StaticState {
     pub supports: Vec<SupportState>,
     /// Newton iterations of the section solve.
     pub iterations: usize,
+    /// rad, the static twist ϑ at every mesh node (spans ·
+    /// elements_per_span + 1, along the line); empty without torsion
+    /// ([`twist::solve`]).
+    pub twist: Vec<f64>,
+}
+
+impl StaticState {
+    /// rad, span `j`'s static twist at mid-span (the middle node, or the
+    /// mean of the two middle nodes) and its largest magnitude (signed), for
+    /// a mesh of `elements` per span; `None` without torsion.
+    pub fn span_twist(&self, j: usize, elements: usize) -> Option<[f64; 2]> {
+        let nodes = self.twist.get(j * elements..=(j + 1) * elements)?;
+        let mid = 0.5 * (nodes[elements / 2] + nodes[elements.div_ceil(2)]);
+        let max = nodes
+            .iter()
+            .copied()
+            .fold(0.0, |m: f64, t| if t.abs() > m.abs() { t } else { m });
+        Some([mid, max])
+    }
 }
 
 /// Unstretched lengths (m) of every span from `[tension]`, at the reference
@@ -267,9 +287,11 @@ pub fn solve_with(
             .into());
         }
     }
+    let twist = twist::solve(section, &spans)?;
     Ok(StaticState {
         spans,
         supports,
         iterations,
+        twist,
     })
 }
