@@ -21,6 +21,7 @@ pub mod load;
 pub mod mesh;
 pub mod modal;
 pub mod model;
+pub mod nonlinear;
 pub mod orbit;
 pub mod output;
 pub mod stability;

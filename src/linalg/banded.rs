@@ -41,8 +41,24 @@ impl BandCholesky {
     pub fn new(pattern: &SymbolicSparseColMat<usize>, values: &[f64]) -> Option<Self> {
         let n = pattern.ncols();
         let band = bandwidth(pattern);
+        let mut factor = Self {
+            n,
+            band,
+            l: vec![0.0; n * (band + 1)],
+            inverse_diagonal: vec![0.0; n],
+        };
+        factor.refactor(pattern, values).then_some(factor)
+    }
+
+    /// Factorises new `values` of the pattern it was made for, in place (a
+    /// Newton loop refactorises without allocating); false if the matrix is
+    /// not positive definite.
+    pub fn refactor(&mut self, pattern: &SymbolicSparseColMat<usize>, values: &[f64]) -> bool {
+        let (n, band) = (self.n, self.band);
+        debug_assert_eq!(pattern.ncols(), n);
         let w = band + 1;
-        let mut l = vec![0.0; n * w];
+        let l = &mut self.l;
+        l.fill(0.0);
         let col_ptr = pattern.col_ptr();
         let rows = pattern.row_idx();
         // Lower triangle of A into the band rows: A[i][j], j ≤ i.
@@ -65,7 +81,7 @@ impl BandCholesky {
                 }
                 if j == i {
                     if sum <= 0.0 || !sum.is_finite() {
-                        return None;
+                        return false;
                     }
                     l[i * w + band] = sum.sqrt();
                 } else {
@@ -73,13 +89,10 @@ impl BandCholesky {
                 }
             }
         }
-        let inverse_diagonal = (0..n).map(|i| 1.0 / l[i * w + band]).collect();
-        Some(Self {
-            n,
-            band,
-            l,
-            inverse_diagonal,
-        })
+        for i in 0..n {
+            self.inverse_diagonal[i] = 1.0 / l[i * w + band];
+        }
+        true
     }
 
     /// Overwrites `x` with A⁻¹ x.

@@ -1,0 +1,226 @@
+//! One span as a chain of two-node, tension-only bars with three
+//! translations per node (global x, y, z), between two fixed ends.
+//!
+//! Element e joins nodes e and e + 1 with unstretched length L₀ = l₀/n. From
+//! the current positions, d = x_b − x_a, l = |d|, e = d/l, the engineering
+//! strain ε = (l − L₀)/L₀ gives the tension T = EA·max(ε, 0). The internal
+//! force is −T e at node a and +T e at node b; its tangent block is
+//! k = (EA/L₀)·[ε > 0]·e eᵀ + (T/l)(I − e eᵀ) (material + geometric), so a slack
+//! element adds nothing. Mass and load are lumped, L₀ times the per-length
+//! values at each interior node.
+
+use crate::linalg::banded::BandCholesky;
+use crate::statics::SpanState;
+use faer::sparse::SymbolicSparseColMat;
+
+type Vec3 = [f64; 3];
+
+/// A span's chain: reference geometry, lumped mass and load, and the CSC
+/// pattern of its tangent (3 × 3 blocks, node-major, both triangles).
+#[derive(Debug, Clone)]
+pub struct Chain {
+    /// m, global positions of the n + 1 nodes at the reference (the elastic
+    /// catenary of the static state), dead-ends first and last.
+    pub reference: Vec<Vec3>,
+    /// m, unstretched length of every element.
+    pub element_length: f64,
+    /// N.
+    pub ea: f64,
+    /// kg, lumped mass of every interior node.
+    pub node_mass: f64,
+    /// N, lumped external load (x, y, z) of every interior node.
+    pub node_load: Vec3,
+    /// Unit vectors of the span's plane at the static state: in-plane normal
+    /// to the chord ("up") and out-of-plane (`up × along`).
+    pub up: Vec3,
+    pub across: Vec3,
+    /// Unit vector along the chord, left to right, and the chord's start.
+    pub along: Vec3,
+    pub left: Vec3,
+    pattern: SymbolicSparseColMat<usize>,
+}
+
+/// Tension (N) and strain of one element for the node positions a, b, and
+/// its unit vector and current length.
+fn element_state(xa: Vec3, xb: Vec3, l0: f64, ea: f64) -> (f64, f64, Vec3, f64) {
+    let d = [xb[0] - xa[0], xb[1] - xa[1], xb[2] - xa[2]];
+    let l = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
+    let strain = (l - l0) / l0;
+    let e = [d[0] / l, d[1] / l, d[2] / l];
+    (ea * strain.max(0.0), strain, e, l)
+}
+
+impl Chain {
+    /// The chain of `elements` elements on a solved span (between dead-ends:
+    /// the ends stay fixed).
+    pub fn new(span: &SpanState, elements: usize, ea: f64) -> Self {
+        let reference = (span.profile(elements).iter())
+            .map(|p| [p.x, p.y, p.z])
+            .collect::<Vec<_>>();
+        let element_length = span.catenary.unstretched_length / elements as f64;
+        let free = elements - 1;
+        let (mut col_ptr, mut row_idx) = (vec![0], Vec::new());
+        for node in 0..free {
+            for _ in 0..3 {
+                for other in node.saturating_sub(1)..(node + 2).min(free) {
+                    row_idx.extend(3 * other..3 * other + 3);
+                }
+                col_ptr.push(row_idx.len());
+            }
+        }
+        let n = 3 * free;
+        let pattern = SymbolicSparseColMat::new_checked(n, n, col_ptr, None, row_idx);
+        let chord = [
+            span.right[0] - span.left[0],
+            span.right[1] - span.left[1],
+            span.right[2] - span.left[2],
+        ];
+        let c = (chord[0] * chord[0] + chord[1] * chord[1] + chord[2] * chord[2]).sqrt();
+        Self {
+            reference,
+            element_length,
+            ea,
+            node_mass: span.mass_per_length * element_length,
+            node_load: [0.0, span.load[0] * element_length, span.load[1] * element_length],
+            up: span.plane.up,
+            across: span.plane.normal(),
+            along: [chord[0] / c, chord[1] / c, chord[2] / c],
+            left: span.left,
+            pattern,
+        }
+    }
+
+    /// Number of elements.
+    pub fn elements(&self) -> usize {
+        self.reference.len() - 1
+    }
+
+    /// Number of free DOFs (3 per interior node).
+    pub fn dofs(&self) -> usize {
+        3 * (self.reference.len() - 2)
+    }
+
+    /// The tangent's pattern.
+    pub fn pattern(&self) -> &SymbolicSparseColMat<usize> {
+        &self.pattern
+    }
+
+    /// Number of stored tangent values.
+    pub fn stored(&self) -> usize {
+        self.pattern.row_idx().len()
+    }
+
+    /// m, distance of node k's reference position along the chord from the
+    /// left support.
+    pub fn chord_coordinate(&self, k: usize) -> f64 {
+        let p = self.reference[k];
+        (0..3).map(|i| (p[i] - self.left[i]) * self.along[i]).sum()
+    }
+
+    /// m, current position of node k for the free-DOF displacement `u`.
+    pub fn position(&self, u: &[f64], k: usize) -> Vec3 {
+        let p = self.reference[k];
+        if k == 0 || k == self.elements() {
+            return p;
+        }
+        let d = &u[3 * (k - 1)..3 * k];
+        [p[0] + d[0], p[1] + d[1], p[2] + d[2]]
+    }
+
+    /// Tension (N) and strain of element e for the displacement `u`.
+    pub fn tension(&self, u: &[f64], e: usize) -> (f64, f64) {
+        let (t, strain, _, _) = element_state(
+            self.position(u, e),
+            self.position(u, e + 1),
+            self.element_length,
+            self.ea,
+        );
+        (t, strain)
+    }
+
+    /// Slot of entry (row DOF r of free node a, column DOF c of free node b)
+    /// in the pattern's values; |a − b| ≤ 1.
+    fn slot(&self, a: usize, r: usize, b: usize, c: usize) -> usize {
+        self.pattern.col_ptr()[3 * b + c] + 3 * (a - b.saturating_sub(1)) + r
+    }
+
+    /// Writes the internal force f_int(u) into `force` and, when given, adds
+    /// the tangent ∂f_int/∂u into `tangent` (pattern values).
+    pub fn internal(&self, u: &[f64], force: &mut [f64], mut tangent: Option<&mut [f64]>) {
+        force.fill(0.0);
+        let (l0, ea, n) = (self.element_length, self.ea, self.elements());
+        for el in 0..n {
+            let (t, strain, e, l) =
+                element_state(self.position(u, el), self.position(u, el + 1), l0, ea);
+            // Free-node indices of the element's ends (None at a dead-end).
+            let a = (el > 0).then(|| el - 1);
+            let b = (el + 1 < n).then_some(el);
+            for i in 0..3 {
+                if let Some(a) = a {
+                    force[3 * a + i] -= t * e[i];
+                }
+                if let Some(b) = b {
+                    force[3 * b + i] += t * e[i];
+                }
+            }
+            let Some(values) = tangent.as_deref_mut() else {
+                continue;
+            };
+            let material = if strain > 0.0 { ea / l0 } else { 0.0 };
+            let geometric = t / l;
+            for r in 0..3 {
+                for c in 0..3 {
+                    let eye = if r == c { 1.0 } else { 0.0 };
+                    let k = material * e[r] * e[c] + geometric * (eye - e[r] * e[c]);
+                    for (p, q, sign) in [(a, a, 1.0), (b, b, 1.0), (a, b, -1.0), (b, a, -1.0)] {
+                        if let (Some(p), Some(q)) = (p, q) {
+                            let s = self.slot(p, r, q, c);
+                            values[s] += sign * k;
+                        }
+                    }
+                }
+            }
+        }
+    }
+
+    /// J, strain energy Σ ½ EA L₀ max(ε, 0)² for the displacement `u`.
+    pub fn strain_energy(&self, u: &[f64]) -> f64 {
+        (0..self.elements())
+            .map(|e| {
+                let (_, strain) = self.tension(u, e);
+                0.5 * self.ea * self.element_length * strain.max(0.0).powi(2)
+            })
+            .sum()
+    }
+
+    /// Overwrites `out` with A x for the pattern values `a`.
+    pub fn multiply(&self, a: &[f64], x: &[f64], out: &mut [f64]) {
+        out.fill(0.0);
+        let (col_ptr, rows) = (self.pattern.col_ptr(), self.pattern.row_idx());
+        for j in 0..self.dofs() {
+            for p in col_ptr[j]..col_ptr[j + 1] {
+                out[rows[p]] += a[p] * x[j];
+            }
+        }
+    }
+
+    /// Adds `scale` to the diagonal of the pattern values `a`.
+    pub fn add_diagonal(&self, a: &mut [f64], scale: f64) {
+        for i in 0..self.dofs() {
+            let node = i / 3;
+            a[self.slot(node, i % 3, node, i % 3)] += scale;
+        }
+    }
+
+    /// Factorises the pattern values `a` into `factor` (allocated on the
+    /// first call, reused after); false when `a` is not positive definite.
+    pub fn factorise(&self, a: &[f64], factor: &mut Option<BandCholesky>) -> bool {
+        match factor {
+            Some(f) => f.refactor(&self.pattern, a),
+            None => {
+                *factor = BandCholesky::new(&self.pattern, a);
+                factor.is_some()
+            }
+        }
+    }
+}

@@ -1,0 +1,101 @@
+//! The geometrically nonlinear model (`[solver] geometry = "nonlinear"`,
+//! issue 22): every span a chain of tension-only bars with three
+//! translations per node, moving with its exact geometry
+//! (docs/nonlinear.md, "Formulation").
+//!
+//! - [`chain`]: the bars' exact stretch, tension T = EA·max(ε, 0), internal
+//!   force and tangent (material + geometric);
+//! - [`equilibrium`]: Newton from the elastic catenary of the static state to
+//!   the chain's own equilibrium under the same load;
+//! - [`newmark`]: the average-acceleration rule with a Newton loop per step.
+//!
+//! This slice covers sections whose supports are all dead-ends (each span
+//! then moves on its own); suspension strings are refused by
+//! [`check_supported`].
+
+pub mod chain;
+pub mod newmark;
+
+use crate::error::{CaseError, SolveError};
+use crate::linalg::banded::BandCholesky;
+use crate::model::{Section, SupportKind};
+pub use chain::Chain;
+
+/// Newton iterations at most, for the statics and for each time step.
+pub const MAX_ITERATIONS: usize = 30;
+
+/// Refuses what this slice of the nonlinear model does not cover.
+///
+/// # Errors
+/// [`CaseError::Invalid`] naming `solver.geometry`.
+pub fn check_supported(section: &Section) -> Result<(), CaseError> {
+    if let Some(i) = (section.supports.iter()).position(|s| !matches!(s.kind, SupportKind::DeadEnd))
+    {
+        return Err(CaseError::Invalid {
+            path: section.label.clone(),
+            key: "solver.geometry".into(),
+            reason: format!(
+                "\"nonlinear\" is available for sections of dead-end spans only so far; \
+                 support {} is a suspension (use geometry = \"linear\")",
+                i + 1
+            ),
+        });
+    }
+    Ok(())
+}
+
+/// The displacement (m, free DOFs, from the chain's reference) at which the
+/// chain is in equilibrium under its lumped load, by Newton on
+/// K_t(u) Δu = f_ext − f_int(u) from u = 0, until the residual is 1e-10 of
+/// a node's load or the increment 1e-12 of the span's length.
+///
+/// # Errors
+/// [`SolveError::NoConvergence`] if Newton does not converge within
+/// [`MAX_ITERATIONS`], [`SolveError::NotPositiveDefinite`] if the tangent is
+/// not positive definite (a slack chain).
+pub fn equilibrium(chain: &Chain) -> Result<Vec<f64>, SolveError> {
+    let n = chain.dofs();
+    let (mut u, mut force, mut residual) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
+    let mut tangent = vec![0.0; chain.stored()];
+    let mut factor: Option<BandCholesky> = None;
+    let load = chain.node_load;
+    let scale = load.iter().map(|f| f.abs()).fold(0.0, f64::max).max(1e-300);
+    let mut norm = f64::INFINITY;
+    for _ in 0..MAX_ITERATIONS {
+        tangent.fill(0.0);
+        chain.internal(&u, &mut force, Some(&mut tangent));
+        for (i, r) in residual.iter_mut().enumerate() {
+            *r = load[i % 3] - force[i];
+        }
+        norm = residual.iter().map(|r| r.abs()).fold(0.0, f64::max);
+        if !norm.is_finite() {
+            break;
+        }
+        if norm <= 1e-10 * scale {
+            return Ok(u);
+        }
+        if !chain.factorise(&tangent, &mut factor) {
+            return Err(SolveError::NotPositiveDefinite {
+                matrix: "the nonlinear static tangent".into(),
+            });
+        }
+        let step = &mut residual;
+        factor.as_ref().expect("factorised").solve_in_place(step);
+        let mut increment = 0.0_f64;
+        for (x, d) in u.iter_mut().zip(step.iter()) {
+            *x += d;
+            increment = increment.max(d.abs());
+        }
+        // Round-off in the tensions (EA ε from positions of hundreds of
+        // metres) floors the residual near 1e-6 N; the increment still
+        // tells convergence.
+        if increment <= 1e-12 * chain.element_length * chain.elements() as f64 {
+            return Ok(u);
+        }
+    }
+    Err(SolveError::NoConvergence {
+        what: "the nonlinear statics".into(),
+        iterations: MAX_ITERATIONS,
+        residual: norm / scale,
+    })
+}
