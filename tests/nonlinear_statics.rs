@@ -25,7 +25,10 @@ fn errors(n: usize) -> (f64, f64) {
     let l = ((b[0] - a[0]).powi(2) + (b[1] - a[1]).powi(2) + (b[2] - a[2]).powi(2)).sqrt();
     let (t, _) = chain.tension(&u, 0);
     let h = t * (b[0] - a[0]) / l;
-    ((mid[2] - exact.z).abs(), (h - span.catenary.horizontal).abs())
+    (
+        (mid[2] - exact.z).abs(),
+        (h - span.catenary.horizontal).abs(),
+    )
 }
 
 /// Goal: at 100 and 200 elements the chain's mid-span height and horizontal
@@ -39,7 +42,10 @@ fn statics_match_the_elastic_catenary_as_h_squared() {
     eprintln!("200 elements: sag {sag_200:.3e} m, H {h_200:.3e} N");
     // Measured: 2.37e-4 m and 1.03 N (3.7e-5 of H = 28.02 kN) at 100,
     // 5.93e-5 m and 0.258 N at 200.
-    assert!(sag_100 < 1e-3 && h_100 < 1e-4 * 28020.0, "{sag_100} m, {h_100} N");
+    assert!(
+        sag_100 < 1e-3 && h_100 < 1e-4 * 28020.0,
+        "{sag_100} m, {h_100} N"
+    );
     for (coarse, fine) in [(sag_100, sag_200), (h_100, h_200)] {
         let order = (coarse / fine).log2();
         assert!((order - 2.0).abs() < 0.1, "order {order}");
@@ -49,8 +55,16 @@ fn statics_match_the_elastic_catenary_as_h_squared() {
 /// Goal: a section with a suspension support is refused naming the key.
 #[test]
 fn suspension_supports_are_refused_naming_the_key() {
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/meshes/three-span-section.toml");
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/meshes/three-span-section.toml"
+    );
     let section = Section::from_file(std::path::Path::new(path)).unwrap();
-    let e = nonlinear::check_supported(&section).unwrap_err().to_string();
-    assert!(e.contains("solver.geometry") && e.contains("suspension"), "{e}");
+    let e = nonlinear::check_supported(&section)
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("solver.geometry") && e.contains("suspension"),
+        "{e}"
+    );
 }

@@ -81,7 +81,11 @@ impl Chain {
             element_length,
             ea,
             node_mass: span.mass_per_length * element_length,
-            node_load: [0.0, span.load[0] * element_length, span.load[1] * element_length],
+            node_load: [
+                0.0,
+                span.load[0] * element_length,
+                span.load[1] * element_length,
+            ],
             up: span.plane.up,
             across: span.plane.normal(),
             along: [chord[0] / c, chord[1] / c, chord[2] / c],
