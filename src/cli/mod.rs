@@ -7,6 +7,7 @@ mod modes_cmd;
 pub mod progress;
 mod resources;
 mod run_cmd;
+mod run_nonlinear;
 mod stability_cmd;
 mod starts;
 mod static_cmd;

@@ -5,6 +5,7 @@
 use crate::error::OutputError;
 use crate::error::{Error, Result};
 use crate::integrate::newmark::LoadCoupling;
+use crate::model::solver::Geometry;
 use crate::model::Section;
 use crate::output::csv::{column_prefix, CsvSink};
 use crate::output::model_data::{results_header, NodalMap};
@@ -540,6 +541,15 @@ fn summarise(
 pub fn run(args: RunArgs) -> Result<()> {
     let section = Section::from_file(&args.case)?;
     super::resources::check(&section, super::resources::Work::Run)?;
+    if section.solver.as_ref().map(|s| s.geometry) == Some(Geometry::Nonlinear) {
+        if args.out.is_some() || args.csv.is_some() || args.plot.is_some() || args.starts.is_some()
+        {
+            return Err(Error::Usage(
+                "--out, --csv, --plot and --starts are not available with [solver] geometry = \"nonlinear\" yet".into(),
+            ));
+        }
+        return super::run_nonlinear::run(section, args.json);
+    }
     let out = super::output_paths(
         args.out
             .clone()

@@ -75,6 +75,9 @@ pub struct SolverTable {
     /// state ("implicit", the default) or take it once at the predicted
     /// state ("explicit").
     pub aero_load: Option<AeroLoadName>,
+    /// "linear" (the default) or "nonlinear" ([`Geometry`]).
+    #[serde(default)]
+    pub geometry: Geometry,
 }
 
 impl SolverTable {
@@ -175,6 +178,7 @@ pub struct Solver {
     pub initial_amplitude: f64,
     /// 0-based mode index for [`InitialKind::Mode`].
     pub initial_mode: usize,
+    pub geometry: Geometry,
 }
 
 impl Solver {
@@ -330,8 +334,20 @@ impl Solver {
             initial: i.kind,
             initial_amplitude: amplitude,
             initial_mode,
+            geometry: s.geometry,
         })
     }
+}
+
+/// `solver.geometry`: how the spans move in a transient run.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Deserialize, serde::Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Geometry {
+    /// Small motion about the static state (the linear model).
+    #[default]
+    Linear,
+    /// Exact geometry, tension-only bars ([`crate::nonlinear`]).
+    Nonlinear,
 }
 
 /// Refuses a given step longer than the duration, one that does not divide

@@ -15,6 +15,7 @@
 
 pub mod chain;
 pub mod newmark;
+pub mod run;
 
 use crate::error::{CaseError, SolveError};
 use crate::linalg::banded::BandCholesky;

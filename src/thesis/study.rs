@@ -308,6 +308,7 @@ fn fe_section(base: &Section, cell: &Cell, duration: f64) -> Result<Section> {
         initial: InitialKind::Mode,
         initial_amplitude: FE_PERTURBATION_M,
         initial_mode: 0,
+        geometry: crate::model::solver::Geometry::Linear,
     });
     let vertical = super::reduce::reduce_span(&s, 0)?.vertical.mode;
     if let Some(solver) = s.solver.as_mut() {

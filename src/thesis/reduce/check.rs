@@ -55,6 +55,7 @@ pub fn check_linear(
         initial: InitialKind::Mode,
         initial_amplitude: amplitude,
         initial_mode: reduced.vertical.mode - 1,
+        geometry: crate::model::solver::Geometry::Linear,
     });
     let mut transient = Transient::prepare(fe_section)?;
     let q0 = transient.initial_displacement();

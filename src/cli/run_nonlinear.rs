@@ -1,0 +1,45 @@
+//! `gallop run` with `[solver] geometry = "nonlinear"`: the run and its
+//! summary (table or `--json`).
+
+use crate::error::{Error, Result};
+use crate::model::Section;
+use crate::nonlinear::run::Outcome;
+use crate::transient::Transient;
+
+/// Runs `section` in the nonlinear geometry and prints its summary.
+pub fn run(section: Section, json: bool) -> Result<()> {
+    let transient = Transient::prepare(section)?;
+    let outcome = crate::nonlinear::run::run(&transient, super::interrupt::stop_flag())?;
+    if json {
+        println!(
+            "{}",
+            serde_json::to_string_pretty(&outcome).map_err(crate::error::OutputError::from)?
+        );
+    } else {
+        print_table(&transient, &outcome);
+    }
+    if outcome.steps < transient.steps() {
+        return Err(Error::Interrupted(format!(
+            "stopped at t = {:.2} of {} s",
+            outcome.steps as f64 * outcome.dt,
+            transient.solver.duration
+        )));
+    }
+    Ok(())
+}
+
+fn print_table(transient: &Transient, o: &Outcome) {
+    println!(
+        "{}: nonlinear geometry, Newmark average acceleration, dt = {} s, {} steps (Newton: at most {} iterations a step)",
+        transient.section.title, o.dt, o.steps, o.most_iterations
+    );
+    println!(
+        "span  max tension (N)  min tension (N)  slack element-steps  mid-span up (m)  down (m)"
+    );
+    for s in &o.spans {
+        println!(
+            "{:>4}  {:>15.1}  {:>15.1}  {:>19}  {:>15.4}  {:>8.4}",
+            s.span, s.max_tension, s.min_tension, s.slack, s.mid_up_max, s.mid_up_min
+        );
+    }
+}
