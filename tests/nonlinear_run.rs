@@ -47,13 +47,8 @@ fn a_large_release_goes_slack_and_keeps_momentum_balance() {
     let span = &transient.state.spans[0];
     let chain = gallop::nonlinear::Chain::new(span, 100, transient.section.conductor.ea);
     let rest = gallop::nonlinear::equilibrium(&chain).unwrap();
-    let mut u = rest.clone();
-    for k in 1..chain.elements() {
-        let w = 1.3 * (std::f64::consts::PI * chain.chord_coordinate(k) / span.length()).sin();
-        for i in 0..3 {
-            u[3 * (k - 1) + i] += w * chain.up[i];
-        }
-    }
+    let mut u = chain.half_sine(1.3, chain.up);
+    u.iter_mut().zip(&rest).for_each(|(u, r)| *u += r);
     let v = vec![0.0; u.len()];
     let mut stepper =
         gallop::nonlinear::newmark::Newmark::new(chain, 0.005, (u, v), &rest, (0.0, 0.0));

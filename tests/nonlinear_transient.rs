@@ -35,14 +35,7 @@ fn started(v0: f64, dt: f64) -> (f64, Newmark) {
     let span = &transient.state.spans[0];
     let chain = Chain::new(span, section.elements_per_span, section.conductor.ea);
     let u = nonlinear::equilibrium(&chain).unwrap();
-    let l = span.length();
-    let mut v = vec![0.0; chain.dofs()];
-    for k in 1..chain.elements() {
-        let s = v0 * (PI * chain.chord_coordinate(k) / l).sin();
-        for i in 0..3 {
-            v[3 * (k - 1) + i] = s * chain.up[i];
-        }
-    }
+    let v = chain.half_sine(v0, chain.up);
     let static_u = u.clone();
     (
         omega,

@@ -121,6 +121,21 @@ impl Chain {
         (0..3).map(|i| (p[i] - self.left[i]) * self.along[i]).sum()
     }
 
+    /// The field `amplitude` · sin(πx/l) along `direction` on the free DOFs
+    /// (m or m/s): x a node's reference position along the chord from the
+    /// left support, l the chord's length.
+    pub fn half_sine(&self, amplitude: f64, direction: Vec3) -> Vec<f64> {
+        let l = self.chord_coordinate(self.elements());
+        let mut field = vec![0.0; self.dofs()];
+        for k in 1..self.elements() {
+            let s = amplitude * (std::f64::consts::PI * self.chord_coordinate(k) / l).sin();
+            for i in 0..3 {
+                field[3 * (k - 1) + i] = s * direction[i];
+            }
+        }
+        field
+    }
+
     /// m, current position of node k for the free-DOF displacement `u`.
     pub fn position(&self, u: &[f64], k: usize) -> Vec3 {
         let p = self.reference[k];

@@ -9,7 +9,6 @@ use crate::model::damping::DampingModel;
 use crate::model::solver::InitialKind;
 use crate::statics::MAX_ELASTIC_STRAIN;
 use crate::transient::Transient;
-use std::f64::consts::PI;
 use std::sync::atomic::{AtomicBool, Ordering};
 
 /// What a nonlinear run reports for one span.
@@ -77,7 +76,7 @@ fn check(transient: &Transient) -> Result<(), CaseError> {
 /// Runs the transient of `transient` (prepared by the linear path: its
 /// statics, step and Rayleigh coefficients) in the nonlinear geometry. The
 /// start is at rest, displaced from each span's equilibrium by
-/// `initial.amplitude` · sin(πx/l) along its in-plane normal; `stop` ends it
+/// `initial.amplitude` · sin(πx/l) along its in-plane normal ([`Chain::half_sine`]); `stop` ends it
 /// early (the outcome then covers the steps taken).
 ///
 /// # Errors
@@ -92,14 +91,8 @@ pub fn run(transient: &Transient, stop: &AtomicBool) -> Result<Outcome, Error> {
     for span in &transient.state.spans {
         let chain = Chain::new(span, section.elements_per_span, section.conductor.ea);
         let rest = equilibrium(&chain)?;
-        let mut u = rest.clone();
-        let l = span.length();
-        for k in 1..chain.elements() {
-            let s = amplitude * (PI * chain.chord_coordinate(k) / l).sin();
-            for i in 0..3 {
-                u[3 * (k - 1) + i] += s * chain.up[i];
-            }
-        }
+        let mut u = chain.half_sine(amplitude, chain.up);
+        u.iter_mut().zip(&rest).for_each(|(u, r)| *u += r);
         let v = vec![0.0; u.len()];
         let run = Newmark::new(
             chain,
@@ -153,7 +146,7 @@ fn track(run: &Newmark, rest: &[f64], summary: &mut SpanSummary) -> Result<(), I
     let chain = &run.chain;
     for e in 0..chain.elements() {
         let (t, strain) = chain.tension(&run.u, e);
-        if !(strain <= MAX_ELASTIC_STRAIN) {
+        if strain.is_nan() || strain > MAX_ELASTIC_STRAIN {
             return Err(IntegrateError::Diverged {
                 t: run.time,
                 cause: format!(
