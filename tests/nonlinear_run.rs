@@ -68,7 +68,8 @@ fn a_large_release_goes_slack_and_keeps_momentum_balance() {
 }
 
 /// Goal: `--json` gives the per-span summary; an unknown geometry exits 2
-/// naming `solver.geometry`; a section with suspensions exits 2 naming it.
+/// naming `solver.geometry`; a start this slice has not (a mode) exits 2
+/// naming `initial.kind`; result-file options are refused.
 #[test]
 fn cli_reports_and_refuses() {
     let path = write_case("ok", &case(0.1, 0.01, 2.0));
@@ -88,6 +89,12 @@ fn cli_reports_and_refuses() {
         err.contains("solver.geometry") && err.contains("curved"),
         "{err}"
     );
+
+    let mode = case(0.1, 0.01, 2.0).replace("\"perturbation\"", "\"mode\"\nmode = 1");
+    let path = write_case("mode", &mode);
+    let (code, _, err) = gallop(&["run", path.to_str().unwrap()]);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("initial.kind"), "{err}");
 
     let path = write_case("csv", &case(0.1, 0.01, 2.0));
     let (code, _, err) = gallop(&["run", path.to_str().unwrap(), "--csv", "x"]);

@@ -57,10 +57,10 @@ fn check(transient: &Transient) -> Result<(), CaseError> {
              vibration) or use geometry = \"linear\"",
         ));
     }
-    if transient.solver.initial == InitialKind::Mode {
+    if transient.solver.initial != InitialKind::Perturbation {
         return Err(invalid(
             "initial.kind",
-            "\"mode\" is not available with solver.geometry = \"nonlinear\"; use \"perturbation\"",
+            "only \"perturbation\" is available with solver.geometry = \"nonlinear\" so far",
         ));
     }
     if matches!(section.damping_model, DampingModel::Modal { .. }) && section.damping_ratio > 0.0 {
