@@ -100,3 +100,18 @@ fn cli_reports_and_refuses() {
     let (code, _, err) = gallop(&["run", path.to_str().unwrap(), "--csv", "x"]);
     assert_eq!(code, 2, "{err}");
 }
+
+/// Goal: a release the step cannot follow (2 m up: the span falls slack and
+/// snaps taut; Newton fails at dt 0.01 s) exits 1 with one clear line, no
+/// panic, no NaN in what it prints.
+#[test]
+fn a_step_newton_cannot_follow_exits_1() {
+    let path = write_case("snap", &case(2.0, 0.01, 2.0));
+    let (code, out, err) = gallop(&["run", path.to_str().unwrap()]);
+    assert_eq!(code, 1, "{err}");
+    assert!(
+        !err.contains("panicked") && !out.contains("NaN"),
+        "{out}{err}"
+    );
+    assert!(err.contains("reduce dt"), "{err}");
+}
