@@ -1,16 +1,21 @@
 //! The `gallop` command line: argument parsing and one module per command.
-//! Only this layer prints; the library returns values and errors.
+//! Only this layer prints; the library returns values and errors. The
+//! reports `--json` prints are built by public functions of the command
+//! modules (`static_cmd::report`, `modes_cmd::compute`,
+//! `stability_cmd::compute`, `run_cmd::simulate`), which the Python module
+//! (`python/`) calls too, so both give the same numbers.
 
 mod assemble_cmd;
-mod interrupt;
-mod modes_cmd;
+mod ellipses_cmd;
+pub mod interrupt;
+pub mod modes_cmd;
 pub mod progress;
 mod resources;
-mod run_cmd;
+pub mod run_cmd;
 mod run_nonlinear;
-mod stability_cmd;
+pub mod stability_cmd;
 mod starts;
-mod static_cmd;
+pub mod static_cmd;
 mod sweep_cmd;
 mod thesis_cmd;
 
@@ -109,6 +114,10 @@ pub enum Command {
     /// Joins the tables of the shards (`gallop sweep --shard K/N`) of one
     /// sweep into the table of the whole sweep.
     Merge(sweep_cmd::MergeArgs),
+    /// Design galloping ellipses (CIGRE, AESO, REA, Toye) of every span and
+    /// phase from the static state, without a simulation; see
+    /// docs/ellipses.md.
+    Ellipses(ellipses_cmd::EllipsesArgs),
     /// The seed thesis's own models: the wind-tunnel rod and the 2-DOF segment.
     #[command(subcommand)]
     Thesis(thesis_cmd::ThesisCommand),
@@ -311,6 +320,7 @@ pub fn run(cli: Cli) -> std::process::ExitCode {
         Command::Stability(args) => stability_cmd::run(args),
         Command::Sweep(args) => sweep_cmd::run(args),
         Command::Merge(args) => sweep_cmd::run_merge(args),
+        Command::Ellipses(args) => ellipses_cmd::run(args),
         Command::Thesis(command) => thesis_cmd::run(command),
         Command::Scale(args) => thesis_cmd::run_scale(args),
         Command::Reduce(args) => thesis_cmd::run_reduce(args),

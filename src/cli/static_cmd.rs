@@ -9,7 +9,7 @@ use std::path::Path;
 
 /// One span of the report; all values SI (N, m).
 #[derive(Debug, Serialize)]
-struct SpanReport {
+pub struct SpanReport {
     index: usize,
     length: f64,
     iced: bool,
@@ -31,11 +31,52 @@ struct SpanReport {
     /// degrees, tilt of the span's plane from vertical by the mean wind
     /// (positive downwind); `sag` is measured in that plane.
     swing_angle_deg: f64,
+    /// rad, static twist at mid-span (torsion on only).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    twist_mid: Option<f64>,
+    /// rad, the span's largest static twist, signed (torsion on only).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    twist_max: Option<f64>,
+    /// The least static clearance to the ground, with a `[ground]` table.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    ground_clearance: Option<ClearanceReport>,
+}
+
+/// A span's least static clearance to the ground, m.
+#[derive(Debug, Serialize)]
+struct ClearanceReport {
+    /// m, conductor to ground (negative below it).
+    distance: f64,
+    /// m, global (x, y, z) of the conductor's closest point.
+    x: f64,
+    y: f64,
+    z: f64,
+    /// m, the ground's height below that point.
+    ground_z: f64,
+    /// m, `[clearance] phase_to_ground`, if given.
+    required: Option<f64>,
+    /// distance ≥ required, if required is given.
+    pass: Option<bool>,
+}
+
+fn clearance_report(section: &Section, span: &statics::SpanState) -> Option<ClearanceReport> {
+    let ground = section.ground.as_ref()?;
+    let c = crate::design::clearance::ground_clearance(span, ground);
+    let required = section.clearance.phase_to_ground;
+    Some(ClearanceReport {
+        distance: c.distance,
+        x: c.at[0],
+        y: c.at[1],
+        z: c.at[2],
+        ground_z: c.ground_z,
+        required,
+        pass: required.map(|r| c.distance >= r),
+    })
 }
 
 /// One support of the report.
 #[derive(Debug, Serialize)]
-struct SupportReport {
+pub struct SupportReport {
     index: usize,
     kind: &'static str,
     x: f64,
@@ -48,15 +89,17 @@ struct SupportReport {
     swing_transverse: f64,
 }
 
+/// What `gallop static --json` prints.
 #[derive(Debug, Serialize)]
-struct StaticReport {
+pub struct StaticReport {
     title: String,
     spans: Vec<SpanReport>,
     supports: Vec<SupportReport>,
     iterations: usize,
 }
 
-fn report(section: &Section, state: &StaticState) -> StaticReport {
+/// The report of `section`'s static state `state`.
+pub fn report(section: &Section, state: &StaticState) -> StaticReport {
     let iced = |j: usize| section.ice.as_ref().is_some_and(|ice| ice.iced[j]);
     let spans = state
         .spans
@@ -65,6 +108,7 @@ fn report(section: &Section, state: &StaticState) -> StaticReport {
         .map(|(j, s)| {
             let c = &s.catenary;
             let (max_tension, max_tension_at) = s.max_tension();
+            let twist = state.span_twist(j, section.elements_per_span);
             SpanReport {
                 index: j + 1,
                 length: s.length(),
@@ -82,6 +126,9 @@ fn report(section: &Section, state: &StaticState) -> StaticReport {
                 stretched_length: c.stretched_length(),
                 lambda_sq: c.lambda_sq(),
                 swing_angle_deg: s.swing_angle().to_degrees(),
+                twist_mid: twist.map(|t| t[0]),
+                twist_max: twist.map(|t| t[1]),
+                ground_clearance: clearance_report(section, s),
             }
         })
         .collect();
@@ -165,6 +212,29 @@ fn print_table(r: &StaticReport) {
              the mean wind tilts from vertical by `tilt`; its vertical part is sag cos(tilt))"
         );
     }
+    if r.spans.iter().any(|s| s.twist_mid.is_some()) {
+        println!();
+        println!(
+            "{:>4} {:>15} {:>15} {:>15} {:>15}",
+            "span", "twist mid [rad]", "twist max [rad]", "mid [deg]", "max [deg]"
+        );
+        for s in &r.spans {
+            let (mid, max) = (s.twist_mid.unwrap_or(0.0), s.twist_max.unwrap_or(0.0));
+            println!(
+                "{:>4} {:>15.6} {:>15.6} {:>15.3} {:>15.3}",
+                s.index,
+                mid,
+                max,
+                mid.to_degrees(),
+                max.to_degrees()
+            );
+        }
+        println!(
+            "(twist: about +x, counter-clockwise looking from +x; under the eccentric ice's \
+             weight only, without the mean aerodynamic moment)"
+        );
+    }
+    print_clearances(r);
     println!();
     println!(
         "{:>7} {:>10} {:>9} {:>8} {:>11} {:>11} {:>11} {:>10} {:>10}",
@@ -186,11 +256,47 @@ fn print_table(r: &StaticReport) {
     }
 }
 
+/// The ground-clearance table, when the case has a `[ground]`.
+fn print_clearances(r: &StaticReport) {
+    if r.spans.iter().all(|s| s.ground_clearance.is_none()) {
+        return;
+    }
+    println!();
+    println!(
+        "{:>4} {:>13} {:>9} {:>9} {:>12} {:>9} {:>6}",
+        "span", "clearance [m]", "x [m]", "z [m]", "ground z [m]", "need [m]", "check"
+    );
+    for s in &r.spans {
+        let Some(c) = &s.ground_clearance else {
+            continue;
+        };
+        let (need, check) = match (c.required, c.pass) {
+            (Some(r), Some(p)) => (format!("{r:.3}"), if p { "pass" } else { "FAIL" }),
+            _ => ("-".to_string(), "-"),
+        };
+        println!(
+            "{:>4} {:>13.3} {:>9.3} {:>9.3} {:>12.3} {:>9} {:>6}",
+            s.index, c.distance, c.x, c.z, c.ground_z, need, check
+        );
+    }
+    println!(
+        "(static clearance: least distance from the conductor to the ground, in the (x, z) plane)"
+    );
+}
+
+/// The static state of `section`, a failure carrying the implausible
+/// values that likely caused it.
+///
+/// # Errors
+/// The solve's error, hinted.
+pub fn solve(section: &Section) -> Result<StaticState> {
+    statics::solve(section).map_err(|e| crate::validity::plausibility::hint(e, section))
+}
+
 /// Runs `gallop static`.
 pub fn run(case: &Path, json: bool) -> Result<()> {
     let section = Section::from_file(case)?;
-    let state =
-        statics::solve(&section).map_err(|e| crate::validity::plausibility::hint(e, &section))?;
+    let state = solve(&section)?;
     super::warn_implausible(&section, Some(&state));
     let r = report(&section, &state);
     for s in &r.spans {
@@ -203,6 +309,22 @@ pub fn run(case: &Path, json: bool) -> Result<()> {
                     s.index, s.max_tension
                 );
             }
+        }
+    }
+    for s in &r.spans {
+        if let Some(c) = s
+            .ground_clearance
+            .as_ref()
+            .filter(|c| c.pass == Some(false))
+        {
+            eprintln!(
+                "gallop: warning: span {}: the static clearance to the ground {:.3} m at x = {:.3} m \
+                 is below the required {:.3} m ([clearance] phase_to_ground)",
+                s.index,
+                c.distance,
+                c.x,
+                c.required.unwrap_or_default()
+            );
         }
     }
     if json {

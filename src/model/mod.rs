@@ -5,9 +5,11 @@
 //! support, y horizontal across it (downwind positive), z up.
 
 pub mod case;
+pub mod clearance;
 pub mod damping;
 pub mod devices;
 pub mod solver;
+pub mod torsion;
 
 use crate::aero::{Coefficients, Wind};
 use crate::error::CaseError;
@@ -15,6 +17,7 @@ pub use case::MassKind;
 use case::{CaseFile, SupportKindName};
 pub use devices::{Damper, PointMass};
 use std::path::Path;
+pub use torsion::{Torsion, TwistHold};
 
 /// N, the conductor axial stiffness from which a case is refused.
 const MAX_EA: f64 = 1e12;
@@ -149,6 +152,13 @@ pub struct Section {
     pub point_masses: Vec<PointMass>,
     /// Dashpots to ground (`[[damper]]`).
     pub dampers: Vec<Damper>,
+    /// The twist DOF (`[conductor] torsional_stiffness` and the other
+    /// torsion keys), if switched on.
+    pub torsion: Option<Torsion>,
+    /// The ground under the line (`[ground]`).
+    pub ground: Option<clearance::Ground>,
+    /// Required clearances (`[clearance]`).
+    pub clearance: clearance::Clearance,
     /// The case file's text, kept for result files.
     pub source: String,
     /// Where the case came from (a file path), for messages.
@@ -259,6 +269,19 @@ impl Section {
         let monitors = check.monitors(&case.monitors, span_count)?;
         let point_masses = devices::point_masses(&case.point_masses, span_count, label)?;
         let dampers = devices::dampers(&case.dampers, span_count, label)?;
+        let torsion = torsion::validate(&case, &conductor, ice.as_ref(), damping_ratio, label)?;
+        let x_range = (supports[0].x, supports[span_count].x);
+        let ground = case
+            .ground
+            .as_ref()
+            .map(|g| clearance::ground(g, x_range, label))
+            .transpose()?;
+        let clearance = case
+            .clearance
+            .as_ref()
+            .map(|c| clearance::clearance(c, ground.is_some(), label))
+            .transpose()?
+            .unwrap_or_default();
         if case.output.file.as_deref().is_some_and(str::is_empty) {
             return Err(check.invalid("output.file", "must name a file, got an empty path"));
         }
@@ -281,6 +304,9 @@ impl Section {
             monitors,
             point_masses,
             dampers,
+            torsion,
+            ground,
+            clearance,
             source: text.to_string(),
             label: label.to_string(),
         })

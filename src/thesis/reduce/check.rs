@@ -56,6 +56,7 @@ pub fn check_linear(
         initial_amplitude: amplitude,
         initial_mode: reduced.vertical.mode - 1,
         geometry: crate::model::solver::Geometry::Linear,
+        initial_velocity: Default::default(),
     });
     let mut transient = Transient::prepare(fe_section)?;
     let q0 = transient.initial_displacement();
