@@ -12,6 +12,7 @@ pub mod modes_cmd;
 pub mod progress;
 mod resources;
 pub mod run_cmd;
+mod run_nonlinear;
 pub mod stability_cmd;
 mod starts;
 pub mod static_cmd;

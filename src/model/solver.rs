@@ -75,6 +75,9 @@ pub struct SolverTable {
     /// state ("implicit", the default) or take it once at the predicted
     /// state ("explicit").
     pub aero_load: Option<AeroLoadName>,
+    /// "linear" (the default) or "nonlinear" ([`Geometry`]).
+    #[serde(default)]
+    pub geometry: Geometry,
 }
 
 impl SolverTable {
@@ -213,6 +216,7 @@ pub struct Solver {
     pub initial_amplitude: f64,
     /// 0-based mode index for [`InitialKind::Mode`].
     pub initial_mode: usize,
+    pub geometry: Geometry,
     /// The shape of [`InitialKind::Velocity`] (unused by the other kinds).
     pub initial_velocity: VelocityShape,
 }
@@ -371,9 +375,21 @@ impl Solver {
             initial: i.kind,
             initial_amplitude: amplitude,
             initial_mode,
+            geometry: s.geometry,
             initial_velocity,
         })
     }
+}
+
+/// `solver.geometry`: how the spans move in a transient run.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Deserialize, serde::Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Geometry {
+    /// Small motion about the static state (the linear model).
+    #[default]
+    Linear,
+    /// Exact geometry, tension-only bars ([`crate::nonlinear`]).
+    Nonlinear,
 }
 
 /// The velocity start's `half_waves` and `direction`, refused with any other
