@@ -69,6 +69,20 @@ def test_gil_is_released_during_run():
     assert max(when for when, _ in counts if when <= end) > end - 0.2 * (end - start)
 
 
+def _interrupted(script):
+    """Runs `script` in a new interpreter, sends it SIGINT two seconds after
+    it prints "ready", and returns the process and the rest of its output."""
+    p = subprocess.Popen([sys.executable, "-c", script], stdout=subprocess.PIPE, text=True, cwd=ROOT)
+    assert p.stdout.readline().strip() == "ready"
+    time.sleep(2.0)
+    p.send_signal(signal.SIGINT)
+    try:
+        rest, _ = p.communicate(timeout=60)
+    finally:
+        p.kill()
+    return p, rest
+
+
 def test_ctrl_c_raises_keyboard_interrupt_and_marks_the_file(tmp_path):
     out = tmp_path / "stopped.h5"
     script = textwrap.dedent(
@@ -85,14 +99,7 @@ def test_ctrl_c_raises_keyboard_interrupt_and_marks_the_file(tmp_path):
         print("finished", flush=True)
         """
     )
-    p = subprocess.Popen([sys.executable, "-c", script], stdout=subprocess.PIPE, text=True, cwd=ROOT)
-    assert p.stdout.readline().strip() == "ready"
-    time.sleep(2.0)
-    p.send_signal(signal.SIGINT)
-    try:
-        rest, _ = p.communicate(timeout=60)
-    finally:
-        p.kill()
+    p, rest = _interrupted(script)
     assert "interrupted" in rest and p.returncode == 0
     data = gallop.read(out)
     assert data["attrs"]["complete"] in (0, False)
@@ -142,14 +149,7 @@ def test_ctrl_c_stops_a_sweep():
             print("interrupted", time.perf_counter() - start, flush=True)
         """
     )
-    p = subprocess.Popen([sys.executable, "-c", script], stdout=subprocess.PIPE, text=True, cwd=ROOT)
-    assert p.stdout.readline().strip() == "ready"
-    time.sleep(2.0)
-    p.send_signal(signal.SIGINT)
-    try:
-        rest, _ = p.communicate(timeout=60)
-    finally:
-        p.kill()
+    p, rest = _interrupted(script)
     words = rest.split()
     # Two runs of 20000 s each take minutes; the interrupt ends them at once.
     assert words[0] == "interrupted" and float(words[1]) < 30.0, rest

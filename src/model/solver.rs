@@ -232,16 +232,8 @@ impl Solver {
             key: key.to_string(),
             reason,
         };
-        let positive = |key: &str, v: f64| {
-            if v.is_finite() && v > 0.0 {
-                Ok(v)
-            } else {
-                Err(invalid(
-                    key,
-                    format!("must be positive and finite, got {v}"),
-                ))
-            }
-        };
+        let checker = super::Checker { path: label };
+        let positive = |key: &str, v: f64| checker.positive(key, v);
         let dt = s.dt.map(|dt| positive("solver.dt", dt)).transpose()?;
         let duration = positive("solver.duration", s.duration)?;
         if let Some(dt) = dt {

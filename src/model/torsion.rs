@@ -128,16 +128,8 @@ pub fn validate(
             None => Ok(None),
         };
     };
-    let positive = |key: &str, v: f64| {
-        if v.is_finite() && v > 0.0 {
-            Ok(v)
-        } else {
-            Err(invalid(
-                key,
-                format!("must be positive and finite, got {v}"),
-            ))
-        }
-    };
+    let checker = super::Checker { path: label };
+    let positive = |key: &str, v: f64| checker.positive(key, v);
     let non_negative = |key: &str, v: f64| {
         if v.is_finite() && v >= 0.0 {
             Ok(v)
