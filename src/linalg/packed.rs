@@ -287,6 +287,22 @@ mod tests {
         assert_eq!(y, expected);
     }
 
+    /// The n × n pattern of the pairs `coupled` names, with its column
+    /// pointers and row indices.
+    fn pattern_of(
+        n: usize,
+        coupled: impl Fn(usize, usize) -> bool,
+    ) -> (SymbolicSparseColMat<usize>, Vec<usize>, Vec<usize>) {
+        let mut col_ptr = vec![0];
+        let mut rows = Vec::new();
+        for j in 0..n {
+            rows.extend((0..n).filter(|&i| coupled(i, j)));
+            col_ptr.push(rows.len());
+        }
+        let pattern = SymbolicSparseColMat::new_checked(n, n, col_ptr.clone(), None, rows.clone());
+        (pattern, col_ptr, rows)
+    }
+
     #[test]
     fn chain_rows_become_stencil_rows_and_multiply_exactly() {
         // Two interleaved chains of 6 nodes (DOFs 2i, 2i + 1), coupled to
@@ -296,13 +312,7 @@ mod tests {
             let same_chain = i % 2 == j % 2 && i.abs_diff(j) <= 2;
             same_chain || (i < 2 && j < 2)
         };
-        let mut col_ptr = vec![0];
-        let mut rows = Vec::new();
-        for j in 0..n {
-            rows.extend((0..n).filter(|&i| coupled(i, j)));
-            col_ptr.push(rows.len());
-        }
-        let pattern = SymbolicSparseColMat::new_checked(n, n, col_ptr.clone(), None, rows.clone());
+        let (pattern, col_ptr, rows) = pattern_of(n, coupled);
         let values = |scale: f64| -> Vec<f64> {
             (0..n)
                 .flat_map(|j| {
@@ -362,13 +372,7 @@ mod tests {
             let clamp = |k: usize| k % 3 < 2 && (3..=9).contains(&k);
             same_chain || (clamp(i) && clamp(j) && i.abs_diff(j) <= 4)
         };
-        let mut col_ptr = vec![0];
-        let mut rows = Vec::new();
-        for j in 0..n {
-            rows.extend((0..n).filter(|&i| coupled(i, j)));
-            col_ptr.push(rows.len());
-        }
-        let pattern = SymbolicSparseColMat::new_checked(n, n, col_ptr.clone(), None, rows.clone());
+        let (pattern, col_ptr, rows) = pattern_of(n, coupled);
         let a: Vec<f64> = (0..n)
             .flat_map(|j| {
                 let r = &rows[col_ptr[j]..col_ptr[j + 1]];

@@ -96,9 +96,25 @@ pub fn sub_mul(mut w: MatMut<'_, f64>, a: MatRef<'_, f64>, c: MatRef<'_, f64>) {
 
 /// aᵀb, in [`LANES`] partial sums added in a fixed order.
 pub fn dot(a: &[f64], b: &[f64]) -> f64 {
+    assert_eq!(a.len(), b.len());
     wide(
         #[inline(always)]
-        || dot2(a, b, b)[0],
+        || {
+            let mut s = [0.0; LANES];
+            let whole = a.len() - a.len() % LANES;
+            for (ac, bc) in a[..whole]
+                .chunks_exact(LANES)
+                .zip(b[..whole].chunks_exact(LANES))
+            {
+                for l in 0..LANES {
+                    s[l] += ac[l] * bc[l];
+                }
+            }
+            for r in whole..a.len() {
+                s[r - whole] += a[r] * b[r];
+            }
+            sum_lanes(s)
+        },
     )
 }
 
@@ -156,5 +172,13 @@ mod tests {
             let expected = &w - &a * &c;
             assert!((&x - &expected).norm_max() < 1e-12 * expected.norm_max());
         }
+        let (a0, w0) = (
+            a.col(0).try_as_col_major().unwrap(),
+            a.col(1).try_as_col_major().unwrap(),
+        );
+        let expected: f64 = (0..n).map(|i| a[(i, 0)] * a[(i, 1)]).sum();
+        assert!(
+            (super::dot(a0.as_slice(), w0.as_slice()) - expected).abs() < 1e-12 * expected.abs()
+        );
     }
 }
