@@ -3,7 +3,8 @@
 //! 60 wind speeds 0–29.5 m/s, 20 modes followed on a basis of 60, onsets
 //! refined to 0.01 m/s; basis and statics included in the timing. Serial
 //! (one core: the speeds in turn, faer's own parallelism off) against the
-//! speeds on rayon's pool, and one wind speed alone.
+//! speeds on rayon's pool, and one wind speed alone; and the serial scan of
+//! the same case with the twist DOF (issue 21: under 3 s on one core).
 //! Run: `cargo bench --bench stability`; numbers in benches/README.md.
 
 use criterion::{criterion_group, criterion_main, Criterion};
@@ -11,16 +12,40 @@ use gallop::model::Section;
 use gallop::stability::{Stability, StabilityOptions};
 use std::hint::black_box;
 
+const CASE: &str = "meshes/three-span-section.toml";
+
 fn section() -> Section {
-    Section::from_file(std::path::Path::new("meshes/three-span-section.toml")).expect("case")
+    Section::from_file(std::path::Path::new(CASE)).expect("case")
+}
+
+/// The same case with the twist DOF (issue 21's speed target): GJ =
+/// 350 N·m²/rad, the ice's mass centre 1 cm off the axis below +y.
+fn torsion_section() -> Section {
+    let text = std::fs::read_to_string(CASE).expect("case file");
+    let text = text
+        .replacen(
+            "[conductor]\n",
+            "[conductor]\ntorsional_stiffness = 350.0\n",
+            1,
+        )
+        .replacen(
+            "[ice]\n",
+            "[ice]\neccentricity = 0.01\neccentricity_angle_deg = -30.0\n",
+            1,
+        );
+    Section::from_toml(&text, CASE).expect("torsion case")
 }
 
 fn scan(c: &mut Criterion) {
-    let section = section();
     let speeds: Vec<f64> = (0..60).map(|i| 0.5 * i as f64).collect();
     let mut group = c.benchmark_group("stability/three-span-100/60-speeds");
     group.sample_size(10);
-    for (name, parallel) in [("serial", false), ("rayon", true)] {
+    let runs = [
+        ("serial", false, section()),
+        ("rayon", true, section()),
+        ("torsion-serial", false, torsion_section()),
+    ];
+    for (name, parallel, section) in runs {
         let options = StabilityOptions {
             parallel,
             ..StabilityOptions::default()
@@ -46,7 +71,8 @@ fn scan(c: &mut Criterion) {
     }
     group.finish();
     faer::set_global_parallelism(faer::Par::Seq);
-    let analysis = Stability::prepare(section, 0.0, StabilityOptions::default()).expect("prepare");
+    let analysis =
+        Stability::prepare(section(), 0.0, StabilityOptions::default()).expect("prepare");
     c.bench_function("stability/three-span-100/one-speed", |b| {
         b.iter(|| black_box(analysis.spectrum(black_box(12.0)).expect("spectrum")))
     });

@@ -109,6 +109,47 @@ fn bench_steps(c: &mut Criterion) {
     group.finish();
 }
 
+/// Issue 21's speed target: a node-step with the twist DOF (stride-3
+/// chains, [`common::torsion_line_section`]; with the ice on the axis, and
+/// 1 cm off it so that the twist couples with both translations) against the same section without it,
+/// for each scheme at 10 and 100 spans, in one group so that the ratio is
+/// measured in one sitting. Rayleigh damping as in [`bench_steps`].
+fn bench_torsion_steps(c: &mut Criterion) {
+    let mut group = c.benchmark_group("step-torsion");
+    group.sample_size(10);
+    for spans in [10, 100] {
+        for (dofs, section) in [
+            ("2dof", common::line_section(spans)),
+            ("3dof", common::torsion_line_section(spans, 0.0)),
+            ("3dof-eccentric", common::torsion_line_section(spans, 0.01)),
+        ] {
+            let state = statics::solve(&section).expect("statics");
+            let mut model = LinearModel::new(&section, &state);
+            model.set_damping(Damping::rayleigh(Rayleigh::matched(0.005, 0.835, 4.27)));
+            let mut load = AeroLoad::new(&section, &state, &model.mesh).expect("aero");
+            group.throughput(Throughput::Elements(model.mesh.nodes.len() as u64));
+            let mut start = State::at_rest(model.dof_count());
+            start.q = half_sine(&model.mesh, 0.05);
+            let mut rk4 = Rk4::new(model.structure(), 1e-3).expect("RK4 below its limit");
+            let mut s = start.clone();
+            group.bench_function(BenchmarkId::new(format!("rk4-{dofs}"), spans), |b| {
+                b.iter(|| rk4.step(black_box(&mut s), &mut load).expect("step"))
+            });
+            for (name, params) in [
+                ("newmark", NewmarkParams::AVERAGE_ACCELERATION),
+                ("hht", NewmarkParams::hht(0.1)),
+            ] {
+                let mut scheme = Newmark::new(model.structure(), params, 0.02).expect("K_eff");
+                let mut s = start.clone();
+                group.bench_function(BenchmarkId::new(format!("{name}-{dofs}"), spans), |b| {
+                    b.iter(|| scheme.step(black_box(&mut s), &mut load).expect("step"))
+                });
+            }
+        }
+    }
+    group.finish();
+}
+
 /// The parts of a step at 10 and 1000 spans, each once: the aerodynamic load, the
 /// internal force C v + K q, the mass solve (RK4's, four per step) and the
 /// solve with Newmark's effective matrix K + 4/dt² M + 2/dt C at dt 0.02 s
@@ -195,6 +236,6 @@ fn bench_bandwidth(c: &mut Criterion) {
 criterion_group! {
     name = benches;
     config = Criterion::default().without_plots();
-    targets = bench_steps, bench_step_parts, bench_bandwidth
+    targets = bench_steps, bench_torsion_steps, bench_step_parts, bench_bandwidth
 }
 criterion_main!(benches);

@@ -22,6 +22,24 @@ pub fn line_section(spans: usize) -> Section {
     )
 }
 
+/// [`line_section`] with the twist DOF (issue 21, stride-3 chains
+/// `[v, w, ϑ]`): GJ = 350 N·m²/rad and the ice's mass centre `eccentricity`
+/// (m) off the axis, 30° below +y; off the axis, the twist couples with both
+/// translations.
+pub fn torsion_line_section(spans: usize, eccentricity: f64) -> Section {
+    section(
+        spans,
+        &format!(
+            "torsional_stiffness = 350.0\n\
+         [ice]\nmass_per_length = 0.55\ndiameter = 0.045\nangle_deg = 10.0\n\
+         eccentricity = {eccentricity}\neccentricity_angle_deg = -30.0\n\
+         [tension]\nhorizontal = 25000.0\n[mesh]\nelements_per_span = 100\n\
+         [aero]\ntable = \"aero/illustrative-galloping.toml\"\n[wind]\nspeed = 15.0\n\
+         [solver]\nscheme = \"newmark\"\ndt = 0.02\nduration = 1.0\n"
+        ),
+    )
+}
+
 /// The same supports, bare and windless, at `elements` per span.
 pub fn bare_line_section(spans: usize, elements: usize) -> Section {
     section(
@@ -30,7 +48,8 @@ pub fn bare_line_section(spans: usize, elements: usize) -> Section {
     )
 }
 
-/// The conductor, `tables`, and `spans` spans of 250–350 m between
+/// The conductor (`tables` may begin with further `[conductor]` keys),
+/// `tables`, and `spans` spans of 250–350 m between
 /// dead-ends with 3 m / 80 kg suspension strings.
 fn section(spans: usize, tables: &str) -> Section {
     let mut text = String::from(

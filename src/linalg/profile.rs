@@ -66,8 +66,9 @@ impl ProfileShape {
 #[derive(Debug, Clone)]
 pub struct ProfileLdlt {
     shape: Arc<ProfileShape>,
-    /// Whether rows may be solved as chains ([`CHAIN_STRIDE`] given).
-    chains: bool,
+    /// The stride of the chains whose rows are solved as recurrences, one
+    /// of [`CHAIN_STRIDES`]; 0: no chains.
+    chain_stride: usize,
     values: Vec<f64>,
     /// 1 / D[i] after [`Self::factorize`]: the solve multiplies.
     inverse_pivots: Vec<f64>,
@@ -78,32 +79,25 @@ pub struct ProfileLdlt {
     /// The one entry l_i of every chain row, in row order.
     chain: Vec<f64>,
     /// Per chain row, the factor by which the chain's value before the row's
-    /// block of [`CHAIN_BLOCK`] rows enters the row in the forward
-    /// substitution: −l_i in the block's first two rows, −l_i times the
-    /// factor of row i − 2 after them. Blocks are counted from the run's
-    /// first row.
+    /// block of [`chain_block`] rows enters the row in the forward
+    /// substitution: −l_i in the block's first s rows (s the chain stride),
+    /// −l_i times the factor of row i − s after them. Blocks are counted
+    /// from the run's first row.
     forward_carry: Vec<f64>,
     /// The same for the backward substitution, whose blocks are counted
-    /// from the run's last row down: row i takes the value of row i + 2
-    /// with −l_(i+2) (the entry of row i + 2), and so on up the block.
+    /// from the run's last row down: row i takes the value of row i + s
+    /// with −l_(i+s) (the entry of row i + s), and so on up the block.
     backward_carry: Vec<f64>,
     /// Whether the solve records belong to the stored factor.
     solvable: bool,
 }
 
-/// The rows of an interleaved pair of chains (two DOF families of a span's
-/// interior) each have one entry, at column i − 2: a linear recurrence
-/// x_i −= l_i x_(i−2) the solve runs with both chains' last values in
-/// registers, without reading a row record.
-const CHAIN_STRIDE: usize = 2;
-
-/// Chain rows per block of the substitutions. Within a block each chain is
-/// first solved as if its value before the block were zero (s); that
-/// value y then enters every row at once, x = s + carry · y. Only the last
-/// step carries a block's result to the next, so each chain waits on one
-/// multiply-add per four of its rows instead of one per row, and the local
-/// solutions of successive blocks overlap (`benches/README.md`, issue 4).
-const CHAIN_BLOCK: usize = 8;
+/// The rows of s interleaved chains (the DOF families of a span's
+/// interior: two translations, and the twist with torsion) each have one
+/// entry, at column i − s: a linear recurrence x_i −= l_i x_(i−s) the
+/// solve runs with every chain's last value in registers, without reading
+/// a row record. The strides the solve is compiled for.
+const CHAIN_STRIDES: [usize; 2] = [2, 3];
 
 /// Consecutive rows, either all chain rows (their entries at `chain[at..]`)
 /// or rows solved through their [`SolveRow`]s.
@@ -149,12 +143,15 @@ struct Part {
 impl ProfileLdlt {
     /// Zeros on `shape`. Rows whose significant part is one entry at
     /// `chain_stride` before the diagonal are solved as chains when the
-    /// stride is [`CHAIN_STRIDE`]; any other stride takes the general rows.
+    /// stride is one of [`CHAIN_STRIDES`]; any other stride takes the
+    /// general rows.
     pub fn new(shape: Arc<ProfileShape>, chain_stride: Option<usize>) -> Self {
         let n = shape.len();
         Self {
             values: vec![0.0; shape.entries()],
-            chains: chain_stride == Some(CHAIN_STRIDE),
+            chain_stride: chain_stride
+                .filter(|s| CHAIN_STRIDES.contains(s))
+                .unwrap_or(0),
             inverse_pivots: vec![0.0; n],
             solve_rows: vec![SolveRow::default(); n],
             runs: Vec::new(),
@@ -257,17 +254,17 @@ impl ProfileLdlt {
     /// Splits the rows into runs of chain rows and of other rows, with the
     /// carry factors of the chain rows. Which rows are chains is numeric:
     /// a row whose significant part ([`NEGLIGIBLE`]) is one entry at
-    /// [`CHAIN_STRIDE`] before the diagonal. One pass over the rows, in
+    /// the chain stride before the diagonal. One pass over the rows, in
     /// the buffers of the previous factorisation.
     fn find_chains(&mut self) {
         self.runs.clear();
         self.chain.clear();
         for (i, row) in self.solve_rows.iter().enumerate() {
             let [part, rest] = row.parts;
-            let is_chain = self.chains
+            let is_chain = self.chain_stride > 0
                 && rest.len == 0
                 && part.len == 1
-                && part.lo as usize + CHAIN_STRIDE == i;
+                && part.lo as usize + self.chain_stride == i;
             match self.runs.last_mut() {
                 Some(run) if run.chain.is_some() == is_chain => run.rows.end = i + 1,
                 _ => self.runs.push(Run {
@@ -279,6 +276,7 @@ impl ProfileLdlt {
                 self.chain.push(self.values[part.start as usize]);
             }
         }
+        let (stride, block) = (self.chain_stride, chain_block(self.chain_stride));
         self.forward_carry.resize(self.chain.len(), 0.0);
         self.backward_carry.resize(self.chain.len(), 0.0);
         for run in &self.runs {
@@ -287,16 +285,18 @@ impl ProfileLdlt {
             let l = &self.chain[at..at + len];
             let forward = &mut self.forward_carry[at..at + len];
             for k in 0..len {
-                forward[k] = match k % CHAIN_BLOCK {
-                    0 | 1 => -l[k],
-                    _ => -l[k] * forward[k - CHAIN_STRIDE],
+                forward[k] = if k % block < stride {
+                    -l[k]
+                } else {
+                    -l[k] * forward[k - stride]
                 };
             }
             let backward = &mut self.backward_carry[at..at + len];
             for k in (0..len).rev() {
-                backward[k] = match (len - 1 - k) % CHAIN_BLOCK {
-                    0 | 1 => -l[k],
-                    _ => -l[k] * backward[k + CHAIN_STRIDE],
+                backward[k] = if (len - 1 - k) % block < stride {
+                    -l[k]
+                } else {
+                    -l[k] * backward[k + stride]
                 };
             }
         }
@@ -341,7 +341,8 @@ impl ProfileLdlt {
     }
 
     /// The entries and carry factors (`forward_carry` or `backward_carry`)
-    /// of the chain rows `rows` from `at`, and `x` from two rows before them.
+    /// of the chain rows `rows` from `at`, and `x` from [`Self::chain_stride`]
+    /// rows before them.
     #[inline(always)]
     fn chain_run<'a>(
         &'a self,
@@ -354,70 +355,27 @@ impl ProfileLdlt {
         (
             &self.chain[at..at + len],
             &carry[at..at + len],
-            &mut x[rows.start - CHAIN_STRIDE..rows.end],
+            &mut x[rows.start - self.chain_stride..rows.end],
         )
     }
 
-    /// x_i −= l_i x_(i−2) over the chain rows `rows`, in blocks from the
-    /// first (local solution, then the carry of the two values before).
+    /// x_i −= l_i x_(i−s) over the chain rows `rows` (s the chain stride).
     #[inline(always)]
     fn forward_chain(&self, at: usize, rows: std::ops::Range<usize>, x: &mut [f64]) {
         let (l, carry, x) = self.chain_run(at, rows, &self.forward_carry, x);
-        let mut before = [x[0], x[1]];
-        let mut blocks = x[CHAIN_STRIDE..].chunks_exact_mut(CHAIN_BLOCK);
-        let (lb, cb) = (l.chunks_exact(CHAIN_BLOCK), carry.chunks_exact(CHAIN_BLOCK));
-        let l_rest = lb.remainder();
-        for ((x, l), c) in (&mut blocks).zip(lb).zip(cb) {
-            // In a local array, so that the block stays in registers.
-            let mut s: [f64; CHAIN_BLOCK] = x.try_into().expect("a block");
-            for k in CHAIN_STRIDE..CHAIN_BLOCK {
-                s[k] -= l[k] * s[k - CHAIN_STRIDE];
-            }
-            for k in 0..CHAIN_BLOCK {
-                s[k] += c[k] * before[k % CHAIN_STRIDE];
-            }
-            x.copy_from_slice(&s);
-            before = [s[CHAIN_BLOCK - 2], s[CHAIN_BLOCK - 1]];
-        }
-        let rest = blocks.into_remainder();
-        for (k, (xi, l)) in rest.iter_mut().zip(l_rest).enumerate() {
-            *xi -= l * before[k % CHAIN_STRIDE];
-            before[k % CHAIN_STRIDE] = *xi;
+        match self.chain_stride {
+            2 => forward_chain::<2, { 4 * 2 }>(l, carry, x),
+            _ => forward_chain::<3, { 4 * 3 }>(l, carry, x),
         }
     }
 
-    /// x_(i−2) −= l_i x_i over the chain rows `rows`, last row first, in
-    /// blocks from the last.
+    /// x_(i−s) −= l_i x_i over the chain rows `rows`, last row first.
     #[inline(always)]
     fn backward_chain(&self, at: usize, rows: std::ops::Range<usize>, x: &mut [f64]) {
         let (l, carry, x) = self.chain_run(at, rows, &self.backward_carry, x);
-        let len = l.len();
-        let mut after = [x[len], x[len + 1]];
-        let mut blocks = x[..len].rchunks_exact_mut(CHAIN_BLOCK);
-        let (lb, cb) = (
-            l.rchunks_exact(CHAIN_BLOCK),
-            carry.rchunks_exact(CHAIN_BLOCK),
-        );
-        let l_rest = lb.remainder();
-        for ((x, l), c) in (&mut blocks).zip(lb).zip(cb) {
-            let mut s: [f64; CHAIN_BLOCK] = x.try_into().expect("a block");
-            for k in (0..CHAIN_BLOCK - CHAIN_STRIDE).rev() {
-                s[k] -= l[k] * s[k + CHAIN_STRIDE];
-            }
-            for k in 0..CHAIN_BLOCK {
-                s[k] += c[k] * after[k % CHAIN_STRIDE];
-            }
-            x.copy_from_slice(&s);
-            after = [s[0], s[1]];
-        }
-        // The rows below the whole blocks: row k takes x[k + 2], which is
-        // `after[j]` for k + 2 = rest.len() + j.
-        let rest = blocks.into_remainder();
-        let above = rest.len();
-        for (k, (xi, l)) in rest.iter_mut().zip(l_rest).enumerate().rev() {
-            let j = (k + above) % CHAIN_STRIDE;
-            *xi -= l * after[j];
-            after[j] = *xi;
+        match self.chain_stride {
+            2 => backward_chain::<2, { 4 * 2 }>(l, carry, x),
+            _ => backward_chain::<3, { 4 * 3 }>(l, carry, x),
         }
     }
 
@@ -426,6 +384,79 @@ impl ProfileLdlt {
     fn entries(&self, part: &Part) -> &[f64] {
         let start = part.start as usize;
         &self.values[start..start + part.len as usize]
+    }
+}
+
+/// Rows per block of the chain substitutions for chains of stride `s`:
+/// four rows of each of the s interleaved chains. Within a block each
+/// chain is first solved as if its value before the block were zero (the
+/// local solution x₀); that value y then enters every row at once,
+/// x = x₀ + carry · y. Only the last
+/// step carries a block's result to the next, so each chain waits on one
+/// multiply-add per four of its rows instead of one per row, and the local
+/// solutions of successive blocks overlap (`benches/README.md`, issue 4).
+fn chain_block(s: usize) -> usize {
+    4 * s
+}
+
+/// x_i −= l_i x_(i−S) over chain rows with entries `l` and carry factors
+/// `carry`, `x` starting S rows before them: in blocks of B rows from the
+/// first (local solution, then the carry of the S values before).
+#[inline(always)]
+fn forward_chain<const S: usize, const B: usize>(l: &[f64], carry: &[f64], x: &mut [f64]) {
+    let mut before: [f64; S] = x[..S].try_into().expect("S values");
+    let mut blocks = x[S..].chunks_exact_mut(B);
+    let (lb, cb) = (l.chunks_exact(B), carry.chunks_exact(B));
+    let l_rest = lb.remainder();
+    for ((x, l), c) in (&mut blocks).zip(lb).zip(cb) {
+        // In a local array, so that the block stays in registers.
+        let mut s: [f64; B] = x.try_into().expect("a block");
+        for k in S..B {
+            s[k] -= l[k] * s[k - S];
+        }
+        for k in 0..B {
+            s[k] += c[k] * before[k % S];
+        }
+        x.copy_from_slice(&s);
+        before = s[B - S..].try_into().expect("S values");
+    }
+    let rest = blocks.into_remainder();
+    for (k, (xi, l)) in rest.iter_mut().zip(l_rest).enumerate() {
+        *xi -= l * before[k % S];
+        before[k % S] = *xi;
+    }
+}
+
+/// x_(i−S) −= l_i x_i over chain rows with entries `l` and carry factors
+/// `carry`, `x` starting S rows before them: last row first, in blocks of
+/// B rows from the last.
+#[inline(always)]
+fn backward_chain<const S: usize, const B: usize>(l: &[f64], carry: &[f64], x: &mut [f64]) {
+    let len = l.len();
+    let mut after: [f64; S] = x[len..len + S].try_into().expect("S values");
+    let mut blocks = x[..len].rchunks_exact_mut(B);
+    let (lb, cb) = (l.rchunks_exact(B), carry.rchunks_exact(B));
+    let l_rest = lb.remainder();
+    for ((x, l), c) in (&mut blocks).zip(lb).zip(cb) {
+        let mut s: [f64; B] = x.try_into().expect("a block");
+        for k in (0..B - S).rev() {
+            s[k] -= l[k] * s[k + S];
+        }
+        for k in 0..B {
+            s[k] += c[k] * after[k % S];
+        }
+        x.copy_from_slice(&s);
+        after = s[..S].try_into().expect("S values");
+    }
+    // The rows below the whole blocks: row k takes x[k + S], which is
+    // `after[j]` for k + S = rest.len() + j, and then row k − S's turn,
+    // where row k leaves its own value: j cycles modulo S.
+    let rest = blocks.into_remainder();
+    let above = rest.len();
+    for (k, (xi, l)) in rest.iter_mut().zip(l_rest).enumerate().rev() {
+        let j = (k + S - above % S) % S;
+        *xi -= l * after[j];
+        after[j] = *xi;
     }
 }
 
@@ -492,15 +523,15 @@ fn dot(a: &[f64], b: &[f64]) -> f64 {
 
 #[cfg(test)]
 mod tests {
-    use super::{ProfileLdlt, ProfileShape, CHAIN_STRIDE};
+    use super::{ProfileLdlt, ProfileShape, CHAIN_STRIDES};
     use nalgebra::{DMatrix, DVector};
     use std::sync::Arc;
 
     /// The profile of `dense` with row i from column `first[i]`, unfactorised,
-    /// with chains of [`CHAIN_STRIDE`].
-    fn profile_of(dense: &DMatrix<f64>, first: Vec<usize>) -> ProfileLdlt {
+    /// with chains of `stride`.
+    fn profile_of(dense: &DMatrix<f64>, first: Vec<usize>, stride: usize) -> ProfileLdlt {
         let shape = Arc::new(ProfileShape::new(first.clone()));
-        let mut p = ProfileLdlt::new(shape, Some(CHAIN_STRIDE));
+        let mut p = ProfileLdlt::new(shape, Some(stride));
         for (i, &f) in first.iter().enumerate() {
             for j in f..=i {
                 let s = p.slot(i, j);
@@ -532,8 +563,8 @@ mod tests {
         let first: Vec<usize> = (0..n)
             .map(|i| if i == 5 { 0 } else { i.saturating_sub(1) })
             .collect();
-        let mut inertia_only = profile_of(&dense, first.clone());
-        let mut p = profile_of(&dense, first);
+        let mut inertia_only = profile_of(&dense, first.clone(), 2);
+        let mut p = profile_of(&dense, first, 2);
         let negative = p.factorize().unwrap();
         assert_eq!(inertia_only.factorize_inertia(), Some(negative));
         let eig = dense.clone().symmetric_eigen();
@@ -548,38 +579,45 @@ mod tests {
 
     #[test]
     fn interleaved_chains_solve_as_chain_runs() {
-        // Two interleaved tridiagonal chains (DOFs 2i and 2i + 1 couple to
-        // 2i ± 2 only) and a last row over every column: the chain rows
-        // take the register recurrence, in blocks of eight and the rest one
-        // by one, the last row its row record. Chains of 2 to 27 rows cover
-        // no block, one and three, with every remainder of both parities.
-        for n in 5..31 {
-            let arrow = n - 1;
-            let dense = DMatrix::from_fn(n, n, |i, j| match (i, j) {
-                _ if i == arrow && j == arrow => 30.0,
-                _ if i == arrow || j == arrow => 0.25 + 0.1 * ((i + j) % 7) as f64,
-                _ if i == j => 4.0 + 0.1 * (i % 5) as f64,
-                _ if i.abs_diff(j) == 2 => -1.0 - 0.05 * ((i + j) % 9) as f64,
-                _ => 0.0,
-            });
-            let first: Vec<usize> = (0..n)
-                .map(|i| if i == arrow { 0 } else { i.saturating_sub(2) })
-                .collect();
-            let mut p = profile_of(&dense, first.clone());
-            assert_eq!(p.factorize(), Some(0));
-            assert_eq!(p.chain.len(), n - 3, "rows 2..{arrow} are chain rows");
-            let b: Vec<f64> = (0..n).map(|i| (1.0 + i as f64).sin()).collect();
-            let r = residual(&p, &dense, &b);
-            assert!(r < 1e-14, "n = {n}: residual {r}");
-            // Another stride (three DOFs per node) takes the general rows.
-            let mut general = ProfileLdlt::new(p.shape.clone(), Some(3));
-            general
-                .values_mut()
-                .copy_from_slice(&profile_of(&dense, first).values);
-            assert_eq!(general.factorize(), Some(0));
-            assert!(general.chain.is_empty(), "no chain rows at stride 3");
-            let r = residual(&general, &dense, &b);
-            assert!(r < 1e-14, "n = {n}, general rows: residual {r}");
+        // s interleaved tridiagonal chains (DOF i couples to i ± s only: two
+        // translations per node, or three DOFs with the twist) and a last
+        // row over every column: the chain rows take the register
+        // recurrence, in blocks of 4s and the rest one by one, the last row
+        // its row record. Chains of 2 to 27 rows cover no block, one and
+        // more, with every remainder.
+        for stride in CHAIN_STRIDES {
+            for n in 5..31 {
+                let arrow = n - 1;
+                let dense = DMatrix::from_fn(n, n, |i, j| match (i, j) {
+                    _ if i == arrow && j == arrow => 30.0,
+                    _ if i == arrow || j == arrow => 0.25 + 0.1 * ((i + j) % 7) as f64,
+                    _ if i == j => 4.0 + 0.1 * (i % 5) as f64,
+                    _ if i.abs_diff(j) == stride => -1.0 - 0.05 * ((i + j) % 9) as f64,
+                    _ => 0.0,
+                });
+                let first: Vec<usize> = (0..n)
+                    .map(|i| {
+                        if i == arrow {
+                            0
+                        } else {
+                            i.saturating_sub(stride)
+                        }
+                    })
+                    .collect();
+                let mut p = profile_of(&dense, first.clone(), stride);
+                assert_eq!(p.factorize(), Some(0));
+                let rows = arrow.saturating_sub(stride);
+                assert_eq!(p.chain.len(), rows, "rows {stride}..{arrow} are chain rows");
+                let b: Vec<f64> = (0..n).map(|i| (1.0 + i as f64).sin()).collect();
+                let r = residual(&p, &dense, &b);
+                assert!(r < 1e-14, "stride {stride}, n = {n}: residual {r}");
+                // A stride the solve is not compiled for takes the general rows.
+                let mut general = profile_of(&dense, first, 4);
+                assert_eq!(general.factorize(), Some(0));
+                assert!(general.chain.is_empty(), "no chain rows at stride 4");
+                let r = residual(&general, &dense, &b);
+                assert!(r < 1e-14, "n = {n}, general rows: residual {r}");
+            }
         }
     }
 
@@ -607,7 +645,7 @@ mod tests {
             let first: Vec<usize> = (0..n)
                 .map(|i| if i == arrow { 0 } else { i.saturating_sub(2) })
                 .collect();
-            let mut p = profile_of(&dense, first);
+            let mut p = profile_of(&dense, first, 2);
             assert_eq!(p.factorize(), Some(0));
             let [head, tail] = p.solve_rows[arrow].parts;
             let kept = (head.len + tail.len) as usize;
