@@ -3,7 +3,7 @@
 
 use crate::design::{self, ellipses, ellipses::Method};
 use crate::error::{Error, OutputError, Result};
-use crate::model::Section;
+use crate::model::line::Line;
 use crate::output::plot::{EllipsesPlot, PlacedEllipse};
 use crate::statics::{self, SpanState};
 use serde::Serialize;
@@ -62,11 +62,27 @@ struct SpanRow {
     swing_deg: f64,
 }
 
+/// Two wires' ellipses of one rule in one span, side by side.
+#[derive(Debug, Serialize)]
+struct OverlapRow {
+    span: usize,
+    method: &'static str,
+    /// The two wires' names, in the line's order.
+    phases: [String; 2],
+    /// The ellipses share area (for AESO: either tilt of either).
+    overlap: bool,
+    /// m, the least distance between the two outlines; 0 when they overlap.
+    gap: f64,
+}
+
 #[derive(Debug, Serialize)]
 struct EllipsesReport {
     title: String,
     spans: Vec<SpanRow>,
     ellipses: Vec<EllipseRow>,
+    /// Every pair of wires of a multi-wire line, per span and rule.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    overlaps: Vec<OverlapRow>,
 }
 
 /// m, (y, z) of the conductor at fraction `p` of the span along x.
@@ -76,17 +92,23 @@ fn position(span: &SpanState, p: f64) -> [f64; 2] {
     [q.y, q.z]
 }
 
-/// The report and one plot per span.
+/// The report and one plot per span, every wire's ellipses in it.
 fn build(
-    section: &Section,
-    state: &statics::StaticState,
+    line: &Line,
+    states: &[statics::StaticState],
     methods: &[Method],
 ) -> (EllipsesReport, Vec<EllipsesPlot>) {
+    let phases = design::phases(line, states);
     let mut spans = Vec::new();
     let mut rows = Vec::new();
+    let mut overlaps = Vec::new();
     let mut plots = Vec::new();
-    for phase in design::phases(section, state) {
-        for (j, span) in phase.state.spans.iter().enumerate() {
+    for j in 0..phases[0].state.spans.len() {
+        let mut placed = Vec::new();
+        // Per wire, this span's ellipse of each rule (in `methods` order).
+        let mut by_wire: Vec<Vec<ellipses::Placed>> = Vec::new();
+        for phase in &phases {
+            let span = &phase.state.spans[j];
             let data = ellipses::SpanData {
                 sag: span.sag(),
                 diameter: phase.section.conductor.diameter,
@@ -101,7 +123,7 @@ fn build(
                 diameter: data.diameter,
                 swing_deg: data.swing.to_degrees(),
             });
-            let mut placed = Vec::new();
+            let mut own = Vec::new();
             for &m in methods {
                 let e = ellipses::ellipse(m, &data);
                 let at = position(span, m.station());
@@ -122,35 +144,58 @@ fn build(
                     centre_y: at[0] + c[0],
                     centre_z: at[1] + c[1],
                 });
-                let label = if m == Method::Toye {
+                let rule = if m == Method::Toye {
                     format!("TOYE (at {} of the span)", m.station())
                 } else {
                     m.name().to_uppercase()
+                };
+                let label = if line.multi {
+                    format!("{} {rule}", phase.name)
+                } else {
+                    rule
                 };
                 placed.push(PlacedEllipse {
                     label,
                     ellipse: e,
                     at,
                 });
+                own.push(ellipses::Placed { ellipse: e, at });
             }
-            let mid = 0.5 * (span.left[0] + span.right[0]);
-            let chord = [
-                0.5 * (span.left[1] + span.right[1]),
-                0.5 * (span.left[2] + span.right[2]),
-            ];
-            plots.push(EllipsesPlot {
-                title: section.title.clone(),
-                span: j + 1,
-                ellipses: placed,
-                chord,
-                ground_z: section.ground.as_ref().map(|g| g.height_at(mid)),
-            });
+            by_wire.push(own);
         }
+        for (a, pa) in phases.iter().enumerate() {
+            for (b, pb) in phases.iter().enumerate().skip(a + 1) {
+                for (k, &m) in methods.iter().enumerate() {
+                    let sep = ellipses::separation(&by_wire[a][k], &by_wire[b][k]);
+                    overlaps.push(OverlapRow {
+                        span: j + 1,
+                        method: m.name(),
+                        phases: [pa.name.to_string(), pb.name.to_string()],
+                        overlap: sep.overlap,
+                        gap: sep.gap,
+                    });
+                }
+            }
+        }
+        let span = &phases[0].state.spans[j];
+        let mid = 0.5 * (span.left[0] + span.right[0]);
+        let chord = [
+            0.5 * (span.left[1] + span.right[1]),
+            0.5 * (span.left[2] + span.right[2]),
+        ];
+        plots.push(EllipsesPlot {
+            title: line.title.clone(),
+            span: j + 1,
+            ellipses: placed,
+            chord,
+            ground_z: line.ground.as_ref().map(|g| g.height_at(mid)),
+        });
     }
     let report = EllipsesReport {
-        title: section.title.clone(),
+        title: line.title.clone(),
         spans,
         ellipses: rows,
+        overlaps,
     };
     (report, plots)
 }
@@ -169,8 +214,16 @@ fn print_table(r: &EllipsesReport) {
     }
     println!();
     println!(
-        "{:>4} {:>6} {:>7} {:>8} {:>8} {:>8} {:>9} {:>8}",
-        "span", "method", "station", "A [m]", "major", "minor", "offset B", "tilt"
+        "{:>4} {:>6} {:>7} {:>8} {:>8} {:>8} {:>9} {:>8}{}",
+        "span",
+        "method",
+        "station",
+        "A [m]",
+        "major",
+        "minor",
+        "offset B",
+        "tilt",
+        if r.overlaps.is_empty() { "" } else { "  phase" }
     );
     for e in &r.ellipses {
         let tilt = if e.mirrored {
@@ -178,14 +231,45 @@ fn print_table(r: &EllipsesReport) {
         } else {
             format!("{:.2}", e.tilt_deg)
         };
+        let phase = if r.overlaps.is_empty() {
+            String::new()
+        } else {
+            format!("   {}", e.phase)
+        };
         println!(
-            "{:>4} {:>6} {:>7.2} {:>8.3} {:>8.3} {:>8.3} {:>9.3} {:>8}",
+            "{:>4} {:>6} {:>7.2} {:>8.3} {:>8.3} {:>8.3} {:>9.3} {:>8}{phase}",
             e.span, e.method, e.station, e.amplitude, e.major, e.minor, e.offset, tilt
         );
     }
+    if r.overlaps.is_empty() {
+        println!(
+            "(m; major vertical before tilt, B = how far it reaches below the static position, \
+             tilt in degrees, + = upper end downwind; one phase: no phase-to-phase overlap to check)"
+        );
+        return;
+    }
     println!(
         "(m; major vertical before tilt, B = how far it reaches below the static position, \
-         tilt in degrees, + = upper end downwind; one phase: no phase-to-phase overlap to check)"
+         tilt in degrees, + = upper end downwind)"
+    );
+    println!();
+    println!(
+        "{:>4} {:>6} {:>17} {:>9} {:>8}",
+        "span", "method", "phases", "gap [m]", "check"
+    );
+    for o in &r.overlaps {
+        println!(
+            "{:>4} {:>6} {:>17} {:>9.3} {:>8}",
+            o.span,
+            o.method,
+            format!("{} / {}", o.phases[0], o.phases[1]),
+            o.gap,
+            if o.overlap { "OVERLAP" } else { "clear" }
+        );
+    }
+    println!(
+        "(every pair of wires, the same rule on both; gap: the least distance between the two \
+         outlines, both tilts of AESO's)"
     );
 }
 
@@ -193,14 +277,18 @@ fn print_table(r: &EllipsesReport) {
 pub fn run(args: EllipsesArgs) -> Result<()> {
     let methods =
         Method::select(&args.method).map_err(|e| Error::Usage(format!("--method: {e}")))?;
-    let section = Section::from_file(&args.case)?;
+    let line = Line::from_file(&args.case)?;
     if let Some(dir) = &args.plot {
         crate::output::check_output_dir(dir, "--plot")?;
     }
-    let state =
-        statics::solve(&section).map_err(|e| crate::validity::plausibility::hint(e, &section))?;
-    super::warn_implausible(&section, Some(&state));
-    let (report, plots) = build(&section, &state, &methods);
+    let states = super::static_cmd::solve_line(&line)?;
+    let (report, plots) = build(&line, &states, &methods);
+    for o in report.overlaps.iter().filter(|o| o.overlap) {
+        eprintln!(
+            "gallop: warning: span {}: the {} ellipses of {} and {} overlap",
+            o.span, o.method, o.phases[0], o.phases[1]
+        );
+    }
     if let Some(dir) = &args.plot {
         for p in &plots {
             let path = dir.join(format!("ellipses-span-{}.png", p.span));

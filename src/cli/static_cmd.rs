@@ -1,7 +1,9 @@
 //! `gallop static`: the sag-tension table of a section.
 
+use crate::design::line::LineClearance;
 use crate::error::OutputError;
 use crate::error::Result;
+use crate::model::line::{Line, WireKind};
 use crate::model::{Section, SupportKind};
 use crate::statics::{self, SpanEnd, StaticState};
 use serde::Serialize;
@@ -293,24 +295,71 @@ pub fn solve(section: &Section) -> Result<StaticState> {
     statics::solve(section).map_err(|e| crate::validity::plausibility::hint(e, section))
 }
 
-/// Runs `gallop static`.
-pub fn run(case: &Path, json: bool) -> Result<()> {
-    let section = Section::from_file(case)?;
-    let state = solve(&section)?;
-    super::warn_implausible(&section, Some(&state));
-    let r = report(&section, &state);
+/// The static states of every wire of `line`, in order; a failure names
+/// the wire on stderr.
+///
+/// # Errors
+/// The first wire's solve that fails, hinted.
+pub fn solve_line(line: &Line) -> Result<Vec<StaticState>> {
+    line.wires
+        .iter()
+        .map(|w| {
+            let state = solve(&w.section);
+            if state.is_err() && line.multi {
+                eprintln!("gallop: the statics of wire `{}` failed:", w.name);
+            }
+            let state = state?;
+            super::warn_implausible(&w.section, Some(&state));
+            Ok(state)
+        })
+        .collect()
+}
+
+/// One wire of a multi-wire line's report.
+#[derive(Debug, Serialize)]
+struct WireReport {
+    name: String,
+    kind: WireKind,
+    #[serde(flatten)]
+    statics: StaticReport,
+}
+
+/// What `gallop static --json` prints for a case with `[[phase]]` tables.
+#[derive(Debug, Serialize)]
+struct LineReport {
+    title: String,
+    phases: Vec<WireReport>,
+    /// Every span's least clearance between phases, phase to shield wire
+    /// and phase to ground (docs/phases.md).
+    clearances: Vec<LineClearance>,
+}
+
+fn warn_strength(section: &Section, r: &StaticReport, wire: &str) {
     for s in &r.spans {
         if let (Some(ratio), Some(strength)) =
             (s.max_tension_ratio, section.conductor.rated_strength)
         {
             if ratio > 1.0 {
                 eprintln!(
-                    "gallop: warning: span {}: the maximum tension {:.1} N exceeds the rated strength {strength} N",
+                    "gallop: warning: {wire}span {}: the maximum tension {:.1} N exceeds the rated strength {strength} N",
                     s.index, s.max_tension
                 );
             }
         }
     }
+}
+
+/// Runs `gallop static`.
+pub fn run(case: &Path, json: bool) -> Result<()> {
+    let line = Line::from_file(case)?;
+    if line.multi {
+        return run_line(&line, json);
+    }
+    let section = &line.wires[0].section;
+    let state = solve(section)?;
+    super::warn_implausible(section, Some(&state));
+    let r = report(section, &state);
+    warn_strength(section, &r, "");
     for s in &r.spans {
         if let Some(c) = s
             .ground_clearance
@@ -334,4 +383,101 @@ pub fn run(case: &Path, json: bool) -> Result<()> {
         print_table(&r);
     }
     Ok(())
+}
+
+/// `gallop static` of a line of several wires: each wire's table, then the
+/// clearances.
+fn run_line(line: &Line, json: bool) -> Result<()> {
+    let states = solve_line(line)?;
+    let phases = crate::design::phases(line, &states);
+    let clearances =
+        crate::design::line::static_clearances(&phases, line.ground.as_ref(), &line.clearance);
+    let wires = phases
+        .iter()
+        .map(|p| {
+            let statics = report(p.section, p.state);
+            warn_strength(p.section, &statics, &format!("wire `{}`: ", p.name));
+            WireReport {
+                name: p.name.to_string(),
+                kind: p.kind,
+                statics,
+            }
+        })
+        .collect();
+    for c in clearances.iter().filter(|c| c.pass == Some(false)) {
+        eprintln!(
+            "gallop: warning: span {}: the static clearance {} to {} is {:.3} m at x = {:.3} m, \
+             below the required {:.3} m ([clearance] {})",
+            c.span,
+            c.from,
+            c.to,
+            c.distance,
+            c.from_at[0],
+            c.required.unwrap_or_default(),
+            c.check.name()
+        );
+    }
+    let r = LineReport {
+        title: line.title.clone(),
+        phases: wires,
+        clearances,
+    };
+    if json {
+        let text = serde_json::to_string_pretty(&r).map_err(OutputError::from)?;
+        println!("{text}");
+    } else {
+        print_line(&r);
+    }
+    Ok(())
+}
+
+fn print_line(r: &LineReport) {
+    for w in &r.phases {
+        let kind = match w.kind {
+            WireKind::Phase => "phase",
+            WireKind::Shield => "shield wire",
+        };
+        println!("== {kind} {} ==", w.name);
+        print_table(&w.statics);
+        println!();
+    }
+    println!("{}: static clearances", r.title);
+    println!(
+        "{:>15} {:>8} {:>8} {:>4} {:>13} {:>9} {:>9} {:>9} {:>9} {:>9} {:>6}",
+        "check",
+        "from",
+        "to",
+        "span",
+        "distance [m]",
+        "x [m]",
+        "y [m]",
+        "z [m]",
+        "to z [m]",
+        "need [m]",
+        "check"
+    );
+    for c in &r.clearances {
+        let (need, check) = match (c.required, c.pass) {
+            (Some(r), Some(p)) => (format!("{r:.3}"), if p { "pass" } else { "FAIL" }),
+            _ => ("-".to_string(), "-"),
+        };
+        println!(
+            "{:>15} {:>8} {:>8} {:>4} {:>13.3} {:>9.3} {:>9.3} {:>9.3} {:>9.3} {:>9} {:>6}",
+            c.check.name(),
+            c.from,
+            c.to,
+            c.span,
+            c.distance,
+            c.from_at[0],
+            c.from_at[1],
+            c.from_at[2],
+            c.to_at[2],
+            need,
+            check
+        );
+    }
+    println!(
+        "(least 3-D distance between the two wires' static profiles in the span, not only at \
+         equal x; x, y, z: the first wire's closest point; to the ground: in the (x, z) plane)"
+    );
 }

@@ -110,19 +110,114 @@ impl Ellipse {
         [c * s, c * k]
     }
 
+    /// m, (y, z) of the point at parameter `t` (rad, 0 at the upper end
+    /// of the major axis) round the ellipse about the conductor at `at`,
+    /// tilted by `sign · tilt`.
+    pub fn point(&self, at: [f64; 2], sign: f64, t: f64) -> [f64; 2] {
+        let [cy, cz] = self.centre(sign);
+        let (s, k) = (sign * self.tilt).sin_cos();
+        // u along the major axis (up), v along the minor.
+        let (u, v) = (0.5 * self.major * t.cos(), 0.5 * self.minor * t.sin());
+        [at[0] + cy + u * s + v * k, at[1] + cz + u * k - v * s]
+    }
+
     /// `n` points (y, z) round the ellipse about the conductor at `at`,
     /// tilted by `sign · tilt`, the first repeated at the end.
     pub fn outline(&self, at: [f64; 2], sign: f64, n: usize) -> Vec<(f64, f64)> {
-        let [cy, cz] = self.centre(sign);
-        let (s, k) = (sign * self.tilt).sin_cos();
         (0..=n)
             .map(|i| {
-                let t = std::f64::consts::TAU * i as f64 / n as f64;
-                // u along the major axis (up), v along the minor.
-                let (u, v) = (0.5 * self.major * t.cos(), 0.5 * self.minor * t.sin());
-                (at[0] + cy + u * s + v * k, at[1] + cz + u * k - v * s)
+                let [y, z] = self.point(at, sign, std::f64::consts::TAU * i as f64 / n as f64);
+                (y, z)
             })
             .collect()
+    }
+
+    /// (u/a)² + (v/b)² − 1 of the point `p` (y, z), with (u, v) its
+    /// offset from the centre along the major and minor axes and a, b the
+    /// half axes: negative inside the ellipse about `at` tilted by
+    /// `sign · tilt`; +∞ for a flat ellipse, which has no inside.
+    fn level(&self, at: [f64; 2], sign: f64, p: [f64; 2]) -> f64 {
+        let (a, b) = (0.5 * self.major, 0.5 * self.minor);
+        if a <= 0.0 || b <= 0.0 {
+            return f64::INFINITY;
+        }
+        let [cy, cz] = self.centre(sign);
+        let (dy, dz) = (p[0] - at[0] - cy, p[1] - at[1] - cz);
+        let (s, k) = (sign * self.tilt).sin_cos();
+        let (u, v) = (dy * s + dz * k, dy * k - dz * s);
+        (u / a).powi(2) + (v / b).powi(2) - 1.0
+    }
+
+    /// The tilt signs the rule draws: ±1 for a mirrored pair, else +1.
+    fn signs(&self) -> &'static [f64] {
+        if self.mirrored {
+            &[1.0, -1.0]
+        } else {
+            &[1.0]
+        }
+    }
+}
+
+/// A rule's ellipse around a conductor's static position (y, z), m.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Placed {
+    pub ellipse: Ellipse,
+    pub at: [f64; 2],
+}
+
+/// How two placed ellipses (of two wires, one rule) stand to each other.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Separation {
+    /// They share area (one's outline enters the other, or one holds the
+    /// other); for a mirrored rule, either tilt of either.
+    pub overlap: bool,
+    /// m, the least distance between the two outlines; 0 when they overlap.
+    pub gap: f64,
+}
+
+/// Samples round an outline before the closest one is refined.
+const OUTLINE_SAMPLES: usize = 360;
+
+/// The separation of ellipses `a` and `b`: whether any of their drawn
+/// outlines (both tilts of a mirrored rule) overlap, and the least gap
+/// between the outlines otherwise. Each search samples the parameter t
+/// round an outline and refines the least sample (golden section).
+pub fn separation(a: &Placed, b: &Placed) -> Separation {
+    let tau = std::f64::consts::TAU;
+    let mut gap = f64::INFINITY;
+    for &sa in a.ellipse.signs() {
+        for &sb in b.ellipse.signs() {
+            let on_a = |t: f64| a.ellipse.point(a.at, sa, t);
+            let on_b = |t: f64| b.ellipse.point(b.at, sb, t);
+            // One outline entering the other (or lying inside it) makes
+            // its level there negative.
+            let enters =
+                |f: &dyn Fn(f64) -> f64| super::clearance::least(f, tau, OUTLINE_SAMPLES).1 < 0.0;
+            if enters(&|t| b.ellipse.level(b.at, sb, on_a(t)))
+                || enters(&|t| a.ellipse.level(a.at, sa, on_b(t)))
+            {
+                return Separation {
+                    overlap: true,
+                    gap: 0.0,
+                };
+            }
+            let to_b = |p: [f64; 2]| {
+                super::clearance::least(
+                    |t| {
+                        let q = on_b(t);
+                        (p[0] - q[0]).hypot(p[1] - q[1])
+                    },
+                    tau,
+                    OUTLINE_SAMPLES,
+                )
+                .1
+            };
+            gap = gap.min(super::clearance::least(|t| to_b(on_a(t)), tau, OUTLINE_SAMPLES).1);
+        }
+    }
+    Separation {
+        overlap: false,
+        gap,
     }
 }
 

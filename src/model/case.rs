@@ -115,6 +115,10 @@ pub struct CaseFile {
     pub ground: Option<super::clearance::GroundTable>,
     /// Required clearances.
     pub clearance: Option<super::clearance::ClearanceTable>,
+    // Several wires on the same towers (issue 23); see [`super::line`].
+    /// The phases and shield wires; none in a single-conductor case.
+    #[serde(default, rename = "phase")]
+    pub phases: Vec<super::line::PhaseTable>,
 }
 
 /// One `[[point_mass]]`: a concentrated mass fixed on a span.
@@ -223,11 +227,12 @@ pub struct SupportTable {
     pub x: f64,
     /// m across the line (+y downwind), the attachment point (dead-end) or
     /// the string's hinge (suspension); 0 when absent. Every support of a
-    /// section has the same y.
-    #[serde(default)]
-    pub y: f64,
-    /// m, attachment height (dead-end) or height of the string's hinge (suspension).
-    pub z: f64,
+    /// section has the same y. Absent in a case with `[[phase]]` tables,
+    /// whose phases give their own (y, z).
+    pub y: Option<f64>,
+    /// m, attachment height (dead-end) or height of the string's hinge
+    /// (suspension). Required, except in a case with `[[phase]]` tables.
+    pub z: Option<f64>,
     pub kind: SupportKindName,
     /// m, suspension string length, hinge to conductor clamp.
     pub insulator_length: Option<f64>,

@@ -4,8 +4,8 @@
 //!
 //! The ground is a surface z = g(x), the same across the line (y): a
 //! constant height or a polyline through (x, z) points. Phase-to-phase and
-//! phase-to-shield distances need several lines in one mesh (issue 23) and
-//! have no keys yet.
+//! phase-to-shield distances need a line of several wires (`[[phase]]`,
+//! [`super::line`]).
 
 use crate::error::CaseError;
 use serde::Deserialize;
@@ -26,6 +26,10 @@ pub struct GroundTable {
 pub struct ClearanceTable {
     /// m, least distance from a phase conductor to the ground.
     pub phase_to_ground: Option<f64>,
+    /// m, least distance between two phase conductors (`[[phase]]` cases).
+    pub phase_to_phase: Option<f64>,
+    /// m, least distance from a phase conductor to a shield wire.
+    pub phase_to_shield: Option<f64>,
 }
 
 /// The ground under the section.
@@ -65,6 +69,8 @@ impl Ground {
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct Clearance {
     pub phase_to_ground: Option<f64>,
+    pub phase_to_phase: Option<f64>,
+    pub phase_to_shield: Option<f64>,
 }
 
 fn invalid(label: &str, key: &str, reason: String) -> CaseError {
@@ -144,27 +150,41 @@ pub fn ground(table: &GroundTable, x_range: (f64, f64), label: &str) -> Result<G
 }
 
 /// Validates `[clearance]`; `has_ground` tells whether the case has a
-/// `[ground]` to measure `phase_to_ground` from.
+/// `[ground]` to measure `phase_to_ground` from. Whether the line has the
+/// wires `phase_to_phase` and `phase_to_shield` need is
+/// [`super::line::Line`]'s check.
 ///
 /// # Errors
-/// [`CaseError::Invalid`] naming `clearance.phase_to_ground`.
+/// [`CaseError::Invalid`] naming `clearance.phase_to_ground` (or the other
+/// keys).
 pub fn clearance(
     table: &ClearanceTable,
     has_ground: bool,
     label: &str,
 ) -> Result<Clearance, CaseError> {
-    let key = "clearance.phase_to_ground";
-    match table.phase_to_ground {
-        Some(d) if !(d.is_finite() && d > 0.0) => Err(invalid(
-            label,
-            key,
-            format!("must be positive and finite, got {d}"),
-        )),
-        Some(_) if !has_ground => Err(invalid(
-            label,
-            key,
-            "a clearance to the ground needs a [ground] table (height or profile)".into(),
-        )),
-        d => Ok(Clearance { phase_to_ground: d }),
+    for (name, value) in [
+        ("phase_to_ground", table.phase_to_ground),
+        ("phase_to_phase", table.phase_to_phase),
+        ("phase_to_shield", table.phase_to_shield),
+    ] {
+        if let Some(d) = value.filter(|d| !(d.is_finite() && *d > 0.0)) {
+            return Err(invalid(
+                label,
+                &format!("clearance.{name}"),
+                format!("must be positive and finite, got {d}"),
+            ));
+        }
     }
+    if table.phase_to_ground.is_some() && !has_ground {
+        return Err(invalid(
+            label,
+            "clearance.phase_to_ground",
+            "a clearance to the ground needs a [ground] table (height or profile)".into(),
+        ));
+    }
+    Ok(Clearance {
+        phase_to_ground: table.phase_to_ground,
+        phase_to_phase: table.phase_to_phase,
+        phase_to_shield: table.phase_to_shield,
+    })
 }

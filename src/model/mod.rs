@@ -8,6 +8,7 @@ pub mod case;
 pub mod clearance;
 pub mod damping;
 pub mod devices;
+pub mod line;
 pub mod solver;
 pub mod torsion;
 
@@ -194,6 +195,16 @@ impl Section {
     /// [`CaseError::Invalid`] naming the offending key.
     pub fn from_case(case: CaseFile, text: &str, label: &str) -> Result<Self, CaseError> {
         let check = Checker { path: label };
+        if !case.phases.is_empty() {
+            return Err(check.invalid(
+                "phase",
+                format!(
+                    "a line of {} wires ([[phase]] tables): `gallop static` and `gallop \
+                     ellipses` read it; this command reads single-conductor cases only for now",
+                    case.phases.len()
+                ),
+            ));
+        }
         let gravity = check.positive("gravity", case.gravity)?;
         let c = &case.conductor;
         let conductor = Conductor {
@@ -419,8 +430,14 @@ impl Checker<'_> {
     fn support(&self, i: usize, s: &case::SupportTable) -> Result<Support, CaseError> {
         let key = |name: &str| format!("support[{}].{name}", i + 1);
         let x = self.finite(&key("x"), s.x)?;
-        let y = self.finite(&key("y"), s.y)?;
-        let z = self.finite(&key("z"), s.z)?;
+        let y = self.finite(&key("y"), s.y.unwrap_or(0.0))?;
+        let z = s.z.ok_or_else(|| {
+            self.invalid(
+                key("z"),
+                "missing: the attachment height (dead-end) or the string's hinge height (m)",
+            )
+        })?;
+        let z = self.finite(&key("z"), z)?;
         let kind = match s.kind {
             SupportKindName::DeadEnd => {
                 for (name, value) in [
