@@ -11,7 +11,7 @@ mod cli_common;
 use cli_common::gallop;
 use gallop::design::ellipses::{separation, Ellipse, Method, Placed};
 
-const LINE: &str = "meshes/three-phase-vertical.toml";
+const LINE: &str = "meshes/lines/three-phase-vertical.toml";
 
 /// An ellipse centred on its conductor (offset = half the major axis).
 fn centred(major: f64, minor: f64, tilt_deg: f64, mirrored: bool, at: [f64; 2]) -> Placed {
