@@ -26,7 +26,7 @@ mod stability_support;
 
 mod devices_support;
 
-use devices_support::{bare_model, case, scatter, string, ELEMENTS, H, MASS};
+use devices_support::{bare_model, case, scatter, string, string_root, ELEMENTS, H, MASS};
 use faer::c64;
 use gallop::element::damper;
 use gallop::mesh::Family;
@@ -37,25 +37,6 @@ use std::f64::consts::PI;
 
 /// The dashpot's distance from the left support, a fraction of the span.
 const POSITION: f64 = 0.05;
-
-/// The complex z of mode `n` of the string with dashpot ratio `eta` at
-/// fraction `a` (Newton on the frequency equation of the module header).
-fn string_root(eta: f64, a: f64, n: usize) -> c64 {
-    let b = 1.0 - a;
-    let f = |z: c64| (z * a).sinh() * (z * b).sinh() * eta + z.sinh();
-    let df = |z: c64| {
-        ((z * a).cosh() * (z * b).sinh() * a + (z * a).sinh() * (z * b).cosh() * b) * eta + z.cosh()
-    };
-    let mut z = c64::new(0.0, n as f64 * PI);
-    for _ in 0..100 {
-        let step = f(z) / df(z);
-        z -= step;
-        if step.norm() < 1e-15 * z.norm() {
-            return z;
-        }
-    }
-    panic!("Newton did not converge for η = {eta}");
-}
 
 fn ratio(lambda: c64) -> f64 {
     -lambda.re / lambda.norm()

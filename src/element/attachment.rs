@@ -97,6 +97,17 @@ impl Attachment {
         &self.dofs
     }
 
+    /// Per local DOF, its node (0 for a, 1 for b) and its direction.
+    pub fn translations(&self) -> impl Iterator<Item = (usize, Vec3)> + '_ {
+        self.locals.iter().map(|l| (l.end, l.direction))
+    }
+
+    /// The twist DOFs of nodes a and b (`None` where the twist is held, or
+    /// off).
+    pub fn twists(&self, mesh: &Mesh) -> [Option<usize>; 2] {
+        self.nodes.map(|k| mesh.dofs.dof(k, DofKind::Twist))
+    }
+
     /// Whether local DOFs `i` and `j` can couple: within a span's frame the
     /// in-plane and out-of-plane directions are orthogonal and a device's
     /// tensor keeps them apart (m I, or dashpots along those two

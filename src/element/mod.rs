@@ -13,18 +13,21 @@
 //! [`stretch`] (a column of the low-rank factor U, not a sparse block) and
 //! the attachments anywhere on a span: a [`point_mass`] and a [`damper`];
 //! with torsion on (issue 21), the twist of each element and a clamp's
-//! twist spring ([`torsion`]).
+//! twist spring ([`torsion`]), and the twist's devices (issue 24): a
+//! [`detuning`] pendulum and a [`twist_damper`].
 //! Attachments are built from the case by the builders in [`ATTACHMENTS`];
 //! a new kind is one file and one line there (docs/architecture.md).
 
 pub mod attachment;
 pub mod cable;
 pub mod damper;
+pub mod detuning;
 pub mod longitudinal;
 pub mod pendulum;
 pub mod point_mass;
 pub mod stretch;
 pub mod torsion;
+pub mod twist_damper;
 
 pub use cable::{Cable, CableElement};
 pub use longitudinal::LongitudinalInertia;
@@ -106,4 +109,9 @@ pub trait Element: std::fmt::Debug + Send + Sync {
 pub type Builder = fn(&Section, &Mesh) -> Vec<Arc<dyn Element>>;
 
 /// The attachment kinds, in assembly order: one line per kind.
-pub const ATTACHMENTS: &[Builder] = &[point_mass::build, damper::build];
+pub const ATTACHMENTS: &[Builder] = &[
+    point_mass::build,
+    damper::build,
+    detuning::build,
+    twist_damper::build,
+];

@@ -484,6 +484,15 @@ impl Mesh {
                 let [pa, wa] = self.transverse_dofs(nodes[0]);
                 let [pb, wb] = self.transverse_dofs(nodes[1]);
                 let twist = |k: usize| self.dofs.dof(k, DofKind::Twist);
+                // A bundle's subconductors add their tension at the bundle
+                // radius, T r², with T the element's static tension.
+                let gj = t.stiffness
+                    + section.bundle.as_ref().map_or(0.0, |b| {
+                        let (a, c) = (&self.nodes[nodes[0]], &self.nodes[nodes[1]]);
+                        let d = [c.x - a.x, c.y - a.y, c.z - a.z];
+                        let tension = s.catenary.horizontal * dot(d, d).sqrt() / dot(d, s.plane.along);
+                        b.tension_stiffness(tension)
+                    });
                 self.torsion.push(TorsionElement {
                     span: j,
                     nodes,
@@ -491,7 +500,7 @@ impl Mesh {
                     lever: nodes.map(|k| self.translations(k).map(|d| dot(d, offset_direction))),
                     offset_direction,
                     twist: crate::element::torsion::Twist {
-                        stiffness: t.stiffness / length,
+                        stiffness: gj / length,
                         length,
                         inertia: t.inertia(ice, j),
                         first_moment,

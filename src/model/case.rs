@@ -115,6 +115,13 @@ pub struct CaseFile {
     pub ground: Option<super::clearance::GroundTable>,
     /// Required clearances.
     pub clearance: Option<super::clearance::ClearanceTable>,
+    // Torsion devices (issue 24); see [`super::devices`].
+    /// Detuning pendulums on the spans.
+    #[serde(default, rename = "pendulum")]
+    pub pendulums: Vec<super::devices::PendulumTable>,
+    /// Rotational dashpots on the twist, to a fixed frame.
+    #[serde(default, rename = "torsional_damper")]
+    pub torsional_dampers: Vec<super::devices::TorsionalDamperTable>,
 }
 
 /// One `[[point_mass]]`: a concentrated mass fixed on a span.
@@ -177,6 +184,9 @@ pub struct ConductorTable {
     pub torsional_stiffness: Option<f64>,
     /// kg·m²/m about the axis; a solid rod m D²/8 when absent.
     pub polar_inertia: Option<f64>,
+    // Bundle (issue 24; validated in `super::bundle`).
+    /// A bundle of subconductors, each described by this table.
+    pub bundle: Option<super::bundle::BundleTable>,
 }
 
 /// `[ice]`: an ice accretion carried by some or all spans.

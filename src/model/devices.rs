@@ -1,9 +1,11 @@
 //! `[[point_mass]]` and `[[damper]]`: devices fixed at a point of a span
-//! (aircraft warning markers, detuning weights, dashpots to ground),
+//! (aircraft warning markers, detuning weights, dashpots to ground), and the
+//! twist's devices `[[pendulum]]` and `[[torsional_damper]]` (issue 24),
 //! validated. The keys, units and axes are in `docs/case-format.md`.
 
 use super::case::{DamperTable, PointMassTable};
 use crate::error::CaseError;
+use serde::Deserialize;
 
 /// A concentrated mass on a span, from `[[point_mass]]`.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -156,6 +158,162 @@ pub fn dampers(
                 position,
                 c_in_plane,
                 c_out_of_plane,
+            })
+        })
+        .collect()
+}
+
+/// One `[[pendulum]]` as written: a detuning pendulum on a span.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PendulumTable {
+    /// 1-based span.
+    pub span: i64,
+    /// Fraction (0 < p < 1) of the span's length along the line (x).
+    pub position: f64,
+    /// kg, the pendulum's mass.
+    pub mass: f64,
+    /// m, from the conductor's (bundle's) axis to the mass centre.
+    pub arm: f64,
+    /// degrees, the arm's direction at the static state, counter-clockwise
+    /// from +y (towards +z): −90 hangs straight down.
+    pub angle_deg: f64,
+}
+
+/// One `[[torsional_damper]]` as written: a rotational dashpot on the twist.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TorsionalDamperTable {
+    /// 1-based span.
+    pub span: i64,
+    /// Fraction (0 < p < 1) of the span's length along the line (x).
+    pub position: f64,
+    /// N·m·s/rad, to a fixed frame.
+    pub c: f64,
+}
+
+/// A detuning pendulum, from `[[pendulum]]`: a mass on a rigid, massless
+/// arm clamped to the conductor at a point.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct DetuningPendulum {
+    /// 0-based span.
+    pub span: usize,
+    /// Fraction (0 < p < 1) of the span's length along the line (x).
+    pub position: f64,
+    /// kg.
+    pub mass: f64,
+    /// m, axis to mass centre.
+    pub arm: f64,
+    /// rad, γ: the arm's direction at the static state, counter-clockwise
+    /// from +y.
+    pub angle: f64,
+}
+
+/// A rotational dashpot from the twist at a point of a span to a fixed
+/// frame, from `[[torsional_damper]]`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TorsionalDamper {
+    /// 0-based span.
+    pub span: usize,
+    /// Fraction (0 < p < 1) of the span's length along the line (x).
+    pub position: f64,
+    /// N·m·s/rad.
+    pub coefficient: f64,
+}
+
+impl Entries<'_> {
+    /// A positive, finite `value` of `unit`.
+    fn positive(&self, k: usize, name: &str, value: f64, unit: &str) -> Result<f64, CaseError> {
+        if value.is_finite() && value > 0.0 {
+            Ok(value)
+        } else {
+            Err(self.invalid(
+                k,
+                name,
+                format!("must be positive and finite ({unit}), got {value}"),
+            ))
+        }
+    }
+
+    /// The first entry's error when the twist is off: these devices act on
+    /// it.
+    fn needs_twist(&self, count: usize, torsion: bool) -> Result<(), CaseError> {
+        if count == 0 || torsion {
+            return Ok(());
+        }
+        Err(CaseError::Invalid {
+            path: self.label.to_string(),
+            key: format!("{}[1]", self.table),
+            reason: "acts on the twist, and torsion is off: conductor.torsional_stiffness (GJ, \
+                     N m^2/rad) switches the twist DOF on"
+                .into(),
+        })
+    }
+}
+
+/// Validates every `[[pendulum]]` of a section of `span_count` spans;
+/// `torsion` tells whether the twist DOF is on; `label` names the case.
+///
+/// # Errors
+/// [`CaseError::Invalid`] naming `pendulum[k].span`, `.position`, `.mass`,
+/// `.arm` or `.angle_deg`, or `pendulum[1]` without torsion.
+pub fn pendulums(
+    tables: &[PendulumTable],
+    span_count: usize,
+    torsion: bool,
+    label: &str,
+) -> Result<Vec<DetuningPendulum>, CaseError> {
+    let entries = Entries {
+        label,
+        table: "pendulum",
+        span_count,
+    };
+    entries.needs_twist(tables.len(), torsion)?;
+    (tables.iter().enumerate())
+        .map(|(k, t)| {
+            if !t.angle_deg.is_finite() {
+                return Err(entries.invalid(
+                    k,
+                    "angle_deg",
+                    format!("must be finite, got {}", t.angle_deg),
+                ));
+            }
+            Ok(DetuningPendulum {
+                span: entries.span(k, t.span)?,
+                position: entries.position(k, t.position)?,
+                mass: entries.positive(k, "mass", t.mass, "kg")?,
+                arm: entries.positive(k, "arm", t.arm, "m")?,
+                angle: t.angle_deg.to_radians(),
+            })
+        })
+        .collect()
+}
+
+/// Validates every `[[torsional_damper]]` of a section of `span_count`
+/// spans; `torsion` tells whether the twist DOF is on; `label` names the
+/// case.
+///
+/// # Errors
+/// [`CaseError::Invalid`] naming `torsional_damper[k].span`, `.position` or
+/// `.c`, or `torsional_damper[1]` without torsion.
+pub fn torsional_dampers(
+    tables: &[TorsionalDamperTable],
+    span_count: usize,
+    torsion: bool,
+    label: &str,
+) -> Result<Vec<TorsionalDamper>, CaseError> {
+    let entries = Entries {
+        label,
+        table: "torsional_damper",
+        span_count,
+    };
+    entries.needs_twist(tables.len(), torsion)?;
+    (tables.iter().enumerate())
+        .map(|(k, t)| {
+            Ok(TorsionalDamper {
+                span: entries.span(k, t.span)?,
+                position: entries.position(k, t.position)?,
+                coefficient: entries.positive(k, "c", t.c, "N m s/rad")?,
             })
         })
         .collect()

@@ -4,6 +4,7 @@
 //! the case file's `_deg` keys. Axes: x horizontal along the line from the first
 //! support, y horizontal across it (downwind positive), z up.
 
+pub mod bundle;
 pub mod case;
 pub mod clearance;
 pub mod damping;
@@ -15,7 +16,8 @@ use crate::aero::{Coefficients, Wind};
 use crate::error::CaseError;
 pub use case::MassKind;
 use case::{CaseFile, SupportKindName};
-pub use devices::{Damper, PointMass};
+pub use bundle::Bundle;
+pub use devices::{Damper, DetuningPendulum, PointMass, TorsionalDamper};
 use std::path::Path;
 pub use torsion::{Torsion, TwistHold};
 
@@ -159,6 +161,15 @@ pub struct Section {
     pub ground: Option<clearance::Ground>,
     /// Required clearances (`[clearance]`).
     pub clearance: clearance::Clearance,
+    // Bundles and the twist's devices (issue 24).
+    /// The bundle (`[conductor] bundle`), if the conductor is one; then
+    /// `conductor`, `ice`, `tension` and `torsion` above are its equivalent
+    /// chain's ([`bundle`]).
+    pub bundle: Option<Bundle>,
+    /// Detuning pendulums (`[[pendulum]]`).
+    pub pendulums: Vec<DetuningPendulum>,
+    /// Rotational dashpots on the twist (`[[torsional_damper]]`).
+    pub torsional_dampers: Vec<TorsionalDamper>,
     /// The case file's text, kept for result files.
     pub source: String,
     /// Where the case came from (a file path), for messages.
@@ -270,6 +281,26 @@ impl Section {
         let point_masses = devices::point_masses(&case.point_masses, span_count, label)?;
         let dampers = devices::dampers(&case.dampers, span_count, label)?;
         let torsion = torsion::validate(&case, &conductor, ice.as_ref(), damping_ratio, label)?;
+        // Bundles and the twist's devices (issue 24): the keys above were
+        // one subconductor's; the section carries the equivalent chain.
+        let twist_on = torsion.is_some();
+        let pendulums = devices::pendulums(&case.pendulums, span_count, twist_on, label)?;
+        let torsional_dampers =
+            devices::torsional_dampers(&case.torsional_dampers, span_count, twist_on, label)?;
+        let bundle = (case.conductor.bundle.as_ref())
+            .map(|b| {
+                let eccentric = torsion.as_ref().is_some_and(|t| t.eccentricity > 0.0);
+                let flags = (twist_on, aero.is_some(), eccentric);
+                bundle::validate(b, &conductor, flags, label)
+            })
+            .transpose()?;
+        let (conductor, ice, tension, torsion) = match (&bundle, torsion) {
+            (Some(b), Some(t)) => {
+                let (c, i, h, t) = b.equivalent(ice, tension, t);
+                (c, i, h, Some(t))
+            }
+            (_, torsion) => (conductor, ice, tension, torsion),
+        };
         let x_range = (supports[0].x, supports[span_count].x);
         let ground = case
             .ground
@@ -307,6 +338,9 @@ impl Section {
             torsion,
             ground,
             clearance,
+            bundle,
+            pendulums,
+            torsional_dampers,
             source: text.to_string(),
             label: label.to_string(),
         })

@@ -10,10 +10,12 @@
 #![allow(dead_code)] // each test binary uses its own part
 
 use crate::modal_support::{build, level_case, G};
+use faer::c64;
 use gallop::assemble::LinearModel;
 use gallop::mesh::{DofKind, Mesh};
 use gallop::model::Section;
 use gallop::statics::StaticState;
+use std::f64::consts::PI;
 
 pub const SPAN: f64 = 300.0;
 /// kg/m.
@@ -26,6 +28,12 @@ pub const ELEMENTS: usize = 120;
 /// The taut span's case text with `extra` (the devices) appended.
 pub fn case(extra: &str) -> String {
     level_case(&[SPAN], (0.0, 0.0), MASS, EA, H, ELEMENTS) + extra
+}
+
+/// The taut span's case text with `conductor` keys (torsion, a bundle)
+/// added to its `[conductor]` table and `extra` appended.
+pub fn with_conductor(conductor: &str, extra: &str) -> String {
+    case(extra).replacen("[tension]", &format!("{conductor}\n[tension]"), 1)
 }
 
 /// The string's (l, H, m): horizontal span (m), horizontal tension (N) and
@@ -70,4 +78,24 @@ pub fn out_of_plane_block(mesh: &Mesh, matrix: &faer::Mat<f64>) -> faer::Mat<f64
         .filter(|&i| mesh.dofs.kind(i) == DofKind::OutOfPlane)
         .collect();
     faer::Mat::from_fn(w.len(), w.len(), |a, b| matrix[(w[a], w[b])])
+}
+
+/// The complex z of mode `n` of the string with dashpot ratio `eta` at
+/// fraction `a` (Newton on the frequency equation η sinh(z a) sinh(z b) + sinh z = 0 of a
+/// taut string with a point dashpot, `tests/devices_damper.rs`; b = 1 − a).
+pub fn string_root(eta: f64, a: f64, n: usize) -> c64 {
+    let b = 1.0 - a;
+    let f = |z: c64| (z * a).sinh() * (z * b).sinh() * eta + z.sinh();
+    let df = |z: c64| {
+        ((z * a).cosh() * (z * b).sinh() * a + (z * a).sinh() * (z * b).cosh() * b) * eta + z.cosh()
+    };
+    let mut z = c64::new(0.0, n as f64 * PI);
+    for _ in 0..100 {
+        let step = f(z) / df(z);
+        z -= step;
+        if step.norm() < 1e-15 * z.norm() {
+            return z;
+        }
+    }
+    panic!("Newton did not converge for η = {eta}");
 }
