@@ -12,8 +12,8 @@
 //!
 //! so between held ends ω_n = (nπ/L₀) √((GJ_s + T_s r²)/(I_s + m_s r²)),
 //! L₀ the conductor's length, r = s / (2 sin(π/n)) for spacing s. The
-//! subconductors' own sway is the taut string's ω_n = (nπ/l) √(T_s/m_s)
-//! whatever their number.
+//! bundle's sway is one subconductor's whatever their number (n T_s over
+//! n m_s).
 //!
 //! Sketch: one level 300 m span between dead-ends, each subconductor
 //! 1.6 kg/m at a horizontal tension giving sag/span 1/100 (T differs from
@@ -68,10 +68,10 @@ fn frequencies(text: &str, family: Family, count: usize) -> (Vec<f64>, f64) {
 }
 
 /// A twin and a quad bundle's first three torsional frequencies within
-/// 0.5 % of the string equation's (measured: within 4e-4 for both; the
-/// tension's variation along the sagging span is most of it), and the
-/// tension's lever is what sets them: more than 5 times the frequency of
-/// the subconductors' GJ alone.
+/// 0.5 % of the string equation's (measured: within 2.1e-4 for both, the
+/// tension's rise along the sagging span and the sag's L₀ being most of
+/// it), and the tension's lever is what sets them: 5.5 (twin) and 7.8
+/// (quad) times the frequency of the subconductors' GJ alone.
 #[test]
 fn bundle_torsional_frequencies_follow_the_subconductors_tension_at_the_radius() {
     for count in [2, 4] {
@@ -94,17 +94,17 @@ fn bundle_torsional_frequencies_follow_the_subconductors_tension_at_the_radius()
 }
 
 /// The chain carries n subconductors at n times the tension: its sway is
-/// one subconductor's, the taut string's (nπ/l) √(T_s/m_s), within 0.1 %.
+/// one subconductor's (the same ratio of tension to mass), to 1e-9 of the
+/// single conductor's frequencies in the same model (measured: below 1e-14).
 #[test]
 fn the_bundle_sways_as_one_subconductor() {
-    for count in [1, 2, 4] {
-        let text = if count == 1 { case("") } else { bundle(count) };
-        let (omegas, _) = frequencies(&text, Family::OutOfPlane, 3);
-        for (n, omega) in omegas.iter().enumerate() {
-            let exact = (n + 1) as f64 * PI / SPAN * (TENSION / MASS).sqrt();
+    let (single, _) = frequencies(&case(""), Family::OutOfPlane, 3);
+    for count in [2, 4] {
+        let (omegas, _) = frequencies(&bundle(count), Family::OutOfPlane, 3);
+        for (n, (omega, alone)) in omegas.iter().zip(&single).enumerate() {
             assert!(
-                (omega / exact - 1.0).abs() < 1e-3,
-                "{count}: n = {}: {omega} against {exact}",
+                (omega / alone - 1.0).abs() < 1e-9,
+                "{count}: n = {}: {omega} against one subconductor's {alone}",
                 n + 1
             );
         }

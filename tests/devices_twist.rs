@@ -75,8 +75,9 @@ fn roots(f: impl Fn(f64) -> f64, top: f64) -> Vec<f64> {
 
 /// A 2 kg pendulum on a 0.2 m arm hanging at mid-span: every coupled
 /// sway–twist frequency below 15 rad/s within 0.5 % of the root of F
-/// (measured: within 2e-4), and the first torsional one moved by more
-/// than 5 % from the bare span's (nπ/L₀) √(GJ/I).
+/// (measured: five roots, within 2.6e-5), and the first torsional one
+/// moved by more than 5 % (measured 12 %) from the bare span's
+/// (nπ/L₀) √(GJ/I).
 #[test]
 fn a_pendulum_at_mid_span_detunes_the_twist_as_the_loaded_strings() {
     let (mass, arm) = (2.0, 0.2);
@@ -128,7 +129,8 @@ const POSITION: f64 = 0.05;
 /// A rotational dashpot near a support at the optimum of the first
 /// torsional mode (κ = η π a/l = 1) and below it (κ = 0.3): the model's
 /// complex eigenvalue within 1e-4 of the twist string's, its damping ratio
-/// within 1e-3 (relative), as the translational damper's.
+/// within 1e-3 (relative), as the translational damper's (measured: λ
+/// within 2e-6, ζ within 6e-5; ζ = 2.6 % at κ = 1).
 #[test]
 fn a_torsional_damper_damps_the_first_twist_mode_as_the_exact_string() {
     for kappa in [1.0, 0.3] {
@@ -172,17 +174,27 @@ fn key(text: &str) -> String {
 
 #[test]
 fn bad_device_keys_are_named() {
-    let pendulum = "[[pendulum]]\nspan = 1\nposition = 0.5\nmass = 2.0\narm = 0.2\nangle_deg = -90.0\n";
+    let pendulum =
+        "[[pendulum]]\nspan = 1\nposition = 0.5\nmass = 2.0\narm = 0.2\nangle_deg = -90.0\n";
     // Without torsion both devices are refused.
     assert_eq!(key(&devices_support::case(pendulum)), "pendulum[1]");
     let damper = "[[torsional_damper]]\nspan = 1\nposition = 0.5\nc = 1.0\n";
     assert_eq!(key(&devices_support::case(damper)), "torsional_damper[1]");
     let twist = |extra: &str| key(&with_conductor(&torsion_keys(), extra));
-    assert_eq!(twist(&pendulum.replace("arm = 0.2", "arm = 0.0")), "pendulum[1].arm");
-    assert_eq!(twist(&pendulum.replace("span = 1", "span = 2")), "pendulum[1].span");
+    assert_eq!(
+        twist(&pendulum.replace("arm = 0.2", "arm = 0.0")),
+        "pendulum[1].arm"
+    );
+    assert_eq!(
+        twist(&pendulum.replace("span = 1", "span = 2")),
+        "pendulum[1].span"
+    );
     assert_eq!(
         twist(&damper.replace("position = 0.5", "position = 1.0")),
         "torsional_damper[1].position"
     );
-    assert_eq!(twist(&damper.replace("c = 1.0", "c = -1.0")), "torsional_damper[1].c");
+    assert_eq!(
+        twist(&damper.replace("c = 1.0", "c = -1.0")),
+        "torsional_damper[1].c"
+    );
 }

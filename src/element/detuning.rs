@@ -119,7 +119,8 @@ impl Element for DetuningPendulum {
             return;
         }
         let mut block = [0.0; MAX_TRANSLATIONS * MAX_TRANSLATIONS];
-        self.at.block_into(&self.mass_tensor(), &mut block[..nt * nt]);
+        self.at
+            .block_into(&self.mass_tensor(), &mut block[..nt * nt]);
         for i in 0..nt {
             out[i * n..i * n + nt].copy_from_slice(&block[i * nt..(i + 1) * nt]);
         }

@@ -490,7 +490,8 @@ impl Mesh {
                     + section.bundle.as_ref().map_or(0.0, |b| {
                         let (a, c) = (&self.nodes[nodes[0]], &self.nodes[nodes[1]]);
                         let d = [c.x - a.x, c.y - a.y, c.z - a.z];
-                        let tension = s.catenary.horizontal * dot(d, d).sqrt() / dot(d, s.plane.along);
+                        let tension =
+                            s.catenary.horizontal * dot(d, d).sqrt() / dot(d, s.plane.along);
                         b.tension_stiffness(tension)
                     });
                 self.torsion.push(TorsionElement {

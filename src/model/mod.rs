@@ -14,9 +14,9 @@ pub mod torsion;
 
 use crate::aero::{Coefficients, Wind};
 use crate::error::CaseError;
+pub use bundle::Bundle;
 pub use case::MassKind;
 use case::{CaseFile, SupportKindName};
-pub use bundle::Bundle;
 pub use devices::{Damper, DetuningPendulum, PointMass, TorsionalDamper};
 use std::path::Path;
 pub use torsion::{Torsion, TwistHold};
