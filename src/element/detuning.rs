@@ -150,3 +150,78 @@ impl Element for DetuningPendulum {
         Some([0, 1, 2].map(|c| translation[c] + f * self.offset_direction[c]))
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::mesh::DofKind;
+
+    /// A level 200 m span with the twist on and a pendulum at `position`,
+    /// its arm at −60°; the pendulum's element.
+    fn pendulum(position: f64) -> (Mesh, Arc<dyn Element>) {
+        let text = format!(
+            "title = \"t\"\n[conductor]\ndiameter = 0.03\nmass_per_length = 1.5\nea = 3e7\n\
+             torsional_stiffness = 100.0\n[tension]\nhorizontal = 20000.0\n[mesh]\n\
+             elements_per_span = 10\n[[support]]\nx = 0.0\nz = 30.0\nkind = \"dead-end\"\n\
+             [[support]]\nx = 200.0\nz = 30.0\nkind = \"dead-end\"\n[[pendulum]]\nspan = 1\n\
+             position = {position}\nmass = 3.0\narm = 0.25\nangle_deg = -60.0\n"
+        );
+        let section = Section::from_toml(&text, "t").unwrap();
+        let state = crate::statics::solve(&section).unwrap();
+        let mesh = Mesh::new(&section, &state);
+        let element = build(&section, &mesh).pop().unwrap();
+        (mesh, element)
+    }
+
+    /// A uniform motion of the section, a translation (0, u_y, u_z) and a
+    /// twist ϑ, moves the mass by U + a ϑ o: the element's kinetic form is
+    /// M |U + a ϑ o|², its potential k_g ϑ², and its nodes' inertia forces
+    /// sum to −M (U + a ϑ o), wherever the point falls.
+    #[test]
+    fn a_uniform_motion_carries_the_mass_on_its_arm() {
+        let (m, a, gamma) = (3.0, 0.25, f64::to_radians(-60.0));
+        let o = [0.0, -gamma.sin(), gamma.cos()];
+        let (u, twist) = ([0.0, 0.3, -0.7], 0.9);
+        for position in [0.5, 0.234] {
+            let (mesh, element) = pendulum(position);
+            let dofs = element.dofs();
+            let n = dofs.len();
+            assert_eq!(n, 6);
+            let mut x = vec![0.0; mesh.dofs.len()];
+            for d in dofs.iter().flatten() {
+                x[*d] = match mesh.dofs.kind(*d) {
+                    DofKind::Twist => twist,
+                    _ => dot(mesh.dofs.direction(*d), u),
+                };
+            }
+            let local: Vec<f64> = dofs.iter().map(|d| d.map_or(0.0, |d| x[d])).collect();
+            let form = |matrix| {
+                let mut block = vec![0.0; n * n];
+                element.matrix_into(matrix, &mut block);
+                for i in 0..n {
+                    for j in 0..n {
+                        assert_eq!(block[i * n + j], block[j * n + i]);
+                        if !element.couples(i, j) {
+                            assert_eq!(block[i * n + j], 0.0);
+                        }
+                    }
+                }
+                (0..n * n)
+                    .map(|k| local[k / n] * block[k] * local[k % n])
+                    .sum::<f64>()
+            };
+            let moved: Vec3 = [0, 1, 2].map(|c| u[c] + a * twist * o[c]);
+            assert!((form(Matrix::Mass) - m * dot(moved, moved)).abs() < 1e-12);
+            let k_g = -m * 9.80665 * a * gamma.sin();
+            assert!((form(Matrix::Stiffness) - k_g * twist * twist).abs() < 1e-12);
+            let mut force = [0.0; 3];
+            for &node in element.nodes() {
+                let f = element.node_force(Matrix::Mass, node, &x).unwrap();
+                (0..3).for_each(|c| force[c] += f[c]);
+            }
+            for c in 0..3 {
+                assert!((force[c] + m * moved[c]).abs() < 1e-12, "{force:?}");
+            }
+        }
+    }
+}
