@@ -141,3 +141,38 @@ fn bad_bundle_keys_are_named() {
     let with_aero = bundle(2) + "[aero]\ncd = 1.0\ncl = 0.0\n";
     assert_eq!(key(&with_aero), "aero");
 }
+
+/// The shipped quad case: the keys are one subconductor's and the section
+/// carries four (mass, EA, strength, horizontal tension), at the quad's
+/// radius s/√2; its pendulum (20 kg, 0.3 m arm, g/a above the bare twist's
+/// ω²) raises the first torsional frequency.
+#[test]
+fn the_shipped_quad_case_is_four_subconductors() {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/meshes/quad-bundle-300m.toml");
+    let section = Section::from_file(std::path::Path::new(path)).expect("valid case");
+    let b = section.bundle.as_ref().expect("a bundle");
+    assert_eq!(b.count, 4);
+    assert!((b.radius - 0.45 / 2f64.sqrt()).abs() < 1e-15);
+    let c = &section.conductor;
+    assert_eq!(
+        (c.mass_per_length, c.ea, c.rated_strength),
+        (4.0 * 1.511, 4.0 * 3.16085e7, Some(4.0 * 123400.0))
+    );
+    assert_eq!(
+        section.tension,
+        gallop::model::TensionTarget::Horizontal(4.0 * 25000.0)
+    );
+    let first_torsional = |section: &Section| {
+        let state = gallop::statics::solve(section).expect("statics");
+        let model = gallop::assemble::LinearModel::new(section, &state);
+        let modes = modal::solve(&model, &ModalOptions::new(10)).expect("modes");
+        (modes.modes.iter())
+            .find(|m| m.family == Family::Torsional)
+            .expect("a torsional mode")
+            .omega
+    };
+    let mut bare = section.clone();
+    bare.pendulums.clear();
+    bare.torsional_dampers.clear();
+    assert!(first_torsional(&section) > 1.05 * first_torsional(&bare));
+}

@@ -110,9 +110,10 @@ impl Element for DetuningPendulum {
             Matrix::Mass => self.polar_inertia,
             _ => self.gravity_stiffness,
         };
+        // w_p w_q first, so that the block is exactly symmetric.
         for p in 0..2 {
             for q in 0..2 {
-                out[(nt + p) * n + nt + q] = twist * w[p] * w[q];
+                out[(nt + p) * n + nt + q] = twist * (w[p] * w[q]);
             }
         }
         if matrix != Matrix::Mass {
@@ -127,7 +128,7 @@ impl Element for DetuningPendulum {
         for (i, (p, d)) in self.at.translations().enumerate() {
             let lever = self.first_moment * dot(d, self.offset_direction);
             for q in 0..2 {
-                let m = lever * w[p] * w[q];
+                let m = lever * (w[p] * w[q]);
                 out[i * n + nt + q] = m;
                 out[(nt + q) * n + i] = m;
             }

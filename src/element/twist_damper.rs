@@ -60,9 +60,10 @@ impl Element for TwistDamper {
 
     fn matrix_into(&self, _: Matrix, out: &mut [f64]) {
         let w = self.weights;
+        // w_p w_q first, so that the block is exactly symmetric.
         for p in 0..2 {
             for q in 0..2 {
-                out[p * 2 + q] = self.coefficient * w[p] * w[q];
+                out[p * 2 + q] = self.coefficient * (w[p] * w[q]);
             }
         }
     }
