@@ -224,6 +224,8 @@ fn shared_keys(case: &CaseFile, label: &str) -> Result<(), CaseError> {
         ("point_mass", !case.point_masses.is_empty()),
         ("damper", !case.dampers.is_empty()),
         ("monitor", !case.monitors.is_empty()),
+        ("pendulum", !case.pendulums.is_empty()),
+        ("torsional_damper", !case.torsional_dampers.is_empty()),
     ] {
         if given {
             return Err(invalid(
