@@ -116,12 +116,12 @@ fn eccentric_ice_couples_sway_and_twist_as_the_section_eigenproblem() {
     }
 }
 
-/// ϑ at `points` + 1 equal steps of [0, l0] for GJ ϑ″ = q cos(ψ₀ + ϑ),
+/// ϑ at `points` + 1 equal steps of [0, l0] for ϑ″ = `curvature`(ϑ),
 /// ϑ(0) = 0 and slope `s` (RK4).
-fn shoot(q_over_gj: f64, psi0: f64, l0: f64, slope: f64, points: usize) -> Vec<f64> {
+fn shoot(curvature: &dyn Fn(f64) -> f64, l0: f64, slope: f64, points: usize) -> Vec<f64> {
     let steps = 50 * points;
     let h = l0 / steps as f64;
-    let f = |y: [f64; 2]| [y[1], q_over_gj * (psi0 + y[0]).cos()];
+    let f = |y: [f64; 2]| [y[1], curvature(y[0])];
     let mut y = [0.0, slope];
     let mut out = vec![0.0];
     for step in 1..=steps {
@@ -137,6 +137,32 @@ fn shoot(q_over_gj: f64, psi0: f64, l0: f64, slope: f64, points: usize) -> Vec<f
         }
     }
     out
+}
+
+/// The two-point problem ϑ″ = `curvature`(ϑ), ϑ(0) = ϑ(L₀) = 0, by shooting
+/// with bisection on ϑ′(0) (ϑ(L₀) increases with it), at `points` + 1
+/// equal steps.
+fn two_point(curvature: &dyn Fn(f64) -> f64, l0: f64, points: usize) -> Vec<f64> {
+    let (mut lo, mut hi) = (-1.0, 1.0);
+    for _ in 0..200 {
+        let mid = 0.5 * (lo + hi);
+        if *shoot(curvature, l0, mid, points).last().unwrap() > 0.0 {
+            hi = mid;
+        } else {
+            lo = mid;
+        }
+    }
+    let reference = shoot(curvature, l0, 0.5 * (lo + hi), points);
+    assert!(reference.last().unwrap().abs() < 1e-10);
+    reference
+}
+
+fn largest_difference(a: &[f64], b: &[f64]) -> f64 {
+    assert_eq!(a.len(), b.len());
+    a.iter()
+        .zip(b)
+        .map(|(x, y)| (x - y).abs())
+        .fold(0.0, f64::max)
 }
 
 #[test]
@@ -155,21 +181,8 @@ fn static_twist_under_eccentric_ice_solves_the_nonlinear_two_point_problem() {
     let l0 = state.spans[0].catenary.unstretched_length;
     let ne = s.elements_per_span;
     let (q, psi0) = (m_ice * G * e / gj, f64::to_radians(psi0_deg));
-    // Bisection on ϑ′(0): ϑ(L₀) increases with it.
-    let (mut lo, mut hi) = (-1.0, 1.0);
-    for _ in 0..200 {
-        let mid = 0.5 * (lo + hi);
-        if *shoot(q, psi0, l0, mid, ne).last().unwrap() > 0.0 {
-            hi = mid;
-        } else {
-            lo = mid;
-        }
-    }
-    let reference = shoot(q, psi0, l0, 0.5 * (lo + hi), ne);
-    assert!(reference.last().unwrap().abs() < 1e-10);
-    let worst = (state.twist.iter().zip(&reference))
-        .map(|(a, b)| (a - b).abs())
-        .fold(0.0, f64::max);
+    let reference = two_point(&|t| q * (psi0 + t).cos(), l0, ne);
+    let worst = largest_difference(&state.twist, &reference);
     assert!(
         worst < 1e-4,
         "static twist off the shooting solution by {worst} rad"
@@ -182,6 +195,156 @@ fn static_twist_under_eccentric_ice_solves_the_nonlinear_two_point_problem() {
         mid < 0.0 && (linear / mid - 1.0) > 0.2,
         "{linear} against {mid}"
     );
+}
+
+/// C_M(α) of the moment table below, piecewise linear between its knots
+/// (degrees), periodic over 360°: written here, not read from gallop.
+fn moment_coefficient(alpha: f64) -> f64 {
+    let knots = [
+        (0.0, 0.05),
+        (30.0, 0.25),
+        (60.0, 0.10),
+        (90.0, 0.0),
+        (360.0, 0.05),
+    ];
+    let a = alpha.to_degrees().rem_euclid(360.0);
+    let i = knots
+        .iter()
+        .rposition(|k| k.0 <= a)
+        .unwrap()
+        .min(knots.len() - 2);
+    let ((x0, y0), (x1, y1)) = (knots[i], knots[i + 1]);
+    y0 + (y1 - y0) * (a - x0) / (x1 - x0)
+}
+
+/// The moment table of [`moment_coefficient`] as case keys, drag only.
+const MOMENT_TABLE: &str = "[aero]\nangle_deg = [0.0, 30.0, 60.0, 90.0]\ncd = 1.0\ncl = 0.0\n\
+    cm = [0.05, 0.25, 0.10, 0.0]\ninterpolation = \"linear\"\n";
+
+/// The static twist with the mean aerodynamic moment: the two-point problem
+/// GJ ϑ″ = m_ice g e cos(ψ₀ + ϑ) + ½ρU²D² C_M(θ + β − ϑ) (docs/torsion.md
+/// "Statics": M_x = −½ρU²D²C_M acts on the twist, a positive C_M drives ϑ
+/// negative), ϑ(0) = ϑ(L₀) = 0, by shooting with the table's C_M written
+/// in the test. The twist crosses the table's 30° knot, and the moment is
+/// more than 20 % of it.
+#[test]
+fn static_twist_with_the_mean_aerodynamic_moment_solves_the_two_point_problem() {
+    let (gj, m_ice, e, psi0_deg, d) = (800.0, 0.8, 0.01, 0.0, 0.06);
+    let (speed, incidence_deg, theta_deg, rho) = (10.0, 4.0, 6.0, 1.25);
+    let ice = format!(
+        "[ice]\nmass_per_length = {m_ice}\ndiameter = {d}\neccentricity = {e}\n\
+         eccentricity_angle_deg = {psi0_deg}\nangle_deg = {theta_deg}\n"
+    );
+    let wind =
+        format!("[wind]\nspeed = {speed}\nincidence_deg = {incidence_deg}\nair_density = {rho}\n");
+    let gj_key = format!("torsional_stiffness = {gj}");
+    let s = section(&span(
+        200.0,
+        20_000.0,
+        &gj_key,
+        &format!("{ice}{MOMENT_TABLE}{wind}"),
+    ));
+    let state = gallop::statics::solve(&s).expect("statics");
+    let l0 = state.spans[0].catenary.unstretched_length;
+    let ne = s.elements_per_span;
+    let (ice_torque, pressure) = (m_ice * G * e, 0.5 * rho * speed * speed * d * d);
+    let (psi0, alpha0) = (
+        f64::to_radians(psi0_deg),
+        f64::to_radians(theta_deg + incidence_deg),
+    );
+    let curvature =
+        |t: f64| (ice_torque * (psi0 + t).cos() + pressure * moment_coefficient(alpha0 - t)) / gj;
+    let reference = two_point(&curvature, l0, ne);
+    let worst = largest_difference(&state.twist, &reference);
+    assert!(
+        worst < 1e-4,
+        "static twist off the shooting solution by {worst} rad"
+    );
+    let mid = reference[ne / 2];
+    assert!(
+        (alpha0 - mid).to_degrees() > 30.0,
+        "the twist reaches the knot"
+    );
+    let ice_only = two_point(&|t| ice_torque * (psi0 + t).cos() / gj, l0, ne)[ne / 2];
+    eprintln!("mid-span twist {mid} rad, {ice_only} rad without the moment; FE off by {worst} rad");
+    assert!(
+        ((mid - ice_only) / mid).abs() > 0.2,
+        "the moment moves the twist by less than 20 %: {mid} vs {ice_only} rad"
+    );
+}
+
+/// The span's catenary load with the twist: drag and lift at the span-mean
+/// static angle of attack θ + β − ϑ̄ (docs/torsion.md "Statics"), in a
+/// horizontal wind F_y = ½ρU²D C_D, F_z = ½ρU²D C_L(ᾱ), with C_L
+/// piecewise linear between its knots as written here.
+#[test]
+fn the_span_load_takes_the_lift_at_the_mean_twisted_angle() {
+    let (speed, rho, d, m_ice) = (10.0, 1.25, 0.06, 0.8);
+    let cl = |alpha_deg: f64| -0.5 + alpha_deg / 60.0; // between the 0° and 60° knots
+    let case = |torsion: &str| {
+        let extra = format!(
+            "[ice]\nmass_per_length = {m_ice}\ndiameter = {d}\nangle_deg = 20.0\n\
+             [aero]\nangle_deg = [0.0, 60.0, 180.0]\ncd = 1.1\ncl = [-0.5, 0.5, 0.0]\n\
+             cm = [0.2, 0.2, 0.0]\ninterpolation = \"linear\"\n\
+             [wind]\nspeed = {speed}\nair_density = {rho}\n"
+        );
+        section(&span(200.0, 20_000.0, torsion, &extra))
+    };
+    let twisted = case("torsional_stiffness = 800.0");
+    let state = gallop::statics::solve(&twisted).expect("statics");
+    let t = &state.twist;
+    let ne = twisted.elements_per_span;
+    let mean = (t[1..ne].iter().sum::<f64>() + 0.5 * (t[0] + t[ne])) / ne as f64;
+    assert!(mean < -0.1, "C_M > 0 twists the section negative: {mean}");
+    let q = 0.5 * rho * speed * speed * d;
+    let weight = (1.6 + m_ice) * G;
+    let alpha_deg = 20.0 - mean.to_degrees();
+    let expected = [q * 1.1, q * cl(alpha_deg) - weight];
+    let load = state.spans[0].load;
+    for (a, b) in load.iter().zip(expected) {
+        assert!((a - b).abs() < 1e-9 * b.abs(), "{load:?} vs {expected:?}");
+    }
+    // Without torsion the lift is that of θ.
+    let load = gallop::statics::solve(&case("")).expect("statics").spans[0].load;
+    assert!((load[1] - (q * cl(20.0) - weight)).abs() < 1e-9 * weight);
+}
+
+/// `[damping] torsion_ratio` in the modal damping model: every one of the
+/// damped modes has the ratio φᵀCφ / (2ω φᵀMφ) of its family (classical
+/// damping, Caughey & O'Kelly 1965: C φ_j = 2ζ_j ω_j M φ_j), the torsional
+/// ones `torsion_ratio`, the others `ratio`; without the key the torsional
+/// modes take `ratio`.
+#[test]
+fn torsion_ratio_damps_the_torsional_modes_and_ratio_the_others() {
+    let torsion = "torsional_stiffness = 100.0\npolar_inertia = 3.0e-4";
+    for (key, expected) in [("torsion_ratio = 0.02\n", 0.02), ("", 0.005)] {
+        let s = section(&span(
+            300.0,
+            28_000.0,
+            torsion,
+            &format!("[damping]\nratio = 0.005\n{key}"),
+        ));
+        let state = gallop::statics::solve(&s).expect("statics");
+        let model = LinearModel::new(&s, &state);
+        let (modes, damping) = modal::with_damping(&model, &s, 20, 20).expect("modes");
+        let mut families = [0; 3];
+        for (k, m) in modes.modes.iter().enumerate().take(20) {
+            let zeta = damping.ratio_of(&model, modes.shapes.col(k), m.omega);
+            let want = if m.family == Family::Torsional {
+                expected
+            } else {
+                0.005
+            };
+            assert!(
+                (zeta / want - 1.0).abs() < 1e-9,
+                "mode {} ({:?}): {zeta} vs {want}",
+                m.index,
+                m.family
+            );
+            families[m.family.index()] += 1;
+        }
+        assert!(families[2] >= 2 && families[0] >= 2, "{families:?}");
+    }
 }
 
 #[test]
@@ -253,7 +416,13 @@ fn torsion_keys_are_validated_and_name_the_key() {
         ),
         (
             gj,
-            "[damping]\ntorsion_ratio = 0.01\n".into(),
+            "[damping]\ntorsion_ratio = 1.0\n".into(),
+            "damping.torsion_ratio",
+        ),
+        (
+            gj,
+            "[damping]\nmodel = \"rayleigh\"\nanchors_hz = [0.2, 2.0]\ntorsion_ratio = 0.01\n"
+                .into(),
             "damping.torsion_ratio",
         ),
     ] {

@@ -28,6 +28,9 @@ UNITS: Dict[str, Dict[str, str]] = {
         "stretched_length": "m",
         "lambda_sq": "1",
         "swing_angle_deg": "deg",
+        "twist_mid": "rad",
+        "twist_max": "rad",
+        "alpha_mid_deg": "deg",
     },
     "static.supports": {
         "index": "",

@@ -40,6 +40,21 @@ impl SpanAero {
         )
     }
 
+    /// rad, the angle of attack at rest of the untwisted section, θ + β
+    /// (β the wind's incidence), whatever the span's swing.
+    pub fn static_angle(&self, wind: &Wind) -> f64 {
+        self.ice_angle + wind.incidence
+    }
+
+    /// The span's aerodynamics with its section turned by `twist` (rad)
+    /// about +x: the ice angle becomes θ − ϑ (docs/torsion.md).
+    pub fn twisted(&self, twist: f64) -> Self {
+        Self {
+            ice_angle: self.ice_angle - twist,
+            ..self.clone()
+        }
+    }
+
     /// The force model in the frame of a span plane swung by `swing` (rad)
     /// about +x: its axes are the plane's normal (y') and in-plane up (z').
     pub fn in_swung_plane(&self, wind: &Wind, swing: f64) -> QuasiSteady {

@@ -13,6 +13,8 @@
 //!   fastest modes stay damped; the RK4 limit is that of β K). β multiplies
 //!   the whole of K, the span terms U Uᵀ included: an in-plane symmetric
 //!   mode, whose stretching is in U Uᵀ, gets the same βω² as any other.
+//!   With a ratio per mode (the torsional modes' `damping.torsion_ratio`),
+//!   β = min_j 2ζ_j/ω_j, so that no c_j is negative.
 //! - [`Damping::rayleigh`] (`model = "rayleigh"`): α, β matched at two
 //!   frequencies, ζ(ω) = α/(2ω) + βω/2 for every mode, no W.
 //!
@@ -99,25 +101,31 @@ impl Damping {
         }
     }
 
-    /// Ratio `ratio` on every one of the `omegas.len()` modes `shapes`
+    /// Ratio `ratios[j]` on each of the `omegas.len()` modes `shapes`
     /// (n × N at least, M-orthonormal on `model`, ascending circular
-    /// frequencies `omegas` in rad/s), ζ ω/ω_N above them (module
-    /// documentation).
+    /// frequencies `omegas` in rad/s), β ω/2 above them (module
+    /// documentation). β = min_j 2ζ_j/ω_j keeps every c_j ≥ 0: with one
+    /// ratio ζ it is 2ζ/ω_N, and the modes above get ζ ω/ω_N.
     ///
     /// # Panics
-    /// If `omegas` is empty, not ascending or not positive, or `shapes` has
-    /// fewer columns.
-    pub fn modal(model: &LinearModel, shapes: MatRef<'_, f64>, omegas: &[f64], ratio: f64) -> Self {
+    /// If `omegas` is empty, not ascending or not positive, `ratios` is not
+    /// as long, or `shapes` has fewer columns.
+    pub fn modal(
+        model: &LinearModel,
+        shapes: MatRef<'_, f64>,
+        omegas: &[f64],
+        ratios: &[f64],
+    ) -> Self {
         let count = omegas.len();
-        assert!(count >= 1 && shapes.ncols() >= count);
+        assert!(count >= 1 && shapes.ncols() >= count && ratios.len() == count);
         assert!(omegas[0] > 0.0 && omegas.windows(2).all(|w| w[0] <= w[1]));
-        let top = omegas[count - 1];
-        let beta = 2.0 * ratio / top;
+        let beta = (0..count)
+            .map(|j| 2.0 * ratios[j] / omegas[j])
+            .fold(f64::INFINITY, f64::min);
         let rayleigh = Rayleigh { alpha: 0.0, beta };
+        let correction = |j: usize| 2.0 * ratios[j] * omegas[j] - beta * omegas[j] * omegas[j];
         // The N-th mode needs no correction (c_N = 0), nor any of its copies.
-        let kept: Vec<usize> = (0..count)
-            .filter(|&j| 2.0 * ratio * omegas[j] - beta * omegas[j] * omegas[j] > 0.0)
-            .collect();
+        let kept: Vec<usize> = (0..count).filter(|&j| correction(j) > 0.0).collect();
         if kept.is_empty() {
             return Self {
                 modes: count,
@@ -126,10 +134,7 @@ impl Damping {
         }
         let n = shapes.nrows();
         let phi = Mat::<f64>::from_fn(n, kept.len(), |i, k| shapes[(i, kept[k])]);
-        let coefficients: Vec<f64> = kept
-            .iter()
-            .map(|&j| 2.0 * ratio * omegas[j] - beta * omegas[j] * omegas[j])
-            .collect();
+        let coefficients: Vec<f64> = kept.iter().map(|&j| correction(j)).collect();
         let mut factor = Mat::<f64>::zeros(n, kept.len());
         for (k, c) in coefficients.iter().enumerate() {
             let shape = phi.col(k).try_as_col_major().expect("contiguous columns");

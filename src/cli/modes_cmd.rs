@@ -149,6 +149,9 @@ pub fn run(case: &Path, count: usize, json: bool, out: Option<&Path>) -> Result<
         );
     }
     println!("zeta: {}", damping_note(&section, &damping));
+    if report.modes.iter().any(|m| m.family == Family::Torsional) {
+        println!("modal mass: of the shape scaled to a largest translation of 1 m; torsional modes: kg m^2, largest twist 1 rad");
+    }
     Ok(())
 }
 
@@ -162,10 +165,18 @@ fn damping_note(section: &Section, damping: &crate::assemble::Damping) -> String
              (alpha = {:.6e} 1/s, beta = {:.6e} s)",
             damping.rayleigh.alpha, damping.rayleigh.beta
         ),
-        DampingModel::Modal { .. } => format!(
-            "modal damping, {ratio} on each of the lowest {} modes, growing as \
-             zeta omega / omega_N above them (damping.modes)",
-            damping.modes
-        ),
+        DampingModel::Modal { .. } => match &section.torsion {
+            Some(t) if t.damping_ratio != ratio => format!(
+                "modal damping, {ratio} on each of the lowest {} modes, {} on the torsional \
+                 ones among them (damping.torsion_ratio), beta omega / 2 above them \
+                 (beta = {:.6e} s; damping.modes)",
+                damping.modes, t.damping_ratio, damping.rayleigh.beta
+            ),
+            _ => format!(
+                "modal damping, {ratio} on each of the lowest {} modes, growing as \
+                 zeta omega / omega_N above them (damping.modes)",
+                damping.modes
+            ),
+        },
     }
 }

@@ -37,6 +37,11 @@ pub struct SpanReport {
     /// rad, the span's largest static twist, signed (torsion on only).
     #[serde(skip_serializing_if = "Option::is_none")]
     twist_max: Option<f64>,
+    /// degrees, the static angle of attack at mid-span θ + β − ϑ_mid (θ the
+    /// ice angle, β the wind's incidence, ϑ_mid `twist_mid`, 0 without
+    /// torsion; docs/aerodynamics.md), with `[aero]` and `[wind]` only.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    alpha_mid_deg: Option<f64>,
     /// The least static clearance to the ground, with a `[ground]` table.
     #[serde(skip_serializing_if = "Option::is_none")]
     ground_clearance: Option<ClearanceReport>,
@@ -101,6 +106,7 @@ pub struct StaticReport {
 /// The report of `section`'s static state `state`.
 pub fn report(section: &Section, state: &StaticState) -> StaticReport {
     let iced = |j: usize| section.ice.as_ref().is_some_and(|ice| ice.iced[j]);
+    let aero = crate::aero::span_aerodynamics(section);
     let spans = state
         .spans
         .iter()
@@ -128,6 +134,10 @@ pub fn report(section: &Section, state: &StaticState) -> StaticReport {
                 swing_angle_deg: s.swing_angle().to_degrees(),
                 twist_mid: twist.map(|t| t[0]),
                 twist_max: twist.map(|t| t[1]),
+                alpha_mid_deg: aero.as_ref().zip(section.wind.as_ref()).map(|(a, wind)| {
+                    let twist_mid = twist.map_or(0.0, |t| t[0]);
+                    (a[j].static_angle(wind) - twist_mid).to_degrees()
+                }),
                 ground_clearance: clearance_report(section, s),
             }
         })
@@ -212,6 +222,17 @@ fn print_table(r: &StaticReport) {
              the mean wind tilts from vertical by `tilt`; its vertical part is sag cos(tilt))"
         );
     }
+    if r.spans.iter().any(|s| s.alpha_mid_deg.is_some()) {
+        println!();
+        println!("{:>4} {:>15}", "span", "alpha mid [deg]");
+        for s in &r.spans {
+            println!("{:>4} {:>15.3}", s.index, s.alpha_mid_deg.unwrap_or(0.0));
+        }
+        println!(
+            "(static angle of attack at mid-span, theta + beta - twist_mid: the ice angle plus \
+             the wind's incidence, less the static twist with torsion)"
+        );
+    }
     if r.spans.iter().any(|s| s.twist_mid.is_some()) {
         println!();
         println!(
@@ -231,7 +252,7 @@ fn print_table(r: &StaticReport) {
         }
         println!(
             "(twist: about +x, counter-clockwise looking from +x; under the eccentric ice's \
-             weight only, without the mean aerodynamic moment)"
+             weight and, with wind, the mean aerodynamic moment)"
         );
     }
     print_clearances(r);

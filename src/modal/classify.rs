@@ -142,7 +142,13 @@ pub fn classify(mesh: &Mesh, phi: ColRef<'_, f64>, lambda: f64, index: usize) ->
     } else {
         Symmetry::Antisymmetric
     };
-    let largest = phi.iter().fold(0.0, |a: f64, x| a.max(x.abs()));
+    // Scaled on the family's own DOFs: translations (m) for the
+    // translational families, twists (rad) for the torsional one, so that
+    // the modal mass is in kg, or kg·m² (per rad²) for a torsional mode.
+    let torsional_mode = family == Family::Torsional;
+    let largest = (phi.iter().enumerate())
+        .filter(|&(i, _)| (mesh.dofs.kind(i) == DofKind::Twist) == torsional_mode)
+        .fold(0.0, |a: f64, (_, x)| a.max(x.abs()));
     let omega = lambda.max(0.0).sqrt();
     Mode {
         index,

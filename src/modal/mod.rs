@@ -8,7 +8,7 @@
 //! [`classify`]: family by kinetic-energy share, dominant span by kinetic
 //! energy, symmetry of the dominant family's displacement about the dominant
 //! span's mid-point, and the modal mass of the shape scaled to a largest DOF
-//! of 1 m.
+//! of its family of 1 (m, or rad for a torsional mode).
 
 pub mod classify;
 pub mod dense;
@@ -64,7 +64,8 @@ pub struct Mode {
     pub symmetry: Symmetry,
     /// 0-based dominant span.
     pub span: usize,
-    /// kg, φᵀMφ for the shape scaled so that its largest DOF is 1 m.
+    /// kg, φᵀMφ for the shape scaled so that its largest translation is
+    /// 1 m; for a torsional mode kg·m², its largest twist 1 rad.
     pub modal_mass: f64,
     /// Fraction of the modal kinetic energy in the in-plane family.
     pub in_plane_share: f64,
@@ -275,17 +276,45 @@ pub fn damping_for(
     model: &DampingModel,
     count: usize,
 ) -> Damping {
+    family_damping(linear, modes, [ratio; 3], model, count)
+}
+
+/// [`damping_for`] with a ratio per family (indexed by [`Family::index`]):
+/// each of the lowest `count` modes takes its family's. The Rayleigh model
+/// takes `ratios[0]` (a case cannot give it another ratio for the
+/// torsional modes, `model::torsion`).
+///
+/// # Panics
+/// As [`damping_for`].
+pub fn family_damping(
+    linear: &LinearModel,
+    modes: &Modes,
+    ratios: [f64; 3],
+    model: &DampingModel,
+    count: usize,
+) -> Damping {
     match *model {
         DampingModel::Rayleigh { anchors_hz: [a, b] } => {
             let tau = std::f64::consts::TAU;
-            Damping::rayleigh(Rayleigh::matched(ratio, tau * a, tau * b))
+            Damping::rayleigh(Rayleigh::matched(ratios[0], tau * a, tau * b))
         }
         DampingModel::Modal { .. } => {
             assert!(count >= 1 && count <= modes.modes.len());
-            let omegas: Vec<f64> = modes.modes[..count].iter().map(|m| m.omega).collect();
-            Damping::modal(linear, modes.shapes.as_ref(), &omegas, ratio)
+            let damped = &modes.modes[..count];
+            let omegas: Vec<f64> = damped.iter().map(|m| m.omega).collect();
+            let per_mode: Vec<f64> = damped.iter().map(|m| ratios[m.family.index()]).collect();
+            Damping::modal(linear, modes.shapes.as_ref(), &omegas, &per_mode)
         }
     }
+}
+
+/// The damping ratio of each family of `section` (indexed by
+/// [`Family::index`]): `damping.ratio`, and `damping.torsion_ratio` for the
+/// torsional modes.
+pub fn family_ratios(section: &Section) -> [f64; 3] {
+    let ratio = section.damping_ratio;
+    let torsional = section.torsion.as_ref().map_or(ratio, |t| t.damping_ratio);
+    [ratio, ratio, torsional]
 }
 
 /// The lowest `wanted` modes (or more) of `model` and the structural
@@ -307,10 +336,10 @@ pub fn with_damping(
         .damping_model
         .damped_modes(computed.min(n), n, &section.label)?;
     let modes = solve(model, &ModalOptions::new(wanted.max(damped).max(1).min(n)))?;
-    let damping = damping_for(
+    let damping = family_damping(
         model,
         &modes,
-        section.damping_ratio,
+        family_ratios(section),
         &section.damping_model,
         damped,
     );

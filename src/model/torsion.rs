@@ -46,8 +46,8 @@ pub struct Torsion {
     pub eccentricity_angle: f64,
     /// Per support, how it holds the twist.
     pub holds: Vec<TwistHold>,
-    /// Fraction of critical damping of the torsional modes (`damping.ratio`
-    /// for now).
+    /// Fraction of critical damping of the torsional modes in the modal
+    /// damping model (`damping.torsion_ratio`, default `damping.ratio`).
     pub damping_ratio: f64,
 }
 
@@ -204,17 +204,24 @@ pub fn validate(
             }
         })
         .collect::<Result<Vec<_>, _>>()?;
-    // A ratio of its own for the torsional modes is not applied yet: refused
-    // rather than ignored (the torsional modes take damping.ratio).
-    if case.damping.torsion_ratio.is_some() {
-        return Err(invalid(
-            "damping.torsion_ratio",
-            "is not applied yet (issue 21): the torsional modes take damping.ratio; \
-             remove the key"
-                .into(),
-        ));
-    }
-    let torsion_ratio = damping_ratio;
+    let torsion_ratio = match case.damping.torsion_ratio {
+        None => damping_ratio,
+        Some(_) if case.damping.model.as_deref() == Some("rayleigh") => {
+            return Err(invalid(
+                "damping.torsion_ratio",
+                "applies to model = \"modal\" only: Rayleigh damping gives every mode \
+                 alpha/(2 omega) + beta omega/2 from damping.anchors_hz, whatever its family"
+                    .into(),
+            ))
+        }
+        Some(r) if r.is_finite() && (0.0..1.0).contains(&r) => r,
+        Some(r) => {
+            return Err(invalid(
+                "damping.torsion_ratio",
+                format!("must be in [0, 1), got {r}"),
+            ))
+        }
+    };
     Ok(Some(Torsion {
         stiffness,
         polar_inertia,

@@ -212,8 +212,8 @@ impl Stability {
         section.require_aerodynamics("a stability scan")?;
         let section = with_speed(&section, reference_speed);
         let lengths = statics::reference_lengths(&section)?;
-        let state = statics::solve_with(&section, &lengths, &statics::span_loads(&section))
-            .map_err(|e| at_speed(e, reference_speed))?;
+        let state =
+            statics::solve_at(&section, &lengths).map_err(|e| at_speed(e, reference_speed))?;
         let model = LinearModel::new(&section, &state);
         let n = model.dof_count();
         if options.modes == 0 || options.modes > n || options.basis < options.modes {
@@ -279,8 +279,7 @@ impl Stability {
         Error,
     > {
         let section = with_speed(&self.section, speed);
-        let state = statics::solve_with(&section, &self.lengths, &statics::span_loads(&section))
-            .map_err(|e| at_speed(e, speed))?;
+        let state = statics::solve_at(&section, &self.lengths).map_err(|e| at_speed(e, speed))?;
         let mut model = self.model.clone();
         model.refill(&section, &state);
         let load = AeroLoad::new(&section, &state, &model.mesh).expect("aero and wind checked");

@@ -226,22 +226,52 @@ pub fn reference_lengths(section: &Section) -> Result<Vec<f64>, Error> {
 /// `[wind]` and `[aero]` tables.
 ///
 /// # Errors
-/// [`Error`] from [`reference_lengths`] or the section solve.
+/// [`Error`] from [`reference_lengths`] or [`solve_at`].
 pub fn solve(section: &Section) -> Result<StaticState, Error> {
     let lengths = reference_lengths(section)?;
-    solve_with(section, &lengths, &span_loads(section))
+    solve_at(section, &lengths)
+}
+
+/// Solves the section's equilibrium under its analysed load for the
+/// unstretched `lengths` (m). With torsion, the static twist comes first
+/// (under the ice's weight and the mean aerodynamic moment; it does not
+/// depend on the swing, [`twist`]), then the span loads at the twisted angle
+/// of attack ([`twisted_loads`]), then the swing: the coupling runs one way,
+/// so this sequence is the converged state and no iteration is needed.
+/// Without torsion it is [`solve_with`] at [`span_loads`].
+///
+/// # Errors
+/// [`SolveError`] from the twist or the section solve.
+pub fn solve_at(section: &Section, lengths: &[f64]) -> Result<StaticState, Error> {
+    let twist = twist::solve(section, lengths)?;
+    let loads = twisted_loads(section, &twist);
+    equilibrium(section, lengths, &loads, twist)
 }
 
 /// N/m of unstretched length, the (y, z) load of every span: weight (ice
-/// included) plus the mean aerodynamic force at rest.
+/// included) plus the mean aerodynamic force at rest, of the untwisted
+/// section.
 pub fn span_loads(section: &Section) -> Vec<[f64; 2]> {
+    twisted_loads(section, &[])
+}
+
+/// [`span_loads`] with the section twisted by `twist` (rad per mesh node,
+/// as [`StaticState::twist`]; empty: untwisted). A span's catenary takes a
+/// uniform load, so its drag and lift are those at the span's mean angle of
+/// attack θ + β − ϑ̄, ϑ̄ the mean of the twist along the span (of the
+/// linear interpolant between its nodes).
+pub fn twisted_loads(section: &Section, twist: &[f64]) -> Vec<[f64; 2]> {
     let aero = crate::aero::span_aerodynamics(section);
+    let ne = section.elements_per_span;
     (0..section.span_count())
         .map(|j| {
             let weight = section.weight_per_length(j, true);
             match (&aero, &section.wind) {
                 (Some(a), Some(wind)) => {
-                    let [fy, fz] = a[j].global(wind).mean_force();
+                    let [fy, fz] = match twist.get(j * ne..=(j + 1) * ne) {
+                        Some(nodes) => a[j].twisted(span_mean(nodes)).global(wind).mean_force(),
+                        None => a[j].global(wind).mean_force(),
+                    };
                     [fy, fz - weight]
                 }
                 _ => [0.0, -weight],
@@ -250,8 +280,18 @@ pub fn span_loads(section: &Section) -> Vec<[f64; 2]> {
         .collect()
 }
 
+/// The mean over a span of the linear interpolant of its equally spaced
+/// nodal values (the trapezoid rule, exact for it).
+fn span_mean(nodes: &[f64]) -> f64 {
+    let ends = 0.5 * (nodes[0] + nodes[nodes.len() - 1]);
+    let inner: f64 = nodes[1..nodes.len() - 1].iter().sum();
+    (ends + inner) / (nodes.len() - 1) as f64
+}
+
 /// Solves the section's equilibrium for given unstretched lengths (m) and span
-/// loads ((y, z) components, N/m of unstretched length; weight is negative z).
+/// loads ((y, z) components, N/m of unstretched length; weight is negative z),
+/// the static twist as [`solve_at`] solves it (which also takes the loads at
+/// the twisted angle of attack: use it for the analysed load).
 ///
 /// # Errors
 /// [`SolveError`] if the equilibrium cannot be found or would strain the
@@ -260,6 +300,17 @@ pub fn solve_with(
     section: &Section,
     lengths: &[f64],
     loads: &[[f64; 2]],
+) -> Result<StaticState, Error> {
+    let twist = twist::solve(section, lengths)?;
+    equilibrium(section, lengths, loads, twist)
+}
+
+/// [`solve_with`] with the static twist already solved.
+fn equilibrium(
+    section: &Section,
+    lengths: &[f64],
+    loads: &[[f64; 2]],
+    twist: Vec<f64>,
 ) -> Result<StaticState, Error> {
     let (solved, supports, iterations) = section::solve_section(section, lengths, loads)?;
     let spans = solved
@@ -287,7 +338,6 @@ pub fn solve_with(
             .into());
         }
     }
-    let twist = twist::solve(section, &spans)?;
     Ok(StaticState {
         spans,
         supports,

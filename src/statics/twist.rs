@@ -1,20 +1,31 @@
-//! The static twist of the conductor under the eccentric ice's weight
-//! (issue 21, docs/torsion.md "Statics"): per unit length
-//! GJ ϑ″ = m_ice g e cos(ψ₀ + ϑ), the ice's mass centre at e (cos ψ, sin ψ)
-//! in (y, z). ϑ = 0 at dead-ends and fixed clamps, a clamp spring k adds
-//! k ϑ, a continuous clamp lets the twist run on.
+//! The static twist of the conductor under the eccentric ice's weight and
+//! the mean aerodynamic moment (issue 21, docs/torsion.md "Statics"): per
+//! unit length
+//!
+//!     GJ ϑ″ = m_ice g e cos(ψ₀ + ϑ) + ½ρU²D² C_M(θ + β − ϑ),
+//!
+//! the ice's mass centre at e (cos ψ, sin ψ) in (y, z), the moment
+//! M_x = −½ρU²D² C_M(α) of the mean wind at the static angle of attack
+//! α = θ + β − ϑ (aerodynamics.md: θ the ice angle, β the wind's incidence).
+//! ϑ = 0 at dead-ends and fixed clamps, a clamp spring k adds k ϑ, a
+//! continuous clamp lets the twist run on.
 //!
 //! Solved by Newton on the mesh's nodes (the same `elements_per_span`
 //! linear elements per span as the dynamics, unstretched lengths) with the
-//! ice torque integrated by two-point Gauss in every element, so the
-//! nonlinear cos ψ is resolved to O(h⁴) and the nodal twist converges as the
-//! linear elements' O(h²). The weight acts through the mass centre whatever
-//! the swing, so without the mean aerodynamic moment (not in the model yet)
-//! the twist does not depend on the swing.
+//! torque integrated by two-point Gauss in every element, so the
+//! nonlinear cos ψ and C_M(α) are resolved to O(h⁴) and the nodal twist
+//! converges as the linear elements' O(h²).
+//!
+//! Neither term depends on the swing: the weight acts through the mass
+//! centre whatever the swing, and the angle of attack at rest is θ + β − ϑ
+//! whatever the span's plane (`aero::section`). So the twist needs only the
+//! unstretched lengths, and the statics solve it before the swing, whose
+//! span loads take the drag and lift at the twisted angle
+//! ([`super::solve_at`]).
 
-use super::SpanState;
+use crate::aero::{SpanAero, Wind};
 use crate::error::SolveError;
-use crate::model::{Section, SupportKind, TwistHold};
+use crate::model::{Section, SupportKind, Torsion, TwistHold};
 
 /// Newton stops when no nodal twist changes by more than this (rad).
 const TOLERANCE: f64 = 1e-12;
@@ -26,18 +37,48 @@ const MAX_ITERATIONS: usize = 200;
 /// Two-point Gauss on [0, 1]: abscissae (weights ½ each).
 const GAUSS: [f64; 2] = [0.211_324_865_405_187_1, 0.788_675_134_594_812_9];
 
+/// The distributed torque on one span's conductor: GJ ϑ″ = f(ϑ) per unit
+/// length.
+struct SpanTorque<'a> {
+    /// m, element length (unstretched).
+    element: f64,
+    /// N·m/m, m_ice g e (0 where the span is bare).
+    ice: f64,
+    /// The mean wind's moment: the span's aerodynamics, the wind and
+    /// ½ρU²D² (N·m/m); `None` without `[aero]` and `[wind]`.
+    moment: Option<(&'a SpanAero, &'a Wind, f64)>,
+}
+
+impl SpanTorque<'_> {
+    /// N·m/m, f(ϑ) and df/dϑ (N·m/m per rad) at twist `twist` (rad), the
+    /// ice's mass centre at ψ₀ + ϑ.
+    fn at(&self, psi0: f64, twist: f64) -> (f64, f64) {
+        let psi = psi0 + twist;
+        let (mut f, mut slope) = (self.ice * psi.cos(), -self.ice * psi.sin());
+        if let Some((aero, wind, pressure)) = self.moment {
+            let alpha = aero.static_angle(wind) - twist;
+            let (cm, cm_slope) = aero.coefficients.moment().eval(alpha);
+            f += pressure * cm;
+            slope -= pressure * cm_slope;
+        }
+        (f, slope)
+    }
+}
+
 /// rad, the static twist at every node of the mesh of `section` (spans ·
-/// elements_per_span + 1, node-major along the line); empty without
-/// torsion.
+/// elements_per_span + 1, node-major along the line) for the unstretched
+/// span `lengths` (m); empty without torsion.
 ///
 /// # Errors
-/// [`SolveError::NoConvergence`] if Newton does not converge.
-pub fn solve(section: &Section, spans: &[SpanState]) -> Result<Vec<f64>, SolveError> {
+/// [`SolveError::NoConvergence`] if Newton does not converge (with a mean
+/// aerodynamic moment whose slope ½ρU²D² C_M′ exceeds GJ (π/L)² no
+/// equilibrium near the untwisted state exists: torsional divergence).
+pub fn solve(section: &Section, lengths: &[f64]) -> Result<Vec<f64>, SolveError> {
     let Some(t) = &section.torsion else {
         return Ok(Vec::new());
     };
     let ne = section.elements_per_span;
-    let n = spans.len() * ne + 1;
+    let n = lengths.len() * ne + 1;
     // Per node: held, or its spring (N·m/rad, 0 when free).
     let mut held = vec![false; n];
     let mut spring = vec![0.0; n];
@@ -49,14 +90,8 @@ pub fn solve(section: &Section, spans: &[SpanState]) -> Result<Vec<f64>, SolveEr
             (_, TwistHold::Continuous) => {}
         }
     }
-    let ice = section.ice.as_ref();
-    // Per span: element length (m) and the torque amplitude m_ice g e (N·m/m).
-    let elements: Vec<(f64, f64)> = (0..spans.len())
-        .map(|j| {
-            let l = spans[j].catenary.unstretched_length / ne as f64;
-            (l, t.first_moment(ice, j) * section.gravity)
-        })
-        .collect();
+    let aero = crate::aero::span_aerodynamics(section);
+    let spans = span_torques(section, t, lengths, aero.as_deref());
     let psi0 = t.eccentricity_angle;
     let mut twist = vec![0.0; n];
     let (mut diag, mut off, mut rhs) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
@@ -67,7 +102,8 @@ pub fn solve(section: &Section, spans: &[SpanState]) -> Result<Vec<f64>, SolveEr
         for (k, r) in rhs.iter_mut().enumerate() {
             *r = -spring[k] * twist[k];
         }
-        for (j, &(l, torque)) in elements.iter().enumerate() {
+        for (j, span) in spans.iter().enumerate() {
+            let l = span.element;
             let gj = t.stiffness / l;
             for e in 0..ne {
                 let a = j * ne + e;
@@ -79,8 +115,7 @@ pub fn solve(section: &Section, spans: &[SpanState]) -> Result<Vec<f64>, SolveEr
                 rhs[a + 1] -= gj * (tb - ta);
                 for xi in GAUSS {
                     let shape = [1.0 - xi, xi];
-                    let psi = psi0 + shape[0] * ta + shape[1] * tb;
-                    let (q, dq) = (torque * psi.cos(), -torque * psi.sin());
+                    let (q, dq) = span.at(psi0, shape[0] * ta + shape[1] * tb);
                     let w = 0.5 * l;
                     rhs[a] -= w * shape[0] * q;
                     rhs[a + 1] -= w * shape[1] * q;
@@ -119,11 +154,44 @@ pub fn solve(section: &Section, spans: &[SpanState]) -> Result<Vec<f64>, SolveEr
             break;
         }
     }
+    let what = match aero {
+        Some(_) => {
+            "the static twist under the eccentric ice and the mean aerodynamic moment \
+                    (a moment slope 1/2 rho U^2 D^2 dC_M/dalpha above GJ (pi/L)^2 diverges \
+                    the twist)"
+        }
+        None => "the static twist under the eccentric ice",
+    };
     Err(SolveError::NoConvergence {
-        what: "the static twist under the eccentric ice".into(),
+        what: what.into(),
         iterations: MAX_ITERATIONS,
         residual,
     })
+}
+
+/// Per span, its element length, ice torque and mean aerodynamic moment.
+fn span_torques<'a>(
+    section: &'a Section,
+    t: &Torsion,
+    lengths: &[f64],
+    aero: Option<&'a [SpanAero]>,
+) -> Vec<SpanTorque<'a>> {
+    let ne = section.elements_per_span as f64;
+    let ice = section.ice.as_ref();
+    (0..lengths.len())
+        .map(|j| SpanTorque {
+            element: lengths[j] / ne,
+            ice: t.first_moment(ice, j) * section.gravity,
+            moment: aero.zip(section.wind.as_ref()).map(|(a, wind)| {
+                let d = a[j].diameter;
+                (
+                    &a[j],
+                    wind,
+                    0.5 * wind.air_density * wind.speed * wind.speed * d * d,
+                )
+            }),
+        })
+        .collect()
 }
 
 /// Solves the symmetric tridiagonal system (diagonal `diag`, `off[k]`
@@ -144,6 +212,36 @@ fn solve_tridiagonal(diag: &mut [f64], off: &[f64], rhs: &mut [f64]) {
 
 #[cfg(test)]
 mod tests {
+    use crate::model::Section;
+
+    /// The twist's aerodynamic torque f = −M_x is minus the moment of the
+    /// force model (`QuasiSteady::moment`) at rest, at the twisted angle.
+    #[test]
+    fn the_aerodynamic_torque_is_minus_the_force_models_moment() {
+        let text = "title = \"t\"\n[conductor]\ndiameter = 0.03\nmass_per_length = 1.6\n\
+            ea = 1.0e9\ntorsional_stiffness = 500.0\n[[support]]\nx = 0.0\nz = 40.0\n\
+            kind = \"dead-end\"\n[[support]]\nx = 200.0\nz = 40.0\nkind = \"dead-end\"\n\
+            [tension]\nhorizontal = 20000.0\n[aero]\nangle_deg = [0.0, 30.0, 90.0]\ncd = 1.0\n\
+            cl = 0.0\ncm = [0.05, 0.25, -0.1]\n[wind]\nspeed = 12.0\nincidence_deg = 3.0\n";
+        let section = Section::from_toml(text, "case").unwrap();
+        let torsion = section.torsion.as_ref().unwrap();
+        let aero = crate::aero::span_aerodynamics(&section).unwrap();
+        let wind = section.wind.as_ref().unwrap();
+        let spans = super::span_torques(&section, torsion, &[200.0], Some(&aero));
+        for twist in [0.0, -0.3, 0.2] {
+            let (f, slope) = spans[0].at(0.0, twist);
+            let moment = aero[0].twisted(twist).global(wind).moment(0.0, 0.0);
+            assert!((f + moment).abs() < 1e-12 * moment.abs(), "{f} {moment}");
+            let h = 1e-6;
+            let difference =
+                (spans[0].at(0.0, twist + h).0 - spans[0].at(0.0, twist - h).0) / (2.0 * h);
+            assert!(
+                (slope - difference).abs() < 1e-6 * slope.abs(),
+                "{slope} {difference}"
+            );
+        }
+    }
+
     #[test]
     fn thomas_solves_a_tridiagonal_system() {
         let (mut d, off, mut r) = (vec![4.0, 5.0, 6.0], vec![1.0, 2.0], vec![6.0, 17.0, 22.0]);

@@ -116,7 +116,7 @@ pub struct ScanValidity {
 /// unstretched `lengths`.
 fn speed_validity(section: &Section, lengths: &[f64], speed: f64) -> Result<SpeedValidity, Error> {
     let section = with_speed(section, speed);
-    let state = statics::solve_with(&section, lengths, &statics::span_loads(&section))?;
+    let state = statics::solve_at(&section, lengths)?;
     let strings = string_axial_forces(&section, &state);
     Ok(SpeedValidity {
         speed,
