@@ -89,3 +89,56 @@ fn mean_wind_tilts_the_spans_by_drag_over_weight() {
     let expected = (drag / (1.628 * 9.80665)).atan().to_degrees();
     assert!((tilt - expected).abs() < 1e-9, "tilt {tilt} vs {expected}");
 }
+
+/// `alpha_mid_deg` (docs/statics.md): θ + β − ϑ_mid at mid-span. Without
+/// torsion θ + β (the bare span: θ = 0, β = 3°); with torsion and a constant
+/// C_M the mean moment is a uniform torque −½ρU²D²C_M on a span with held
+/// ends, so ϑ_mid = −½ρU²D²C_M L₀²/(8 GJ) (GJ ϑ″ = ½ρU²D²C_M; the linear
+/// elements are exact at the nodes for a uniform load), and the table
+/// prints the angle.
+#[test]
+fn alpha_mid_is_the_static_angle_of_attack_less_the_mid_span_twist() {
+    let (rho, speed, d, cm, gj, beta) = (1.25, 10.0, 0.02814, 0.05, 200.0, 3.0);
+    let base = std::fs::read_to_string("meshes/single-span-300m.toml").unwrap()
+        + &format!(
+            "[aero]\ncd = 1.2\ncl = 0.0\ncm = {cm}\n[wind]\nspeed = {speed}\n\
+             incidence_deg = {beta}\nair_density = {rho}\n"
+        );
+    let dir = std::env::temp_dir().join(format!("gallop-alpha-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let run = |name: &str, text: &str, json: bool| {
+        let path = dir.join(name);
+        std::fs::write(&path, text).unwrap();
+        let mut args = vec!["static", path.to_str().unwrap()];
+        if json {
+            args.push("--json");
+        }
+        let (code, stdout, stderr) = gallop(&args);
+        assert_eq!(code, 0, "{stderr}");
+        stdout
+    };
+    let v: serde_json::Value = serde_json::from_str(&run("bare.toml", &base, true)).unwrap();
+    let span = &v["spans"][0];
+    assert!((span["alpha_mid_deg"].as_f64().unwrap() - beta).abs() < 1e-12);
+    assert!(span.get("twist_mid").is_none());
+    let twisted = base.replacen(
+        "[conductor]\n",
+        &format!("[conductor]\ntorsional_stiffness = {gj}\n"),
+        1,
+    );
+    let v: serde_json::Value = serde_json::from_str(&run("twist.toml", &twisted, true)).unwrap();
+    let span = &v["spans"][0];
+    let l0 = span["unstretched_length"].as_f64().unwrap();
+    let expected = -0.5 * rho * speed * speed * d * d * cm * l0 * l0 / (8.0 * gj);
+    let twist = span["twist_mid"].as_f64().unwrap();
+    assert!(
+        (twist - expected).abs() < 1e-9 * expected.abs(),
+        "{twist} vs {expected}"
+    );
+    let alpha = span["alpha_mid_deg"].as_f64().unwrap();
+    assert!(
+        (alpha - (beta - expected.to_degrees())).abs() < 1e-9,
+        "{alpha}"
+    );
+    assert!(run("twist.toml", &twisted, false).contains("alpha mid [deg]"));
+}
