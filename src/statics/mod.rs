@@ -7,6 +7,9 @@
 //! 2. Under the analysed load (ice on the spans that carry it) the unstretched
 //!    lengths stay fixed and the suspension strings swing until every string's
 //!    moments about its hinge vanish ([`section::solve_section`]).
+//! 3. With torsion the static twist ([`twist`]) comes before step 2: it does
+//!    not depend on the swing, and the span loads take the drag and lift at
+//!    the twisted angle of attack ([`solve_at`]).
 //!
 //! Each span is the exact elastic catenary ([`catenary::Catenary`]); the
 //! flat-sag parabola only seeds Newton.
