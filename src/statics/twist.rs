@@ -1,10 +1,7 @@
 //! The static twist of the conductor under the eccentric ice's weight and
 //! the mean aerodynamic moment (issue 21, docs/torsion.md "Statics"): per
-//! unit length
-//!
-//!     GJ ϑ″ = m_ice g e cos(ψ₀ + ϑ) + ½ρU²D² C_M(θ + β − ϑ),
-//!
-//! the ice's mass centre at e (cos ψ, sin ψ) in (y, z), the moment
+//! unit length GJ ϑ″ = m_ice g e cos(ψ₀ + ϑ) + ½ρU²D² C_M(θ + β − ϑ), the
+//! ice's mass centre at e (cos ψ, sin ψ) in (y, z), the moment
 //! M_x = −½ρU²D² C_M(α) of the mean wind at the static angle of attack
 //! α = θ + β − ϑ (aerodynamics.md: θ the ice angle, β the wind's incidence).
 //! ϑ = 0 at dead-ends and fixed clamps, a clamp spring k adds k ϑ, a
