@@ -9,7 +9,7 @@ use crate::model::solver::Geometry;
 use crate::model::Section;
 use crate::output::csv::{column_prefix, CsvSink};
 use crate::output::model_data::{results_header, NodalMap};
-use crate::output::{self, MonitorInfo, ParamValue, ResultWriter, TransientSetup};
+use crate::output::{self, MonitorInfo, ParamValue, ResultWriter, Step, TransientSetup};
 use crate::transient::{Outcome, ReactionSummary, Sink, SpanEnvelope, Transient, METRIC_CYCLES};
 use serde::Serialize;
 use std::path::{Path, PathBuf};
@@ -127,6 +127,8 @@ struct Files {
     monitor_nodes: Vec<usize>,
     displacement: Vec<[f64; 3]>,
     velocity: Vec<[f64; 3]>,
+    /// rad, per node; empty without torsion.
+    twist: Vec<f64>,
     monitors: Vec<[f64; 3]>,
     /// N, the support reactions of the coming sample.
     reactions: Vec<[f64; 3]>,
@@ -182,6 +184,7 @@ impl Files {
             .map(|dir| CsvSink::create(dir, mesh.spans.len(), &prefixes, map.len()))
             .transpose()?;
         let nodes = map.len();
+        let twist_nodes = if map.has_twist() { nodes } else { 0 };
         Ok(Self {
             h5,
             csv,
@@ -190,6 +193,7 @@ impl Files {
             monitor_nodes,
             displacement: vec![[0.0; 3]; nodes],
             velocity: vec![[0.0; 3]; nodes],
+            twist: vec![0.0; twist_nodes],
             reactions: vec![[0.0; 3]; supports],
             interrupted: super::interrupt::stop_flag(),
         })
@@ -235,17 +239,19 @@ impl Sink for Files {
         if let Some(writer) = &mut self.h5 {
             self.map.nodal_into(q, &mut self.displacement);
             self.map.nodal_into(v, &mut self.velocity);
+            self.map.twist_into(q, &mut self.twist);
             for (m, &node) in self.monitors.iter_mut().zip(&self.monitor_nodes) {
                 *m = self.displacement[node];
             }
-            writer.append(
+            writer.append_step(&Step {
                 t,
-                &self.displacement,
-                &self.velocity,
-                h,
-                &self.monitors,
-                &self.reactions,
-            )?;
+                displacement: &self.displacement,
+                velocity: &self.velocity,
+                span_added_tension: h,
+                monitors: &self.monitors,
+                support_reaction: &self.reactions,
+                twist: &self.twist,
+            })?;
         }
         Ok(())
     }
@@ -471,6 +477,7 @@ fn print_table(s: &RunSummary) {
             None => println!("{:>4}   no oscillation over the record{label}", m.span),
         }
     }
+    print_monitor_twist(s);
     print_envelopes(s);
     match (s.max_tension_ratio, s.rated_strength) {
         (Some(ratio), Some(rts)) => println!(
@@ -525,6 +532,39 @@ fn print_table(s: &RunSummary) {
             "(max |R| over the whole run, settled over the orbit's last {METRIC_CYCLES} cycles from t = {:.2} s)",
             p.from
         );
+    }
+}
+
+/// With torsion, each monitor's twist over its orbit's cycles, in degrees.
+fn print_monitor_twist(s: &RunSummary) {
+    if s.monitors.iter().all(|m| m.twist.is_none()) {
+        return;
+    }
+    println!();
+    println!(
+        "twist at the monitors (phase: lag of the twist behind the vertical displacement at the orbit's frequency)"
+    );
+    println!("{:>4} {:>12} {:>11}", "span", "twist p-p", "phase");
+    println!("{:>4} {:>12} {:>11}", "", "[deg]", "[deg]");
+    let spans = s.max_tension_per_span.len();
+    for (k, m) in s.monitors.iter().enumerate() {
+        let label = if k < spans {
+            String::new()
+        } else {
+            format!("  {}", m.label)
+        };
+        match &m.twist {
+            Some(t) => println!(
+                "{:>4} {:>12.4} {:>11}{label}",
+                m.span,
+                t.twist_peak_to_peak.to_degrees(),
+                t.twist_phase_deg.map_or("-".into(), |p| format!("{p:.2}"))
+            ),
+            None => println!(
+                "{:>4}   no twist oscillation over the record{label}",
+                m.span
+            ),
+        }
     }
 }
 
@@ -583,7 +623,33 @@ fn print_envelopes(s: &RunSummary) {
             e.span, e.max_up, e.max_down, e.max_downwind, e.max_upwind
         );
     }
+    print_twist_envelopes(s);
     println!("(at x: along the line from the span's left support)");
+}
+
+/// With torsion, each span's largest twist, in degrees.
+fn print_twist_envelopes(s: &RunSummary) {
+    if s.spans.iter().all(|e| e.twist.is_none()) {
+        return;
+    }
+    println!(
+        "{:>4} {:>14} {:>9} {:>14}",
+        "span", "max |twist|", "at x", "twist p-p"
+    );
+    println!("{:>4} {:>14} {:>9} {:>14}", "", "[deg]", "[m]", "[deg]");
+    for e in &s.spans {
+        let Some(t) = &e.twist else { continue };
+        let p2p = t
+            .twist_peak_to_peak
+            .map_or("-".into(), |p| format!("{:.4}", p.to_degrees()));
+        println!(
+            "{:>4} {:>14.4} {:>9.2} {:>14}",
+            e.span,
+            t.max_twist.to_degrees(),
+            t.max_twist_at,
+            p2p
+        );
+    }
 }
 
 /// One line: whether the run stayed in the linear model's range, and the

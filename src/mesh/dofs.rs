@@ -147,6 +147,13 @@ impl DofMap {
         self.of_node(node).find(|&i| self.kinds[i] == kind)
     }
 
+    /// (node, global DOF) of every DOF of `kind`, in numbering order.
+    pub fn of_kind(&self, kind: DofKind) -> impl Iterator<Item = (usize, usize)> + '_ {
+        (0..self.len())
+            .filter(move |&i| self.kinds[i] == kind)
+            .map(|i| (self.nodes[i], i))
+    }
+
     /// The kind of global DOF `i`.
     pub fn kind(&self, i: usize) -> DofKind {
         self.kinds[i]

@@ -24,7 +24,8 @@
 //!                   monitors/orbit/{y_min, y_max, z_min, z_max,
 //!                   y_peak_to_peak, z_peak_to_peak} [m];
 //!                   support_reaction [t × supports × 3] N (when the
-//!                   setup names supports)
+//!                   setup names supports); twist [t × n] rad (when the
+//!                   mesh has twist DOFs)
 //! ```
 //!
 //! Every dataset has `units` and `description` attributes (variable-length
@@ -62,12 +63,12 @@ mod writer;
 pub use header::write_results;
 pub use meshio::write_meshio_series;
 pub use read::{
-    read_den_hartog, read_field_steps, read_modes, read_stability, read_transient, ModesRecord,
-    MonitorRecord, TransientRecord,
+    read_den_hartog, read_field_steps, read_modes, read_stability, read_transient,
+    read_twist_steps, ModesRecord, MonitorRecord, TransientRecord,
 };
 pub use sidecar::write_sidecar;
 pub use sweep_file::SweepDataset;
-pub use writer::{chunk_values, ResultWriter};
+pub use writer::{chunk_values, ResultWriter, Step};
 
 use super::{output_error, ParamValue};
 use crate::error::{Error, Result};
@@ -83,6 +84,8 @@ pub const FORMAT: &str = "gallop-results-2";
 const SPAN_ADDED_TENSION: &str = "transient/span_added_tension";
 /// The same per element.
 const ELEMENT_ADDED_TENSION: &str = "transient/element_added_tension";
+/// The twist of every node, per step (a mesh with twist DOFs).
+const TWIST: &str = "transient/twist";
 /// Where format 1 kept [`SPAN_ADDED_TENSION`] (read still).
 const SPAN_TENSION_FORMAT_1: &str = "transient/span_tension_h";
 

@@ -29,8 +29,9 @@ pub mod plot;
 pub mod xdmf;
 
 pub use hdf5::{
-    read_den_hartog, read_field_steps, read_modes, read_stability, read_transient, write_results,
-    write_sidecar, ModesRecord, MonitorRecord, ResultWriter, TransientRecord, WrittenFiles,
+    read_den_hartog, read_field_steps, read_modes, read_stability, read_transient,
+    read_twist_steps, write_results, write_sidecar, ModesRecord, MonitorRecord, ResultWriter, Step,
+    TransientRecord, WrittenFiles,
 };
 
 use crate::error::Error;

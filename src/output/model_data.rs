@@ -11,11 +11,14 @@ use std::path::Path;
 
 type Vec3 = [f64; 3];
 
-/// Maps DOF vectors to nodal displacement vectors, allocation-free.
+/// Maps DOF vectors to nodal displacement vectors (and nodal twists),
+/// allocation-free.
 #[derive(Debug, Clone)]
 pub struct NodalMap {
     /// Per node, its DOFs and their global directions.
     nodes: Vec<Vec<(usize, Vec3)>>,
+    /// (node, DOF) of every twist DOF; empty without torsion.
+    twist: Vec<(usize, usize)>,
 }
 
 impl NodalMap {
@@ -23,7 +26,22 @@ impl NodalMap {
         let nodes = (0..mesh.nodes.len())
             .map(|k| mesh.dofs.with_directions(k).collect())
             .collect();
-        Self { nodes }
+        let twist = mesh.dofs.of_kind(DofKind::Twist).collect();
+        Self { nodes, twist }
+    }
+
+    /// Whether the mesh has twist DOFs.
+    pub fn has_twist(&self) -> bool {
+        !self.twist.is_empty()
+    }
+
+    /// Writes the twist (rad) of every node for the DOF vector `q`, 0 at a
+    /// node without a twist DOF.
+    pub fn twist_into(&self, q: &[f64], out: &mut [f64]) {
+        out.fill(0.0);
+        for &(node, d) in &self.twist {
+            out[node] = q[d];
+        }
     }
 
     /// Number of nodes.
@@ -49,9 +67,16 @@ impl NodalMap {
     }
 }
 
-/// The mesh at the static state, with the DOF map.
+/// The mesh at the static state, with the DOF map (its `twist` column
+/// only for a mesh with twist DOFs).
 pub fn mesh_data(mesh: &Mesh) -> MeshData {
-    let kinds = [DofKind::InPlane, DofKind::Longitudinal, DofKind::OutOfPlane];
+    let translations = [DofKind::InPlane, DofKind::Longitudinal, DofKind::OutOfPlane];
+    let twist = mesh
+        .dofs
+        .of_kind(DofKind::Twist)
+        .next()
+        .map(|_| DofKind::Twist);
+    let kinds: Vec<DofKind> = translations.into_iter().chain(twist).collect();
     MeshData {
         nodes: mesh.nodes.iter().map(|n| [n.x, n.y, n.z]).collect(),
         elements: mesh.cables.iter().map(|e| e.nodes).collect(),

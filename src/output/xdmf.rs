@@ -32,6 +32,34 @@ pub struct XdmfTransient<'a> {
     pub elements: usize,
     /// s, time of each step written.
     pub times: &'a [f64],
+    /// The file has `/transient/twist` (a mesh with twist DOFs).
+    pub twist: bool,
+}
+
+impl XdmfTransient<'_> {
+    /// The per-step arrays it shows: [`STEP_ARRAYS`], the twist's last only
+    /// with twist.
+    pub(crate) fn arrays(&self) -> &'static [StepArray] {
+        let all = STEP_ARRAYS.len();
+        &STEP_ARRAYS[..if self.twist { all } else { all - 1 }]
+    }
+
+    /// Values of one step of `array`.
+    pub(crate) fn row(&self, array: &StepArray) -> usize {
+        match (array.kind, array.centre) {
+            ("Vector", "Node") => 3 * self.nodes,
+            (_, "Node") => self.nodes,
+            _ => self.elements,
+        }
+    }
+
+    /// The XDMF dimensions of one step of `array`.
+    fn dims(&self, array: &StepArray) -> String {
+        match (array.kind, array.centre) {
+            ("Vector", "Node") => format!("{} 3", self.nodes),
+            _ => self.row(array).to_string(),
+        }
+    }
 }
 
 /// What a modes sidecar refers to.
@@ -139,27 +167,56 @@ const HEAD: &str = r#"<?xml version="1.0" encoding="utf-8"?>
 "#;
 const TAIL: &str = "    </Grid>\n  </Domain>\n</Xdmf>\n";
 
-/// The per-step arrays of a transient sidecar: name (also the dataset's
-/// name in a meshio series), XDMF attribute type and centre, and the
-/// dataset of the results file holding every step.
-pub(crate) const STEP_ARRAYS: [(&str, &str, &str, &str); 3] = [
-    ("displacement", "Vector", "Node", "/transient/displacement"),
-    ("velocity", "Vector", "Node", "/transient/velocity"),
-    (
-        "added_tension",
-        "Scalar",
-        "Cell",
-        "/transient/element_added_tension",
-    ),
+/// A per-step array of a transient sidecar.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) struct StepArray {
+    /// Its name, also the dataset's name in a meshio series.
+    pub name: &'static str,
+    /// XDMF attribute type (`Vector`, `Scalar`).
+    pub kind: &'static str,
+    /// XDMF centre (`Node`, `Cell`).
+    pub centre: &'static str,
+    /// The dataset of the results file holding every step.
+    pub dataset: &'static str,
+}
+
+/// The per-step arrays of a transient sidecar, the twist (rad, a node
+/// scalar) last: only files with twist DOFs have it
+/// ([`XdmfTransient::arrays`]).
+pub(crate) const STEP_ARRAYS: [StepArray; 4] = [
+    StepArray {
+        name: "displacement",
+        kind: "Vector",
+        centre: "Node",
+        dataset: "/transient/displacement",
+    },
+    StepArray {
+        name: "velocity",
+        kind: "Vector",
+        centre: "Node",
+        dataset: "/transient/velocity",
+    },
+    StepArray {
+        name: "added_tension",
+        kind: "Scalar",
+        centre: "Cell",
+        dataset: "/transient/element_added_tension",
+    },
+    StepArray {
+        name: "twist",
+        kind: "Scalar",
+        centre: "Node",
+        dataset: "/transient/twist",
+    },
 ];
 
 /// Writes a temporal collection over the line mesh of `t`, one grid per
-/// step with the [`STEP_ARRAYS`]; `item(out, array, step)` writes the data
-/// item of one array of one step.
+/// step with its [`XdmfTransient::arrays`]; `item(out, array, step)` writes
+/// the data item of one array of one step.
 fn write_series(
     path: &Path,
     t: &XdmfTransient,
-    item: impl Fn(&mut String, usize, usize),
+    item: impl Fn(&mut String, &StepArray, usize),
 ) -> Result<()> {
     let h5 = escape(t.hdf5_name);
     let mut sink = Sink::create(path)?;
@@ -174,12 +231,15 @@ fn write_series(
         let _ = writeln!(out, r#"      <Grid Name="step {i}" GridType="Uniform">"#);
         out.push_str(INCLUDE_MESH);
         let _ = writeln!(out, r#"        <Time Value="{time}"/>"#);
-        for (a, (name, kind, centre, _)) in STEP_ARRAYS.iter().enumerate() {
+        for array in t.arrays() {
+            let StepArray {
+                name, kind, centre, ..
+            } = array;
             let _ = writeln!(
                 out,
                 r#"        <Attribute Name="{name}" AttributeType="{kind}" Center="{centre}">"#
             );
-            item(&mut out, a, i);
+            item(&mut out, array, i);
             out.push_str("        </Attribute>\n");
         }
         out.push_str("      </Grid>\n");
@@ -189,33 +249,26 @@ fn write_series(
     sink.finish()
 }
 
-/// The XDMF dimensions of one step of array `a` of [`STEP_ARRAYS`].
-fn step_dims(a: usize, nodes: usize, elements: usize) -> String {
-    match STEP_ARRAYS[a].2 {
-        "Node" => format!("{nodes} 3"),
-        _ => elements.to_string(),
-    }
-}
-
 /// Writes the sidecar of a transient: per step, displacement and velocity
 /// (node vectors, m and m/s, from the static state) and the added chord
-/// tension h* of each element's span (cell scalar `added_tension`, N), as
-/// hyperslabs of the results file's datasets (the form ParaView reads).
+/// tension h* of each element's span (cell scalar `added_tension`, N),
+/// with twist DOFs the twist (node scalar `twist`, rad), as hyperslabs of
+/// the results file's datasets (the form ParaView reads).
 ///
 /// # Errors
 ///
 /// [`crate::Error::Output`] naming the path if it cannot be written.
 pub fn write_transient(path: &Path, t: &XdmfTransient) -> Result<()> {
     let h5 = escape(t.hdf5_name);
-    let (n, e, steps) = (t.nodes, t.elements, t.times.len());
-    write_series(path, t, |out, a, i| {
-        let row = if STEP_ARRAYS[a].2 == "Node" { 3 * n } else { e };
+    let steps = t.times.len();
+    write_series(path, t, |out, array, i| {
+        let row = t.row(array);
         slab(
             out,
             &h5,
-            STEP_ARRAYS[a].3,
+            array.dataset,
             [&[i * row], &[1], &[row], &[steps * row]],
-            &step_dims(a, n, e),
+            &t.dims(array),
         );
     })
 }
@@ -239,13 +292,13 @@ pub fn series_step_group(i: usize, steps: usize) -> String {
 pub fn write_meshio_transient(path: &Path, t: &XdmfTransient) -> Result<()> {
     let h5 = escape(t.hdf5_name);
     let steps = t.times.len();
-    write_series(path, t, |out, a, i| {
+    write_series(path, t, |out, array, i| {
         let _ = writeln!(
             out,
             r#"          <DataItem Dimensions="{}" NumberType="Float" Precision="8" Format="HDF">{h5}:{}/{}</DataItem>"#,
-            step_dims(a, t.nodes, t.elements),
+            t.dims(array),
             series_step_group(i, steps),
-            STEP_ARRAYS[a].0
+            array.name
         );
     })
 }

@@ -5,10 +5,12 @@
 //! against) and over its last window (the peak-to-peak of the motion the
 //! run ended in). A mid-span monitor sees one node, and a span galloping in
 //! an even number of loops hardly moves there; the envelope sees every node
-//! (`docs/output.md` has the measured case).
+//! (`docs/output.md` has the measured case). With torsion, the same for
+//! the twist ϑ (rad): its largest magnitude over the run and its largest
+//! peak-to-peak over the last window, of any node strictly inside the span.
 
 use super::monitor::node_dofs;
-use crate::mesh::Mesh;
+use crate::mesh::{DofKind, Mesh};
 use crate::orbit::Extremes;
 use serde::Serialize;
 use std::ops::Range;
@@ -37,6 +39,23 @@ pub struct SpanEnvelope {
     pub max_downwind: f64,
     /// m, the largest upwind displacement (≥ 0).
     pub max_upwind: f64,
+    /// With torsion, the largest twist; absent without.
+    #[serde(flatten)]
+    pub twist: Option<TwistEnvelope>,
+}
+
+/// A span's twist envelope (a case with torsion).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct TwistEnvelope {
+    /// rad, the largest |ϑ| of any node inside the span over the whole run
+    /// (≥ 0).
+    pub max_twist: f64,
+    /// m, that node's static distance along the line (x) from the span's
+    /// left support.
+    pub max_twist_at: f64,
+    /// rad, the largest twist peak-to-peak of any node inside the span over
+    /// the last window; `None` if the run stopped before it.
+    pub twist_peak_to_peak: Option<f64>,
 }
 
 /// A span's envelope over the last window.
@@ -77,6 +96,13 @@ pub struct Envelope {
     window_samples: usize,
     whole: Vec<Extremes>,
     last: Vec<Extremes>,
+    /// The twist DOF of every node that has one (node, DOF), in node
+    /// order; empty without torsion.
+    twist_dofs: Vec<(usize, usize)>,
+    /// rad, per entry of `twist_dofs`: the largest |ϑ| over the run.
+    twist_whole: Vec<f64>,
+    /// rad, per entry of `twist_dofs`: [min, max] over the last window.
+    twist_last: Vec<[f64; 2]>,
 }
 
 impl Envelope {
@@ -89,6 +115,7 @@ impl Envelope {
     pub fn new(mesh: &Mesh, left_support: Vec<f64>, window_start: f64) -> Self {
         assert_eq!(left_support.len(), mesh.spans.len());
         let nodes = mesh.nodes.len();
+        let twist_dofs: Vec<(usize, usize)> = mesh.dofs.of_kind(DofKind::Twist).collect();
         Self {
             dofs: (0..nodes)
                 .map(|k| {
@@ -105,6 +132,9 @@ impl Envelope {
             window_samples: 0,
             whole: vec![Extremes::EMPTY; nodes],
             last: vec![Extremes::EMPTY; nodes],
+            twist_whole: vec![0.0; twist_dofs.len()],
+            twist_last: vec![[f64::INFINITY, f64::NEG_INFINITY]; twist_dofs.len()],
+            twist_dofs,
         }
     }
 
@@ -129,6 +159,15 @@ impl Envelope {
             self.whole[k].add(d);
             if in_window {
                 self.last[k].add(d);
+            }
+        }
+        // A separate pass, empty without torsion.
+        for (j, &(_, i)) in self.twist_dofs.iter().enumerate() {
+            let twist = q[i];
+            self.twist_whole[j] = self.twist_whole[j].max(twist.abs());
+            if in_window {
+                let last = &mut self.twist_last[j];
+                *last = [last[0].min(twist), last[1].max(twist)];
             }
         }
     }
@@ -158,7 +197,25 @@ impl Envelope {
             max_down: extreme(&|e| -e.min[1]),
             max_downwind: extreme(&|e| e.max[0]),
             max_upwind: extreme(&|e| -e.min[0]),
+            twist: self.twist_envelope(j),
         }
+    }
+
+    /// The twist envelope of 0-based span `j`; `None` without torsion.
+    fn twist_envelope(&self, j: usize) -> Option<TwistEnvelope> {
+        let inside = (self.twist_dofs.iter().enumerate())
+            .filter(|(_, (k, _))| self.spans[j].contains(k))
+            .map(|(e, &(k, _))| (e, k));
+        let (largest, node) = inside.clone().fold(None, |best, (e, k)| match best {
+            Some((m, _)) if m >= self.twist_whole[e] => best,
+            _ => Some((self.twist_whole[e], k)),
+        })?;
+        let last = inside.map(|(e, _)| (self.twist_last[e][1] - self.twist_last[e][0]).max(0.0));
+        Some(TwistEnvelope {
+            max_twist: largest,
+            max_twist_at: self.x[node] - self.left_support[j],
+            twist_peak_to_peak: (self.window_samples > 0).then(|| last.fold(0.0, f64::max)),
+        })
     }
 
     fn window(&self, j: usize) -> WindowEnvelope {

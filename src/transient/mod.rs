@@ -21,8 +21,8 @@ pub mod reaction;
 pub mod starts;
 pub mod time_step;
 
-pub use envelope::{Envelope, SpanEnvelope, WindowEnvelope};
-pub use monitor::Monitor;
+pub use envelope::{Envelope, SpanEnvelope, TwistEnvelope, WindowEnvelope};
+pub use monitor::{Monitor, TwistMetrics};
 pub use peaks::{ReactionPeaks, ReactionRecord, ReactionSummary, SettledPeaks};
 pub use reaction::{Accelerations, SupportReactions};
 pub use starts::{Start, StartSummary, StartsReport};
@@ -127,6 +127,10 @@ pub struct MonitorSummary {
     /// Orbit metrics over the last cycles; `None` if it did not oscillate.
     #[serde(flatten)]
     pub metrics: Option<OrbitMetrics>,
+    /// With torsion, the twist over the same cycles; `None` (absent from
+    /// the JSON) without torsion.
+    #[serde(flatten)]
+    pub twist: Option<TwistMetrics>,
 }
 
 /// What a run produced.
@@ -184,11 +188,15 @@ impl Outcome {
     pub fn summaries(&self) -> Vec<MonitorSummary> {
         self.monitors
             .iter()
-            .map(|m| MonitorSummary {
-                label: m.label.clone(),
-                span: m.span + 1,
-                position: m.position,
-                metrics: m.metrics(METRIC_CYCLES),
+            .map(|m| {
+                let metrics = m.metrics(METRIC_CYCLES);
+                MonitorSummary {
+                    label: m.label.clone(),
+                    span: m.span + 1,
+                    position: m.position,
+                    twist: m.twist_metrics(metrics.as_ref(), METRIC_CYCLES),
+                    metrics,
+                }
             })
             .collect()
     }

@@ -5,9 +5,9 @@
 //! is uncompressed, larger than the results file, so it is written on
 //! request only.
 
-use super::{describe, file_name, open, read_f64_in, read_i64_in, vstr};
+use super::{describe, file_name, has, open, read_f64_in, read_i64_in, vstr, TWIST};
 use crate::error::Result;
-use crate::output::xdmf::{self, XdmfTransient, STEP_ARRAYS};
+use crate::output::xdmf::{self, StepArray, XdmfTransient};
 use crate::output::{output_error, temporary_path};
 use hdf5_pure::{File, FileAccessProperties, FileBuilder, SyncPolicy};
 use std::path::{Path, PathBuf};
@@ -26,7 +26,8 @@ pub fn series_path(results: &Path) -> PathBuf {
 /// Writes `results.meshio.h5` beside the results file `path`: the mesh
 /// (`/mesh/nodes`, `/mesh/elements`) and, per step written, the group
 /// [`xdmf::series_step_group`] holding `displacement` [n × 3] m, `velocity`
-/// [n × 3] m/s and `added_tension` [e] N as whole datasets; then its sidecar
+/// [n × 3] m/s, `added_tension` [e] N and, with twist DOFs, `twist` [n] rad
+/// as whole datasets; then its sidecar
 /// `results.meshio.xdmf`, which `meshio.xdmf.TimeSeriesReader` reads. The
 /// file goes through a temporary name and a rename; the results file is
 /// read a window of steps at a time. Returns the two paths.
@@ -42,6 +43,15 @@ pub fn write_meshio_series(path: &Path) -> Result<(PathBuf, PathBuf)> {
     let elements = read_i64_in(&results, path, "mesh/elements")?;
     let (n, e, steps) = (nodes.len() / 3, elements.len() / 2, time.len());
     let out = series_path(path);
+    let sidecar = xdmf::sidecar_path(&out);
+    let out_name = file_name(&out);
+    let series = XdmfTransient {
+        hdf5_name: &out_name,
+        nodes: n,
+        elements: e,
+        times: &time,
+        twist: has(&results, TWIST),
+    };
     let tmp = temporary_path(&out);
     let fail = |reason: String| {
         let _ = std::fs::remove_file(&tmp);
@@ -59,19 +69,26 @@ pub fn write_meshio_series(path: &Path) -> Result<(PathBuf, PathBuf)> {
     describe(ds, "1", "two-node elements, 0-based node indices");
     b.add_group(mesh.finish());
     let mut steps_group = b.create_group("steps");
-    for (name, units) in [
+    let units = [
         ("displacement", "m"),
         ("velocity", "m/s"),
         ("added_tension", "N"),
-    ] {
+        ("twist", "rad"),
+    ];
+    for (name, units) in &units[..series.arrays().len()] {
         steps_group.set_attr(&format!("{name}_units"), vstr(units));
     }
+    let twist = if series.twist {
+        ", twist [node] (rad, about +x)"
+    } else {
+        ""
+    };
     steps_group.set_attr(
         "description",
-        vstr(
+        vstr(&format!(
             "one group per step written: displacement and velocity [node × (x, y, z)] from \
-             the static state, added_tension [element] (h*), copied from /transient",
-        ),
+             the static state, added_tension [element] (h*){twist}, copied from /transient",
+        )),
     );
     b.add_group(steps_group.finish());
     b.write(&tmp)
@@ -81,69 +98,59 @@ pub fn write_meshio_series(path: &Path) -> Result<(PathBuf, PathBuf)> {
         FileAccessProperties::new().with_sync_policy(SyncPolicy::OnClose),
     )
     .map_err(|err| fail(format!("cannot reopen {}: {err}", tmp.display())))?;
-    let rows = STEP_ARRAYS.map(|(_, _, centre, _)| if centre == "Node" { 3 * n } else { e });
     let window = (WINDOW_VALUES / (3 * n).max(e).max(1)).max(1);
     for start in (0..steps).step_by(window) {
         let count = window.min(steps - start);
-        copy_steps(&results, path, &file, start, count, steps, &rows).map_err(&fail)?;
+        copy_steps(&results, path, &file, start..start + count, &series).map_err(&fail)?;
         file.commit()
             .map_err(|err| fail(format!("cannot commit: {err}")))?;
     }
     file.close()
         .map_err(|err| fail(format!("cannot close: {err}")))?;
     std::fs::rename(&tmp, &out).map_err(|err| fail(format!("cannot rename: {err}")))?;
-    let sidecar = xdmf::sidecar_path(&out);
-    xdmf::write_meshio_transient(
-        &sidecar,
-        &XdmfTransient {
-            hdf5_name: &file_name(&out),
-            nodes: n,
-            elements: e,
-            times: &time,
-        },
-    )?;
+    xdmf::write_meshio_transient(&sidecar, &series)?;
     Ok((out, sidecar))
 }
 
-/// Stages steps `start..start + count` of every [`STEP_ARRAYS`] array,
-/// `rows[a]` values per step, as whole datasets of `file`.
+/// Stages the steps `steps` of every array of `series` (its
+/// [`XdmfTransient::arrays`]) as whole datasets of `file`.
 fn copy_steps(
     results: &File,
     path: &Path,
     file: &File,
-    start: usize,
-    count: usize,
-    steps: usize,
-    rows: &[usize; 3],
+    steps: std::ops::Range<usize>,
+    series: &XdmfTransient,
 ) -> std::result::Result<(), String> {
-    let mut values = Vec::with_capacity(STEP_ARRAYS.len());
-    for (&(_, _, _, dataset), &row) in STEP_ARRAYS.iter().zip(rows) {
+    let arrays = series.arrays();
+    let mut values = Vec::with_capacity(arrays.len());
+    for array in arrays {
+        let (row, dataset) = (series.row(array), array.dataset);
         let v = results
             .dataset(dataset)
-            .and_then(|d| d.read_f64_rows((start * row) as u64, (count * row) as u64))
+            .and_then(|d| d.read_f64_rows((steps.start * row) as u64, (steps.len() * row) as u64))
             .map_err(|err| format!("{}: {dataset}: {err}", path.display()))?;
         values.push(v);
     }
-    for k in 0..count {
-        let name = xdmf::series_step_group(start + k, steps);
+    for (k, step) in steps.enumerate() {
+        let name = xdmf::series_step_group(step, series.times.len());
         let g = file
             .root()
             .create_group(&name)
             .map_err(|err| format!("{name}: {err}"))?;
-        for (a, &(array, _, centre, _)) in STEP_ARRAYS.iter().enumerate() {
-            let row = rows[a];
-            let data = &values[a][k * row..(k + 1) * row];
-            let shape: Vec<u64> = if centre == "Node" {
-                vec![(row / 3) as u64, 3]
-            } else {
-                vec![row as u64]
+        for (array, values) in arrays.iter().zip(&values) {
+            let row = series.row(array);
+            let data = &values[k * row..(k + 1) * row];
+            let shape: Vec<u64> = match *array {
+                StepArray { kind: "Vector", .. } => vec![(row / 3) as u64, 3],
+                _ => vec![row as u64],
             };
             // Units once on /steps: a string attribute per dataset would
             // cost hdf5-pure a global-heap collection (~4 KB) each.
-            g.create_dataset(array, |b| {
+            let name_of = array.name;
+            g.create_dataset(name_of, |b| {
                 b.with_f64_data(data).with_shape(&shape);
             })
-            .map_err(|err| format!("{name}/{array}: {err}"))?;
+            .map_err(|err| format!("{name}/{name_of}: {err}"))?;
         }
     }
     Ok(())

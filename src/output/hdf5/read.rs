@@ -3,7 +3,7 @@
 
 use super::{
     as_u64, has, open, read_f64_in, read_i64_in, read_strings_in, shape_in, title_in, to3,
-    SPAN_ADDED_TENSION, SPAN_TENSION_FORMAT_1,
+    SPAN_ADDED_TENSION, SPAN_TENSION_FORMAT_1, TWIST,
 };
 use crate::error::Result;
 use crate::output::{output_error, DenHartogData, ModesData, StabilityData};
@@ -166,6 +166,36 @@ pub fn read_field_steps(
     start: usize,
     count: usize,
 ) -> Result<Vec<Vec<[f64; 3]>>> {
+    if !matches!(field, "displacement" | "velocity") {
+        return Err(output_error(path, format!("no field `{field}`")));
+    }
+    let rows = read_node_rows(path, &format!("transient/{field}"), 3, start, count)?;
+    Ok(rows.iter().map(|r| to3(r)).collect())
+}
+
+/// Reads `count` steps of `/transient/twist` (rad, per node, 0 at a node
+/// without a twist DOF) from `start`, as [`read_field_steps`]:
+/// `result[step - start][node]`.
+///
+/// # Errors
+///
+/// [`Error::Output`] naming the path if the file has no twist (a case
+/// without torsion).
+///
+/// [`Error::Output`]: crate::error::Error::Output
+pub fn read_twist_steps(path: &Path, start: usize, count: usize) -> Result<Vec<Vec<f64>>> {
+    read_node_rows(path, TWIST, 1, start, count)
+}
+
+/// Steps `start..start + count` (those that exist) of the per-step dataset
+/// `name` holding `width` values per node, a row per step.
+fn read_node_rows(
+    path: &Path,
+    name: &str,
+    width: usize,
+    start: usize,
+    count: usize,
+) -> Result<Vec<Vec<f64>>> {
     let file = open(path)?;
     let n = shape_in(&file, path, "mesh/nodes")?
         .first()
@@ -175,20 +205,20 @@ pub fn read_field_steps(
         .first()
         .copied()
         .unwrap_or(0);
-    let name = format!("transient/{field}");
-    if !matches!(field, "displacement" | "velocity") || !has(&file, &name) {
+    if !has(&file, name) {
+        let field = name.rsplit('/').next().unwrap_or(name);
         return Err(output_error(path, format!("no field `{field}`")));
     }
     let count = count.min(steps.saturating_sub(start));
     if count == 0 || n == 0 {
         return Ok(Vec::new());
     }
-    let row = 3 * n;
+    let row = width * n;
     let flat = file
-        .dataset(&name)
+        .dataset(name)
         .and_then(|d| d.read_f64_rows(as_u64(start * row), as_u64(count * row)))
         .map_err(|e| output_error(path, format!("{name}: {e}")))?;
-    Ok(flat.chunks_exact(row).map(to3).collect())
+    Ok(flat.chunks_exact(row).map(<[f64]>::to_vec).collect())
 }
 
 /// Mode shapes read back.

@@ -44,6 +44,7 @@ pub fn write_sidecar(path: &Path) -> Result<(Option<PathBuf>, usize)> {
                 nodes,
                 elements,
                 times: &times,
+                twist: has(&file, super::TWIST),
             },
         )?;
         return Ok((Some(x), times.len()));

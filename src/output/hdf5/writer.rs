@@ -6,7 +6,7 @@ use super::header::{add_header, validate_header};
 use super::{
     as_i64, as_u64, check_finite, describe, f64_dataset, i64_dataset, invalid, meshio, param_attr,
     string_dataset, summary, vstr, write_atomically, write_sidecar, WrittenFiles, CHUNK_VALUES,
-    DEFLATE_LEVEL, ELEMENT_ADDED_TENSION, MAX_CHUNK_VALUES, SPAN_ADDED_TENSION,
+    DEFLATE_LEVEL, ELEMENT_ADDED_TENSION, MAX_CHUNK_VALUES, SPAN_ADDED_TENSION, TWIST,
 };
 use crate::error::OutputError;
 use crate::error::Result;
@@ -47,6 +47,7 @@ struct Pending {
     element_added_tension: Vec<f64>,
     monitors: Vec<f64>,
     support_reaction: Vec<f64>,
+    twist: Vec<f64>,
 }
 
 impl Pending {
@@ -58,7 +59,29 @@ impl Pending {
         self.element_added_tension.clear();
         self.monitors.clear();
         self.support_reaction.clear();
+        self.twist.clear();
     }
+}
+
+/// One output step of a transient ([`ResultWriter::append_step`]).
+#[derive(Debug, Clone, Copy)]
+pub struct Step<'a> {
+    /// s.
+    pub t: f64,
+    /// m, per node (x, y, z), from the static state.
+    pub displacement: &'a [[f64; 3]],
+    /// m/s, per node.
+    pub velocity: &'a [[f64; 3]],
+    /// N, per span, the added chord tension h* (not the total).
+    pub span_added_tension: &'a [f64],
+    /// m, per monitor of the [`TransientSetup`], its displacement.
+    pub monitors: &'a [[f64; 3]],
+    /// N, per support of the setup, global (x, y, z).
+    pub support_reaction: &'a [[f64; 3]],
+    /// rad, per node, its twist ϑ about +x (0 at a node without a twist
+    /// DOF); one per node in a file whose mesh has twist DOFs (its DOF map
+    /// names `twist`), empty otherwise.
+    pub twist: &'a [f64],
 }
 
 /// Streams a transient to an HDF5 file as the run goes; see the module docs
@@ -81,6 +104,8 @@ pub struct ResultWriter {
     element_span: Vec<usize>,
     monitors: usize,
     supports: usize,
+    /// The mesh has twist DOFs: the file has `/transient/twist`.
+    twist: bool,
     chunk_steps: usize,
     pending: Pending,
     steps_written: usize,
@@ -127,6 +152,7 @@ impl ResultWriter {
             .max()
             .unwrap_or(1);
         let chunk_steps = (CHUNK_VALUES / widest.max(1)).max(1);
+        let twist = has_twist(header);
         let mut b = FileBuilder::new();
         add_header(&mut b, header, false);
         b.set_attr("complete", AttrValue::U8(0));
@@ -134,7 +160,7 @@ impl ResultWriter {
         b.set_attr("steps_written", AttrValue::U64(0));
         // 0 with no step written; NaN would read as a result.
         b.set_attr("last_time", AttrValue::F64(0.0));
-        add_transient(&mut b, chunk_steps, n, e, spans, setup);
+        add_transient(&mut b, chunk_steps, [n, e, spans], twist, setup);
         write_atomically(b, path)?;
         // A sidecar or meshio series left by an earlier run would describe
         // other steps.
@@ -167,6 +193,7 @@ impl ResultWriter {
             element_span: header.mesh.element_span.clone(),
             monitors: m,
             supports: setup.supports,
+            twist,
             chunk_steps,
             pending: Pending::default(),
             steps_written: 0,
@@ -207,14 +234,11 @@ impl ResultWriter {
     /// (N, the added chord tension h*, not the total) has one entry per span; `monitors` (m) one displacement per
     /// monitor of the [`TransientSetup`]; `support_reaction` (N, global
     /// (x, y, z)) one per support of the setup (none for a setup without
-    /// supports).
+    /// supports). A file with twist DOFs takes [`Self::append_step`].
     ///
     /// # Errors
     ///
-    /// [`Error::Output`] if a length is wrong, a value is not finite (the
-    /// step is then not recorded, so the file stays clean for
-    /// [`mark_incomplete`](Self::mark_incomplete)), time does not increase, or
-    /// the file cannot be written.
+    /// As [`Self::append_step`] (without the twist).
     pub fn append(
         &mut self,
         t: f64,
@@ -224,6 +248,35 @@ impl ResultWriter {
         monitors: &[[f64; 3]],
         support_reaction: &[[f64; 3]],
     ) -> Result<()> {
+        self.append_step(&Step {
+            t,
+            displacement,
+            velocity,
+            span_added_tension: span_tension_h,
+            monitors,
+            support_reaction,
+            twist: &[],
+        })
+    }
+
+    /// Records one output step ([`Step`] gives each field's length).
+    ///
+    /// # Errors
+    ///
+    /// [`Error::Output`] if a length is wrong, a value is not finite (the
+    /// step is then not recorded, so the file stays clean for
+    /// [`mark_incomplete`](Self::mark_incomplete)), time does not increase, or
+    /// the file cannot be written.
+    pub fn append_step(&mut self, step: &Step) -> Result<()> {
+        let Step {
+            t,
+            displacement,
+            velocity,
+            span_added_tension: span_tension_h,
+            monitors,
+            support_reaction,
+            twist,
+        } = *step;
         let path = self.path.clone();
         let lengths = [
             ("displacement", displacement.len(), self.nodes),
@@ -231,6 +284,11 @@ impl ResultWriter {
             ("span_tension_h", span_tension_h.len(), self.spans),
             ("monitors", monitors.len(), self.monitors),
             ("support_reaction", support_reaction.len(), self.supports),
+            (
+                "twist",
+                twist.len(),
+                if self.twist { self.nodes } else { 0 },
+            ),
         ];
         for (what, got, want) in lengths {
             if got != want {
@@ -260,6 +318,7 @@ impl ResultWriter {
             &at("support_reaction"),
             support_reaction.iter().flatten().copied(),
         )?;
+        check_finite(&path, &at("twist"), twist.iter().copied())?;
         if self.file.is_none() {
             return Err(output_error(&path, "the writer is already closed"));
         }
@@ -275,6 +334,7 @@ impl ResultWriter {
         );
         p.monitors.extend(monitors.iter().flatten());
         p.support_reaction.extend(support_reaction.iter().flatten());
+        p.twist.extend_from_slice(twist);
         if t >= self.metrics_after {
             for (o, d) in self.orbits.iter_mut().zip(monitors) {
                 o.add([d[1], d[2]]);
@@ -309,6 +369,9 @@ impl ResultWriter {
         }
         if self.supports > 0 {
             fields.push(("transient/support_reaction", &p.support_reaction));
+        }
+        if self.twist {
+            fields.push((TWIST, &p.twist));
         }
         // `time` last: its length is the number of complete steps.
         fields.push(("transient/time", &p.time));
@@ -505,12 +568,19 @@ fn appendable(
     ds.set_attr("row_shape", AttrValue::I64Array(shape));
 }
 
+/// Whether the header's mesh has twist DOFs (its DOF map names `twist`).
+fn has_twist(header: &ResultsHeader) -> bool {
+    let twist = crate::mesh::DofKind::Twist.name();
+    header.mesh.dofs.names.iter().any(|name| name == twist)
+}
+
+/// The empty `/transient` datasets for a mesh of `[nodes, elements, spans]`,
+/// `/transient/twist` among them if `twist`.
 fn add_transient(
     b: &mut FileBuilder,
     chunk_steps: usize,
-    n: usize,
-    e: usize,
-    spans: usize,
+    [n, e, spans]: [usize; 3],
+    twist: bool,
     setup: &TransientSetup,
 ) {
     let monitors = &setup.monitors;
@@ -567,6 +637,18 @@ fn add_transient(
             "N",
             "force of the conductor system on each support (static plus dynamic), \
              [step × support × (x, y, z)] flattened row-major, supports in case order",
+        );
+    }
+    if twist {
+        appendable(
+            &mut g,
+            leaf(TWIST),
+            &[n],
+            chunk_steps,
+            "rad",
+            "twist of each node about +x from the static state (counter-clockwise looking \
+             from +x towards the origin: +y turns towards +z; 0 at a node without a twist \
+             DOF), [step × node] flattened row-major",
         );
     }
     if !monitors.is_empty() {
