@@ -127,11 +127,11 @@ impl Monitor {
                 crate::orbit::orbit_metrics(t, twist, &still, cycles)?.window
             }
         };
-        let within = (t.iter().enumerate())
-            .filter(|(_, &time)| time >= start && time <= end)
-            .map(|(k, _)| k);
-        let (first, last) = (within.clone().next()?, within.last()?);
-        let span = first..last + 1;
+        // The samples within [start, end] (times increase).
+        let span = t.partition_point(|&x| x < start)..t.partition_point(|&x| x <= end);
+        if span.is_empty() {
+            return None;
+        }
         let phase_deg = orbit.and_then(|o| {
             let vertical = &self.vertical[from..][span.clone()];
             lag_deg(&t[span.clone()], vertical, &twist[span.clone()], o)
