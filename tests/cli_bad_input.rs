@@ -606,3 +606,15 @@ fn implausible_values_are_named_as_warnings_or_likely_causes() {
     assert_eq!(code, 0);
     assert!(!stderr.contains("warning"), "{stderr}");
 }
+
+/// An `[initial]` table without the `[solver]` it belongs to was ignored
+/// without a word (a bad amplitude passed `gallop static` silently); it is
+/// refused, naming it.
+#[test]
+fn initial_without_solver() {
+    rejects(
+        &format!("{GOOD}\n[initial]\nkind = \"velocity\"\namplitude = 1.0\n"),
+        2,
+        &["initial", "[solver]"],
+    );
+}

@@ -482,6 +482,12 @@ fn print_table(s: &RunSummary) {
     }
     print_min_tension(s);
     print_validity(&s.validity);
+    print_reactions(&s.supports);
+}
+
+/// The support reactions' table: static, largest |R| over the run and
+/// over the settled orbit, and each component's range (N).
+pub(super) fn print_reactions(supports: &[ReactionSummary]) {
     println!();
     println!(
         "{:>7} {:>10} {:>10} {:>10} {:>10} {:>10} {:>10} {:>21} {:>21} {:>21}",
@@ -500,7 +506,7 @@ fn print_table(s: &RunSummary) {
         "{:>7} {:>10} {:>10} {:>10} {:>10} {:>10} {:>10} {:>21} {:>21} {:>21}",
         "", "", "[N]", "[N]", "[N]", "[N]", "[N]", "[N]", "[N]", "[N]"
     );
-    for r in &s.supports {
+    for r in supports {
         let range = |c: usize| format!("{:.1}..{:.1}", r.run.min[c], r.run.max[c]);
         let settled = r
             .settled
@@ -520,7 +526,7 @@ fn print_table(s: &RunSummary) {
             range(2)
         );
     }
-    if let Some(p) = s.supports.iter().find_map(|r| r.settled.as_ref()) {
+    if let Some(p) = supports.iter().find_map(|r| r.settled.as_ref()) {
         println!(
             "(max |R| over the whole run, settled over the orbit's last {METRIC_CYCLES} cycles from t = {:.2} s)",
             p.from

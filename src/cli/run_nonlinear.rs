@@ -33,13 +33,22 @@ fn print_table(transient: &Transient, o: &Outcome) {
         "{}: nonlinear geometry, Newmark average acceleration, dt = {} s, {} steps (Newton: at most {} iterations a step)",
         transient.section.title, o.dt, o.steps, o.most_iterations
     );
-    println!(
-        "span  max tension (N)  min tension (N)  slack element-steps  mid-span up (m)  down (m)"
-    );
+    println!("span  max tension (N)  min tension (N)  slack element-steps");
     for s in &o.spans {
         println!(
-            "{:>4}  {:>15.1}  {:>15.1}  {:>19}  {:>15.4}  {:>8.4}",
-            s.span, s.max_tension, s.min_tension, s.slack, s.mid_up_max, s.mid_up_min
+            "{:>4}  {:>15.1}  {:>15.1}  {:>19}",
+            s.span, s.max_tension, s.min_tension, s.slack
         );
     }
+    println!();
+    println!("monitor (displacement from the span's equilibrium)   horizontal y min..max (m)   vertical z min..max (m)");
+    for m in &o.monitors {
+        println!(
+            "{:<50}   {:>25}   {:>23}",
+            m.label,
+            format!("{:.4}..{:.4}", m.horizontal_min, m.horizontal_max),
+            format!("{:.4}..{:.4}", m.vertical_min, m.vertical_max)
+        );
+    }
+    super::run_cmd::print_reactions(&o.supports);
 }

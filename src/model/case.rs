@@ -97,8 +97,8 @@ pub struct CaseFile {
     pub wind: Option<crate::aero::WindTable>,
     /// Time integration; see [`super::solver`].
     pub solver: Option<super::solver::SolverTable>,
-    #[serde(default)]
-    pub initial: super::solver::InitialTable,
+    /// The start of a transient run: refused without `[solver]`.
+    pub initial: Option<super::solver::InitialTable>,
     #[serde(default)]
     pub output: super::solver::OutputTable,
     /// Extra monitored points besides the mid-spans.

@@ -261,10 +261,17 @@ impl Section {
 
         let aero = case.aero.as_ref().map(|a| a.validate(label)).transpose()?;
         let wind = case.wind.as_ref().map(|w| w.validate(label)).transpose()?;
+        if case.solver.is_none() && case.initial.is_some() {
+            return Err(check.invalid(
+                "initial",
+                "applies only to a transient run: add a [solver] table (or leave out [initial])",
+            ));
+        }
+        let initial = case.initial.clone().unwrap_or_default();
         let solver = case
             .solver
             .as_ref()
-            .map(|s| solver::Solver::from_tables(s, &case.initial, label))
+            .map(|s| solver::Solver::from_tables(s, &initial, label))
             .transpose()?;
         let monitors = check.monitors(&case.monitors, span_count)?;
         let point_masses = devices::point_masses(&case.point_masses, span_count, label)?;

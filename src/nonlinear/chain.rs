@@ -11,6 +11,7 @@
 
 use crate::linalg::banded::BandCholesky;
 use crate::statics::SpanState;
+use crate::transient::initial::half_sines;
 use faer::sparse::SymbolicSparseColMat;
 
 type Vec3 = [f64; 3];
@@ -123,12 +124,13 @@ impl Chain {
 
     /// The field `amplitude` · sin(πx/l) along `direction` on the free DOFs
     /// (m or m/s): x a node's reference position along the chord from the
-    /// left support, l the chord's length.
+    /// left support, l the chord's length ([`half_sines`], the velocity
+    /// start's formula, with one half sine).
     pub fn half_sine(&self, amplitude: f64, direction: Vec3) -> Vec<f64> {
         let l = self.chord_coordinate(self.elements());
         let mut field = vec![0.0; self.dofs()];
         for k in 1..self.elements() {
-            let s = amplitude * (std::f64::consts::PI * self.chord_coordinate(k) / l).sin();
+            let s = half_sines(amplitude, 1, self.chord_coordinate(k), l);
             for i in 0..3 {
                 field[3 * (k - 1) + i] = s * direction[i];
             }

@@ -1,38 +1,63 @@
 //! A `gallop run` in the nonlinear geometry: every dead-end span's chain
-//! from its own equilibrium, stepped by [`Newmark`], with the tensions and
-//! the mid-span motion tracked per span.
+//! from its own equilibrium, started as the linear run starts
+//! ([`Transient::initial_displacement`], [`Transient::initial_velocity`]),
+//! stepped by [`Newmark`], with the tensions, the monitored nodes and the
+//! support reactions tracked at every output sample.
 
 use super::newmark::Newmark;
 use super::{check_supported, equilibrium, Chain};
 use crate::error::{CaseError, Error, IntegrateError};
+use crate::mesh::Mesh;
 use crate::model::damping::DampingModel;
-use crate::model::solver::InitialKind;
+use crate::model::solver::Scheme;
 use crate::statics::MAX_ELASTIC_STRAIN;
+use crate::transient::peaks::{ReactionRecord, ReactionSummary};
 use crate::transient::Transient;
 use std::sync::atomic::{AtomicBool, Ordering};
+
+type Vec3 = [f64; 3];
 
 /// What a nonlinear run reports for one span.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct SpanSummary {
     /// 1-based.
     pub span: usize,
-    /// N, the largest element tension at any step (the start included).
+    /// N, the largest element tension at any sample (the start included).
     pub max_tension: f64,
     /// N, the smallest element tension (0 when an element went slack).
     pub min_tension: f64,
-    /// Element-steps at zero tension (strain ≤ 0).
+    /// Element-samples at zero tension (strain ≤ 0): element-steps with
+    /// `solver.output_every = 1`.
     pub slack: usize,
-    /// m, the mid-span node's largest and smallest displacement from the
-    /// equilibrium along the span's in-plane normal ("up", z for a windless
-    /// level span).
-    pub mid_up_max: f64,
-    pub mid_up_min: f64,
+}
+
+/// The extremes of one monitored node's displacement from its span's
+/// equilibrium (m, global y horizontal and z vertical, as the linear run's
+/// monitors).
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct MonitorExtremes {
+    /// `span J mid-span`, or the label of a `[[monitor]]`.
+    pub label: String,
+    /// 1-based span.
+    pub span: usize,
+    /// m, static position (x, y, z) of the node (on the elastic catenary).
+    pub position: Vec3,
+    pub horizontal_max: f64,
+    pub horizontal_min: f64,
+    pub vertical_max: f64,
+    pub vertical_min: f64,
 }
 
 /// A finished (or interrupted) nonlinear run.
-#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+#[derive(Debug, Clone, serde::Serialize)]
 pub struct Outcome {
     pub spans: Vec<SpanSummary>,
+    /// The mid-span of every span, then the case's `[[monitor]]` points.
+    pub monitors: Vec<MonitorExtremes>,
+    /// Per support, the extremes of the force the conductor exerts on it
+    /// (N, global x, y, z), from the end bars' tensions (no settled window:
+    /// `settled` is `null`).
+    pub supports: Vec<ReactionSummary>,
     /// Steps taken.
     pub steps: usize,
     /// s.
@@ -50,17 +75,42 @@ fn check(transient: &Transient) -> Result<(), CaseError> {
         key: key.into(),
         reason: reason.into(),
     };
-    if section.wind.is_some() || section.aero.is_some() {
+    let unmodelled = [
+        (
+            section.wind.is_some() || section.aero.is_some(),
+            "no aerodynamic load yet: leave out [wind] and [aero] (free vibration)",
+        ),
+        (section.torsion.is_some(), "no twist DOF: leave out the torsion keys"),
+        (
+            !section.point_masses.is_empty() || !section.dampers.is_empty(),
+            "no devices yet: leave out [[point_mass]] and [[damper]]",
+        ),
+    ];
+    if let Some((_, what)) = unmodelled.iter().find(|(given, _)| *given) {
         return Err(invalid(
             "solver.geometry",
-            "\"nonlinear\" has no aerodynamic load yet: leave out [wind] and [aero] (free \
-             vibration) or use geometry = \"linear\"",
+            &format!("\"nonlinear\" has {what}, or use geometry = \"linear\""),
         ));
     }
-    if transient.solver.initial != InitialKind::Perturbation {
+    let solver = &transient.solver;
+    if solver.scheme != (Scheme::Newmark { gamma: 0.5, beta: 0.25 }) {
         return Err(invalid(
-            "initial.kind",
-            "only \"perturbation\" is available with solver.geometry = \"nonlinear\" so far",
+            "solver.scheme",
+            "solver.geometry = \"nonlinear\" steps with Newmark average acceleration only so \
+             far: scheme = \"newmark\" without gamma and beta",
+        ));
+    }
+    if solver.divergence_limit.is_some() {
+        return Err(invalid(
+            "solver.divergence_limit",
+            "does not apply to solver.geometry = \"nonlinear\" (a run stops as diverged when a \
+             bar strains beyond 2 %)",
+        ));
+    }
+    if section.output_file.is_some() {
+        return Err(invalid(
+            "output.file",
+            "solver.geometry = \"nonlinear\" writes no result file yet",
         ));
     }
     if matches!(section.damping_model, DampingModel::Modal { .. }) && section.damping_ratio > 0.0 {
@@ -73,11 +123,27 @@ fn check(transient: &Transient) -> Result<(), CaseError> {
     Ok(())
 }
 
+/// The free-DOF field of span `span`'s chain (x, y, z per interior node)
+/// that the mesh DOF vector `q` moves its nodes by: Σ q_d direction_d.
+fn on_chain(mesh: &Mesh, span: usize, q: &[f64]) -> Vec<f64> {
+    let nodes = &mesh.spans[span].nodes;
+    let mut field = vec![0.0; 3 * (nodes.end - nodes.start - 2)];
+    for (k, node) in (nodes.start + 1..nodes.end - 1).enumerate() {
+        for (d, direction) in mesh.dofs.with_directions(node) {
+            for i in 0..3 {
+                field[3 * k + i] += q[d] * direction[i];
+            }
+        }
+    }
+    field
+}
+
 /// Runs the transient of `transient` (prepared by the linear path: its
-/// statics, step and Rayleigh coefficients) in the nonlinear geometry. The
-/// start is at rest, displaced from each span's equilibrium by
-/// `initial.amplitude` · sin(πx/l) along its in-plane normal ([`Chain::half_sine`]); `stop` ends it
-/// early (the outcome then covers the steps taken).
+/// statics, modes, start, step and Rayleigh coefficients) in the nonlinear
+/// geometry. Each span starts at its chain's equilibrium plus the linear
+/// run's initial displacement, with its initial velocity (any
+/// `initial.kind`); `stop` ends it early (the outcome then covers the steps
+/// taken).
 ///
 /// # Errors
 /// [`CaseError`] for what the slice does not model; the statics' and the
@@ -85,15 +151,19 @@ fn check(transient: &Transient) -> Result<(), CaseError> {
 pub fn run(transient: &Transient, stop: &AtomicBool) -> Result<Outcome, Error> {
     check(transient)?;
     let section = &transient.section;
+    let mesh = &transient.model.mesh;
     let rayleigh = transient.model.structural_damping.rayleigh;
-    let amplitude = transient.solver.initial_amplitude;
+    let (q0, v0) = (
+        transient.initial_displacement(),
+        transient.initial_velocity(),
+    );
     let mut runs = Vec::new();
-    for span in &transient.state.spans {
+    for (j, span) in transient.state.spans.iter().enumerate() {
         let chain = Chain::new(span, section.elements_per_span, section.conductor.ea);
         let rest = equilibrium(&chain)?;
-        let mut u = chain.half_sine(amplitude, chain.up);
+        let mut u = on_chain(mesh, j, &q0);
         u.iter_mut().zip(&rest).for_each(|(u, r)| *u += r);
-        let v = vec![0.0; u.len()];
+        let v = on_chain(mesh, j, &v0);
         let run = Newmark::new(
             chain,
             transient.dt,
@@ -103,46 +173,112 @@ pub fn run(transient: &Transient, stop: &AtomicBool) -> Result<Outcome, Error> {
         );
         runs.push((run, rest));
     }
-    let mut spans = (runs.iter().enumerate())
-        .map(|(j, _)| SpanSummary {
-            span: j + 1,
+    let mut spans = (1..=runs.len())
+        .map(|span| SpanSummary {
+            span,
             max_tension: f64::NEG_INFINITY,
             min_tension: f64::INFINITY,
             slack: 0,
-            mid_up_max: f64::NEG_INFINITY,
-            mid_up_min: f64::INFINITY,
         })
         .collect::<Vec<_>>();
-    let steps = transient.steps();
+    let mut monitors = (transient.monitors().into_iter())
+        .map(|m| {
+            let k = m.node - mesh.spans[m.span].nodes.start;
+            let extremes = MonitorExtremes {
+                label: m.label,
+                span: m.span + 1,
+                position: m.position,
+                horizontal_max: f64::NEG_INFINITY,
+                horizontal_min: f64::INFINITY,
+                vertical_max: f64::NEG_INFINITY,
+                vertical_min: f64::INFINITY,
+            };
+            (k, extremes)
+        })
+        .collect::<Vec<_>>();
+    let mut forces = vec![[0.0; 3]; runs.len() + 1];
+    support_forces(&runs, true, &mut forces);
+    let mut reactions = ReactionRecord::new(&vec!["dead-end"; forces.len()], &forces, Some(1));
+    let (steps, every) = (transient.steps(), transient.solver.output_every);
     let mut most_iterations = 0;
     let mut taken = 0;
     for step in 0..=steps {
-        for ((run, rest), summary) in runs.iter_mut().zip(spans.iter_mut()) {
+        for (run, _) in runs.iter_mut() {
             if step > 0 {
                 most_iterations = most_iterations.max(run.step()?);
             }
-            track(run, rest, summary)?;
         }
         taken = step;
-        if stop.load(Ordering::Relaxed) {
+        let stopping = stop.load(Ordering::Relaxed);
+        if step % every == 0 || step == steps || stopping {
+            for (j, (run, rest)) in runs.iter().enumerate() {
+                track(run, &mut spans[j])?;
+                for (k, extremes) in monitors.iter_mut().filter(|(_, m)| m.span == j + 1) {
+                    add_displacement(run, rest, *k, extremes);
+                }
+            }
+            support_forces(&runs, false, &mut forces);
+            reactions.record(step as f64 * transient.dt, &forces);
+        }
+        if stopping {
             break;
         }
     }
     Ok(Outcome {
         spans,
+        monitors: monitors.into_iter().map(|(_, m)| m).collect(),
+        supports: reactions.summaries,
         steps: taken,
         dt: transient.dt,
         most_iterations,
     })
 }
 
-/// Adds the present state of `run` to its span's summary.
+/// Writes into `forces` (N, global x, y, z, one per support: one more
+/// than the spans) the force on every support of the chains `runs`, at
+/// their equilibrium `at_rest` or at their present state: at span j's left
+/// support (support j) T e of its first bar, at its right one −T e of its
+/// last (e the bar's unit vector, left to right), each plus the half-bar
+/// share of the span's load the lumping leaves at the support node.
+fn support_forces(runs: &[(Newmark, Vec<f64>)], at_rest: bool, forces: &mut [Vec3]) {
+    forces.fill([0.0; 3]);
+    for (j, (run, rest)) in runs.iter().enumerate() {
+        let (chain, u) = (&run.chain, if at_rest { rest } else { &run.u });
+        let n = chain.elements();
+        for (end, element, sign) in [(j, 0, 1.0), (j + 1, n - 1, -1.0)] {
+            let (t, _) = chain.tension(u, element);
+            let (a, b) = (chain.position(u, element), chain.position(u, element + 1));
+            let d = [b[0] - a[0], b[1] - a[1], b[2] - a[2]];
+            let l = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
+            for i in 0..3 {
+                forces[end][i] += sign * t * d[i] / l + 0.5 * chain.node_load[i];
+            }
+        }
+    }
+}
+
+/// Adds node k's present displacement from its span's equilibrium `rest`
+/// to its extremes (a support node does not move).
+fn add_displacement(run: &Newmark, rest: &[f64], k: usize, m: &mut MonitorExtremes) {
+    let (y, z) = if k == 0 || k == run.chain.elements() {
+        (0.0, 0.0)
+    } else {
+        let i = 3 * (k - 1);
+        (run.u[i + 1] - rest[i + 1], run.u[i + 2] - rest[i + 2])
+    };
+    m.horizontal_max = m.horizontal_max.max(y);
+    m.horizontal_min = m.horizontal_min.min(y);
+    m.vertical_max = m.vertical_max.max(z);
+    m.vertical_min = m.vertical_min.min(z);
+}
+
+/// Adds the present tensions of `run` to its span's summary.
 ///
 /// # Errors
 /// [`IntegrateError::Diverged`] when an element is strained beyond
 /// [`MAX_ELASTIC_STRAIN`]: no conductor survives that, so the step is
 /// unstable (or the case wrong), and its numbers must not be reported.
-fn track(run: &Newmark, rest: &[f64], summary: &mut SpanSummary) -> Result<(), IntegrateError> {
+fn track(run: &Newmark, summary: &mut SpanSummary) -> Result<(), IntegrateError> {
     let chain = &run.chain;
     for e in 0..chain.elements() {
         let (t, strain) = chain.tension(&run.u, e);
@@ -162,11 +298,5 @@ fn track(run: &Newmark, rest: &[f64], summary: &mut SpanSummary) -> Result<(), I
         summary.min_tension = summary.min_tension.min(t);
         summary.slack += usize::from(strain <= 0.0);
     }
-    let k = chain.elements() / 2 - 1;
-    let up: f64 = (0..3)
-        .map(|i| (run.u[3 * k + i] - rest[3 * k + i]) * chain.up[i])
-        .sum();
-    summary.mid_up_max = summary.mid_up_max.max(up);
-    summary.mid_up_min = summary.mid_up_min.min(up);
     Ok(())
 }

@@ -4,6 +4,15 @@
 use crate::mesh::{DofKind, Mesh};
 use crate::model::solver::{VelocityDirection, VelocityShape};
 
+/// `amplitude · sin(n π x / l)`: the start's half sines at the point `x`
+/// (m) along a chord of length `l` (m) from its left support. The one
+/// formula of the velocity start, for the linear mesh ([`velocity`]) and
+/// the nonlinear chain ([`crate::nonlinear::Chain::half_sine`]).
+pub fn half_sines(amplitude: f64, half_waves: usize, x: f64, l: f64) -> f64 {
+    let s = x / l;
+    amplitude * (half_waves as f64 * std::f64::consts::PI * s).sin()
+}
+
 /// m/s per DOF: `amplitude · sin(n π s)` on the `shape.direction` DOF of
 /// every interior node, s = (node − left support) · e_c / l the node's
 /// static position along its span's chord as a fraction of the chord length.
@@ -13,7 +22,6 @@ pub fn velocity(mesh: &Mesh, amplitude: f64, shape: VelocityShape) -> Vec<f64> {
         VelocityDirection::InPlane => DofKind::InPlane,
         VelocityDirection::OutOfPlane => DofKind::OutOfPlane,
     };
-    let waves = shape.half_waves as f64;
     let mut v = vec![0.0; mesh.dofs.len()];
     for span in &mesh.spans {
         let left = mesh.nodes[span.nodes.start];
@@ -24,11 +32,10 @@ pub fn velocity(mesh: &Mesh, amplitude: f64, shape: VelocityShape) -> Vec<f64> {
             };
             let p = mesh.nodes[node];
             let along = [p.x - left.x, p.y - left.y, p.z - left.z];
-            let s = (along.iter().zip(&span.chord))
+            let x = (along.iter().zip(&span.chord))
                 .map(|(a, c)| a * c)
-                .sum::<f64>()
-                / span.chord_length;
-            v[d] = amplitude * (waves * std::f64::consts::PI * s).sin();
+                .sum::<f64>();
+            v[d] = half_sines(amplitude, shape.half_waves, x, span.chord_length);
         }
     }
     v

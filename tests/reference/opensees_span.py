@@ -5,6 +5,8 @@ corotational trusses, from an initial velocity V0 sin(n pi x / l).
 
 Run:  python3 tests/reference/opensees_span.py [--quick]
 Writes tests/reference/opensees_span.json (see README.md here for the fields).
+`--time-loop` times the bare time loop instead (benches/README.md): one
+`analyze(steps, dt)` call, no per-step bookkeeping, nothing written.
 
 Needs OpenSees 3.7.1 from PyPI: `pip install openseespylinux==3.7.1.2`
 (a py3-none-any wheel whose opensees.so loads on CPython 3.11; openseespy 3.8
@@ -94,7 +96,7 @@ def catenary(p, elements):
     return nodes, total / elements
 
 
-def run(ops, p, start, elements, dt, duration, tension_only=False):
+def run(ops, p, start, elements, dt, duration, tension_only=False, bare=False):
     n, v0, direction = start["half_waves"], start["amplitude"], start["direction"]
     nodes, lu = catenary(p, elements)
     m, ea, g = p["m"], p["ea"], p["g"]
@@ -161,6 +163,11 @@ def run(ops, p, start, elements, dt, duration, tension_only=False):
     ops.analysis("Transient")
 
     steps = round(duration / dt)
+    if bare:
+        clock = time.perf_counter()
+        if ops.analyze(steps, dt) != 0:
+            raise RuntimeError("the time loop failed to converge")
+        return time.perf_counter() - clock
     largest = (static["max_tension"], 0, 0.0)
     least = (static["min_tension"], 0, 0.0)
     up = {"z": 0.0, "y": 0.0}
@@ -230,8 +237,16 @@ def main():
     parser.add_argument("--tension-only", action="store_true",
                         help="the 3 m/s n = 1 in-plane start with a tension-only material, "
                              "into opensees_span_tension_only.json")
+    parser.add_argument("--time-loop", action="store_true",
+                        help="print the seconds of the bare time loop of the n = 1, 0.5 m/s "
+                             "in-plane start at 100 elements, dt 0.01 s, 60 s (benches/README.md)")
     parser.add_argument("--out", default=None)
     args = parser.parse_args()
+    if args.time_loop:
+        start = {"half_waves": 1, "amplitude": 0.5, "direction": "in-plane"}
+        seconds = run(load_opensees(), read_case(), start, 100, 0.01, 60.0, bare=True)
+        print(f"OpenSees time loop: {seconds:.3f} s")
+        return
     default = "opensees_span_tension_only.json" if args.tension_only else "opensees_span.json"
     args.out = args.out or os.path.join(HERE, default)
     ops = load_opensees()
