@@ -1,12 +1,15 @@
 //! One step of the nonlinear geometry's Newmark (average acceleration,
 //! Newton per step, `src/nonlinear/newmark.rs`): the 300 m reference span of
 //! issue 22 (tests/reference/span-300m.toml) at 100 elements and dt 0.01 s,
-//! started with 0.5 m/s in-plane; and the chains of the benches' 1-, 10- and
-//! 100-span sections (benches/common, 100 elements a span, each span's chain
+//! started with 0.5 m/s in-plane; and the chains of the benches' 1- and
+//! 10-span sections (benches/common, 100 elements a span, each span's chain
 //! between fixed ends, as between dead-ends), every chain stepped once per
 //! iteration, at the same step and start. The figure of merit is
 //! node-steps per second: flat over the span counts if a step's cost is
-//! linear in the DOFs.
+//! linear in the DOFs. Not 100 spans: there the first step of a span some
+//! 30 km from the origin does not converge (the Newton increment floors at
+//! 8e-13 m, the round-off of coordinates of 3e4 m, above the step's
+//! tolerance 1e-10 of the displacement; benches/README.md).
 
 mod common;
 
@@ -40,7 +43,7 @@ fn bench_nonlinear_step(c: &mut Criterion) {
     group.bench_function("reference-span", |b| {
         b.iter(|| black_box(&mut run).step().expect("step"))
     });
-    for spans in [1, 10, 100] {
+    for spans in [1, 10] {
         let section = common::bare_line_section(spans, 100);
         let state = statics::solve(&section).expect("statics");
         let mut runs: Vec<Newmark> = (state.spans.iter())

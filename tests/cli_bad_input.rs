@@ -612,8 +612,9 @@ fn implausible_values_are_named_as_warnings_or_likely_causes() {
 /// refused, naming it.
 #[test]
 fn initial_without_solver() {
+    let without_solver = &GOOD[..GOOD.find("[solver]").unwrap()];
     rejects(
-        &format!("{GOOD}\n[initial]\nkind = \"velocity\"\namplitude = 1.0\n"),
+        &format!("{without_solver}\n[initial]\nkind = \"velocity\"\namplitude = 1.0\n"),
         2,
         &["initial", "[solver]"],
     );

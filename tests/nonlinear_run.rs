@@ -107,7 +107,10 @@ fn cli_reports_and_refuses() {
     }
 
     let refused = [
-        (case(0.1, 0.01, 2.0).replace("\"nonlinear\"", "\"curved\""), "solver.geometry"),
+        (
+            case(0.1, 0.01, 2.0).replace("\"nonlinear\"", "\"curved\""),
+            "solver.geometry",
+        ),
         (
             case(0.1, 0.01, 2.0).replace("[solver]", "[solver]\nscheme = \"rk4\""),
             "solver.scheme",
@@ -171,7 +174,10 @@ fn the_velocity_start_is_the_chains_half_sine() {
         5.0,
     ));
     // Mid-span is a node of the second half-wave shape: it barely moves.
-    assert!(two.monitors[0].vertical_max < 0.1 * m.vertical_max, "{two:?}");
+    assert!(
+        two.monitors[0].vertical_max < 0.1 * m.vertical_max,
+        "{two:?}"
+    );
 }
 
 /// Goal: a mode start in the nonlinear geometry is the linear run's (the
@@ -182,7 +188,11 @@ fn the_velocity_start_is_the_chains_half_sine() {
 /// beyond the swing's second-order rise.
 #[test]
 fn a_mode_start_swings_the_span() {
-    let (_, o) = outcome(&started("kind = \"mode\"\nmode = 1\namplitude = 0.01", 0.01, 10.0));
+    let (_, o) = outcome(&started(
+        "kind = \"mode\"\nmode = 1\namplitude = 0.01",
+        0.01,
+        10.0,
+    ));
     let m = &o.monitors[0];
     eprintln!("{m:?}");
     assert!((m.horizontal_max.abs().max(m.horizontal_min.abs()) / 0.01 - 1.0).abs() < 1e-2);

@@ -210,7 +210,11 @@ fn linear_against_opensees_table() {
 /// resolutions (docs/nonlinear.md § Convergence of the reference).
 #[test]
 fn nonlinear_matches_opensees_at_large_amplitude() {
-    for start in [(2, 3.0, "in-plane"), (1, 2.0, "in-plane"), (1, 3.0, "out-of-plane")] {
+    for start in [
+        (2, 3.0, "in-plane"),
+        (1, 2.0, "in-plane"),
+        (1, 3.0, "out-of-plane"),
+    ] {
         let run = reference_run(start, 200, 0.005);
         let (o, (g, slack)) = (opensees(&run), nonlinear(&run));
         eprintln!("{start:?}: OpenSees {o:?}\n            gallop   {g:?}");
@@ -230,17 +234,31 @@ fn nonlinear_matches_opensees_at_large_amplitude() {
 /// Goal: where the truss goes into compression (n = 1, V₀ = 3 m/s: −3.3 …
 /// −3.8 kN over the reference's resolutions) the tension-only chain goes
 /// slack instead: it reports slack element-steps and a least tension of
-/// exactly 0, never a negative one. Its largest tension and extremes are not
-/// compared: the compression-carrying truss is another model there, and
-/// it is not converged (48.2 … 51.5 kN over its resolutions).
+/// exactly 0, never a negative one. The compression-carrying truss is
+/// another model there, so the chain is compared with OpenSees's
+/// tension-only variant instead, at the one resolution where that run
+/// finished (100 elements, dt 0.01 s; measured 18 Dec 2026 and recorded in
+/// tests/reference/README.md, not converged: it blew up at 200 elements):
+/// largest tension 54.87 kN within 3 %, antinode 1.124 / −1.050 m within
+/// 5 %, its 408 slack element-steps within 5 %. Measured when written:
+/// 54.868 kN, 1.1241 / −1.0498 m, 408.
 #[test]
 fn nonlinear_goes_slack_where_the_truss_compresses() {
     let run = reference_run((1, 3.0, "in-plane"), 100, 0.01);
     let (o, (g, slack)) = (opensees(&run), nonlinear(&run));
     eprintln!("OpenSees {o:?}\ngallop   {g:?}, {slack} slack element-steps");
     assert!(o.min_tension < 0.0);
-    assert!(slack > 0);
     assert_eq!(g.min_tension, 0.0);
+    let close = |a: f64, b: f64, tol: f64, what: &str| {
+        assert!(
+            (a / b - 1.0).abs() < tol,
+            "{what}: nonlinear {a}, OpenSees tension-only {b}"
+        );
+    };
+    close(g.max_tension, 54_870.0, 0.03, "max tension");
+    close(g.up, 1.124, 0.05, "antinode up");
+    close(g.down, -1.050, 0.05, "antinode down");
+    close(slack as f64, 408.0, 0.05, "slack element-steps");
 }
 
 /// Prints the nonlinear model against OpenSees at every start and at both

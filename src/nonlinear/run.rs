@@ -80,7 +80,10 @@ fn check(transient: &Transient) -> Result<(), CaseError> {
             section.wind.is_some() || section.aero.is_some(),
             "no aerodynamic load yet: leave out [wind] and [aero] (free vibration)",
         ),
-        (section.torsion.is_some(), "no twist DOF: leave out the torsion keys"),
+        (
+            section.torsion.is_some(),
+            "no twist DOF: leave out the torsion keys",
+        ),
         (
             !section.point_masses.is_empty() || !section.dampers.is_empty(),
             "no devices yet: leave out [[point_mass]] and [[damper]]",
@@ -93,7 +96,12 @@ fn check(transient: &Transient) -> Result<(), CaseError> {
         ));
     }
     let solver = &transient.solver;
-    if solver.scheme != (Scheme::Newmark { gamma: 0.5, beta: 0.25 }) {
+    if solver.scheme
+        != (Scheme::Newmark {
+            gamma: 0.5,
+            beta: 0.25,
+        })
+    {
         return Err(invalid(
             "solver.scheme",
             "solver.geometry = \"nonlinear\" steps with Newmark average acceleration only so \
