@@ -238,3 +238,27 @@ fn a_step_newton_cannot_follow_exits_1() {
     );
     assert!(err.contains("reduce dt"), "{err}");
 }
+
+/// Goal: on a section of two dead-end spans the middle dead-end carries
+/// both spans' end bars: at rest its vertical reaction is the weight of the
+/// two half spans it carries, so the three vertical reactions sum to both
+/// spans' weights, and the horizontal pulls of two equal spans at the same
+/// H cancel on it to round-off of H.
+#[test]
+fn a_middle_dead_end_carries_both_spans() {
+    let text = started("kind = \"velocity\"\namplitude = 0.2", 0.01, 1.0).replace(
+        "[tension]",
+        "[[support]]\nx = 600.0\nz = 30.0\nkind = \"dead-end\"\n[tension]",
+    );
+    let (transient, o) = outcome(&text);
+    assert_eq!(o.supports.len(), 3);
+    let weight: f64 = (transient.state.spans.iter())
+        .map(|s| s.catenary.weight_per_length * s.catenary.unstretched_length)
+        .sum();
+    let r: Vec<[f64; 3]> = o.supports.iter().map(|s| s.static_reaction).collect();
+    eprintln!("{r:?}, weight {weight} N");
+    assert!(((r[0][2] + r[1][2] + r[2][2]) / -weight - 1.0).abs() < 1e-9);
+    assert!((r[1][2] / (0.5 * -weight) - 1.0).abs() < 1e-6);
+    assert!(r[1][0].abs() < 1e-9 * r[0][0], "{r:?}");
+    assert!(o.monitors.len() == 2 && o.spans.len() == 2);
+}
