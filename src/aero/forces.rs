@@ -36,7 +36,7 @@
 //! rest in a horizontal wind is `½ρDU (dC_L/dα + C_D)` (α in radians), and
 //! Den Hartog's criterion for instability is `dC_L/dα + C_D < 0`.
 
-use super::coefficients::Coefficients;
+use super::coefficients::{Coefficients, Sample};
 use super::direction::{pseudo_angle, DirectionTable};
 use super::wind::Wind;
 
@@ -56,6 +56,9 @@ pub struct QuasiSteady {
     /// m/s, mean wind components (y, z).
     wind_y: f64,
     wind_z: f64,
+    /// The mean wind's unit direction (cos β, sin β) in (y, z), defined in
+    /// still air too: the rotation radius R lies upwind along it.
+    wind_direction: [f64; 2],
     /// rad, ice angle θ.
     ice_angle: f64,
     /// kg/m², ½ ρ D.
@@ -83,6 +86,7 @@ impl QuasiSteady {
             coefficients,
             wind_y,
             wind_z,
+            wind_direction: [wind.incidence.cos(), wind.incidence.sin()],
             ice_angle,
             half_rho_d: 0.5 * wind.air_density * diameter,
             diameter,
@@ -215,14 +219,104 @@ impl QuasiSteady {
     }
 
     /// Moment per unit length about +x (N·m/m) on a conductor moving at
-    /// (ẏ, ż): `−½ρD²|U_r|² C_M(α)`, exact spline.
+    /// (ẏ, ż), untwisted: `−½ρD²|U_r|² C_M(α)`, exact spline.
     pub fn moment(&self, vel_y: f64, vel_z: f64) -> f64 {
-        let [ry, rz] = self.relative_wind(vel_y, vel_z);
-        let (cm, _) = self
-            .coefficients
-            .moment()
-            .eval(self.ice_angle + rz.atan2(ry));
-        -self.half_rho_d * self.diameter * (ry * ry + rz * rz) * cm
+        self.section_load(vel_y, vel_z, 0.0, 0.0, 0.0)[2]
+    }
+
+    /// m/s, the relative wind (y, z) at the point `radius` (m) upwind of the
+    /// axis along the mean wind, on a section moving at (ẏ, ż) (m/s) and
+    /// turning at ϑ̇ (rad/s) about +x: that point moves at
+    /// (ẏ, ż) + R ϑ̇ (sin β, −cos β), (ẏ, ż − Rϑ̇) in a horizontal wind.
+    #[inline(always)]
+    fn relative_wind_at(&self, vel_y: f64, vel_z: f64, twist_rate: f64, radius: f64) -> [f64; 2] {
+        let [cos, sin] = self.wind_direction;
+        let spin = radius * twist_rate;
+        self.relative_wind(vel_y + spin * sin, vel_z - spin * cos)
+    }
+
+    /// The force and moment per unit length (F_y, F_z in N/m, M_x in N·m/m)
+    /// on a section moving at (ẏ, ż) (m/s), twisted by ϑ (rad, from the
+    /// untwisted static state) and turning at ϑ̇ (rad/s), the relative wind
+    /// taken at the point `radius` (m) upwind (docs/torsion.md): α = θ + φ −
+    /// ϑ, exact curves. The twist path of the aerodynamic load.
+    pub fn section_load(
+        &self,
+        vel_y: f64,
+        vel_z: f64,
+        twist: f64,
+        twist_rate: f64,
+        radius: f64,
+    ) -> [f64; 3] {
+        let [ry, rz] = self.relative_wind_at(vel_y, vel_z, twist_rate, radius);
+        let alpha = self.ice_angle + rz.atan2(ry) - twist;
+        let s = self.coefficients.exact(alpha);
+        let (cm, _) = self.coefficients.moment().eval(alpha);
+        let squared = ry * ry + rz * rz;
+        let k = self.half_rho_d * squared.sqrt();
+        [
+            k * (s.cd * ry - s.cl * rz),
+            k * (s.cd * rz + s.cl * ry),
+            -self.half_rho_d * self.diameter * squared * cm,
+        ]
+    }
+
+    /// The exact linearisation of [`Self::section_load`] about rest at the
+    /// twist ϑ (rad): `rates[row][col]` = ∂(F_y, F_z, M_x)/∂(ẏ, ż, ϑ̇) (N·s/m²,
+    /// N·s/m per rad/s; N·s/m, N·s per rad/s on the moment row) and
+    /// `twist[row]` = ∂(F_y, F_z, M_x)/∂ϑ (N/m, N·m/m per rad): minus the
+    /// aerodynamic damping and stiffness blocks per unit length C_a and K_a
+    /// of docs/torsion.md § Section model. Zero in still air.
+    pub fn section_jacobian(&self, twist: f64, radius: f64) -> ([[f64; 3]; 3], [f64; 3]) {
+        let r = self.relative_wind(0.0, 0.0);
+        let speed = (r[0] * r[0] + r[1] * r[1]).sqrt();
+        if speed == 0.0 {
+            return ([[0.0; 3]; 3], [0.0; 3]);
+        }
+        let alpha = self.ice_angle + r[1].atan2(r[0]) - twist;
+        let (force, force_alpha) = self.force_slopes(r, speed, &self.coefficients.exact(alpha));
+        let (cm, cm_slope) = self.coefficients.moment().eval(alpha);
+        let h = self.half_rho_d;
+        // ∂M/∂U_r and ∂M/∂α; ∂α/∂U_r = (R U_r)ᵀ / |U_r|², ∂α/∂ϑ = −1.
+        let moment = [
+            -h * self.diameter * (2.0 * r[0] * cm - cm_slope * r[1]),
+            -h * self.diameter * (2.0 * r[1] * cm + cm_slope * r[0]),
+        ];
+        let moment_alpha = h * self.diameter * speed * speed * -cm_slope;
+        // ∂U_r/∂(ẏ, ż, ϑ̇): −I, and −R (sin β, −cos β).
+        let [cos, sin] = self.wind_direction;
+        let columns = [[-1.0, 0.0], [0.0, -1.0], [-radius * sin, radius * cos]];
+        let rows = [force[0], force[1], moment];
+        let rates = rows.map(|row| columns.map(|c| row[0] * c[0] + row[1] * c[1]));
+        (rates, [-force_alpha[0], -force_alpha[1], -moment_alpha])
+    }
+
+    /// ∂(F_y, F_z)/∂U_r (rows force components, columns relative-wind
+    /// components; N·s/m²) and ∂(F_y, F_z)/∂α (N/m per rad) at the relative
+    /// wind `r` of magnitude `speed` > 0 with the coefficients `s`.
+    #[inline(always)]
+    fn force_slopes(&self, r: [f64; 2], speed: f64, s: &Sample) -> ([[f64; 2]; 2], [f64; 2]) {
+        // U_r turned +90°, and ∂α/∂U_r = (R U_r)ᵀ / |U_r|².
+        let rr = [-r[1], r[0]];
+        // G = C_D U_r + C_L R U_r, P = C_D' U_r + C_L' R U_r.
+        let g = [s.cd * r[0] + s.cl * rr[0], s.cd * r[1] + s.cl * rr[1]];
+        let p = [
+            s.cd_slope * r[0] + s.cl_slope * rr[0],
+            s.cd_slope * r[1] + s.cl_slope * rr[1],
+        ];
+        // R as a matrix: [[0, -1], [1, 0]].
+        let rot = [[0.0, -1.0], [1.0, 0.0]];
+        let mut slopes = [[0.0; 2]; 2];
+        for i in 0..2 {
+            for j in 0..2 {
+                let identity = if i == j { 1.0 } else { 0.0 };
+                let d_f_d_r = (g[i] * r[j] + p[i] * rr[j]) / speed
+                    + speed * (s.cd * identity + s.cl * rot[i][j]);
+                slopes[i][j] = self.half_rho_d * d_f_d_r;
+            }
+        }
+        let k = self.half_rho_d * speed;
+        (slopes, [k * p[0], k * p[1]])
     }
 
     /// Jacobian `∂(F_y, F_z)/∂(ẏ, ż)` (N·s/m²) of [`Self::force`] at the
@@ -239,26 +333,7 @@ impl QuasiSteady {
             return [[0.0; 2]; 2];
         }
         let s = self.coefficients.exact(self.ice_angle + r[1].atan2(r[0]));
-        // U_r turned +90°, and ∂α/∂U_r = (R U_r)ᵀ / |U_r|².
-        let rr = [-r[1], r[0]];
-        // G = C_D U_r + C_L R U_r, P = C_D' U_r + C_L' R U_r.
-        let g = [s.cd * r[0] + s.cl * rr[0], s.cd * r[1] + s.cl * rr[1]];
-        let p = [
-            s.cd_slope * r[0] + s.cl_slope * rr[0],
-            s.cd_slope * r[1] + s.cl_slope * rr[1],
-        ];
-        // R as a matrix: [[0, -1], [1, 0]].
-        let rot = [[0.0, -1.0], [1.0, 0.0]];
-        let mut jac = [[0.0; 2]; 2];
-        for i in 0..2 {
-            for j in 0..2 {
-                let identity = if i == j { 1.0 } else { 0.0 };
-                let d_f_d_r = (g[i] * r[j] + p[i] * rr[j]) / speed
-                    + speed * (s.cd * identity + s.cl * rot[i][j]);
-                // dU_r / d(velocity) = −I.
-                jac[i][j] = -self.half_rho_d * d_f_d_r;
-            }
-        }
-        jac
+        // dU_r / d(velocity) = −I.
+        self.force_slopes(r, speed, &s).0.map(|row| row.map(|d| -d))
     }
 }

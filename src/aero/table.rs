@@ -10,6 +10,7 @@
 //! # or constants:            cd = 1.0, cl = 0.65 (no angle_deg)
 //! # or a file:               table = "aero/thesis-bare.toml"
 //! interpolation = "spline"   # or "linear"; beside a table file too
+//! rotation_radius = 0.02     # m, R (torsion only); default D/2
 //!
 //! [wind]
 //! speed = 8.0                # m/s, required
@@ -96,6 +97,10 @@ pub struct AeroTable {
     /// How tabulated columns are interpolated between their angles; the
     /// periodic spline when absent. Case files only (beside `table` too).
     pub interpolation: Option<Interpolation>,
+    /// m, R: the relative wind is taken R upwind of the axis (torsion only,
+    /// validated with the torsion keys, `crate::model::torsion`). Case files
+    /// only.
+    pub rotation_radius: Option<f64>,
 }
 
 impl AeroTable {
@@ -161,6 +166,13 @@ impl AeroTable {
                 &label,
                 "interpolation",
                 "the interpolation is chosen in the case's [aero] table, not in a table file",
+            ));
+        }
+        if table.rotation_radius.is_some() {
+            return Err(invalid(
+                &label,
+                "rotation_radius",
+                "the rotation radius is given in the case's [aero] table, not in a table file",
             ));
         }
         table.columns(&label, "", interpolation)

@@ -219,8 +219,32 @@ pub struct AeroLoad {
     force_y: Vec<f64>,
     force_z: Vec<f64>,
     /// The DOFs neither an interior block nor a span end covers (a clamp's
-    /// twist, issue 21): the load writes zero there.
+    /// twist): the load writes zero there before the twist path adds the
+    /// moment.
     unloaded: Vec<usize>,
+    /// The twist path, `None` on a mesh without twist DOFs (the 2-DOF load
+    /// then runs as it did before the twist existed).
+    twist: Option<TwistLoad>,
+    /// Per position, the moment density (N·m/m), mean removed; empty
+    /// without twist.
+    moment: Vec<f64>,
+}
+
+/// What the twist path (issue 21, docs/torsion.md) adds to the load: per
+/// node the twist ϑ changes the angle of attack, α = θ + φ − (ϑ_s + ϑ), the
+/// relative wind is taken at the point R upwind, and the moment M_x loads
+/// the twist DOFs with the same consistent weights as the force.
+#[derive(Debug, Clone)]
+struct TwistLoad {
+    /// Per span, m, the rotation radius R.
+    radius: Vec<f64>,
+    /// Per position, its node's twist DOF, [`NONE`] where the twist is held.
+    dofs: Vec<usize>,
+    /// Per position, rad, its node's static twist ϑ_s.
+    statics: Vec<f64>,
+    /// Per position, the load at rest (F_y', F_z' in N/m, M_x in N·m/m),
+    /// which the static state carries.
+    mean: Vec<[f64; 3]>,
 }
 
 impl AeroLoad {
@@ -298,6 +322,13 @@ impl AeroLoad {
         }
         let unloaded = (0..covered.len()).filter(|&d| !covered[d]).collect();
         let positions = weights.len();
+        let twist = section.torsion.as_ref().map(|torsion| {
+            let radius: Vec<f64> = (aero.iter())
+                .map(|a| torsion.rotation_radius.unwrap_or(0.5 * a.diameter))
+                .collect();
+            TwistLoad::new(&spans, &radius, state, mesh)
+        });
+        let moment = vec![0.0; if twist.is_some() { positions } else { 0 }];
         let longest = mesh.spans.iter().map(|s| s.nodes.len()).max().unwrap_or(0);
         let zeros = |len: usize| vec![0.0; len];
         Some(Self {
@@ -311,6 +342,8 @@ impl AeroLoad {
             force_y: zeros(positions),
             force_z: zeros(positions),
             unloaded,
+            twist,
+            moment,
         })
     }
 
@@ -344,7 +377,11 @@ impl AeroLoad {
     /// like the force, then spread by the same consistent element weights
     /// l/6 (2, 1; 1, 2), so C_a couples the two nodes of every element and
     /// lies within the pattern of M and K.
+    /// With the twist, [`Self::twist_jacobian`] gives it instead.
     pub fn velocity_jacobian(&self, entry: &mut dyn FnMut(usize, usize, f64)) {
+        if let Some(twist) = &self.twist {
+            return self.twist_jacobian(twist, Slopes::Velocity, entry);
+        }
         for span in &self.spans {
             let jac = span.model.jacobian(0.0, 0.0);
             // Per node of the segment, ∂g_k/∂v_(k, slot): the global force
@@ -394,17 +431,22 @@ impl AeroLoad {
     /// segment from that span's elements.
     #[inline(always)]
     fn frame_load(&self, span: &SpanKernel, local: usize) -> [f64; 2] {
+        [&self.force_y, &self.force_z].map(|f| self.stencil(f, span, local))
+    }
+
+    /// The consistent nodal value at node `local` of span `span`'s segment
+    /// of the per-position densities `f` (N for N/m, N·m for N·m/m).
+    #[inline(always)]
+    fn stencil(&self, f: &[f64], span: &SpanKernel, local: usize) -> f64 {
         let p = span.start + local;
         let last = local == span.last();
         let (left, right) = (
             if local == 0 { 0.0 } else { self.weights[p - 1] },
             self.weights[p],
         );
-        [&self.force_y, &self.force_z].map(|f| {
-            let previous = if local == 0 { 0.0 } else { f[p - 1] };
-            let next = if last { 0.0 } else { f[p + 1] };
-            consistent(left, right, previous, f[p], next)
-        })
+        let previous = if local == 0 { 0.0 } else { f[p - 1] };
+        let next = if last { 0.0 } else { f[p + 1] };
+        consistent(left, right, previous, f[p], next)
     }
 }
 
@@ -445,7 +487,10 @@ fn frame_slopes(jac: &[[f64; 2]; 2], axes: [Vec3; 2], p: &[[f64; 2]; 2]) -> [Vec
 }
 
 impl Forcing for AeroLoad {
-    fn force(&mut self, _t: f64, _q: &[f64], v: &[f64], f: &mut [f64]) {
+    fn force(&mut self, _t: f64, q: &[f64], v: &[f64], f: &mut [f64]) {
+        if self.twist.is_some() {
+            return self.load_twist_into(q, v, f);
+        }
         // AVX2 where the CPU has it: the kernel and the stencil take 8 %
         // less time (`benches/README.md`).
         crate::linalg::wide(
@@ -456,6 +501,14 @@ impl Forcing for AeroLoad {
 
     fn velocity_jacobian(&self, entry: &mut dyn FnMut(usize, usize, f64)) {
         AeroLoad::velocity_jacobian(self, entry);
+    }
+
+    /// Only the twist moves the load with displacement: the ϑ columns
+    /// (−K_a), none without twist.
+    fn displacement_jacobian(&self, entry: &mut dyn FnMut(usize, usize, f64)) {
+        if let Some(twist) = &self.twist {
+            self.twist_jacobian(twist, Slopes::Displacement, entry);
+        }
     }
 
     fn add_nodal_load(&self, node: usize, load: &mut Vec3) {
@@ -475,6 +528,21 @@ impl AeroLoad {
         if v.is_empty() {
             return;
         }
+        self.clear_shared(f);
+        for span in &self.spans {
+            let r = span.positions();
+            let (vel_y, vel_z) = (&mut self.vel_y[..r.len()], &mut self.vel_z[..r.len()]);
+            span_velocities(span, v, vel_y, vel_z);
+            let (fy, fz) = (&mut self.force_y[r.clone()], &mut self.force_z[r.clone()]);
+            span.model.densities_into(vel_y, vel_z, span.mean, fy, fz);
+            self.spread_force(span, f);
+        }
+    }
+
+    /// Zeroes the DOFs that gather loads from more than one span (the span
+    /// ends) or from none (`unloaded`), before the spans add into them.
+    #[inline(always)]
+    fn clear_shared(&self, f: &mut [f64]) {
         for &d in &self.unloaded {
             f[d] = 0.0;
         }
@@ -486,38 +554,194 @@ impl AeroLoad {
                 }
             }
         }
-        for span in &self.spans {
+    }
+
+    /// The consistent loads of span `span`'s force densities (already in
+    /// `force_y`, `force_z`) into `f`: written on its interior DOFs (their
+    /// other DOFs zeroed), added on its ends'.
+    #[inline(always)]
+    fn spread_force(&self, span: &SpanKernel, f: &mut [f64]) {
+        let r = span.positions();
+        let (fy, fz) = (&self.force_y[r.clone()], &self.force_z[r.clone()]);
+        let w = &self.weights[r];
+        let interior = &span.interior;
+        let block = &mut f[interior.range()];
+        match interior.layout() {
+            [2, 0, 1] => scatter(w, fy, fz, [2, 0, 1], block),
+            layout => scatter(w, fy, fz, layout, block),
+        }
+        for (end, local) in span.ends.iter().zip([0, span.last()]) {
+            let [gy, gz] = self.frame_load(span, local);
+            for (slot, &d) in end.dofs.iter().enumerate() {
+                if d != NONE {
+                    f[d] += gy * end.projection[0][slot] + gz * end.projection[1][slot];
+                }
+            }
+        }
+    }
+
+    /// The twist path of [`Forcing::force`]: per node the section's force
+    /// and moment at its twist and twist rate ([`QuasiSteady::section_load`]),
+    /// less the load at rest, spread like the 2-DOF force; the moment goes
+    /// onto the twist DOFs.
+    fn load_twist_into(&mut self, q: &[f64], v: &[f64], f: &mut [f64]) {
+        let Some(twist) = &self.twist else {
+            return;
+        };
+        if v.is_empty() {
+            return;
+        }
+        self.clear_shared(f);
+        for (j, span) in self.spans.iter().enumerate() {
             let r = span.positions();
             let (vel_y, vel_z) = (&mut self.vel_y[..r.len()], &mut self.vel_z[..r.len()]);
-            for (end, p) in span.ends.iter().zip([0, span.last()]) {
-                (vel_y[p], vel_z[p]) = end.velocity(v);
+            span_velocities(span, v, vel_y, vel_z);
+            let radius = twist.radius[j];
+            for (i, p) in r.clone().enumerate() {
+                let d = twist.dofs[p];
+                let (angle, rate) = if d == NONE { (0.0, 0.0) } else { (q[d], v[d]) };
+                let load = (span.model).section_load(
+                    vel_y[i],
+                    vel_z[i],
+                    twist.statics[p] + angle,
+                    rate,
+                    radius,
+                );
+                let mean = twist.mean[p];
+                self.force_y[p] = load[0] - mean[0];
+                self.force_z[p] = load[1] - mean[1];
+                self.moment[p] = load[2] - mean[2];
             }
-            let interior = &span.interior;
-            let block = &v[interior.range()];
-            let (vy, vz) = (&mut vel_y[1..], &mut vel_z[1..]);
-            // The mesh's two DOFs per node [v, w] as constants, so that the
-            // walk compiles to the contiguous pair loop; any other layout
-            // takes the same code with its own.
-            match interior.layout() {
-                [2, 0, 1] => gather(block, [2, 0, 1], vy, vz),
-                layout => gather(block, layout, vy, vz),
+            self.spread_force(span, f);
+            // Interior twist DOFs were zeroed by the spread, a clamp's by
+            // `clear_shared`: both spans of a clamp add.
+            for (local, p) in r.enumerate() {
+                let d = twist.dofs[p];
+                if d != NONE {
+                    f[d] += self.stencil(&self.moment, span, local);
+                }
             }
-            let (fy, fz) = (&mut self.force_y[r.clone()], &mut self.force_z[r.clone()]);
-            span.model.densities_into(vel_y, vel_z, span.mean, fy, fz);
-            let w = &self.weights[r];
-            let block = &mut f[interior.range()];
-            match interior.layout() {
-                [2, 0, 1] => scatter(w, fy, fz, [2, 0, 1], block),
-                layout => scatter(w, fy, fz, layout, block),
-            }
-            for (end, local) in span.ends.iter().zip([0, span.last()]) {
-                let [gy, gz] = self.frame_load(span, local);
-                for (slot, &d) in end.dofs.iter().enumerate() {
-                    if d != NONE {
-                        f[d] += gy * end.projection[0][slot] + gz * end.projection[1][slot];
+        }
+    }
+
+    /// The exact linearisation of the twist path about rest at the static
+    /// twist: calls `entry(row, col, ∂f_row/∂x_col)` with x the DOF
+    /// velocities (N·s/m, N·s, N·m·s: minus C_a) or displacements (N/m, N·m:
+    /// minus K_a; only the twist columns are not zero). The per-node slopes
+    /// are [`QuasiSteady::section_jacobian`] in the span's frame, projected
+    /// on the DOF directions like the force and spread by the consistent
+    /// weights l/6 (2, 1; 1, 2).
+    fn twist_jacobian(
+        &self,
+        twist: &TwistLoad,
+        slopes: Slopes,
+        entry: &mut dyn FnMut(usize, usize, f64),
+    ) {
+        for (j, span) in self.spans.iter().enumerate() {
+            // Per position, its columns: (DOF, ∂(f_y', f_z', m)/∂x_DOF).
+            let columns: Vec<[(usize, Vec3); 3]> = (span.nodes.clone().zip(span.positions()))
+                .map(|(k, p)| {
+                    let (rates, stiffness) =
+                        (span.model).section_jacobian(twist.statics[p], twist.radius[j]);
+                    let proj = self.node_projection(k, span.axes);
+                    let dofs = self.dofs[k];
+                    let slot = |t: usize| -> (usize, Vec3) {
+                        let column = std::array::from_fn(|row| {
+                            rates[row][0] * proj[0][t] + rates[row][1] * proj[1][t]
+                        });
+                        (dofs[t], column)
+                    };
+                    match slopes {
+                        Slopes::Velocity => {
+                            [slot(0), slot(1), (twist.dofs[p], rates.map(|row| row[2]))]
+                        }
+                        Slopes::Displacement => [
+                            (NONE, [0.0; 3]),
+                            (NONE, [0.0; 3]),
+                            (twist.dofs[p], stiffness),
+                        ],
+                    }
+                })
+                .collect();
+            let first = span.nodes.start;
+            for e in 0..span.last() {
+                let l6 = self.weights[span.start + e];
+                for (a, b, weight) in [
+                    (e, e, 2.0 * l6),
+                    (e, e + 1, l6),
+                    (e + 1, e, l6),
+                    (e + 1, e + 1, 2.0 * l6),
+                ] {
+                    let k = first + a;
+                    let proj = self.node_projection(k, span.axes);
+                    let rows = [
+                        (self.dofs[k][0], [proj[0][0], proj[1][0], 0.0]),
+                        (self.dofs[k][1], [proj[0][1], proj[1][1], 0.0]),
+                        (twist.dofs[span.start + a], [0.0, 0.0, 1.0]),
+                    ];
+                    for (row, on) in rows.into_iter().filter(|(d, _)| *d != NONE) {
+                        for &(col, g) in columns[b].iter().filter(|(d, _)| *d != NONE) {
+                            entry(row, col, weight * dot(on, g));
+                        }
                     }
                 }
             }
         }
+    }
+}
+
+/// Which linearisation [`AeroLoad::twist_jacobian`] gives.
+#[derive(Debug, Clone, Copy)]
+enum Slopes {
+    /// ∂f/∂v.
+    Velocity,
+    /// ∂f/∂q.
+    Displacement,
+}
+
+impl TwistLoad {
+    /// The twist data of the kernels `spans` (one rotation radius per span,
+    /// m) on `mesh`, about the static twist of `state`.
+    fn new(spans: &[SpanKernel], radius: &[f64], state: &StaticState, mesh: &Mesh) -> Self {
+        let nodes = spans.iter().flat_map(|s| s.nodes.clone());
+        let dofs: Vec<usize> = (nodes.clone())
+            .map(|k| mesh.dofs.dof(k, DofKind::Twist).unwrap_or(NONE))
+            .collect();
+        let statics: Vec<f64> = nodes
+            .map(|k| state.twist.get(k).copied().unwrap_or(0.0))
+            .collect();
+        let mean = (spans.iter().zip(radius))
+            .flat_map(|(span, &r)| {
+                let statics = &statics[span.positions()];
+                statics
+                    .iter()
+                    .map(move |&t| span.model.section_load(0.0, 0.0, t, 0.0, r))
+            })
+            .collect();
+        Self {
+            radius: radius.to_vec(),
+            dofs,
+            statics,
+            mean,
+        }
+    }
+}
+
+/// m/s, the velocities on span `span`'s axes (y', z') of its segment's
+/// positions, from the DOF velocities `v`, into `vel_y`, `vel_z`.
+#[inline(always)]
+fn span_velocities(span: &SpanKernel, v: &[f64], vel_y: &mut [f64], vel_z: &mut [f64]) {
+    for (end, p) in span.ends.iter().zip([0, span.last()]) {
+        (vel_y[p], vel_z[p]) = end.velocity(v);
+    }
+    let interior = &span.interior;
+    let block = &v[interior.range()];
+    let (vy, vz) = (&mut vel_y[1..], &mut vel_z[1..]);
+    // The mesh's two DOFs per node [v, w] as constants, so that the walk
+    // compiles to the contiguous pair loop; any other layout takes the same
+    // code with its own.
+    match interior.layout() {
+        [2, 0, 1] => gather(block, [2, 0, 1], vy, vz),
+        layout => gather(block, layout, vy, vz),
     }
 }

@@ -12,8 +12,9 @@ pub use aero::AeroLoad;
 
 /// An external load on the DOFs: aerodynamics, a dashpot, or anything else.
 pub trait Forcing {
-    /// Writes into `f` the generalised force (N) on every DOF at time `t` (s)
-    /// for displacements `q` (m) and velocities `v` (m/s).
+    /// Writes into `f` the generalised force (N; N·m on a twist DOF) on
+    /// every DOF at time `t` (s) for displacements `q` (m; rad on a twist
+    /// DOF) and velocities `v` (m/s; rad/s).
     fn force(&mut self, t: f64, q: &[f64], v: &[f64], f: &mut [f64]);
 
     /// Adds the same force into `f`; `scratch` (as long as `f`) is free
@@ -38,6 +39,14 @@ pub trait Forcing {
     /// default, nothing, is right for a force that does not depend on v; a
     /// forcing that does overrides it, or the stability analysis misses it.
     fn velocity_jacobian(&self, _entry: &mut dyn FnMut(usize, usize, f64)) {}
+
+    /// The linearisation about the static state at rest in displacement:
+    /// calls `entry(row, col, ∂f_row/∂q_col)` (N/m) for every contribution
+    /// (repeated pairs add up); minus the forcing's stiffness matrix (the
+    /// aerodynamic stiffness K_a of the twist). The default, nothing, is
+    /// right for a force that does not depend on q; a forcing that does
+    /// overrides it, or the stability analysis misses it.
+    fn displacement_jacobian(&self, _entry: &mut dyn FnMut(usize, usize, f64)) {}
 
     /// N, adds into `load` (global x, y, z) what the latest [`Self::force`]
     /// put on node `node`, whether or not the node has DOFs: at a support,
@@ -148,6 +157,12 @@ impl Forcing for Loads {
     fn velocity_jacobian(&self, entry: &mut dyn FnMut(usize, usize, f64)) {
         for part in &self.parts {
             part.velocity_jacobian(entry);
+        }
+    }
+
+    fn displacement_jacobian(&self, entry: &mut dyn FnMut(usize, usize, f64)) {
+        for part in &self.parts {
+            part.displacement_jacobian(entry);
         }
     }
 

@@ -49,6 +49,9 @@ pub struct Torsion {
     /// Fraction of critical damping of the torsional modes (`damping.ratio`
     /// for now).
     pub damping_ratio: f64,
+    /// m, `[aero] rotation_radius` R: the relative wind is taken R upwind of
+    /// the axis; `None` for D/2, D each span's reference diameter.
+    pub rotation_radius: Option<f64>,
 }
 
 impl Torsion {
@@ -91,6 +94,7 @@ pub fn validate(
         key: key.to_string(),
         reason,
     };
+    let rotation_radius = case.aero.as_ref().and_then(|a| a.rotation_radius);
     let Some(gj) = case.conductor.torsional_stiffness else {
         let ice_keys = case.ice.as_ref().map(|i| {
             [
@@ -112,6 +116,7 @@ pub fn validate(
                 "damping.torsion_ratio",
                 case.damping.torsion_ratio.is_some(),
             ),
+            ("aero.rotation_radius", rotation_radius.is_some()),
         ]
         .into_iter()
         .chain(ice_keys.into_iter().flatten())
@@ -215,6 +220,9 @@ pub fn validate(
         ));
     }
     let torsion_ratio = damping_ratio;
+    let rotation_radius = rotation_radius
+        .map(|r| non_negative("aero.rotation_radius", r))
+        .transpose()?;
     Ok(Some(Torsion {
         stiffness,
         polar_inertia,
@@ -223,5 +231,6 @@ pub fn validate(
         eccentricity_angle: angle.to_radians(),
         holds,
         damping_ratio: torsion_ratio,
+        rotation_radius,
     }))
 }

@@ -5,7 +5,7 @@
 //! # Equations
 //! About the static state under a mean wind U, small motions q (m) obey
 //!
-//! M q̈ + (C + C_a(U)) q̇ + (K_sparse + U Uᵀ) q = 0,
+//! M q̈ + (C + C_a(U)) q̇ + (K_sparse + U Uᵀ + K_a(U)) q = 0,
 //!
 //! C the structural damping of the case (`[damping]`: by default the
 //! case's ratio on every one of the lowest N modes of the state, N the
@@ -16,8 +16,12 @@
 //! ([`forcing_damping`]): per node the velocity Jacobian of the quasi-steady
 //! force in its span's frame, spread by the consistent element weights. At
 //! rest in a horizontal wind its vertical part per unit length is
-//! ½ρDU (dC_L/dα + C_D). There is no aerodynamic stiffness: without a
-//! torsional DOF the angle of attack does not depend on displacement.
+//! ½ρDU (dC_L/dα + C_D). K_a(U) (N/m, not symmetric) is the aerodynamic
+//! stiffness, minus the displacement Jacobian of the same load
+//! ([`forcing_stiffness`]): with the twist DOF the angle of attack is
+//! α = θ + φ − ϑ, so the force and the moment change with ϑ (−½ρDU²C_L' on
+//! the vertical force, +½ρD²U²C_M' on the moment, docs/torsion.md). Without
+//! a twist DOF it is zero and not built.
 //!
 //! # Method
 //! - For each speed the statics are re-solved with that mean wind (the drag
@@ -49,7 +53,7 @@ pub mod reduced;
 pub mod track;
 
 pub use chart::{den_hartog_chart, DenHartogChart};
-pub use damping::forcing_damping;
+pub use damping::{forcing_damping, forcing_stiffness};
 pub use reduced::{damping_ratio, Reduced, Spectrum, StructuralDamping};
 
 use crate::aero::{den_hartog_coefficient, onset_speed, span_aerodynamics};
@@ -145,6 +149,19 @@ impl Scan {
                 .collect(),
         }
     }
+}
+
+/// The linearisation of a section about its static state at one wind speed.
+#[derive(Debug, Clone)]
+pub struct Linearised {
+    /// The model refilled about `state`.
+    pub model: LinearModel,
+    pub state: StaticState,
+    /// N·s/m, C_a: F ≈ −C_a v.
+    pub damping: faer::sparse::SparseColMat<usize, f64>,
+    /// N/m, K_a: F ≈ −K_a q; `None` without the twist DOF (the load does
+    /// not depend on displacement).
+    pub stiffness: Option<faer::sparse::SparseColMat<usize, f64>>,
 }
 
 /// A stability analysis prepared at one ice angle: the reference state,
@@ -278,14 +295,30 @@ impl Stability {
         ),
         Error,
     > {
+        self.linearised_at(speed)
+            .map(|l| (l.model, l.state, l.damping))
+    }
+
+    /// The model refilled about the static state at `speed` (m/s), with the
+    /// aerodynamic damping C_a and stiffness K_a there.
+    ///
+    /// # Errors
+    /// A statics failure.
+    pub fn linearised_at(&self, speed: f64) -> Result<Linearised, Error> {
         let section = with_speed(&self.section, speed);
         let state = statics::solve_with(&section, &self.lengths, &statics::span_loads(&section))
             .map_err(|e| at_speed(e, speed))?;
         let mut model = self.model.clone();
         model.refill(&section, &state);
         let load = AeroLoad::new(&section, &state, &model.mesh).expect("aero and wind checked");
-        let ca = forcing_damping(&model, &load);
-        Ok((model, state, ca))
+        let damping = forcing_damping(&model, &load);
+        let stiffness = forcing_stiffness(&model, &load);
+        Ok(Linearised {
+            model,
+            state,
+            damping,
+            stiffness,
+        })
     }
 
     /// The basis at the state of `model`: one step of subspace iteration
@@ -327,9 +360,13 @@ impl Stability {
     /// # Errors
     /// A statics failure or [`SolveError`] from the eigensolvers.
     pub fn spectrum(&self, speed: f64) -> Result<Spectrum, Error> {
-        let (model, _, ca) = self.model_at(speed)?;
-        let basis = self.basis_at(&model)?;
-        let reduced = Reduced::new(&model, ca.as_ref(), basis.as_ref());
+        let linearised = self.linearised_at(speed)?;
+        let model = &linearised.model;
+        let basis = self.basis_at(model)?;
+        let mut reduced = Reduced::new(model, linearised.damping.as_ref(), basis.as_ref());
+        if let Some(ka) = &linearised.stiffness {
+            reduced = reduced.with_aero_stiffness(ka.as_ref(), basis.as_ref());
+        }
         let mut spectrum = reduced::solve(&reduced, self.structural, speed)?;
         // η_ref = (MΦ)ᵀ Z η, for the real and imaginary parts.
         let mut g = Mat::<f64>::zeros(basis.ncols(), basis.ncols());

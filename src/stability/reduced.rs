@@ -2,7 +2,11 @@
 //! a basis Φ (n × N; Rayleigh–Ritz): with q = Φ η,
 //!
 //! M_r η̈ + C_r η̇ + K_r η = 0,  M_r = ΦᵀMΦ, C_r = Φᵀ(C + C_a)Φ,
-//! K_r = Φᵀ K_sparse Φ + (UᵀΦ)ᵀ(UᵀΦ).
+//! K_r = Φᵀ K_sparse Φ + (UᵀΦ)ᵀ(UᵀΦ) + Φᵀ K_a Φ.
+//!
+//! K_a, the aerodynamic stiffness of the twist (not symmetric), enters the
+//! state-space matrix only: the undamped Ritz modes that carry the
+//! structural damping are those of the structure's symmetric K_r.
 //!
 //! With M_r = L Lᵀ and ξ = Lᵀ η the first-order form is
 //! ẋ = A x, A = [[0, I], [−L⁻¹K_rL⁻ᵀ, −L⁻¹C_rL⁻ᵀ]], solved densely (faer).
@@ -49,6 +53,8 @@ pub struct Reduced {
     pub stiffness: Mat<f64>,
     /// N·s/m: Φᵀ C_a Φ.
     pub aero: Mat<f64>,
+    /// N/m: Φᵀ K_a Φ, `None` without aerodynamic stiffness.
+    pub aero_stiffness: Option<Mat<f64>>,
 }
 
 impl Reduced {
@@ -73,6 +79,20 @@ impl Reduced {
             mass: project_sparse(model.mass.as_ref(), basis),
             stiffness,
             aero: project_sparse(aero, basis),
+            aero_stiffness: None,
+        }
+    }
+
+    /// With the aerodynamic stiffness `stiffness` (K_a, N/m, any pattern)
+    /// projected on the same `basis`.
+    pub fn with_aero_stiffness(
+        self,
+        stiffness: SparseColMatRef<'_, usize, f64>,
+        basis: MatRef<'_, f64>,
+    ) -> Self {
+        Self {
+            aero_stiffness: Some(project_sparse(stiffness, basis)),
+            ..self
         }
     }
 
@@ -212,6 +232,14 @@ pub fn solve(
         for j in 0..n {
             a[(n + i, j)] = -k[(i, j)];
             a[(n + i, n + j)] = -c[(i, j)];
+        }
+    }
+    if let Some(ka) = &reduced.aero_stiffness {
+        let ka = congruence(ka);
+        for i in 0..n {
+            for j in 0..n {
+                a[(n + i, j)] -= ka[(i, j)];
+            }
         }
     }
     // Right eigenvectors only, serial: speeds run in parallel instead.

@@ -2,3 +2,4 @@
 //! the equations in `docs/torsion.md`, sharing nothing with the FE model.
 
 pub mod section;
+pub mod span;
