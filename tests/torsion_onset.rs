@@ -17,6 +17,7 @@ mod torsion_support;
 use gallop::assemble::LinearModel;
 use gallop::error::{CaseError, Error};
 use gallop::load::{AeroLoad, Forcing};
+use gallop::mesh::DofKind;
 use gallop::model::Section;
 use gallop::stability::{forcing_damping, forcing_stiffness, Stability, StabilityOptions};
 use torsion_support::section::onset_speed;
@@ -106,9 +107,12 @@ fn two_spans() -> String {
 }
 
 /// Reference: the central difference (f(x + εd) − f(x − εd)) / 2ε of the
-/// load along a smooth direction d, against J d from the Jacobians (the
-/// load reads the exact curves in the twist path, so only the truncation
-/// error O(ε²) separates them).
+/// load along a smooth direction d, against J d from the Jacobians. The
+/// moment reads the exact C_M curve, as the Jacobians do: on the twist rows
+/// only the truncation error O(ε²) separates them (1e-6 of the largest). The
+/// force reads C_D, C_L from the resampled direction table, the Jacobians
+/// the exact curves: on the translation rows they differ by the table's
+/// resampling error (1e-3, as in `tests/stability_checks.rs`).
 #[test]
 fn twist_linearisation_is_that_of_the_load() {
     let s = section(&two_spans());
@@ -139,19 +143,29 @@ fn twist_linearisation_is_that_of_the_load() {
             load.force(0.0, &zero, &m, &mut minus);
         }
         let dense = matrix.to_dense();
-        let (mut worst, mut scale) = (0.0f64, 0.0f64);
+        // [translation rows, twist rows]: (largest error, largest term).
+        let mut worst = [(0.0f64, 0.0f64); 2];
         for i in 0..n {
             let linear: f64 = -(0..n).map(|j| dense[(i, j)] * direction[j]).sum::<f64>();
             let difference = (plus[i] - minus[i]) / (2.0 * eps);
-            worst = worst.max((difference - linear).abs());
-            scale = scale.max(linear.abs());
+            let rows = &mut worst[usize::from(model.mesh.dofs.kind(i) == DofKind::Twist)];
+            rows.0 = rows.0.max((difference - linear).abs());
+            rows.1 = rows.1.max(linear.abs());
         }
-        assert!(scale > 0.0, "{name}");
-        assert!(worst < 1e-6 * scale, "{name}: {worst:e} against {scale:e}");
+        for ((error, scale), tolerance) in worst.into_iter().zip([1e-3, 1e-6]) {
+            assert!(scale > 0.0, "{name}");
+            assert!(
+                error < tolerance * scale,
+                "{name}: {error:e} against {scale:e}"
+            );
+        }
     }
-    // At rest the load is zero: its mean is carried by the static state.
+    // At rest the moment is zero: its mean, carried by the static state, is
+    // subtracted from the same curve (the force keeps the table's resampling
+    // error at rest, as in the 2-DOF load).
     load.force(0.0, &zero, &zero, &mut plus);
-    assert!(plus.iter().all(|f| *f == 0.0));
+    let twists = (0..n).filter(|&i| model.mesh.dofs.kind(i) == DofKind::Twist);
+    assert!(twists.map(|i| plus[i]).all(|m| m == 0.0));
 }
 
 fn case_error(text: &str) -> CaseError {

@@ -211,15 +211,12 @@ impl QuasiSteady {
     /// Mean (static) force per unit length (N/m) on the conductor at rest,
     /// from the exact spline: the drag and lift of the mean wind.
     pub fn mean_force(&self) -> [f64; 2] {
-        let [ry, rz] = self.relative_wind(0.0, 0.0);
-        let speed = (ry * ry + rz * rz).sqrt();
-        let s = self.coefficients.exact(self.ice_angle + rz.atan2(ry));
-        let k = self.half_rho_d * speed;
-        [k * (s.cd * ry - s.cl * rz), k * (s.cd * rz + s.cl * ry)]
+        let [f_y, f_z, _] = self.mean_load(0.0);
+        [f_y, f_z]
     }
 
     /// Moment per unit length about +x (N·m/m) on a conductor moving at
-    /// (ẏ, ż), untwisted: `−½ρD²|U_r|² C_M(α)`, exact spline.
+    /// (ẏ, ż), untwisted: `−½ρD²|U_r|² C_M(α)`, exact curve.
     pub fn moment(&self, vel_y: f64, vel_z: f64) -> f64 {
         self.section_load(vel_y, vel_z, 0.0, 0.0, 0.0)[2]
     }
@@ -239,7 +236,11 @@ impl QuasiSteady {
     /// on a section moving at (ẏ, ż) (m/s), twisted by ϑ (rad, from the
     /// untwisted static state) and turning at ϑ̇ (rad/s), the relative wind
     /// taken at the point `radius` (m) upwind (docs/torsion.md): α = θ + φ −
-    /// ϑ, exact curves. The twist path of the aerodynamic load.
+    /// ϑ. The twist path of the aerodynamic load. C_D and C_L come from the
+    /// direction table, read at the relative wind turned by −ϑ (the table
+    /// holds C(θ + direction)), so that an untwisted section gets bit for
+    /// bit the force of [`Self::force`]; C_M from its exact curve.
+    #[inline(always)]
     pub fn section_load(
         &self,
         vel_y: f64,
@@ -249,11 +250,28 @@ impl QuasiSteady {
         radius: f64,
     ) -> [f64; 3] {
         let [ry, rz] = self.relative_wind_at(vel_y, vel_z, twist_rate, radius);
+        let (sin, cos) = twist.sin_cos();
+        let (turned_y, turned_z) = (ry * cos + rz * sin, rz * cos - ry * sin);
+        let squared = ry * ry + rz * rz;
+        let speed = squared.sqrt();
+        let (cell, t) =
+            DirectionTable::locate(DirectionTable::position(pseudo_angle(turned_y, turned_z)));
+        let [f_y, f_z] = self.force_at(ry, rz, speed, cell, t);
+        let (cm, _) = (self.coefficients.moment()).eval(self.ice_angle + rz.atan2(ry) - twist);
+        [f_y, f_z, -self.half_rho_d * self.diameter * squared * cm]
+    }
+
+    /// The force and moment per unit length (N/m, N/m, N·m/m) at rest on a
+    /// section twisted by ϑ (rad), from the exact curves: the load the
+    /// static state carries.
+    pub fn mean_load(&self, twist: f64) -> [f64; 3] {
+        let [ry, rz] = self.relative_wind(0.0, 0.0);
+        let squared = ry * ry + rz * rz;
+        let speed = squared.sqrt();
         let alpha = self.ice_angle + rz.atan2(ry) - twist;
         let s = self.coefficients.exact(alpha);
         let (cm, _) = self.coefficients.moment().eval(alpha);
-        let squared = ry * ry + rz * rz;
-        let k = self.half_rho_d * squared.sqrt();
+        let k = self.half_rho_d * speed;
         [
             k * (s.cd * ry - s.cl * rz),
             k * (s.cd * rz + s.cl * ry),

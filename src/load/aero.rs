@@ -710,12 +710,11 @@ impl TwistLoad {
         let statics: Vec<f64> = nodes
             .map(|k| state.twist.get(k).copied().unwrap_or(0.0))
             .collect();
-        let mean = (spans.iter().zip(radius))
-            .flat_map(|(span, &r)| {
+        let mean = spans
+            .iter()
+            .flat_map(|span| {
                 let statics = &statics[span.positions()];
-                statics
-                    .iter()
-                    .map(move |&t| span.model.section_load(0.0, 0.0, t, 0.0, r))
+                statics.iter().map(|&t| span.model.mean_load(t))
             })
             .collect();
         Self {
