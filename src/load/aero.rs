@@ -23,6 +23,12 @@
 //! once from the mesh's DOF map, and the consistent loads are a three-point
 //! stencil. Only the span ends project (`benches/README.md`, issue 4).
 //! Every array is sized once; [`AeroLoad::force`] allocates nothing.
+//!
+//! With the twist DOF (issue 21) a separate path runs instead
+//! (`TwistLoad`): per node the twist changes the angle of attack, the
+//! relative wind is taken R upwind, and the moment loads the twist DOFs
+//! (docs/torsion.md § Aerodynamic moment and linearisation). Without it the
+//! 2-DOF kernel above runs unchanged.
 
 use super::Forcing;
 use crate::aero::{span_aerodynamics, QuasiSteady};
