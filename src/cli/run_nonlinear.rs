@@ -3,6 +3,7 @@
 
 use crate::error::{Error, Result};
 use crate::model::Section;
+use crate::nonlinear::newmark::Rule;
 use crate::nonlinear::run::Outcome;
 use crate::transient::Transient;
 
@@ -30,8 +31,12 @@ pub fn run(section: Section, json: bool) -> Result<()> {
 
 fn print_table(transient: &Transient, o: &Outcome) {
     println!(
-        "{}: nonlinear geometry, Newmark average acceleration, dt = {} s, {} steps (Newton: at most {} iterations a step)",
-        transient.section.title, o.dt, o.steps, o.most_iterations
+        "{}: nonlinear geometry, {}, dt = {} s, {} steps (Newton: at most {} iterations a step)",
+        transient.section.title,
+        Rule::of(transient.solver.scheme).map_or("", Rule::describe),
+        o.dt,
+        o.steps,
+        o.most_iterations
     );
     println!(
         "span  max tension (N)  min tension (N)  slack element-steps  mid-span up (m)  down (m)"

@@ -38,6 +38,7 @@ pub enum SchemeName {
     Rk4,
     Newmark,
     Hht,
+    Energy,
 }
 
 /// `solver.aero_load` names.
@@ -181,8 +182,16 @@ pub struct OutputTable {
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub enum Scheme {
     Rk4,
-    Newmark { gamma: f64, beta: f64 },
-    Hht { alpha: f64 },
+    Newmark {
+        gamma: f64,
+        beta: f64,
+    },
+    Hht {
+        alpha: f64,
+    },
+    /// The energy-momentum midpoint rule of the nonlinear geometry
+    /// ([`crate::nonlinear::newmark::Rule::EnergyMomentum`]).
+    Energy,
 }
 
 impl Scheme {
@@ -192,6 +201,7 @@ impl Scheme {
             Scheme::Rk4 => "rk4",
             Scheme::Newmark { .. } => "newmark",
             Scheme::Hht { .. } => "hht",
+            Scheme::Energy => "energy",
         }
     }
 }
@@ -301,6 +311,19 @@ impl Solver {
                     ));
                 }
                 Scheme::Hht { alpha }
+            }
+            SchemeName::Energy => {
+                if s.geometry != Geometry::Nonlinear {
+                    return Err(invalid(
+                        "solver.scheme",
+                        "\"energy\" steps the exact geometry only: it needs geometry = \"nonlinear\""
+                            .into(),
+                    ));
+                }
+                misplaced("solver.gamma", s.gamma, "newmark")?;
+                misplaced("solver.beta", s.beta, "newmark")?;
+                misplaced("solver.alpha", s.alpha, "hht")?;
+                Scheme::Energy
             }
         };
         let divergence_limit = s

@@ -7,8 +7,11 @@
 //! force is −T e at node a and +T e at node b; its tangent block is
 //! k = (EA/L₀)·[ε > 0]·e eᵀ + (T/l)(I − e eᵀ) (material + geometric), so a slack
 //! element adds nothing. Mass and load are lumped, L₀ times the per-length
-//! values at each interior node.
+//! values at each interior node. For the energy-conserving step the chain
+//! also gives the discrete gradient of its strain energy between two
+//! displacements ([`Chain::discrete_gradient`], [`super::gradient`]).
 
+use super::gradient;
 use crate::linalg::banded::BandCholesky;
 use crate::statics::SpanState;
 use faer::sparse::SymbolicSparseColMat;
@@ -40,11 +43,26 @@ pub struct Chain {
     pattern: SymbolicSparseColMat<usize>,
 }
 
+/// The 3 × 3 block of entries `entry(r, c)`.
+fn block(entry: impl Fn(usize, usize) -> f64) -> [[f64; 3]; 3] {
+    std::array::from_fn(|r| std::array::from_fn(|c| entry(r, c)))
+}
+
+/// b − a.
+fn difference(b: Vec3, a: Vec3) -> Vec3 {
+    [b[0] - a[0], b[1] - a[1], b[2] - a[2]]
+}
+
+/// Euclidean length.
+fn norm(d: Vec3) -> f64 {
+    (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt()
+}
+
 /// Tension (N) and strain of one element for the node positions a, b, and
 /// its unit vector and current length.
 fn element_state(xa: Vec3, xb: Vec3, l0: f64, ea: f64) -> (f64, f64, Vec3, f64) {
-    let d = [xb[0] - xa[0], xb[1] - xa[1], xb[2] - xa[2]];
-    let l = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
+    let d = difference(xb, xa);
+    let l = norm(d);
     let strain = (l - l0) / l0;
     let e = [d[0] / l, d[1] / l, d[2] / l];
     (ea * strain.max(0.0), strain, e, l)
@@ -70,12 +88,8 @@ impl Chain {
         }
         let n = 3 * free;
         let pattern = SymbolicSparseColMat::new_checked(n, n, col_ptr, None, row_idx);
-        let chord = [
-            span.right[0] - span.left[0],
-            span.right[1] - span.left[1],
-            span.right[2] - span.left[2],
-        ];
-        let c = (chord[0] * chord[0] + chord[1] * chord[1] + chord[2] * chord[2]).sqrt();
+        let chord = difference(span.right, span.left);
+        let c = norm(chord);
         Self {
             reference,
             element_length,
@@ -171,31 +185,88 @@ impl Chain {
         for el in 0..n {
             let (t, strain, e, l) =
                 element_state(self.position(u, el), self.position(u, el + 1), l0, ea);
-            // Free-node indices of the element's ends (None at a dead-end).
-            let a = (el > 0).then(|| el - 1);
-            let b = (el + 1 < n).then_some(el);
-            for i in 0..3 {
-                if let Some(a) = a {
-                    force[3 * a + i] -= t * e[i];
-                }
-                if let Some(b) = b {
-                    force[3 * b + i] += t * e[i];
-                }
-            }
-            let Some(values) = tangent.as_deref_mut() else {
-                continue;
-            };
-            let material = if strain > 0.0 { ea / l0 } else { 0.0 };
-            let geometric = t / l;
-            for r in 0..3 {
-                for c in 0..3 {
+            let pull = [t * e[0], t * e[1], t * e[2]];
+            let stiffness = tangent.is_some().then(|| {
+                let material = if strain > 0.0 { ea / l0 } else { 0.0 };
+                let geometric = t / l;
+                block(|r, c| {
                     let eye = if r == c { 1.0 } else { 0.0 };
-                    let k = material * e[r] * e[c] + geometric * (eye - e[r] * e[c]);
-                    for (p, q, sign) in [(a, a, 1.0), (b, b, 1.0), (a, b, -1.0), (b, a, -1.0)] {
-                        if let (Some(p), Some(q)) = (p, q) {
-                            let s = self.slot(p, r, q, c);
-                            values[s] += sign * k;
-                        }
+                    material * e[r] * e[c] + geometric * (eye - e[r] * e[c])
+                })
+            });
+            self.scatter(el, pull, force, tangent.as_deref_mut().zip(stiffness));
+        }
+    }
+
+    /// The discrete gradient of the strain energy between the displacements
+    /// `u0` and `u1` ([`super::gradient`]): writes into `force` the internal
+    /// force whose work on u₁ − u₀ is exactly the change of strain energy,
+    /// and, when given, adds into `tangent` its derivative in u₁, made
+    /// symmetric (the bar vector d₁ replaced by the midpoint d_mid in the
+    /// stress's derivative, exact as d₁ → d₀) so the band Cholesky can take
+    /// it.
+    pub fn discrete_gradient(
+        &self,
+        (u0, u1): (&[f64], &[f64]),
+        force: &mut [f64],
+        mut tangent: Option<&mut [f64]>,
+    ) {
+        force.fill(0.0);
+        let (l0, ea, n) = (self.element_length, self.ea, self.elements());
+        for el in 0..n {
+            let d0 = difference(self.position(u0, el + 1), self.position(u0, el));
+            let d1 = difference(self.position(u1, el + 1), self.position(u1, el));
+            let length1 = norm(d1);
+            let (s, slope) = gradient::stress(norm(d0) / l0, length1 / l0, ea);
+            let mid = [
+                0.5 * (d0[0] + d1[0]),
+                0.5 * (d0[1] + d1[1]),
+                0.5 * (d0[2] + d1[2]),
+            ];
+            let pull = [s / l0 * mid[0], s / l0 * mid[1], s / l0 * mid[2]];
+            let stiffness = tangent.is_some().then(|| {
+                let (spring, stiffening) = (0.5 * s / l0, slope / (l0 * l0 * length1));
+                block(|r, c| {
+                    let eye = if r == c { 1.0 } else { 0.0 };
+                    spring * eye + stiffening * mid[r] * mid[c]
+                })
+            });
+            self.scatter(el, pull, force, tangent.as_deref_mut().zip(stiffness));
+        }
+    }
+
+    /// Adds element `el`'s pull on its right node `pull` (−pull on its left
+    /// one) into `force`, and its 3 × 3 block k (k on both nodes' diagonal
+    /// blocks, −k off the diagonal) into the tangent's values; dead-end
+    /// nodes take nothing.
+    fn scatter(
+        &self,
+        el: usize,
+        pull: Vec3,
+        force: &mut [f64],
+        tangent: Option<(&mut [f64], [[f64; 3]; 3])>,
+    ) {
+        let n = self.elements();
+        // Free-node indices of the element's ends (None at a dead-end).
+        let a = (el > 0).then(|| el - 1);
+        let b = (el + 1 < n).then_some(el);
+        for i in 0..3 {
+            if let Some(a) = a {
+                force[3 * a + i] -= pull[i];
+            }
+            if let Some(b) = b {
+                force[3 * b + i] += pull[i];
+            }
+        }
+        let Some((values, k)) = tangent else {
+            return;
+        };
+        for (r, row) in k.iter().enumerate() {
+            for (c, k) in row.iter().enumerate() {
+                for (p, q, sign) in [(a, a, 1.0), (b, b, 1.0), (a, b, -1.0), (b, a, -1.0)] {
+                    if let (Some(p), Some(q)) = (p, q) {
+                        let s = self.slot(p, r, q, c);
+                        values[s] += sign * k;
                     }
                 }
             }

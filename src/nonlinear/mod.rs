@@ -7,13 +7,16 @@
 //!   force and tangent (material + geometric);
 //! - [`equilibrium`]: Newton from the elastic catenary of the static state to
 //!   the chain's own equilibrium under the same load;
-//! - [`newmark`]: the average-acceleration rule with a Newton loop per step.
+//! - [`newmark`]: the time step with a Newton loop: Newmark's average
+//!   acceleration, or the energy-momentum rule built on [`gradient`], the
+//!   discrete gradient of a bar's strain energy (`[solver] scheme = "energy"`).
 //!
 //! This slice covers sections whose supports are all dead-ends (each span
 //! then moves on its own); suspension strings are refused by
 //! [`check_supported`].
 
 pub mod chain;
+pub mod gradient;
 pub mod newmark;
 pub mod run;
 

@@ -1,25 +1,69 @@
-//! Newmark's average-acceleration rule (γ = ½, β = ¼) on a [`Chain`], with a
-//! Newton loop per step on the new displacement:
+//! Time steps on a [`Chain`] with Newmark's average-acceleration kinematics
+//! (γ = ½, β = ¼: u₁ − u₀ = dt (v₀ + v₁)/2) and a Newton loop per step on the
+//! new displacement u₁, under one of two [`Rule`]s for the internal force:
 //!
-//! r(u₁) = f_ext − M a₁ − C v₁ − f_int(u₁), a₁ = 4/dt² (u₁ − u₀ − dt v₀) − a₀,
-//! v₁ = 2/dt (u₁ − u₀) − v₀, J = 4/dt² M + 2/dt C + K_t(u₁),
+//! - [`Rule::Trapezoidal`], Newmark proper: the balance at the step's end,
+//!   r(u₁) = f_ext − M a₁ − C v₁ − f_int(u₁), a₁ = 4/dt² (u₁ − u₀ − dt v₀) − a₀,
+//!   v₁ = 2/dt (u₁ − u₀) − v₀, J = 4/dt² M + 2/dt C + K_t(u₁);
+//! - [`Rule::EnergyMomentum`], the discrete-gradient midpoint rule (Gonzalez
+//!   1996; Simo & Tarnow 1992): the balance over the step,
+//!   r(u₁) = f_ext − M (v₁ − v₀)/dt − C (v₀ + v₁)/2 − f_alg(u₀, u₁), with
+//!   f_alg the discrete gradient of the strain energy
+//!   ([`Chain::discrete_gradient`]), J = 2/dt² M + 1/dt C + ∂f_alg/∂u₁
+//!   (made symmetric). Undamped, it keeps kinetic + strain energy − the
+//!   load's work exactly (to Newton's tolerance and round-off), slack
+//!   included; its `a` is the step's mean acceleration (v₁ − v₀)/dt.
 //!
-//! refactorised per iteration in place (band Cholesky, the pattern fixed).
-//! Damping is Rayleigh, C = α M + β K_t(u_s), with the tangent at the static
-//! state u_s.
+//! The iteration matrix is refactorised per iteration in place (band
+//! Cholesky, the pattern fixed). Damping is Rayleigh, C = α M + β K_t(u_s),
+//! with the tangent at the static state u_s.
 
 use super::{Chain, MAX_ITERATIONS};
 use crate::error::IntegrateError;
 use crate::linalg::banded::BandCholesky;
+use crate::model::solver::Scheme;
 
 /// Relative size of the last Newton increment (to the largest displacement,
 /// at least 1 mm) below which a step has converged.
 pub const TOLERANCE: f64 = 1e-10;
 
+/// Where a step takes the internal force (module docs).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Rule {
+    /// Newmark average acceleration: the balance at the step's end.
+    Trapezoidal,
+    /// The energy-momentum midpoint rule with the discrete gradient.
+    EnergyMomentum,
+}
+
+impl Rule {
+    /// The rule of a case's `solver.scheme` in the nonlinear geometry:
+    /// `"newmark"` with its default γ = ½, β = ¼, or `"energy"`; `None` for
+    /// the schemes the nonlinear geometry does not step.
+    pub fn of(scheme: Scheme) -> Option<Self> {
+        match scheme {
+            Scheme::Newmark { gamma, beta } if gamma == 0.5 && beta == 0.25 => {
+                Some(Self::Trapezoidal)
+            }
+            Scheme::Energy => Some(Self::EnergyMomentum),
+            _ => None,
+        }
+    }
+
+    /// What the rule is, for the run's header.
+    pub fn describe(self) -> &'static str {
+        match self {
+            Self::Trapezoidal => "Newmark average acceleration",
+            Self::EnergyMomentum => "energy-momentum (discrete gradient)",
+        }
+    }
+}
+
 /// One chain stepped in time.
 #[derive(Debug, Clone)]
 pub struct Newmark {
     pub chain: Chain,
+    pub rule: Rule,
     /// s.
     pub dt: f64,
     /// s.
@@ -44,9 +88,10 @@ pub struct Newmark {
 }
 
 impl Newmark {
-    /// Starts at displacement `u` and velocity `v` (free DOFs); `static_u`
-    /// is the equilibrium whose tangent the stiffness-proportional damping
-    /// `beta` uses, `alpha` the mass-proportional one (1/s and s).
+    /// Starts at displacement `u` and velocity `v` (free DOFs), stepped by
+    /// [`Rule::Trapezoidal`] (see [`Newmark::with_rule`]); `static_u` is the
+    /// equilibrium whose tangent the stiffness-proportional damping `beta`
+    /// uses, `alpha` the mass-proportional one (1/s and s).
     pub fn new(
         chain: Chain,
         dt: f64,
@@ -61,6 +106,7 @@ impl Newmark {
         damping.iter_mut().for_each(|c| *c *= beta);
         chain.add_diagonal(&mut damping, alpha * chain.node_mass);
         let mut s = Self {
+            rule: Rule::Trapezoidal,
             dt,
             time: 0.0,
             a: vec![0.0; n],
@@ -87,6 +133,11 @@ impl Newmark {
         s
     }
 
+    /// The same start stepped by `rule`.
+    pub fn with_rule(self, rule: Rule) -> Self {
+        Self { rule, ..self }
+    }
+
     /// Advances one step; returns the Newton iterations it took.
     ///
     /// # Errors
@@ -95,7 +146,6 @@ impl Newmark {
     /// definite; [`IntegrateError::Diverged`] on a non-finite state.
     pub fn step(&mut self) -> Result<usize, IntegrateError> {
         let (dt, n) = (self.dt, self.chain.dofs());
-        let (load, m) = (self.chain.node_load, self.chain.node_mass);
         self.u0.copy_from_slice(&self.u);
         self.v0.copy_from_slice(&self.v);
         self.a0.copy_from_slice(&self.a);
@@ -103,23 +153,12 @@ impl Newmark {
         for i in 0..n {
             self.u[i] += dt * self.v0[i] + 0.5 * dt * dt * self.a0[i];
         }
-        let (ka, kv) = (4.0 / (dt * dt), 2.0 / dt);
         let mut increment = f64::INFINITY;
         for iteration in 1..=MAX_ITERATIONS {
-            for i in 0..n {
-                let du = self.u[i] - self.u0[i];
-                self.a[i] = ka * (du - dt * self.v0[i]) - self.a0[i];
-                self.v[i] = kv * du - self.v0[i];
-            }
-            self.tangent.copy_from_slice(&self.damping);
-            self.tangent.iter_mut().for_each(|c| *c *= kv);
-            self.chain.add_diagonal(&mut self.tangent, ka * m);
-            self.chain
-                .internal(&self.u, &mut self.force, Some(&mut self.tangent));
-            self.chain
-                .multiply(&self.damping, &self.v, &mut self.damped);
-            for i in 0..n {
-                self.residual[i] = load[i % 3] - m * self.a[i] - self.damped[i] - self.force[i];
+            self.kinematics();
+            match self.rule {
+                Rule::Trapezoidal => self.assemble_trapezoidal(),
+                Rule::EnergyMomentum => self.assemble_energy_momentum(),
             }
             if !self.chain.factorise(&self.tangent, &mut self.factor) {
                 break;
@@ -140,21 +179,75 @@ impl Newmark {
                 });
             }
             if increment <= TOLERANCE * largest {
-                for i in 0..n {
-                    let du = self.u[i] - self.u0[i];
-                    self.a[i] = ka * (du - dt * self.v0[i]) - self.a0[i];
-                    self.v[i] = kv * du - self.v0[i];
-                }
+                self.kinematics();
                 self.time += dt;
                 return Ok(iteration);
             }
         }
         Err(IntegrateError::NoConvergence {
-            scheme: "nonlinear newmark",
+            scheme: match self.rule {
+                Rule::Trapezoidal => "nonlinear newmark",
+                Rule::EnergyMomentum => "nonlinear energy-momentum",
+            },
             t: self.time + dt,
             iterations: MAX_ITERATIONS,
             increment,
         })
+    }
+
+    /// The velocity and acceleration of the present u₁ under the rule.
+    fn kinematics(&mut self) {
+        let dt = self.dt;
+        let (ka, kv) = (4.0 / (dt * dt), 2.0 / dt);
+        for i in 0..self.chain.dofs() {
+            let du = self.u[i] - self.u0[i];
+            self.v[i] = kv * du - self.v0[i];
+            self.a[i] = match self.rule {
+                Rule::Trapezoidal => ka * (du - dt * self.v0[i]) - self.a0[i],
+                Rule::EnergyMomentum => (self.v[i] - self.v0[i]) / dt,
+            };
+        }
+    }
+
+    /// The residual and iteration matrix of Newmark proper at u₁.
+    fn assemble_trapezoidal(&mut self) {
+        let dt = self.dt;
+        let (load, m) = (self.chain.node_load, self.chain.node_mass);
+        let (ka, kv) = (4.0 / (dt * dt), 2.0 / dt);
+        self.tangent.copy_from_slice(&self.damping);
+        self.tangent.iter_mut().for_each(|c| *c *= kv);
+        self.chain.add_diagonal(&mut self.tangent, ka * m);
+        self.chain
+            .internal(&self.u, &mut self.force, Some(&mut self.tangent));
+        self.chain
+            .multiply(&self.damping, &self.v, &mut self.damped);
+        for i in 0..self.chain.dofs() {
+            self.residual[i] = load[i % 3] - m * self.a[i] - self.damped[i] - self.force[i];
+        }
+    }
+
+    /// The residual and iteration matrix of the energy-momentum rule at u₁.
+    fn assemble_energy_momentum(&mut self) {
+        let dt = self.dt;
+        let (load, m) = (self.chain.node_load, self.chain.node_mass);
+        self.tangent.copy_from_slice(&self.damping);
+        self.tangent.iter_mut().for_each(|c| *c /= dt);
+        self.chain
+            .add_diagonal(&mut self.tangent, 2.0 / (dt * dt) * m);
+        self.chain.discrete_gradient(
+            (&self.u0, &self.u),
+            &mut self.force,
+            Some(&mut self.tangent),
+        );
+        // C v_mid, the midpoint velocity held in `residual` meanwhile.
+        for i in 0..self.chain.dofs() {
+            self.residual[i] = 0.5 * (self.v0[i] + self.v[i]);
+        }
+        self.chain
+            .multiply(&self.damping, &self.residual, &mut self.damped);
+        for i in 0..self.chain.dofs() {
+            self.residual[i] = load[i % 3] - m * self.a[i] - self.damped[i] - self.force[i];
+        }
     }
 
     /// J, kinetic + strain energy − the work of the (constant) load from the

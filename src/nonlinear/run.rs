@@ -2,7 +2,7 @@
 //! from its own equilibrium, stepped by [`Newmark`], with the tensions and
 //! the mid-span motion tracked per span.
 
-use super::newmark::Newmark;
+use super::newmark::{Newmark, Rule};
 use super::{check_supported, equilibrium, Chain};
 use crate::error::{CaseError, Error, IntegrateError};
 use crate::model::damping::DampingModel;
@@ -50,6 +50,13 @@ fn check(transient: &Transient) -> Result<(), CaseError> {
         key: key.into(),
         reason: reason.into(),
     };
+    if Rule::of(transient.solver.scheme).is_none() {
+        return Err(invalid(
+            "solver.scheme",
+            "solver.geometry = \"nonlinear\" steps with scheme = \"newmark\" (gamma = 0.5, \
+             beta = 0.25) or \"energy\"",
+        ));
+    }
     if section.wind.is_some() || section.aero.is_some() {
         return Err(invalid(
             "solver.geometry",
@@ -74,7 +81,8 @@ fn check(transient: &Transient) -> Result<(), CaseError> {
 }
 
 /// Runs the transient of `transient` (prepared by the linear path: its
-/// statics, step and Rayleigh coefficients) in the nonlinear geometry. The
+/// statics, step and Rayleigh coefficients) in the nonlinear geometry, by
+/// the [`Rule`] of its `solver.scheme`. The
 /// start is at rest, displaced from each span's equilibrium by
 /// `initial.amplitude` · sin(πx/l) along its in-plane normal ([`Chain::half_sine`]); `stop` ends it
 /// early (the outcome then covers the steps taken).
@@ -87,6 +95,7 @@ pub fn run(transient: &Transient, stop: &AtomicBool) -> Result<Outcome, Error> {
     let section = &transient.section;
     let rayleigh = transient.model.structural_damping.rayleigh;
     let amplitude = transient.solver.initial_amplitude;
+    let rule = Rule::of(transient.solver.scheme).expect("checked");
     let mut runs = Vec::new();
     for span in &transient.state.spans {
         let chain = Chain::new(span, section.elements_per_span, section.conductor.ea);
@@ -100,7 +109,8 @@ pub fn run(transient: &Transient, stop: &AtomicBool) -> Result<Outcome, Error> {
             (u, v),
             &rest,
             (rayleigh.alpha, rayleigh.beta),
-        );
+        )
+        .with_rule(rule);
         runs.push((run, rest));
     }
     let mut spans = (runs.iter().enumerate())

@@ -295,7 +295,7 @@ fn choose_step(
             let mut mass = structure.mass_solver()?;
             Some(stability::rk4_limit(&structure, &mut mass)?)
         }
-        Scheme::Newmark { .. } | Scheme::Hht { .. } => None,
+        Scheme::Newmark { .. } | Scheme::Hht { .. } | Scheme::Energy => None,
     };
     Ok(time_step::choose(
         modes,
@@ -478,6 +478,15 @@ impl Transient {
                 self.newmark(structure, params, dt)?
             }
             Scheme::Hht { alpha } => self.newmark(structure, NewmarkParams::hht(alpha), dt)?,
+            // Validation keeps it to the nonlinear geometry (crate::nonlinear).
+            Scheme::Energy => {
+                return Err(CaseError::Invalid {
+                    path: self.section.label.clone(),
+                    key: "solver.scheme".into(),
+                    reason: "\"energy\" needs geometry = \"nonlinear\"".into(),
+                }
+                .into())
+            }
         })
     }
 
