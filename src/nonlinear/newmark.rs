@@ -156,10 +156,7 @@ impl Newmark {
         let mut increment = f64::INFINITY;
         for iteration in 1..=MAX_ITERATIONS {
             self.kinematics();
-            match self.rule {
-                Rule::Trapezoidal => self.assemble_trapezoidal(),
-                Rule::EnergyMomentum => self.assemble_energy_momentum(),
-            }
+            self.assemble();
             if !self.chain.factorise(&self.tangent, &mut self.factor) {
                 break;
             }
@@ -209,42 +206,36 @@ impl Newmark {
         }
     }
 
-    /// The residual and iteration matrix of Newmark proper at u₁.
-    fn assemble_trapezoidal(&mut self) {
+    /// The residual r(u₁) and the iteration matrix of the rule at u₁.
+    fn assemble(&mut self) {
         let dt = self.dt;
         let (load, m) = (self.chain.node_load, self.chain.node_mass);
-        let (ka, kv) = (4.0 / (dt * dt), 2.0 / dt);
+        // The rule's factors of M and C in the iteration matrix.
+        let (ka, kv) = match self.rule {
+            Rule::Trapezoidal => (4.0 / (dt * dt), 2.0 / dt),
+            Rule::EnergyMomentum => (2.0 / (dt * dt), 1.0 / dt),
+        };
         self.tangent.copy_from_slice(&self.damping);
         self.tangent.iter_mut().for_each(|c| *c *= kv);
         self.chain.add_diagonal(&mut self.tangent, ka * m);
-        self.chain
-            .internal(&self.u, &mut self.force, Some(&mut self.tangent));
-        self.chain
-            .multiply(&self.damping, &self.v, &mut self.damped);
-        for i in 0..self.chain.dofs() {
-            self.residual[i] = load[i % 3] - m * self.a[i] - self.damped[i] - self.force[i];
+        let tangent = Some(&mut self.tangent[..]);
+        match self.rule {
+            Rule::Trapezoidal => {
+                self.chain.internal(&self.u, &mut self.force, tangent);
+                self.chain
+                    .multiply(&self.damping, &self.v, &mut self.damped);
+            }
+            Rule::EnergyMomentum => {
+                let ends = (&self.u0[..], &self.u[..]);
+                self.chain.discrete_gradient(ends, &mut self.force, tangent);
+                // C v_mid, the midpoint velocity held in `residual` meanwhile.
+                for i in 0..self.chain.dofs() {
+                    self.residual[i] = 0.5 * (self.v0[i] + self.v[i]);
+                }
+                self.chain
+                    .multiply(&self.damping, &self.residual, &mut self.damped);
+            }
         }
-    }
-
-    /// The residual and iteration matrix of the energy-momentum rule at u₁.
-    fn assemble_energy_momentum(&mut self) {
-        let dt = self.dt;
-        let (load, m) = (self.chain.node_load, self.chain.node_mass);
-        self.tangent.copy_from_slice(&self.damping);
-        self.tangent.iter_mut().for_each(|c| *c /= dt);
-        self.chain
-            .add_diagonal(&mut self.tangent, 2.0 / (dt * dt) * m);
-        self.chain.discrete_gradient(
-            (&self.u0, &self.u),
-            &mut self.force,
-            Some(&mut self.tangent),
-        );
-        // C v_mid, the midpoint velocity held in `residual` meanwhile.
-        for i in 0..self.chain.dofs() {
-            self.residual[i] = 0.5 * (self.v0[i] + self.v[i]);
-        }
-        self.chain
-            .multiply(&self.damping, &self.residual, &mut self.damped);
         for i in 0..self.chain.dofs() {
             self.residual[i] = load[i % 3] - m * self.a[i] - self.damped[i] - self.force[i];
         }
