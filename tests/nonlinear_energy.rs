@@ -197,8 +197,8 @@ fn energy_is_conserved_at_two_half_waves() {
 }
 
 /// The same at issue 22's resolution (200 elements, dt 0.005 s), 1000
-/// periods: about 18 min a start in release on a shared 2-core machine
-/// (measured for V₀ sin(πx/l): 1.2e-9 of the oscillation's energy).
+/// periods: 21 min for both starts in release on a shared 2-core machine
+/// (measured 1.2e-9 and 3.0e-11 of the oscillation's energy).
 #[test]
 #[ignore]
 fn energy_is_conserved_at_the_reference_resolution() {
