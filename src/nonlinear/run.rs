@@ -4,12 +4,11 @@
 //! stepped by [`Newmark`], with the tensions, the monitored nodes and the
 //! support reactions tracked at every output sample.
 
-use super::newmark::Newmark;
+use super::newmark::{Newmark, Rule};
 use super::{check_supported, equilibrium, Chain};
 use crate::error::{CaseError, Error, IntegrateError};
 use crate::mesh::Mesh;
 use crate::model::damping::DampingModel;
-use crate::model::solver::Scheme;
 use crate::statics::MAX_ELASTIC_STRAIN;
 use crate::transient::peaks::{ReactionRecord, ReactionSummary};
 use crate::transient::Transient;
@@ -96,16 +95,11 @@ fn check(transient: &Transient) -> Result<(), CaseError> {
         ));
     }
     let solver = &transient.solver;
-    if solver.scheme
-        != (Scheme::Newmark {
-            gamma: 0.5,
-            beta: 0.25,
-        })
-    {
+    if Rule::of(solver.scheme).is_none() {
         return Err(invalid(
             "solver.scheme",
-            "solver.geometry = \"nonlinear\" steps with Newmark average acceleration only so \
-             far: scheme = \"newmark\" without gamma and beta",
+            "solver.geometry = \"nonlinear\" steps with scheme = \"newmark\" (gamma = 0.5, \
+             beta = 0.25) or \"energy\"",
         ));
     }
     if solver.divergence_limit.is_some() {
@@ -148,10 +142,10 @@ fn on_chain(mesh: &Mesh, span: usize, q: &[f64]) -> Vec<f64> {
 
 /// Runs the transient of `transient` (prepared by the linear path: its
 /// statics, modes, start, step and Rayleigh coefficients) in the nonlinear
-/// geometry. Each span starts at its chain's equilibrium plus the linear
-/// run's initial displacement, with its initial velocity (any
-/// `initial.kind`); `stop` ends it early (the outcome then covers the steps
-/// taken).
+/// geometry, by the [`Rule`] of its `solver.scheme`. Each span starts at its
+/// chain's equilibrium plus the linear run's initial displacement, with its
+/// initial velocity (any `initial.kind`); `stop` ends it early (the outcome
+/// then covers the steps taken).
 ///
 /// # Errors
 /// [`CaseError`] for what the slice does not model; the statics' and the
@@ -165,6 +159,7 @@ pub fn run(transient: &Transient, stop: &AtomicBool) -> Result<Outcome, Error> {
         transient.initial_displacement(),
         transient.initial_velocity(),
     );
+    let rule = Rule::of(transient.solver.scheme).expect("checked");
     let mut runs = Vec::new();
     for (j, span) in transient.state.spans.iter().enumerate() {
         let chain = Chain::new(span, section.elements_per_span, section.conductor.ea);
@@ -178,7 +173,8 @@ pub fn run(transient: &Transient, stop: &AtomicBool) -> Result<Outcome, Error> {
             (u, v),
             &rest,
             (rayleigh.alpha, rayleigh.beta),
-        );
+        )
+        .with_rule(rule);
         runs.push((run, rest));
     }
     let mut spans = (1..=runs.len())
