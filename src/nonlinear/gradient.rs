@@ -6,10 +6,7 @@
 //! tension-only law of [`super::Chain`] (λ = l/L₀ the stretch), written in the
 //! Green strain E = (λ² − 1)/2. Between the stretches λ₀ and λ₁ of a step's
 //! ends, the algorithmic second Piola–Kirchhoff stress resultant is
-//!
-//!     S = (ψ(E₁) − ψ(E₀)) / (E₁ − E₀),
-//!
-//! and the bar's force on its right node is (S/L₀)·d_mid with d_mid the
+//! S = (ψ(E₁) − ψ(E₀)) / (E₁ − E₀), and the bar's force on its right node is (S/L₀)·d_mid with d_mid the
 //! midpoint of the bar vectors d₀ and d₁. Then force·(d₁ − d₀) =
 //! S (l₁² − l₀²)/(2L₀) = L₀ (ψ₁ − ψ₀): the step's work is the energy change.
 
