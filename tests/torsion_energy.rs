@@ -17,41 +17,8 @@ use gallop::mesh::{DofKind, DofMap};
 use gallop::model::Section;
 use std::f64::consts::{PI, TAU};
 
-/// A level 120 m span between dead-ends, 12 elements, with torsion and ice
-/// whose mass centre sits 2 cm from the axis at ψ₀ = 30° (its weight twists
-/// the span statically, by −0.3 rad at mid-span by the linear estimate, so
-/// at the static state the first moment couples the twist with both
-/// translations). No [wind], [aero]: free vibration; no
-/// structural damping.
-const CASE: &str = r#"
-title = "free 3-DOF span"
-[conductor]
-diameter = 0.03
-mass_per_length = 1.6
-ea = 1.0e8
-torsional_stiffness = 800.0
-polar_inertia = 3.0e-4
-[ice]
-mass_per_length = 0.8
-diameter = 0.06
-polar_inertia = 1.0e-3
-eccentricity = 0.02
-eccentricity_angle_deg = 30.0
-[[support]]
-x = 0.0
-z = 30.0
-kind = "dead-end"
-[[support]]
-x = 120.0
-z = 30.0
-kind = "dead-end"
-[tension]
-horizontal = 15000.0
-[mesh]
-elements_per_span = 12
-[damping]
-ratio = 0.0
-"#;
+#[path = "torsion_support/eccentric.rs"]
+mod eccentric;
 
 /// ½ vᵀ M_× v: the kinetic energy of M's twist–translation entries alone.
 fn coupling_energy(s: &Structure, dofs: &DofMap, v: &[f64]) -> f64 {
@@ -72,7 +39,8 @@ fn coupling_energy(s: &Structure, dofs: &DofMap, v: &[f64]) -> f64 {
 
 #[test]
 fn average_acceleration_keeps_the_3_dof_energy_over_1000_periods() {
-    let section = Section::from_toml(CASE, "free 3-DOF span").expect("valid case");
+    let text = format!("title = \"free 3-DOF span\"{}", eccentric::SPAN);
+    let section = Section::from_toml(&text, "free 3-DOF span").expect("valid case");
     let state = gallop::statics::solve(&section).expect("statics");
     let model = LinearModel::new(&section, &state);
     let s = model.structure();

@@ -20,44 +20,18 @@ use std::path::{Path, PathBuf};
 
 mod cli_common;
 use cli_common::{gallop, write_case};
+#[path = "torsion_support/eccentric.rs"]
+mod eccentric;
 
 /// m, the initial shape's largest DOF (m or rad).
 const AMPLITUDE: f64 = 0.01;
 
-/// A level 120 m span between dead-ends, 12 elements, with torsion and ice
-/// 2 cm off the axis at ψ₀ = 30° (statically twisted by its weight, so the
-/// first moment couples the twist with both translations); undamped free
+/// The eccentrically iced span ([`eccentric::SPAN`]): undamped free
 /// vibration from mode `mode` (1-based), steps of `dt` s over `duration` s.
 fn case(mode: usize, dt: f64, duration: f64) -> String {
+    let span = eccentric::SPAN;
     format!(
-        r#"title = "twisting span"
-[conductor]
-diameter = 0.03
-mass_per_length = 1.6
-ea = 1.0e8
-torsional_stiffness = 800.0
-polar_inertia = 3.0e-4
-[ice]
-mass_per_length = 0.8
-diameter = 0.06
-polar_inertia = 1.0e-3
-eccentricity = 0.02
-eccentricity_angle_deg = 30.0
-[[support]]
-x = 0.0
-z = 30.0
-kind = "dead-end"
-[[support]]
-x = 120.0
-z = 30.0
-kind = "dead-end"
-[tension]
-horizontal = 15000.0
-[mesh]
-elements_per_span = 12
-[damping]
-ratio = 0.0
-[solver]
+        r#"title = "twisting span"{span}[solver]
 scheme = "newmark"
 dt = {dt:e}
 duration = {duration:e}

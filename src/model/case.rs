@@ -19,6 +19,22 @@ fn default_ice_density() -> f64 {
     GLAZE_ICE_DENSITY
 }
 
+/// The text of the case file at `path`, and the label that names it in
+/// messages (its path as given).
+///
+/// # Errors
+/// [`CaseError::Read`] if the file cannot be read.
+pub fn read_text(path: &std::path::Path) -> Result<(String, String), CaseError> {
+    let label = path.display().to_string();
+    match std::fs::read_to_string(path) {
+        Ok(text) => Ok((text, label)),
+        Err(source) => Err(CaseError::Read {
+            path: label,
+            source,
+        }),
+    }
+}
+
 /// Parses TOML `text` (a case, a coefficient table, a segment file) into
 /// `T`; `label` names it in messages.
 ///

@@ -183,11 +183,7 @@ impl Section {
     /// # Errors
     /// [`CaseError`] naming the file and the offending key.
     pub fn from_file(path: &Path) -> Result<Self, CaseError> {
-        let label = path.display().to_string();
-        let text = std::fs::read_to_string(path).map_err(|source| CaseError::Read {
-            path: label.clone(),
-            source,
-        })?;
+        let (text, label) = case::read_text(path)?;
         Self::from_toml(&text, &label)
     }
 
