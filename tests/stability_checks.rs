@@ -109,6 +109,47 @@ fn without_wind_the_eigen_damping_is_the_structural_damping() {
     assert!(scan.branches.iter().any(|b| b.damping_ratio[0] < 0.0045));
 }
 
+/// `[damping] torsion_ratio` (issue 21) in the stability scan: without
+/// wind C_a = 0, so every branch's eigen damping ratio is its structural
+/// one, `torsion_ratio` on the torsional modes and `ratio` on the others
+/// (the modal damping model of `gallop run`, applied to the Ritz modes of
+/// each state by their family).
+#[test]
+fn without_wind_the_torsional_modes_take_the_torsion_ratio() {
+    let text = THREE_SPANS
+        .replace("elements_per_span = 100", "elements_per_span = 40")
+        .replacen(
+            "[conductor]\n",
+            "[conductor]\ntorsional_stiffness = 60.0\n",
+            1,
+        )
+        .replacen("[damping]\n", "[damping]\ntorsion_ratio = 0.02\n", 1);
+    let section = Section::from_toml(&text, "meshes/three-span-section.toml").unwrap();
+    let analysis = Stability::prepare(section, 0.0, options(20, 60)).unwrap();
+    let scan = analysis.scan(&[0.0]).unwrap();
+    let torsional = (scan.branches.iter())
+        .filter(|b| b.mode.family == gallop::mesh::Family::Torsional)
+        .count();
+    assert!(
+        torsional >= 2,
+        "{torsional} torsional modes among the lowest 20"
+    );
+    for b in &scan.branches {
+        let expected = match b.mode.family {
+            gallop::mesh::Family::Torsional => 0.02,
+            _ => 0.005,
+        };
+        let zeta = b.damping_ratio[0];
+        assert!(
+            (zeta - expected).abs() < 1e-9,
+            "mode {} ({:?}): {zeta}",
+            b.mode.index,
+            b.mode.family
+        );
+        assert!((b.structural_damping_ratio - expected).abs() < 1e-9);
+    }
+}
+
 #[test]
 fn a_table_stable_at_every_angle_never_gallops() {
     // C_D = 1, C_L = 0.5 sin α: dC_L/dα + C_D = 1 + 0.5 cos α ≥ 0.5.

@@ -30,6 +30,19 @@ impl EnergyShares {
     }
 }
 
+/// The family holding the largest of the kinetic-energy shares
+/// `[in-plane, out-of-plane, torsional]` (a tie goes to in-plane, then
+/// out-of-plane).
+pub fn dominant_family([in_plane, out_of_plane, torsional]: [f64; 3]) -> Family {
+    if torsional > in_plane.max(out_of_plane) {
+        Family::Torsional
+    } else if in_plane >= out_of_plane {
+        Family::InPlane
+    } else {
+        Family::OutOfPlane
+    }
+}
+
 /// φᵀ M φ split by span and family, element by element.
 pub fn energy_shares(mesh: &Mesh, phi: ColRef<'_, f64>) -> EnergyShares {
     let mut spans = vec![[0.0; 3]; mesh.spans.len()];
@@ -116,14 +129,8 @@ pub fn mirror_correlation(mesh: &Mesh, phi: ColRef<'_, f64>, span: usize, family
 /// Classifies the M-normalised shape `phi` of eigenvalue `lambda` ((rad/s)²).
 pub fn classify(mesh: &Mesh, phi: ColRef<'_, f64>, lambda: f64, index: usize) -> Mode {
     let shares = energy_shares(mesh, phi);
-    let [in_plane, out_of_plane, torsional] = shares.families();
-    let family = if torsional > in_plane.max(out_of_plane) {
-        Family::Torsional
-    } else if in_plane >= out_of_plane {
-        Family::InPlane
-    } else {
-        Family::OutOfPlane
-    };
+    let families = shares.families();
+    let family = dominant_family(families);
     let span = shares
         .spans
         .iter()
@@ -158,6 +165,6 @@ pub fn classify(mesh: &Mesh, phi: ColRef<'_, f64>, lambda: f64, index: usize) ->
         symmetry,
         span,
         modal_mass: 1.0 / (largest * largest),
-        in_plane_share: in_plane,
+        in_plane_share: families[0],
     }
 }

@@ -62,13 +62,13 @@ use crate::error::{Error, SolveError};
 use crate::linalg::SpdSolver;
 use crate::load::AeroLoad;
 use crate::mesh::Family;
-use crate::modal::{self, ModalOptions, Mode, Modes};
+use crate::modal::{self, classify, ModalOptions, Mode, Modes};
 use crate::model::damping::DampingModel;
 use crate::model::Section;
 use crate::statics::{self, StaticState};
 use faer::linalg::matmul::matmul;
 use faer::sparse::linalg::matmul::sparse_dense_matmul;
-use faer::{c64, Accum, Mat, Par};
+use faer::{c64, Accum, Mat, MatRef, Par};
 use rayon::prelude::*;
 
 /// Options of a stability scan.
@@ -196,6 +196,19 @@ pub(crate) fn with_speed(section: &Section, speed: f64) -> Section {
 }
 
 /// `f` over `items`, on rayon's pool if `parallel`.
+/// The family index of each Ritz mode whose coordinates in `basis` are the
+/// columns of `eta`: the family holding the largest share of its kinetic
+/// energy, as [`crate::modal`] classifies the undamped modes.
+fn ritz_families(model: &LinearModel, basis: MatRef<'_, f64>, eta: MatRef<'_, f64>) -> Vec<usize> {
+    let shapes = basis * eta;
+    (0..shapes.ncols())
+        .map(|j| {
+            let shares = classify::energy_shares(&model.mesh, shapes.col(j)).families();
+            classify::dominant_family(shares).index()
+        })
+        .collect()
+}
+
 fn map<T: Sync, R: Send>(items: &[T], parallel: bool, f: impl Fn(&T) -> R + Sync + Send) -> Vec<R> {
     if parallel {
         items.par_iter().map(f).collect()
@@ -247,12 +260,12 @@ impl Stability {
         let size = options.basis.max(damped).min(n);
         let basis = modal::solve(&model, &ModalOptions::new(size))
             .map_err(|e| crate::validity::explain_uplift(&section, &state, e.into()))?;
-        let ratio = section.damping_ratio;
-        let damping = modal::damping_for(&model, &basis, ratio, &section.damping_model, damped);
+        let ratios = modal::family_ratios(&section);
+        let damping = modal::family_damping(&model, &basis, ratios, &section.damping_model, damped);
         let structural = match section.damping_model {
             DampingModel::Rayleigh { .. } => StructuralDamping::Rayleigh(damping.rayleigh),
             DampingModel::Modal { .. } => StructuralDamping::Modal {
-                ratio,
+                ratios,
                 modes: damped,
             },
         };
@@ -366,7 +379,8 @@ impl Stability {
         if let Some(ka) = &linearised.stiffness {
             reduced = reduced.with_aero_stiffness(ka.as_ref(), basis.as_ref());
         }
-        let mut spectrum = reduced::solve(&reduced, self.structural, speed)?;
+        let families = |eta: MatRef<'_, f64>| ritz_families(model, basis.as_ref(), eta);
+        let mut spectrum = reduced::solve(&reduced, self.structural, &families, speed)?;
         // η_ref = (MΦ)ᵀ Z η, for the real and imaginary parts.
         let mut g = Mat::<f64>::zeros(basis.ncols(), basis.ncols());
         matmul(

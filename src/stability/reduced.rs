@@ -143,14 +143,22 @@ pub fn damping_ratio(lambda: c64) -> f64 {
 pub enum StructuralDamping {
     /// C = α M + β K.
     Rayleigh(Rayleigh),
-    /// `ratio` on each of the lowest `modes` Ritz modes of the state and
-    /// ζ ω / ω_N above them, as [`crate::assemble::Damping::modal`] builds
-    /// it on the finite-element model.
-    Modal { ratio: f64, modes: usize },
+    /// On each of the lowest `modes` Ritz modes of the state the ratio of
+    /// its family (`ratios`, indexed by [`crate::mesh::Family::index`]), and
+    /// β ω / 2 above them with β = min 2ζ_j / ω_j over those, as
+    /// [`crate::assemble::Damping::modal`] builds it on the finite-element
+    /// model.
+    Modal { ratios: [f64; 3], modes: usize },
 }
 
+/// The family index ([`crate::mesh::Family::index`]) of each Ritz mode,
+/// given their generalised coordinates η in the basis (one column a mode):
+/// asked only when the families' ratios differ.
+pub type RitzFamilies<'a> = &'a dyn Fn(MatRef<'_, f64>) -> Vec<usize>;
+
 /// Solves the reduced system of `reduced` at wind speed `speed` (m/s) with
-/// the structural damping `damping`.
+/// the structural damping `damping`, its Ritz modes' families told by
+/// `families`.
 ///
 /// # Errors
 /// [`SolveError::AtSpeed`] if M_r or K_r is not positive definite or the
@@ -158,6 +166,7 @@ pub enum StructuralDamping {
 pub fn solve(
     reduced: &Reduced,
     damping: StructuralDamping,
+    families: RitzFamilies<'_>,
     speed: f64,
 ) -> Result<Spectrum, SolveError> {
     let n = reduced.len();
@@ -199,14 +208,24 @@ pub fn solve(
         StructuralDamping::Rayleigh(r) => {
             undamped.iter().map(|&w| 2.0 * w * r.ratio_at(w)).collect()
         }
-        StructuralDamping::Modal { ratio, modes } => {
-            let top = undamped[modes.clamp(1, n) - 1];
-            let beta = 2.0 * ratio / top;
+        StructuralDamping::Modal { ratios, modes } => {
+            let modes = modes.clamp(1, n);
+            let ratio_of: Vec<f64> = if ratios.iter().all(|&r| r == ratios[0]) {
+                vec![ratios[0]; modes]
+            } else {
+                // η = L⁻ᵀ V of the damped Ritz modes.
+                let mut eta = evd.U().subcols(0, modes).to_owned();
+                solve_upper_triangular_in_place(l.transpose(), eta.as_mut(), Par::Seq);
+                families(eta.as_ref()).iter().map(|&f| ratios[f]).collect()
+            };
+            let beta = (0..modes)
+                .map(|i| 2.0 * ratio_of[i] / undamped[i])
+                .fold(f64::INFINITY, f64::min);
             (0..n)
                 .map(|i| {
                     let w = undamped[i];
                     if i < modes {
-                        2.0 * ratio * w
+                        2.0 * ratio_of[i] * w
                     } else {
                         beta * w * w
                     }
