@@ -454,12 +454,7 @@ fn print_table(s: &RunSummary) {
     );
     let spans = s.max_tension_per_span.len();
     for (k, m) in s.monitors.iter().enumerate() {
-        // Mid-spans come first, one per span; `[[monitor]]` rows name theirs.
-        let label = if k < spans {
-            String::new()
-        } else {
-            format!("  {}", m.label)
-        };
+        let label = row_label(k, spans, &m.label);
         match &m.metrics {
             Some(o) => println!(
                 "{:>4} {:>10.4} {:>10.4} {:>9.4} {:>9.4} {:>9.4} {:>8.2} {:>17} {:>9} {:>11.4e}{label}",
@@ -554,11 +549,7 @@ fn print_monitor_twist(s: &RunSummary) {
     println!("{:>4} {:>12} {:>11}", "", "[deg]", "[deg]");
     let spans = s.max_tension_per_span.len();
     for (k, m) in s.monitors.iter().enumerate() {
-        let label = if k < spans {
-            String::new()
-        } else {
-            format!("  {}", m.label)
-        };
+        let label = row_label(k, spans, &m.label);
         match &m.twist {
             Some(t) => println!(
                 "{:>4} {:>12.4} {:>11}{label}",
@@ -859,5 +850,16 @@ pub fn run(args: RunArgs) -> Result<()> {
             }
         ))),
         Some(reason) => Err(Error::RunFailed(reason)),
+    }
+}
+
+/// The suffix of monitor row `k` of a table whose first `spans` rows are
+/// the mid-spans, one per span: empty for those, the `[[monitor]]`'s label
+/// for the others.
+fn row_label(k: usize, spans: usize, label: &str) -> String {
+    if k < spans {
+        String::new()
+    } else {
+        format!("  {label}")
     }
 }
