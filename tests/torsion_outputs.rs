@@ -150,7 +150,17 @@ fn the_results_file_holds_the_twist_and_its_dof_map() {
     let dir = scratch("file");
     let path = write_case(&dir, &case(mode, period / 40.0, 6.0 * period));
     let h5 = dir.join("results.h5");
-    let (code, stdout, stderr) = gallop(&["run", s(&path), "--out", s(&h5), "--json", "--meshio"]);
+    let csv = dir.join("csv");
+    let (code, stdout, stderr) = gallop(&[
+        "run",
+        s(&path),
+        "--out",
+        s(&h5),
+        "--json",
+        "--meshio",
+        "--csv",
+        s(&csv),
+    ]);
     assert_eq!(code, 0, "{stderr}");
     let json: serde_json::Value = serde_json::from_str(&stdout).unwrap();
 
@@ -194,6 +204,45 @@ fn the_results_file_holds_the_twist_and_its_dof_map() {
     let last = format!("steps/{}/twist", steps - 1);
     let copied = series.dataset(&last).unwrap().read_f64().unwrap();
     assert_eq!(copied, twist[steps - 1]);
+
+    // monitors.csv: the mid-span monitor's twist column is the field's
+    // twist at that node, sample for sample.
+    let text = std::fs::read_to_string(csv.join("monitors.csv")).unwrap();
+    let mut lines = text.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    assert_eq!(
+        header,
+        [
+            "t_s",
+            "span1_horizontal_m",
+            "span1_vertical_m",
+            "span1_twist_rad"
+        ]
+    );
+    let mid = gallop::transient::Monitor::midspan(&mesh, 0).node;
+    let rows: Vec<f64> = lines
+        .map(|l| l.split(',').nth(3).unwrap().parse().unwrap())
+        .collect();
+    assert_eq!(rows.len(), steps);
+    assert!(rows.iter().zip(&twist).all(|(c, field)| *c == field[mid]));
+    assert!(rows.iter().any(|c| c.abs() > 0.1 * AMPLITUDE));
+
+    // /modes/twist: the twist part of each stored mode shape, beside the
+    // translations of /modes/shapes. The run starts from that mode, so its
+    // initial twist is the stored twist shape times one factor.
+    let modes = gallop::output::read_modes(&h5).unwrap().modes;
+    assert_eq!(modes.twist.len(), modes.omega.len());
+    let shape = &modes.twist[mode - 1];
+    let scale = twist[0][mid] / shape[mid];
+    assert!(scale.is_finite() && scale != 0.0);
+    for (node, t) in shape.iter().enumerate() {
+        let initial = twist[0][node];
+        assert!(
+            (scale * t - initial).abs() < 1e-12 * AMPLITUDE,
+            "node {node}: {} against {initial}",
+            scale * t
+        );
+    }
 }
 
 /// Without torsion keys nothing of the twist appears: no dataset, no
@@ -229,4 +278,5 @@ fn a_case_without_torsion_writes_no_twist() {
     let xdmf = std::fs::read_to_string(dir.join("results.xdmf")).unwrap();
     assert!(!xdmf.contains("twist"));
     assert!(read_twist_steps(&h5, 0, 1).is_err());
+    assert!(file.dataset("modes/twist").is_err());
 }

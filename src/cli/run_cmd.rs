@@ -181,7 +181,7 @@ impl Files {
             .map(|(k, m)| column_prefix(&m.label, m.span, k < mesh.spans.len()))
             .collect();
         let csv = csv
-            .map(|dir| CsvSink::create(dir, mesh.spans.len(), &prefixes, map.len()))
+            .map(|dir| CsvSink::create(dir, mesh.spans.len(), &prefixes, &map))
             .transpose()?;
         let nodes = map.len();
         let twist_nodes = if map.has_twist() { nodes } else { 0 };

@@ -1,5 +1,6 @@
 //! The CSV time series of `gallop run --csv`: `monitors.csv` (m, per
-//! monitor its horizontal y and vertical z displacement), `span_tension.csv`
+//! monitor its horizontal y and vertical z displacement; rad, its twist
+//! about +x in a case with torsion), `span_tension.csv`
 //! (N, per span the horizontal tension) and `support_reactions.csv` (N, per
 //! support the force on it along x, y, z), one row a sample, time in s.
 
@@ -16,6 +17,8 @@ pub struct CsvSink {
     tension: std::io::BufWriter<std::fs::File>,
     reactions: std::io::BufWriter<std::fs::File>,
     scratch: Vec<[f64; 3]>,
+    /// rad, every node's twist; empty without torsion (no twist columns).
+    twist: Vec<f64>,
 }
 
 const CSV_FILES: [&str; 3] = ["monitors.csv", "span_tension.csv", "support_reactions.csv"];
@@ -40,8 +43,9 @@ pub fn column_prefix(label: &str, span: usize, midspan: bool) -> String {
 }
 
 impl CsvSink {
-    /// `monitors`: (column prefix) per monitor, in recording order.
-    pub fn create(dir: &Path, spans: usize, prefixes: &[String], nodes: usize) -> Result<Self> {
+    /// `prefixes`: the column prefix of each monitor, in recording order;
+    /// `map` gives the node count and whether twist columns are written.
+    pub fn create(dir: &Path, spans: usize, prefixes: &[String], map: &NodalMap) -> Result<Self> {
         let fail = |source| OutputError::Io {
             path: dir.to_path_buf(),
             action: "write",
@@ -69,6 +73,9 @@ impl CsvSink {
         let mut header_r = String::from("t_s");
         for p in prefixes {
             header_m += &format!(",{p}_horizontal_m,{p}_vertical_m");
+            if map.has_twist() {
+                header_m += &format!(",{p}_twist_rad");
+            }
         }
         for j in 1..=spans {
             header_t += &format!(",span{j}_h_N");
@@ -84,7 +91,8 @@ impl CsvSink {
             monitors,
             tension,
             reactions,
-            scratch: vec![[0.0; 3]; nodes],
+            scratch: vec![[0.0; 3]; map.len()],
+            twist: vec![0.0; if map.has_twist() { map.len() } else { 0 }],
         })
     }
 
@@ -105,10 +113,17 @@ impl CsvSink {
             })
         };
         map.nodal_into(q, &mut self.scratch);
+        let twist = !self.twist.is_empty();
+        if twist {
+            map.twist_into(q, &mut self.twist);
+        }
         write!(self.monitors, "{t}").map_err(fail)?;
         for &n in nodes {
             let d = self.scratch[n];
             write!(self.monitors, ",{},{}", d[1], d[2]).map_err(fail)?;
+            if twist {
+                write!(self.monitors, ",{}", self.twist[n]).map_err(fail)?;
+            }
         }
         writeln!(self.monitors).map_err(fail)?;
         write!(self.tension, "{t}").map_err(fail)?;

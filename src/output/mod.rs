@@ -125,6 +125,10 @@ pub struct ModesData {
     /// m, shape of each mode at each node, (x, y, z) components, in any
     /// normalisation the solver documents.
     pub shapes: Vec<Vec<[f64; 3]>>,
+    /// rad, twist of each mode at each node (about +x, counter-clockwise in
+    /// the section figure), in the shapes' normalisation; 0 at a node
+    /// without a twist DOF. Empty for a mesh without torsion.
+    pub twist: Vec<Vec<f64>>,
 }
 
 /// Damping ratio of each mode against mean wind speed.

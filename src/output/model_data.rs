@@ -153,6 +153,7 @@ pub fn modes_data(model: &LinearModel, modes: &Modes) -> ModesData {
     let n = model.dof_count();
     let mut q = vec![0.0; n];
     let mut nodal = vec![[0.0; 3]; map.len()];
+    let mut twist = Vec::new();
     let shapes = (0..modes.modes.len())
         .map(|i| {
             let col = modes.shapes.col(i);
@@ -160,6 +161,11 @@ pub fn modes_data(model: &LinearModel, modes: &Modes) -> ModesData {
                 *qd = col[d];
             }
             map.nodal_into(&q, &mut nodal);
+            if map.has_twist() {
+                let mut t = vec![0.0; map.len()];
+                map.twist_into(&q, &mut t);
+                twist.push(t);
+            }
             nodal.clone()
         })
         .collect();
@@ -171,6 +177,7 @@ pub fn modes_data(model: &LinearModel, modes: &Modes) -> ModesData {
             .map(|m| format!("{} {}", m.family.name(), m.symmetry.name()))
             .collect(),
         shapes,
+        twist,
     }
 }
 

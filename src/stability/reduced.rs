@@ -179,13 +179,14 @@ pub fn solve(
         .llt(Side::Lower)
         .map_err(|_| fail(SolveError::ProjectedNotPositiveDefinite { matrix: "mass" }))?;
     let l = llt.L();
-    // X ↦ L⁻¹ X L⁻ᵀ.
+    // X ↦ L⁻¹ X L⁻ᵀ = (L⁻¹ (L⁻¹ X)ᵀ)ᵀ; the last transpose matters for the
+    // non-symmetric C_a and K_a, whose right eigenvectors are the shapes.
     let congruence = |x: &Mat<f64>| {
         let mut y = x.clone();
         solve_lower_triangular_in_place(l, y.as_mut(), Par::Seq);
         let mut y = y.transpose().to_owned();
         solve_lower_triangular_in_place(l, y.as_mut(), Par::Seq);
-        y
+        y.transpose().to_owned()
     };
     let k = congruence(&reduced.stiffness);
     let evd = k.self_adjoint_eigen(Side::Lower).map_err(|cause| {
@@ -327,4 +328,56 @@ pub fn solve(
         structural_ratios,
         undamped,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The returned shapes are right eigenvectors of the projected
+    /// quadratic problem: (λ²M_r + λC_r + K_r + K_a,r) η = 0, with C_r and
+    /// K_a,r non-symmetric (as the aerodynamic terms are) and M_r not the
+    /// identity (as at a state other than the basis's own).
+    #[test]
+    fn the_shapes_are_right_eigenvectors_of_the_quadratic_problem() {
+        let mass = Mat::from_fn(3, 3, |i, j| {
+            [[2.0, 0.3, 0.1], [0.3, 1.5, 0.2], [0.1, 0.2, 1.0]][i][j]
+        });
+        let stiffness = Mat::from_fn(3, 3, |i, j| {
+            [[9.0, -1.0, 0.5], [-1.0, 6.0, 0.7], [0.5, 0.7, 4.0]][i][j]
+        });
+        let aero = Mat::from_fn(3, 3, |i, j| {
+            [[0.2, 1.1, -0.4], [-0.6, 0.1, 0.9], [0.3, -0.8, -0.2]][i][j]
+        });
+        let aero_stiffness = Mat::from_fn(3, 3, |i, j| {
+            [[0.0, 0.7, 0.0], [-0.2, 0.0, 0.5], [0.4, 0.0, 0.1]][i][j]
+        });
+        let reduced = Reduced {
+            mass: mass.clone(),
+            stiffness: stiffness.clone(),
+            aero: aero.clone(),
+            aero_stiffness: Some(aero_stiffness.clone()),
+        };
+        let undamped = StructuralDamping::Modal {
+            ratios: [0.0; 3],
+            modes: 3,
+        };
+        let spectrum = solve(&reduced, undamped, &|_| Vec::new(), 1.0).unwrap();
+        assert_eq!(spectrum.eigenvalues.len(), 3);
+        let c = |x: f64| c64::new(x, 0.0);
+        for (j, &lambda) in spectrum.eigenvalues.iter().enumerate() {
+            let mut worst = 0.0f64;
+            for r in 0..3 {
+                let mut sum = c64::new(0.0, 0.0);
+                for k in 0..3 {
+                    let a = lambda * lambda * c(mass[(r, k)])
+                        + lambda * c(aero[(r, k)])
+                        + c(stiffness[(r, k)] + aero_stiffness[(r, k)]);
+                    sum += a * spectrum.shapes[(k, j)];
+                }
+                worst = worst.max(sum.norm());
+            }
+            assert!(worst < 1e-12, "root {lambda}: residual {worst}");
+        }
+    }
 }

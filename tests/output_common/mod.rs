@@ -109,6 +109,7 @@ pub fn header_with(per_span: usize) -> ResultsHeader {
                 "in-plane antisymmetric".to_string(),
             ],
             shapes,
+            twist: Vec::new(),
         }),
         stability: Some(StabilityData {
             wind_speed: (0..=10).map(|j| 2.0 * j as f64).collect(),

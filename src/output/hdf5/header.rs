@@ -73,6 +73,13 @@ pub(super) fn validate_header(path: &Path, h: &ResultsHeader) -> Result<()> {
         if md.shapes.iter().any(|s| s.len() != n) {
             return Err(invalid(path, format!("modes: each shape needs {n} nodes")));
         }
+        if !md.twist.is_empty() && (md.twist.len() != k || md.twist.iter().any(|t| t.len() != n)) {
+            return Err(invalid(
+                path,
+                format!("modes: the twist needs {k} shapes of {n} nodes, or none"),
+            ));
+        }
+        check_finite(path, "modes.twist", md.twist.iter().flatten().copied())?;
         check_finite(path, "modes.omega", md.omega.iter().copied())?;
         check_finite(
             path,
@@ -223,6 +230,18 @@ fn add_modes(b: &mut FileBuilder, md: &ModesData, n: usize, each_mode: bool) {
         "mode shapes [mode × node × (x, y, z)], mass-normalised (φᵀ M φ = 1 with M in kg, \
          so per unit modal coordinate of 1 kg^1/2·m)",
     );
+    if !md.twist.is_empty() {
+        let twist: Vec<f64> = md.twist.iter().flatten().copied().collect();
+        f64_dataset(
+            &mut g,
+            "twist",
+            &twist,
+            &[k, n],
+            "rad kg^-1/2",
+            "twist of each mode shape [mode × node] about +x (counter-clockwise in the section \
+             figure), in the normalisation of /modes/shapes; 0 at a node without a twist DOF",
+        );
+    }
     if each_mode {
         for (i, shape) in md.shapes.iter().enumerate() {
             f64_dataset(

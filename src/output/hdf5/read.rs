@@ -248,6 +248,14 @@ pub fn read_modes(path: &Path) -> Result<ModesRecord> {
     let flat = read_f64_in(&file, path, "modes/shapes")?;
     let n = nodes.len().max(1);
     let shapes = flat.chunks(3 * n).map(to3).collect();
+    let twist = if has(&file, "modes/twist") {
+        read_f64_in(&file, path, "modes/twist")?
+            .chunks(n)
+            .map(<[f64]>::to_vec)
+            .collect()
+    } else {
+        Vec::new()
+    };
     Ok(ModesRecord {
         title: title_in(&file, path)?,
         nodes,
@@ -255,6 +263,7 @@ pub fn read_modes(path: &Path) -> Result<ModesRecord> {
             omega,
             family,
             shapes,
+            twist,
         },
     })
 }
