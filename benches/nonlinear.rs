@@ -5,11 +5,10 @@
 //! 10-span sections (benches/common, 100 elements a span, each span's chain
 //! between fixed ends, as between dead-ends), every chain stepped once per
 //! iteration, at the same step and start. The figure of merit is
-//! node-steps per second: flat over the span counts if a step's cost is
-//! linear in the DOFs. Not 100 spans: there the first step of a span some
-//! 30 km from the origin does not converge (the Newton increment floors at
-//! 8e-13 m, the round-off of coordinates of 3e4 m, above the step's
-//! tolerance 1e-10 of the displacement; benches/README.md).
+//! node-steps per second: flat over the span counts 1, 10 and 100 if a
+//! step's cost is linear in the DOFs (the 100-span section reaches some
+//! 30 km from the origin; the chain keeps positions relative to each span's
+//! left support, so it steps there as at the origin).
 
 mod common;
 
@@ -43,7 +42,7 @@ fn bench_nonlinear_step(c: &mut Criterion) {
     group.bench_function("reference-span", |b| {
         b.iter(|| black_box(&mut run).step().expect("step"))
     });
-    for spans in [1, 10] {
+    for spans in [1, 10, 100] {
         let section = common::bare_line_section(spans, 100);
         let state = statics::solve(&section).expect("statics");
         let mut runs: Vec<Newmark> = (state.spans.iter())

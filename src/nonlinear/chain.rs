@@ -11,6 +11,7 @@
 //! also gives the discrete gradient of its strain energy between two
 //! displacements ([`Chain::discrete_gradient`], [`super::gradient`]).
 
+use super::aero::BarAero;
 use super::gradient;
 use crate::linalg::banded::BandCholesky;
 use crate::statics::SpanState;
@@ -23,8 +24,13 @@ type Vec3 = [f64; 3];
 /// pattern of its tangent (3 × 3 blocks, node-major, both triangles).
 #[derive(Debug, Clone)]
 pub struct Chain {
-    /// m, global positions of the n + 1 nodes at the reference (the elastic
-    /// catenary of the static state), dead-ends first and last.
+    /// m, positions of the n + 1 nodes at the reference (the elastic
+    /// catenary of the static state) relative to the left support `left`
+    /// (global axes), dead-ends first and last. Relative, so that a bar
+    /// vector keeps the round-off of a span's size wherever the span lies: a
+    /// span 30 km from the origin would otherwise lose three digits to the
+    /// coordinates and its Newton increment floor above the step's
+    /// tolerance.
     pub reference: Vec<Vec3>,
     /// m, unstretched length of every element.
     pub element_length: f64,
@@ -32,8 +38,13 @@ pub struct Chain {
     pub ea: f64,
     /// kg, lumped mass of every interior node.
     pub node_mass: f64,
-    /// N, lumped external load (x, y, z) of every interior node.
+    /// N, lumped dead load (x, y, z) of every interior node: the weight,
+    /// and the mean wind force of the static state unless `aero` loads the
+    /// bars instead.
     pub node_load: Vec3,
+    /// The aerodynamic load in each bar's current frame, if any
+    /// ([`Chain::with_aero`]).
+    pub aero: Option<BarAero>,
     /// Unit vectors of the span's plane at the static state: in-plane normal
     /// to the chord ("up") and out-of-plane (`up × along`).
     pub up: Vec3,
@@ -73,10 +84,16 @@ impl Chain {
     /// The chain of `elements` elements on a solved span (between dead-ends:
     /// the ends stay fixed).
     pub fn new(span: &SpanState, elements: usize, ea: f64) -> Self {
-        let reference = (span.profile(elements).iter())
-            .map(|p| [p.x, p.y, p.z])
+        let l0 = span.catenary.unstretched_length;
+        let element_length = l0 / elements as f64;
+        // The catenary's own offsets from the left clamp, not global
+        // positions less `left` (that would keep the global round-off).
+        let reference = (0..=elements)
+            .map(|k| {
+                let (along, up) = span.catenary.position(l0 * k as f64 / elements as f64);
+                span.plane.to_global(along, up)
+            })
             .collect::<Vec<_>>();
-        let element_length = span.catenary.unstretched_length / elements as f64;
         let free = elements - 1;
         let (mut col_ptr, mut row_idx) = (vec![0], Vec::new());
         for node in 0..free {
@@ -105,8 +122,114 @@ impl Chain {
             across: span.plane.normal(),
             along: [chord[0] / c, chord[1] / c, chord[2] / c],
             left: span.left,
+            aero: None,
             pattern,
         }
+    }
+
+    /// The same chain loaded by `aero` in each bar's current frame instead
+    /// of the static state's mean wind force as a dead load: the dead load
+    /// becomes the weight alone, `weight` N/m of unstretched length.
+    pub fn with_aero(self, aero: BarAero, weight: f64) -> Self {
+        Self {
+            node_load: [0.0, 0.0, -weight * self.element_length],
+            aero: Some(aero),
+            ..self
+        }
+    }
+
+    /// m/s, node k's velocity for the free-DOF velocity `v` (zero at the
+    /// dead-ends).
+    fn velocity(&self, v: &[f64], k: usize) -> Vec3 {
+        if k == 0 || k == self.elements() {
+            return [0.0; 3];
+        }
+        [v[3 * k - 3], v[3 * k - 2], v[3 * k - 1]]
+    }
+
+    /// Writes into `load` the external load (N, free DOFs) at the
+    /// displacement `u` and velocity `v`: the dead load, plus the
+    /// aerodynamic force of every bar, half on each end.
+    pub fn external(&self, u: &[f64], v: &[f64], load: &mut [f64]) {
+        self.external_with(|k| self.position(u, k), |k| self.velocity(v, k), load);
+    }
+
+    /// [`Self::external`] at the midpoint of two states (u₀, v₀), (u₁, v₁):
+    /// the load the energy-momentum rule balances over its step.
+    pub fn external_between(
+        &self,
+        (u0, u1): (&[f64], &[f64]),
+        (v0, v1): (&[f64], &[f64]),
+        load: &mut [f64],
+    ) {
+        let mid = |a: Vec3, b: Vec3| {
+            [
+                0.5 * (a[0] + b[0]),
+                0.5 * (a[1] + b[1]),
+                0.5 * (a[2] + b[2]),
+            ]
+        };
+        self.external_with(
+            |k| mid(self.position(u0, k), self.position(u1, k)),
+            |k| mid(self.velocity(v0, k), self.velocity(v1, k)),
+            load,
+        );
+    }
+
+    fn external_with(
+        &self,
+        position: impl Fn(usize) -> Vec3,
+        velocity: impl Fn(usize) -> Vec3,
+        load: &mut [f64],
+    ) {
+        for (i, f) in load.iter_mut().enumerate() {
+            *f = self.node_load[i % 3];
+        }
+        let Some(aero) = &self.aero else {
+            return;
+        };
+        let n = self.elements();
+        let (mut xa, mut va) = (position(0), velocity(0));
+        for el in 0..n {
+            let (xb, vb) = (position(el + 1), velocity(el + 1));
+            let mean = [
+                0.5 * (va[0] + vb[0]),
+                0.5 * (va[1] + vb[1]),
+                0.5 * (va[2] + vb[2]),
+            ];
+            let f = aero.bar_force(difference(xb, xa), mean);
+            for (node, free) in [(el, el > 0), (el + 1, el + 1 < n)] {
+                if free {
+                    for i in 0..3 {
+                        load[3 * (node - 1) + i] += 0.5 * f[i];
+                    }
+                }
+            }
+            (xa, va) = (xb, vb);
+        }
+    }
+
+    /// N (global), the external load the lumping leaves on the left
+    /// (`left`) or right support node at the displacement `u` and velocity
+    /// `v` (`None`: at rest): half its end bar's dead load and aerodynamic
+    /// force.
+    pub fn support_load(&self, u: &[f64], v: Option<&[f64]>, left: bool) -> Vec3 {
+        let n = self.elements();
+        let (a, b) = if left { (0, 1) } else { (n - 1, n) };
+        let f = self.aero.as_ref().map_or([0.0; 3], |aero| {
+            let velocity = |k| v.map_or([0.0; 3], |v| self.velocity(v, k));
+            let (va, vb) = (velocity(a), velocity(b));
+            let d = difference(self.position(u, b), self.position(u, a));
+            aero.bar_force(
+                d,
+                [
+                    0.5 * (va[0] + vb[0]),
+                    0.5 * (va[1] + vb[1]),
+                    0.5 * (va[2] + vb[2]),
+                ],
+            )
+        });
+        std::array::from_fn(|i| 0.5 * (self.node_load[i] + f[i]))
     }
 
     /// Number of elements.
@@ -133,7 +256,7 @@ impl Chain {
     /// left support.
     pub fn chord_coordinate(&self, k: usize) -> f64 {
         let p = self.reference[k];
-        (0..3).map(|i| (p[i] - self.left[i]) * self.along[i]).sum()
+        (0..3).map(|i| p[i] * self.along[i]).sum()
     }
 
     /// The field `amplitude` · sin(πx/l) along `direction` on the free DOFs
@@ -152,7 +275,8 @@ impl Chain {
         field
     }
 
-    /// m, current position of node k for the free-DOF displacement `u`.
+    /// m, current position of node k for the free-DOF displacement `u`,
+    /// relative to the left support.
     pub fn position(&self, u: &[f64], k: usize) -> Vec3 {
         let p = self.reference[k];
         if k == 0 || k == self.elements() {

@@ -3,6 +3,7 @@
 //! translations per node, moving with its exact geometry
 //! (docs/nonlinear.md, "Formulation").
 //!
+//! - [`aero`]: the quasi-steady load in each bar's current frame;
 //! - [`chain`]: the bars' exact stretch, tension T = EA·max(ε, 0), internal
 //!   force and tangent (material + geometric);
 //! - [`equilibrium`]: Newton from the elastic catenary of the static state to
@@ -15,6 +16,7 @@
 //! then moves on its own); suspension strings are refused by
 //! [`check_supported`].
 
+pub mod aero;
 pub mod chain;
 pub mod gradient;
 pub mod newmark;
@@ -49,8 +51,9 @@ pub fn check_supported(section: &Section) -> Result<(), CaseError> {
 }
 
 /// The displacement (m, free DOFs, from the chain's reference) at which the
-/// chain is in equilibrium under its lumped load, by Newton on
-/// K_t(u) Δu = f_ext − f_int(u) from u = 0, until the residual is 1e-10 of
+/// chain is in equilibrium under its lumped load (the dead load, and with
+/// [`Chain::aero`] the bars' wind force at rest, which moves with them), by
+/// Newton on K_t(u) Δu = f_ext(u) − f_int(u) from u = 0 (K_t structural), until the residual is 1e-10 of
 /// a node's load or the increment 1e-12 of the span's length.
 ///
 /// # Errors
@@ -62,14 +65,16 @@ pub fn equilibrium(chain: &Chain) -> Result<Vec<f64>, SolveError> {
     let (mut u, mut force, mut residual) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
     let mut tangent = vec![0.0; chain.stored()];
     let mut factor: Option<BandCholesky> = None;
-    let load = chain.node_load;
+    let (rest, mut load) = (vec![0.0; n], vec![0.0; n]);
+    chain.external(&u, &rest, &mut load);
     let scale = load.iter().map(|f| f.abs()).fold(0.0, f64::max).max(1e-300);
     let mut norm = f64::INFINITY;
     for _ in 0..MAX_ITERATIONS {
         tangent.fill(0.0);
         chain.internal(&u, &mut force, Some(&mut tangent));
+        chain.external(&u, &rest, &mut load);
         for (i, r) in residual.iter_mut().enumerate() {
-            *r = load[i % 3] - force[i];
+            *r = load[i] - force[i];
         }
         norm = residual.iter().map(|r| r.abs()).fold(0.0, f64::max);
         if !norm.is_finite() {

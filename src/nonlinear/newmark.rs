@@ -14,6 +14,12 @@
 //!   load's work exactly (to Newton's tolerance and round-off), slack
 //!   included; its `a` is the step's mean acceleration (v₁ − v₀)/dt.
 //!
+//! f_ext is the chain's external load ([`Chain::external`]): the dead load,
+//! and with [`Chain::aero`] the bars' aerodynamic force at u₁, v₁ (at the
+//! step's midpoint under the energy-momentum rule, which then keeps no
+//! energy: the wind works). The aerodynamic terms stay out of J (module
+//! docs of [`super::aero`]).
+//!
 //! The iteration matrix is refactorised per iteration in place (band
 //! Cholesky, the pattern fixed). Damping is Rayleigh, C = α M + β K_t(u_s),
 //! with the tangent at the static state u_s.
@@ -81,6 +87,7 @@ pub struct Newmark {
     v0: Vec<f64>,
     a0: Vec<f64>,
     force: Vec<f64>,
+    external: Vec<f64>,
     damped: Vec<f64>,
     residual: Vec<f64>,
     tangent: Vec<f64>,
@@ -114,6 +121,7 @@ impl Newmark {
             v0: vec![0.0; n],
             a0: vec![0.0; n],
             damped: vec![0.0; n],
+            external: vec![0.0; n],
             residual: vec![0.0; n],
             tangent: vec![0.0; chain.stored()],
             factor: None,
@@ -126,9 +134,10 @@ impl Newmark {
         // M a = f_ext − C v − f_int(u): M is diagonal.
         s.chain.internal(&s.u, &mut s.force, None);
         s.chain.multiply(&s.damping, &s.v, &mut s.damped);
-        let (load, m) = (s.chain.node_load, s.chain.node_mass);
+        s.chain.external(&s.u, &s.v, &mut s.external);
+        let m = s.chain.node_mass;
         for i in 0..n {
-            s.a[i] = (load[i % 3] - s.force[i] - s.damped[i]) / m;
+            s.a[i] = (s.external[i] - s.force[i] - s.damped[i]) / m;
         }
         s
     }
@@ -208,8 +217,7 @@ impl Newmark {
 
     /// The residual r(u₁) and the iteration matrix of the rule at u₁.
     fn assemble(&mut self) {
-        let dt = self.dt;
-        let (load, m) = (self.chain.node_load, self.chain.node_mass);
+        let (dt, m) = (self.dt, self.chain.node_mass);
         // The rule's factors of M and C in the iteration matrix.
         let (ka, kv) = match self.rule {
             Rule::Trapezoidal => (4.0 / (dt * dt), 2.0 / dt),
@@ -224,6 +232,7 @@ impl Newmark {
                 self.chain.internal(&self.u, &mut self.force, tangent);
                 self.chain
                     .multiply(&self.damping, &self.v, &mut self.damped);
+                self.chain.external(&self.u, &self.v, &mut self.external);
             }
             Rule::EnergyMomentum => {
                 let ends = (&self.u0[..], &self.u[..]);
@@ -234,15 +243,17 @@ impl Newmark {
                 }
                 self.chain
                     .multiply(&self.damping, &self.residual, &mut self.damped);
+                let states = (&self.v0[..], &self.v[..]);
+                (self.chain).external_between(ends, states, &mut self.external);
             }
         }
         for i in 0..self.chain.dofs() {
-            self.residual[i] = load[i % 3] - m * self.a[i] - self.damped[i] - self.force[i];
+            self.residual[i] = self.external[i] - m * self.a[i] - self.damped[i] - self.force[i];
         }
     }
 
-    /// J, kinetic + strain energy − the work of the (constant) load from the
-    /// reference: conserved without damping.
+    /// J, kinetic + strain energy − the work of the (constant) dead load
+    /// from the reference: conserved without damping and wind.
     pub fn energy(&self) -> f64 {
         let load = self.chain.node_load;
         let kinetic: f64 = 0.5 * self.chain.node_mass * self.v.iter().map(|v| v * v).sum::<f64>();

@@ -4,6 +4,7 @@
 //! stepped by [`Newmark`], with the tensions, the monitored nodes and the
 //! support reactions tracked at every output sample.
 
+use super::aero::BarAero;
 use super::newmark::{Newmark, Rule};
 use super::{check_supported, equilibrium, Chain};
 use crate::error::{CaseError, Error, IntegrateError};
@@ -75,10 +76,6 @@ fn check(transient: &Transient) -> Result<(), CaseError> {
         reason: reason.into(),
     };
     let unmodelled = [
-        (
-            section.wind.is_some() || section.aero.is_some(),
-            "no aerodynamic load yet: leave out [wind] and [aero] (free vibration)",
-        ),
         (
             section.torsion.is_some(),
             "no twist DOF: leave out the torsion keys",
@@ -162,7 +159,10 @@ pub fn run(transient: &Transient, stop: &AtomicBool) -> Result<Outcome, Error> {
     let rule = Rule::of(transient.solver.scheme).expect("checked");
     let mut runs = Vec::new();
     for (j, span) in transient.state.spans.iter().enumerate() {
-        let chain = Chain::new(span, section.elements_per_span, section.conductor.ea);
+        let mut chain = Chain::new(span, section.elements_per_span, section.conductor.ea);
+        if let Some(aero) = BarAero::of_span(section, j) {
+            chain = chain.with_aero(aero, section.weight_per_length(j, true));
+        }
         let rest = equilibrium(&chain)?;
         let mut u = on_chain(mesh, j, &q0);
         u.iter_mut().zip(&rest).for_each(|(u, r)| *u += r);
@@ -243,19 +243,26 @@ pub fn run(transient: &Transient, stop: &AtomicBool) -> Result<Outcome, Error> {
 /// their equilibrium `at_rest` or at their present state: at span j's left
 /// support (support j) T e of its first bar, at its right one −T e of its
 /// last (e the bar's unit vector, left to right), each plus the half-bar
-/// share of the span's load the lumping leaves at the support node.
+/// share of the span's load (dead and aerodynamic) the lumping leaves at
+/// the support node.
 fn support_forces(runs: &[(Newmark, Vec<f64>)], at_rest: bool, forces: &mut [Vec3]) {
     forces.fill([0.0; 3]);
     for (j, (run, rest)) in runs.iter().enumerate() {
-        let (chain, u) = (&run.chain, if at_rest { rest } else { &run.u });
+        let chain = &run.chain;
+        let (u, v) = if at_rest {
+            (rest, None)
+        } else {
+            (&run.u, Some(&run.v[..]))
+        };
         let n = chain.elements();
         for (end, element, sign) in [(j, 0, 1.0), (j + 1, n - 1, -1.0)] {
             let (t, _) = chain.tension(u, element);
             let (a, b) = (chain.position(u, element), chain.position(u, element + 1));
             let d = [b[0] - a[0], b[1] - a[1], b[2] - a[2]];
             let l = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
+            let share = chain.support_load(u, v, element == 0);
             for i in 0..3 {
-                forces[end][i] += sign * t * d[i] / l + 0.5 * chain.node_load[i];
+                forces[end][i] += sign * t * d[i] / l + share[i];
             }
         }
     }

@@ -1,0 +1,223 @@
+//! The aerodynamic load of the nonlinear chain, in each bar's current frame
+//! (`src/nonlinear/aero.rs`).
+//!
+//! - On one bar: the section force of the relative wind normal to the bar
+//!   (the independence principle of yawed cylinders: only the normal
+//!   component U cos ψ of the wind loads the section, so the drag scales as
+//!   cos² ψ; checked here by hand-written geometry), turned with the bar, and
+//!   for a bar along the line exactly the linear path's force.
+//! - Issue 22, validation 1: at small amplitude (1 mm) the galloping growth
+//!   rate and the frequency of the nonlinear run are the linear run's within
+//!   0.3 %. Reference: the linear transient of the same case (the linear
+//!   model is the nonlinear one's small-amplitude limit), both measured the
+//!   same way; the stability scan's Re λ is printed beside them.
+
+mod stability_support;
+
+use gallop::aero::span_aerodynamics;
+use gallop::mesh::{DofKind, Family};
+use gallop::modal::Symmetry;
+use gallop::model::Section;
+use gallop::nonlinear::aero::BarAero;
+use gallop::nonlinear::{equilibrium, newmark::Newmark, Chain};
+use gallop::stability::{Stability, StabilityOptions};
+use gallop::transient::{Sink, Transient};
+use stability_support::{level_span, sine_lift};
+
+/// m/s: a galloping wind for the sine-lift table (dC_L/dα + C_D = −1: the
+/// in-plane motion grows at ½ρDU/(2m) without structural damping).
+const WIND: f64 = 10.0;
+const ELEMENTS: usize = 60;
+const DT: f64 = 0.01;
+const DURATION: f64 = 40.0;
+
+/// The stability tests' 300 m Drake span, galloping, undamped, with
+/// `initial` as its `[initial]` keys.
+fn section(initial: &str) -> Section {
+    let text = level_span(&sine_lift(1.0, -2.0), ELEMENTS, 0.0, WIND, DURATION)
+        + &format!("[initial]\n{initial}\n");
+    Section::from_toml(&text, "galloping span").unwrap()
+}
+
+/// Goal: a bar along the line gets the linear path's section force times
+/// its length; a bar yawed by ψ in the horizontal plane sees the wind's
+/// normal part U cos ψ (drag ∝ cos² ψ, along the normal in the horizontal
+/// plane); a bar pitched in the vertical plane of the line keeps the drag
+/// along y and turns the lift normal to itself.
+#[test]
+fn the_bar_force_is_the_section_force_of_the_normal_wind() {
+    let section = section("kind = \"perturbation\"");
+    let wind = section.wind.unwrap();
+    let global = span_aerodynamics(&section).unwrap()[0].global(&wind);
+    let aero = BarAero::of_span(&section, 0).unwrap();
+    let l = 5.0;
+    let [fy, fz] = global.force(0.0, 0.0);
+    let along = aero.bar_force([l, 0.0, 0.0], [0.0; 3]);
+    for (got, want) in along.iter().zip([0.0, l * fy, l * fz]) {
+        assert!((got - want).abs() <= 1e-12 * l * fy.abs(), "{along:?}");
+    }
+    // Yawed by ψ: the wind normal to the bar is U cos ψ along (−sin ψ,
+    // cos ψ, 0); at rest α is still θ (the normal wind is horizontal).
+    let psi = 0.3_f64;
+    let (s, c) = psi.sin_cos();
+    let yawed = aero.bar_force([l * c, l * s, 0.0], [0.0; 3]);
+    let scale = c * c;
+    let want = [-s * l * fy * scale, c * l * fy * scale, l * fz * scale];
+    for (got, want) in yawed.iter().zip(want) {
+        assert!(
+            (got - want).abs() <= 1e-9 * l * fy.abs(),
+            "{yawed:?} against {want:?}"
+        );
+    }
+    // Pitched by χ in the (x, z) plane: the wind (along y) stays normal.
+    let chi = 0.2_f64;
+    let (s, c) = chi.sin_cos();
+    let pitched = aero.bar_force([l * c, 0.0, l * s], [0.0; 3]);
+    let want = [-s * l * fz, l * fy, c * l * fz];
+    for (got, want) in pitched.iter().zip(want) {
+        assert!(
+            (got - want).abs() <= 1e-9 * l * fy.abs(),
+            "{pitched:?} against {want:?}"
+        );
+    }
+    // Moving down at w: the relative wind comes from below, as in the
+    // linear path's force.
+    let w = 0.7;
+    let moving = aero.bar_force([l, 0.0, 0.0], [0.0, 0.0, -w]);
+    let [gy, gz] = global.force(0.0, -w);
+    assert!((moving[1] - l * gy).abs() <= 1e-12 * l * fy.abs());
+    assert!((moving[2] - l * gz).abs() <= 1e-12 * l * fy.abs());
+}
+
+/// Mid-span in-plane displacement and velocity over time.
+#[derive(Default)]
+struct Record {
+    t: Vec<f64>,
+    w: Vec<f64>,
+    rate: Vec<f64>,
+}
+
+impl Record {
+    fn push(&mut self, t: f64, w: f64, rate: f64) {
+        self.t.push(t);
+        self.w.push(w);
+        self.rate.push(rate);
+    }
+
+    /// 1/s, half the least-squares slope of ln(ẇ² + ω² w²) over the record.
+    fn growth_rate(&self, omega: f64) -> f64 {
+        let y: Vec<f64> = (self.w.iter().zip(&self.rate))
+            .map(|(w, r)| (r * r + omega * omega * w * w).ln())
+            .collect();
+        let n = y.len() as f64;
+        let (mx, my) = (self.t.iter().sum::<f64>() / n, y.iter().sum::<f64>() / n);
+        let sxy: f64 = self
+            .t
+            .iter()
+            .zip(&y)
+            .map(|(a, b)| (a - mx) * (b - my))
+            .sum();
+        let sxx: f64 = self.t.iter().map(|a| (a - mx).powi(2)).sum();
+        0.5 * sxy / sxx
+    }
+
+    /// rad/s, from the upward zero crossings of w (first to last).
+    fn frequency(&self) -> f64 {
+        let mut crossings = Vec::new();
+        for i in 1..self.w.len() {
+            let (a, b) = (self.w[i - 1], self.w[i]);
+            if a < 0.0 && b >= 0.0 {
+                crossings.push(self.t[i] - (self.t[i] - self.t[i - 1]) * b / (b - a));
+            }
+        }
+        let periods = (crossings.len() - 1) as f64;
+        2.0 * std::f64::consts::PI * periods / (crossings[crossings.len() - 1] - crossings[0])
+    }
+}
+
+/// The linear run's mid-span in-plane DOF.
+struct MidSpan {
+    dof: usize,
+    record: Record,
+}
+
+impl Sink for MidSpan {
+    fn sample(
+        &mut self,
+        t: f64,
+        q: &[f64],
+        v: &[f64],
+        _: &[f64],
+    ) -> Result<(), gallop::error::Error> {
+        self.record.push(t, q[self.dof], v[self.dof]);
+        Ok(())
+    }
+}
+
+/// Goal (issue 22, validation 1): started at 1 mm of the first in-plane
+/// mode's amplitude (as a velocity ω · 1 mm · sin(πx/l)), the nonlinear
+/// chain in a galloping wind grows at the linear run's rate and vibrates at
+/// its frequency, both within 0.3 %.
+#[test]
+fn small_amplitude_galloping_grows_at_the_linear_rate() {
+    let probe = Transient::prepare(section("kind = \"perturbation\"")).unwrap();
+    let omega = (probe.modes.modes.iter())
+        .find(|m| m.family == Family::InPlane && m.symmetry == Symmetry::Symmetric)
+        .unwrap()
+        .omega;
+    let v0 = omega * 1e-3;
+    let section = section(&format!("kind = \"velocity\"\namplitude = {v0}"));
+
+    let mut linear = Transient::prepare(section.clone()).unwrap();
+    let mesh = &linear.model.mesh;
+    let node = mesh.spans[0].nodes.start + ELEMENTS / 2;
+    let dof = mesh.dofs.dof(node, DofKind::InPlane).unwrap();
+    let mut sink = MidSpan {
+        dof,
+        record: Record::default(),
+    };
+    let outcome = linear.run(&mut sink, |_| ()).unwrap();
+    assert!(outcome.failure.is_none());
+    let linear_record = sink.record;
+
+    let span = &linear.state.spans[0];
+    let chain = Chain::new(span, ELEMENTS, section.conductor.ea).with_aero(
+        BarAero::of_span(&section, 0).unwrap(),
+        section.weight_per_length(0, true),
+    );
+    let rest = equilibrium(&chain).unwrap();
+    let v = chain.half_sine(v0, chain.up);
+    let up = chain.up;
+    let mut run = Newmark::new(chain, DT, (rest.clone(), v), &rest, (0.0, 0.0));
+    let k = 3 * (ELEMENTS / 2 - 1);
+    let along_up = |x: &[f64]| (0..3).map(|i| x[i] * up[i]).sum::<f64>();
+    let mut record = Record::default();
+    let mut most = 0;
+    for step in 0..=(DURATION / DT).round() as usize {
+        if step > 0 {
+            most = most.max(run.step().unwrap());
+        }
+        let w: Vec<f64> = (0..3).map(|i| run.u[k + i] - rest[k + i]).collect();
+        record.push(run.time, along_up(&w), along_up(&run.v[k..k + 3]));
+    }
+
+    let analysis = Stability::prepare(section.clone(), WIND, StabilityOptions::default()).unwrap();
+    let scan = analysis.scan(&[WIND]).unwrap();
+    let predicted = (scan.branches.iter())
+        .find(|b| b.mode.family == Family::InPlane)
+        .unwrap()
+        .growth_rate[0];
+    let (sigma_linear, sigma) = (linear_record.growth_rate(omega), record.growth_rate(omega));
+    let (omega_linear, omega_nl) = (linear_record.frequency(), record.frequency());
+    let peak = record.w.iter().fold(0.0_f64, |m, w| m.max(w.abs()));
+    eprintln!(
+        "growth rate: nonlinear {sigma:.6e}, linear {sigma_linear:.6e} 1/s ({:.2e}); \
+         scan Re λ {predicted:.6e}; frequency nonlinear {omega_nl:.6} linear {omega_linear:.6} \
+         rad/s ({:.2e}); mid-span peak {peak:.4e} m; Newton ≤ {most}",
+        sigma / sigma_linear - 1.0,
+        omega_nl / omega_linear - 1.0,
+    );
+    assert!(sigma_linear > 0.0 && peak < 0.05, "{sigma_linear} {peak}");
+    assert!((sigma / sigma_linear - 1.0).abs() < 3e-3);
+    assert!((omega_nl / omega_linear - 1.0).abs() < 3e-3);
+}
