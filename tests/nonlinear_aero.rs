@@ -221,3 +221,63 @@ fn small_amplitude_galloping_grows_at_the_linear_rate() {
     assert!((sigma / sigma_linear - 1.0).abs() < 3e-3);
     assert!((omega_nl / omega_linear - 1.0).abs() < 3e-3);
 }
+
+/// Goal: `gallop run` steps a galloping case in the nonlinear geometry (the
+/// aerodynamic refusal is lifted), and at rest the dead-ends carry the
+/// span's whole load: Σ reactions = the drag across, q D C_D per metre of
+/// the stretched cable, its length S = l₀ (1 + T/EA) with T the mean of the
+/// catenary's end tensions, and the weight w l₀ down (C_L(0) = 0 here); both
+/// within 2e-3 of the drag. That is the size of what a straight section
+/// model leaves out: in the swung plane (φ ≈ 7°) a bar of slope s is yawed
+/// out of the wind by about s sin φ (up to 1.3e-2 rad at the ends), which
+/// tilts its normal wind, and with it drag and lift, by e_y e_z, a few 1e-4
+/// on average over the span.
+#[test]
+fn a_nonlinear_galloping_run_balances_its_wind_at_rest() {
+    let text = level_span(&sine_lift(1.0, -2.0), ELEMENTS, 0.0, WIND, 2.0)
+        .replace("[solver]\n", "[solver]\ngeometry = \"nonlinear\"\n")
+        + "[initial]\nkind = \"velocity\"\namplitude = 0.01\n";
+    let dir = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("nonlinear_aero");
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("galloping.toml");
+    std::fs::write(&path, &text).unwrap();
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_gallop"))
+        .args(["run", path.to_str().unwrap(), "--json"])
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(0), "{stderr}");
+    let json: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(json["steps"], 200);
+
+    let section = Section::from_toml(&text, "galloping").unwrap();
+    let transient = Transient::prepare(section.clone()).unwrap();
+    let outcome =
+        gallop::nonlinear::run::run(&transient, &std::sync::atomic::AtomicBool::new(false))
+            .unwrap();
+    let total = |i: usize| -> f64 {
+        (outcome.supports.iter())
+            .map(|s| s.static_reaction[i])
+            .sum()
+    };
+    let span = &transient.state.spans[0];
+    let l0 = span.catenary.unstretched_length;
+    let weight = section.weight_per_length(0, true) * l0;
+    let wind = section.wind.unwrap();
+    let global = span_aerodynamics(&section).unwrap()[0].global(&wind);
+    let [drag, lift] = global.mean_force();
+    assert!(lift.abs() < 1e-9, "C_L(0) = 0: {lift}");
+    // Stretched length: the strain T/EA, T varying little along the span
+    // (the mean of the end tensions).
+    let c = &span.catenary;
+    let strain = 0.5 * (c.tension(0.0) + c.tension(l0)) / section.conductor.ea;
+    let stretched = l0 * (1.0 + strain);
+    let (across, vertical) = (total(1), total(2));
+    eprintln!(
+        "Σ reactions across {across:.4} N (drag {:.4} N), vertical {vertical:.4} N (weight {weight:.4} N)",
+        drag * stretched
+    );
+    assert!((across / (drag * stretched) - 1.0).abs() < 2e-3);
+    assert!((vertical + weight).abs() < 2e-3 * drag * stretched);
+    assert!(total(0).abs() < 1e-6 * weight);
+}

@@ -151,7 +151,7 @@ impl Chain {
     /// displacement `u` and velocity `v`: the dead load, plus the
     /// aerodynamic force of every bar, half on each end.
     pub fn external(&self, u: &[f64], v: &[f64], load: &mut [f64]) {
-        self.external_with(|k| self.position(u, k), |k| self.velocity(v, k), load);
+        self.external_with(|k| self.local(u, k), |k| self.velocity(v, k), load);
     }
 
     /// [`Self::external`] at the midpoint of two states (u₀, v₀), (u₁, v₁):
@@ -170,7 +170,7 @@ impl Chain {
             ]
         };
         self.external_with(
-            |k| mid(self.position(u0, k), self.position(u1, k)),
+            |k| mid(self.local(u0, k), self.local(u1, k)),
             |k| mid(self.velocity(v0, k), self.velocity(v1, k)),
             load,
         );
@@ -219,7 +219,7 @@ impl Chain {
         let f = self.aero.as_ref().map_or([0.0; 3], |aero| {
             let velocity = |k| v.map_or([0.0; 3], |v| self.velocity(v, k));
             let (va, vb) = (velocity(a), velocity(b));
-            let d = difference(self.position(u, b), self.position(u, a));
+            let d = difference(self.local(u, b), self.local(u, a));
             aero.bar_force(
                 d,
                 [
@@ -275,9 +275,20 @@ impl Chain {
         field
     }
 
-    /// m, current position of node k for the free-DOF displacement `u`,
-    /// relative to the left support.
+    /// m, current global position of node k for the free-DOF displacement
+    /// `u` (for reports: the chain itself works in [`Self::local`]).
     pub fn position(&self, u: &[f64], k: usize) -> Vec3 {
+        let p = self.local(u, k);
+        [
+            self.left[0] + p[0],
+            self.left[1] + p[1],
+            self.left[2] + p[2],
+        ]
+    }
+
+    /// m, current position of node k for the free-DOF displacement `u`
+    /// relative to the left support.
+    pub fn local(&self, u: &[f64], k: usize) -> Vec3 {
         let p = self.reference[k];
         if k == 0 || k == self.elements() {
             return p;
@@ -289,8 +300,8 @@ impl Chain {
     /// Tension (N) and strain of element e for the displacement `u`.
     pub fn tension(&self, u: &[f64], e: usize) -> (f64, f64) {
         let (t, strain, _, _) = element_state(
-            self.position(u, e),
-            self.position(u, e + 1),
+            self.local(u, e),
+            self.local(u, e + 1),
             self.element_length,
             self.ea,
         );
@@ -309,8 +320,7 @@ impl Chain {
         force.fill(0.0);
         let (l0, ea, n) = (self.element_length, self.ea, self.elements());
         for el in 0..n {
-            let (t, strain, e, l) =
-                element_state(self.position(u, el), self.position(u, el + 1), l0, ea);
+            let (t, strain, e, l) = element_state(self.local(u, el), self.local(u, el + 1), l0, ea);
             let pull = [t * e[0], t * e[1], t * e[2]];
             let stiffness = tangent.is_some().then(|| {
                 let material = if strain > 0.0 { ea / l0 } else { 0.0 };
@@ -340,8 +350,8 @@ impl Chain {
         force.fill(0.0);
         let (l0, ea, n) = (self.element_length, self.ea, self.elements());
         for el in 0..n {
-            let d0 = difference(self.position(u0, el + 1), self.position(u0, el));
-            let d1 = difference(self.position(u1, el + 1), self.position(u1, el));
+            let d0 = difference(self.local(u0, el + 1), self.local(u0, el));
+            let d1 = difference(self.local(u1, el + 1), self.local(u1, el));
             let length1 = norm(d1);
             let (s, slope) = gradient::stress(norm(d0) / l0, length1 / l0, ea);
             let mid = [

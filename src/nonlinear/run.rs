@@ -257,7 +257,7 @@ fn support_forces(runs: &[(Newmark, Vec<f64>)], at_rest: bool, forces: &mut [Vec
         let n = chain.elements();
         for (end, element, sign) in [(j, 0, 1.0), (j + 1, n - 1, -1.0)] {
             let (t, _) = chain.tension(u, element);
-            let (a, b) = (chain.position(u, element), chain.position(u, element + 1));
+            let (a, b) = (chain.local(u, element), chain.local(u, element + 1));
             let d = [b[0] - a[0], b[1] - a[1], b[2] - a[2]];
             let l = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
             let share = chain.support_load(u, v, element == 0);
