@@ -19,7 +19,8 @@ use gallop::mesh::{DofKind, Family};
 use gallop::modal::Symmetry;
 use gallop::model::Section;
 use gallop::nonlinear::aero::BarAero;
-use gallop::nonlinear::{equilibrium, newmark::Newmark, Chain};
+use gallop::nonlinear::newmark::{Newmark, Rule};
+use gallop::nonlinear::{equilibrium, Chain};
 use gallop::stability::{Stability, StabilityOptions};
 use gallop::transient::{Sink, Transient};
 use stability_support::{level_span, sine_lift};
@@ -157,7 +158,8 @@ impl Sink for MidSpan {
 /// Goal (issue 22, validation 1): started at 1 mm of the first in-plane
 /// mode's amplitude (as a velocity ω · 1 mm · sin(πx/l)), the nonlinear
 /// chain in a galloping wind grows at the linear run's rate and vibrates at
-/// its frequency, both within 0.3 %.
+/// its frequency, both within 0.3 %, under Newmark and under the
+/// energy-momentum step.
 #[test]
 fn small_amplitude_galloping_grows_at_the_linear_rate() {
     let probe = Transient::prepare(section("kind = \"perturbation\"")).unwrap();
@@ -188,18 +190,26 @@ fn small_amplitude_galloping_grows_at_the_linear_rate() {
     let rest = equilibrium(&chain).unwrap();
     let v = chain.half_sine(v0, chain.up);
     let up = chain.up;
-    let mut run = Newmark::new(chain, DT, (rest.clone(), v), &rest, (0.0, 0.0));
+    let start = Newmark::new(chain, DT, (rest.clone(), v), &rest, (0.0, 0.0));
     let k = 3 * (ELEMENTS / 2 - 1);
     let along_up = |x: &[f64]| (0..3).map(|i| x[i] * up[i]).sum::<f64>();
-    let mut record = Record::default();
+    // Both rules: Newmark (the load at the step's end) and the
+    // energy-momentum step (the load at its midpoint).
+    let mut records = Vec::new();
     let mut most = 0;
-    for step in 0..=(DURATION / DT).round() as usize {
-        if step > 0 {
-            most = most.max(run.step().unwrap());
+    for rule in [Rule::Trapezoidal, Rule::EnergyMomentum] {
+        let mut run = start.clone().with_rule(rule);
+        let mut record = Record::default();
+        for step in 0..=(DURATION / DT).round() as usize {
+            if step > 0 {
+                most = most.max(run.step().unwrap());
+            }
+            let w: Vec<f64> = (0..3).map(|i| run.u[k + i] - rest[k + i]).collect();
+            record.push(run.time, along_up(&w), along_up(&run.v[k..k + 3]));
         }
-        let w: Vec<f64> = (0..3).map(|i| run.u[k + i] - rest[k + i]).collect();
-        record.push(run.time, along_up(&w), along_up(&run.v[k..k + 3]));
+        records.push(record);
     }
+    let (record, energy) = (&records[0], &records[1]);
 
     let analysis = Stability::prepare(section.clone(), WIND, StabilityOptions::default()).unwrap();
     let scan = analysis.scan(&[WIND]).unwrap();
@@ -210,16 +220,21 @@ fn small_amplitude_galloping_grows_at_the_linear_rate() {
     let (sigma_linear, sigma) = (linear_record.growth_rate(omega), record.growth_rate(omega));
     let (omega_linear, omega_nl) = (linear_record.frequency(), record.frequency());
     let peak = record.w.iter().fold(0.0_f64, |m, w| m.max(w.abs()));
+    let sigma_energy = energy.growth_rate(omega);
     eprintln!(
         "growth rate: nonlinear {sigma:.6e}, linear {sigma_linear:.6e} 1/s ({:.2e}); \
          scan Re λ {predicted:.6e}; frequency nonlinear {omega_nl:.6} linear {omega_linear:.6} \
-         rad/s ({:.2e}); mid-span peak {peak:.4e} m; Newton ≤ {most}",
+         rad/s ({:.2e}); energy-momentum step {sigma_energy:.6e} 1/s ({:.2e}); \
+         mid-span peak {peak:.4e} m; Newton ≤ {most}",
         sigma / sigma_linear - 1.0,
         omega_nl / omega_linear - 1.0,
+        sigma_energy / sigma_linear - 1.0,
     );
     assert!(sigma_linear > 0.0 && peak < 0.05, "{sigma_linear} {peak}");
     assert!((sigma / sigma_linear - 1.0).abs() < 3e-3);
     assert!((omega_nl / omega_linear - 1.0).abs() < 3e-3);
+    assert!((sigma_energy / sigma_linear - 1.0).abs() < 3e-3);
+    assert!((energy.frequency() / omega_linear - 1.0).abs() < 3e-3);
 }
 
 /// Goal: `gallop run` steps a galloping case in the nonlinear geometry (the
