@@ -329,8 +329,8 @@ fn cli_runs_the_energy_scheme_and_refuses_its_misuse() {
             "solver.gamma",
         ),
         (
-            "hht",
-            "geometry = \"nonlinear\"\nscheme = \"hht\"",
+            "newmark",
+            "geometry = \"nonlinear\"\nscheme = \"newmark\"\ngamma = 0.6\nbeta = 0.3025",
             "solver.scheme",
         ),
     ] {

@@ -85,8 +85,8 @@ fn a_large_release_goes_slack_and_keeps_momentum_balance() {
 
 /// Goal: `--json` gives the per-span summary; an unknown geometry exits 2
 /// naming `solver.geometry`; what the slice does not model (torsion,
-/// devices, another scheme, a divergence limit, a result file) exits 2
-/// naming the key; result-file options are refused.
+/// devices, another Newmark γ and β, RK4 above its stable step, a divergence
+/// limit) exits 2 naming the key; `--starts` is refused.
 #[test]
 fn cli_reports_and_refuses() {
     let path = write_case("ok", &case(0.1, 0.01, 2.0));
@@ -113,15 +113,15 @@ fn cli_reports_and_refuses() {
         ),
         (
             case(0.1, 0.01, 2.0).replace("[solver]", "[solver]\nscheme = \"rk4\""),
+            "solver.dt",
+        ),
+        (
+            case(0.1, 0.01, 2.0).replace("[solver]", "[solver]\ngamma = 0.6\nbeta = 0.3025"),
             "solver.scheme",
         ),
         (
             case(0.1, 0.01, 2.0).replace("[solver]", "[solver]\ndivergence_limit = 5.0"),
             "solver.divergence_limit",
-        ),
-        (
-            case(0.1, 0.01, 2.0) + "[output]\nfile = \"x.h5\"\n",
-            "output.file",
         ),
         (
             case(0.1, 0.01, 2.0) + "[[point_mass]]\nspan = 1\nposition = 0.5\nmass = 10.0\n",
@@ -135,9 +135,10 @@ fn cli_reports_and_refuses() {
         assert!(err.contains(key) && !err.contains("panicked"), "{err}");
     }
 
-    let path = write_case("csv", &case(0.1, 0.01, 2.0));
-    let (code, _, err) = gallop(&["run", path.to_str().unwrap(), "--csv", "x"]);
+    let path = write_case("starts", &case(0.1, 0.01, 2.0));
+    let (code, _, err) = gallop(&["run", path.to_str().unwrap(), "--starts", "2"]);
     assert_eq!(code, 2, "{err}");
+    assert!(err.contains("--starts"), "{err}");
 }
 
 /// Goal: the CLI's velocity start is the chain's half sine

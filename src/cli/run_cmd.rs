@@ -7,6 +7,7 @@ use crate::error::{Error, Result};
 use crate::integrate::newmark::LoadCoupling;
 use crate::model::solver::Geometry;
 use crate::model::Section;
+use crate::nonlinear::run::{Sample, SampleSink};
 use crate::output::csv::{column_prefix, CsvSink};
 use crate::output::model_data::{results_header, NodalMap};
 use crate::output::{self, MonitorInfo, ParamValue, ResultWriter, Step, TransientSetup};
@@ -119,8 +120,9 @@ pub struct RunSummary {
     starts: Option<crate::transient::StartsReport>,
 }
 
-/// Streams samples to the HDF5 writer and CSV files.
-struct Files {
+/// Streams samples to the HDF5 writer and CSV files (the linear run's
+/// [`Sink`], the nonlinear run's [`SampleSink`]).
+pub(super) struct Files {
     h5: Option<ResultWriter>,
     csv: Option<CsvSink>,
     map: NodalMap,
@@ -138,12 +140,13 @@ struct Files {
 
 impl Files {
     /// The result file at `out` (if any) and the CSV files of `--csv` (if
-    /// given), with the nodal buffers of `transient`'s mesh.
-    fn open(
+    /// given), with the nodal buffers of `transient`'s mesh; the result
+    /// file records each element's tension with `element_tension`.
+    pub(super) fn open(
         transient: &Transient,
         case: &Path,
-        csv: Option<&Path>,
-        out: Option<&Path>,
+        (csv, out): (Option<&Path>, Option<&Path>),
+        element_tension: bool,
     ) -> Result<Self> {
         let mesh = &transient.model.mesh;
         let monitor_points = transient.monitors();
@@ -169,6 +172,7 @@ impl Files {
                         .collect(),
                     supports,
                     metrics_after: 0.0,
+                    element_tension,
                 };
                 Some(ResultWriter::create(path, &header, &setup)?)
             }
@@ -181,7 +185,7 @@ impl Files {
             .map(|(k, m)| column_prefix(&m.label, m.span, k < mesh.spans.len()))
             .collect();
         let csv = csv
-            .map(|dir| CsvSink::create(dir, mesh.spans.len(), &prefixes, map.len()))
+            .map(|dir| CsvSink::create(dir, mesh.spans.len(), &prefixes))
             .transpose()?;
         let nodes = map.len();
         let twist_nodes = if map.has_twist() { nodes } else { 0 };
@@ -199,23 +203,28 @@ impl Files {
         })
     }
 
-    /// Closes the CSV files and the result file: finished with `summary`,
-    /// or marked incomplete with `failure`. Returns whether the result file
-    /// was finished.
-    fn close(mut self, summary: Option<&RunSummary>, failure: Option<&str>) -> Result<bool> {
+    /// Closes the CSV files and the result file: finished with `summary`
+    /// (stored as `/transient/summary`) and its `(steps, max_tension N,
+    /// time s)` as attributes of `/transient`, or marked incomplete with
+    /// `failure`. Returns whether the result file was finished.
+    pub(super) fn close<S: Serialize>(
+        mut self,
+        summary: Option<(&S, [f64; 3])>,
+        failure: Option<&str>,
+    ) -> Result<bool> {
         if let Some(csv) = self.csv.take() {
             csv.close(failure.is_none())?;
         }
         let Some(mut writer) = self.h5.take() else {
             return Ok(false);
         };
-        summary.map(|s| writer.set_summary(s)).transpose()?;
+        summary.map(|(s, _)| writer.set_summary(s)).transpose()?;
         match (failure, summary) {
-            (None, Some(s)) => {
+            (None, Some((_, [steps, max_tension, time]))) => {
                 let attrs = vec![
-                    ("steps".to_string(), ParamValue::Integer(s.steps as i64)),
-                    ("max_tension".to_string(), ParamValue::Number(s.max_tension)),
-                    ("time".to_string(), ParamValue::Number(s.time)),
+                    ("steps".to_string(), ParamValue::Integer(steps as i64)),
+                    ("max_tension".to_string(), ParamValue::Number(max_tension)),
+                    ("time".to_string(), ParamValue::Number(time)),
                 ];
                 writer.finish(&attrs)?;
                 Ok(true)
@@ -226,20 +235,16 @@ impl Files {
             }
         }
     }
-}
 
-impl Sink for Files {
-    fn sample(&mut self, t: f64, q: &[f64], v: &[f64], h: &[f64]) -> Result<()> {
-        if self.interrupted.load(Ordering::Relaxed) {
-            return Err(Error::Interrupted(String::new()));
-        }
+    /// Writes the sample at `t` held in the nodal buffers (and
+    /// `reactions`), with the spans' added tension `h` (N) and, in a file
+    /// that records them, the elements' `tension` (N).
+    fn write(&mut self, t: f64, h: &[f64], tension: &[f64]) -> Result<()> {
         if let Some(csv) = &mut self.csv {
-            csv.sample(t, q, h, &self.reactions, &self.map, &self.monitor_nodes)?;
+            let nodes = &self.monitor_nodes;
+            csv.sample(t, &self.displacement, h, &self.reactions, nodes)?;
         }
         if let Some(writer) = &mut self.h5 {
-            self.map.nodal_into(q, &mut self.displacement);
-            self.map.nodal_into(v, &mut self.velocity);
-            self.map.twist_into(q, &mut self.twist);
             for (m, &node) in self.monitors.iter_mut().zip(&self.monitor_nodes) {
                 *m = self.displacement[node];
             }
@@ -251,14 +256,45 @@ impl Sink for Files {
                 monitors: &self.monitors,
                 support_reaction: &self.reactions,
                 twist: &self.twist,
+                tension,
             })?;
         }
         Ok(())
+    }
+}
+
+impl Sink for Files {
+    fn sample(&mut self, t: f64, q: &[f64], v: &[f64], h: &[f64]) -> Result<()> {
+        if self.interrupted.load(Ordering::Relaxed) {
+            return Err(Error::Interrupted(String::new()));
+        }
+        if self.csv.is_none() && self.h5.is_none() {
+            return Ok(());
+        }
+        self.map.nodal_into(q, &mut self.displacement);
+        if self.h5.is_some() {
+            self.map.nodal_into(v, &mut self.velocity);
+            self.map.twist_into(q, &mut self.twist);
+        }
+        self.write(t, h, &[])
     }
 
     fn reactions(&mut self, _t: f64, reactions: &[[f64; 3]]) -> Result<()> {
         self.reactions.copy_from_slice(reactions);
         Ok(())
+    }
+}
+
+impl SampleSink for Files {
+    fn sample(&mut self, s: &Sample) -> Result<()> {
+        if self.csv.is_none() && self.h5.is_none() {
+            return Ok(());
+        }
+        self.displacement.copy_from_slice(s.displacement);
+        self.velocity.copy_from_slice(s.velocity);
+        self.reactions.copy_from_slice(s.reactions);
+        let tension = if self.h5.is_some() { s.tension } else { &[] };
+        self.write(s.t, s.added_tension, tension)
     }
 }
 
@@ -270,7 +306,7 @@ struct Both<'a> {
 
 impl Sink for Both<'_> {
     fn sample(&mut self, t: f64, q: &[f64], v: &[f64], h: &[f64]) -> Result<()> {
-        self.files.sample(t, q, v, h)?;
+        Sink::sample(self.files, t, q, v, h)?;
         self.extra.sample(t, q, v, h)
     }
 
@@ -349,7 +385,7 @@ pub fn simulate(
         starts,
     } = prepared;
     let mut stepper = transient.stepper()?;
-    let mut files = Files::open(&transient, options.case, options.csv, options.out)?;
+    let mut files = Files::open(&transient, options.case, (options.csv, options.out), false)?;
     let progress = super::progress::Progress::simulated(
         transient.solver.duration,
         "gallop run",
@@ -378,7 +414,11 @@ pub fn simulate(
         .and_then(|o| o.monitors.first().and_then(|m| m.time.last().copied()))
         .unwrap_or(0.0);
     let summary = (outcome.as_ref()).map(|o| summarise(&transient, o, time, &failure, &starts));
-    let finished = files.close(summary.as_ref(), failure.as_deref())?;
+    let attributes = |s: &RunSummary| [s.steps as f64, s.max_tension, s.time];
+    let finished = files.close(
+        summary.as_ref().map(|s| (s, attributes(s))),
+        failure.as_deref(),
+    )?;
     Ok(Simulated {
         transient,
         summary,
@@ -762,38 +802,105 @@ fn summarise(
     }
 }
 
+/// Where a `gallop run` writes, checked before any work starts.
+pub(super) struct Targets<'a> {
+    /// The case file, recorded in the result file.
+    pub case: &'a Path,
+    /// The HDF5 result file: `--out`, `[output] file`, or the plots'
+    /// temporary source.
+    pub out: Option<PathBuf>,
+    pub csv: Option<&'a Path>,
+    plot: Option<&'a Path>,
+    meshio: bool,
+    json: bool,
+}
+
+impl<'a> Targets<'a> {
+    /// The paths of `args` for `section`, checked writable.
+    ///
+    /// # Errors
+    /// [`Error::OutputPath`] or [`Error::Usage`] naming the option.
+    fn of(args: &'a RunArgs, section: &Section) -> Result<Self> {
+        let out = super::output_paths(
+            args.out
+                .clone()
+                .or_else(|| section.output_file.as_ref().map(PathBuf::from)),
+            args.plot.as_deref(),
+            &args.case,
+        )?;
+        if let Some(dir) = &args.csv {
+            crate::output::check_output_dir(dir, "--csv")?;
+        }
+        let kept = out.as_deref().filter(|p| {
+            args.plot
+                .as_deref()
+                .is_none_or(|dir| *p != dir.join(super::PLOT_SOURCE))
+        });
+        if args.meshio && kept.is_none() {
+            return Err(Error::Usage(
+                "--meshio copies the results file: give --out FILE.h5 (or `[output] file`)".into(),
+            ));
+        }
+        Ok(Self {
+            case: &args.case,
+            out,
+            csv: args.csv.as_deref(),
+            plot: args.plot.as_deref(),
+            meshio: args.meshio,
+            json: args.json,
+        })
+    }
+
+    /// After the run, before its report: the meshio copy of a `finished`
+    /// result file.
+    ///
+    /// # Errors
+    /// [`Error::Output`] for a file that cannot be written.
+    pub(super) fn copy_meshio(&self, finished: bool) -> Result<()> {
+        if let (true, true, Some(path)) = (finished, self.meshio, &self.out) {
+            let (h5, xdmf) = output::hdf5::write_meshio_series(path)?;
+            if !self.json {
+                println!("wrote {} and {}", h5.display(), xdmf.display());
+            }
+        }
+        Ok(())
+    }
+
+    /// After the report: the plots of a `complete` run (an incomplete one
+    /// removes the old ones), the plots' temporary source removed.
+    ///
+    /// # Errors
+    /// [`Error::Output`] for a file that cannot be written or removed.
+    pub(super) fn plot(&self, complete: bool) -> Result<()> {
+        match (self.plot, &self.out, complete) {
+            (Some(dir), Some(path), true) => {
+                for p in output::plot::standard_set(path, dir)? {
+                    if !self.json {
+                        println!("wrote {}", p.display());
+                    }
+                }
+            }
+            // The plots of an earlier run there no longer match results.h5.
+            (Some(dir), _, false) => output::plot::remove_standard_set(dir)?,
+            _ => {}
+        }
+        super::remove_plot_source(self.out.as_deref(), self.plot)
+    }
+}
+
 /// Runs `gallop run`.
 pub fn run(args: RunArgs) -> Result<()> {
     let section = Section::from_file(&args.case)?;
     super::resources::check(&section, super::resources::Work::Run)?;
-    if section.solver.as_ref().map(|s| s.geometry) == Some(Geometry::Nonlinear) {
-        if args.out.is_some() || args.csv.is_some() || args.plot.is_some() || args.starts.is_some()
-        {
-            return Err(Error::Usage(
-                "--out, --csv, --plot and --starts are not available with [solver] geometry = \"nonlinear\" yet".into(),
-            ));
-        }
-        return super::run_nonlinear::run(section, args.json);
-    }
-    let out = super::output_paths(
-        args.out
-            .clone()
-            .or_else(|| section.output_file.as_ref().map(PathBuf::from)),
-        args.plot.as_deref(),
-        &args.case,
-    )?;
-    if let Some(dir) = &args.csv {
-        crate::output::check_output_dir(dir, "--csv")?;
-    }
-    let kept = out.as_deref().filter(|p| {
-        args.plot
-            .as_deref()
-            .is_none_or(|dir| *p != dir.join(super::PLOT_SOURCE))
-    });
-    if args.meshio && kept.is_none() {
+    let nonlinear = section.solver.as_ref().map(|s| s.geometry) == Some(Geometry::Nonlinear);
+    if nonlinear && args.starts.is_some() {
         return Err(Error::Usage(
-            "--meshio copies the results file: give --out FILE.h5 (or `[output] file`)".into(),
+            "--starts is not available with [solver] geometry = \"nonlinear\" yet".into(),
         ));
+    }
+    let targets = Targets::of(&args, &section)?;
+    if nonlinear {
+        return super::run_nonlinear::run(section, &targets, args.quiet || args.json);
     }
     let Simulated {
         transient,
@@ -807,35 +914,18 @@ pub fn run(args: RunArgs) -> Result<()> {
         prepare(section, args.starts, args.quiet || args.json)?,
         RunOptions {
             case: &args.case,
-            out: out.as_deref(),
-            csv: args.csv.as_deref(),
+            out: targets.out.as_deref(),
+            csv: targets.csv,
             quiet: args.quiet || args.json,
         },
         &mut crate::transient::Discard,
     )?;
     let complete = failure.is_none();
-    if let (true, true, Some(path)) = (finished, args.meshio, &out) {
-        let (h5, xdmf) = output::hdf5::write_meshio_series(path)?;
-        if !args.json {
-            println!("wrote {} and {}", h5.display(), xdmf.display());
-        }
-    }
+    targets.copy_meshio(finished)?;
     if let Some(s) = &summary {
         report(s, args.json)?;
     }
-    match (&args.plot, &out, complete) {
-        (Some(dir), Some(path), true) => {
-            for p in output::plot::standard_set(path, dir)? {
-                if !args.json {
-                    println!("wrote {}", p.display());
-                }
-            }
-        }
-        // The plots of an earlier run there no longer match results.h5.
-        (Some(dir), _, false) => output::plot::remove_standard_set(dir)?,
-        _ => {}
-    }
-    super::remove_plot_source(out.as_deref(), args.plot.as_deref())?;
+    targets.plot(complete)?;
     let failure = failure.or_else(|| starts.as_ref().and_then(super::starts::failure));
     match failure {
         None => Ok(()),
@@ -843,7 +933,7 @@ pub fn run(args: RunArgs) -> Result<()> {
             "stopped at t = {:.2} of {} s{}",
             reached,
             transient.solver.duration,
-            if out.is_some() || args.csv.is_some() {
+            if targets.out.is_some() || args.csv.is_some() {
                 "; results written so far are marked incomplete"
             } else {
                 ""

@@ -1,16 +1,39 @@
-//! `gallop run` with `[solver] geometry = "nonlinear"`: the run and its
-//! summary (table or `--json`).
+//! `gallop run` with `[solver] geometry = "nonlinear"`: the run, its result
+//! files (through the linear run's writers) and its summary (table or
+//! `--json`).
 
+use super::run_cmd::{Files, Targets};
 use crate::error::{Error, Result};
+use crate::model::solver::Scheme;
 use crate::model::Section;
 use crate::nonlinear::newmark::Rule;
 use crate::nonlinear::run::Outcome;
-use crate::transient::Transient;
+use crate::transient::{Transient, METRIC_CYCLES};
 
-/// Runs `section` in the nonlinear geometry and prints its summary.
-pub fn run(section: Section, json: bool) -> Result<()> {
+/// Runs `section` in the nonlinear geometry, writes the result files of
+/// `targets` and prints its summary (`json`: as JSON, no progress lines).
+pub(super) fn run(section: Section, targets: &Targets, json: bool) -> Result<()> {
     let transient = Transient::prepare(section)?;
-    let outcome = crate::nonlinear::run::run(&transient, super::interrupt::stop_flag())?;
+    let files = (targets.csv, targets.out.as_deref());
+    let mut files = Files::open(&transient, targets.case, files, true)?;
+    let stop = super::interrupt::stop_flag();
+    let result = crate::nonlinear::run::run_into(&transient, stop, &mut files);
+    let interrupted = (result.as_ref()).is_ok_and(|o| o.steps < transient.steps());
+    let failure = match &result {
+        Err(e) => Some(e.to_string()),
+        Ok(_) if interrupted => Some("interrupted".to_string()),
+        Ok(_) => None,
+    };
+    let summary = (result.as_ref().ok()).map(|o| (o, attributes(o)));
+    let finished = files.close(summary, failure.as_deref())?;
+    targets.copy_meshio(finished)?;
+    let outcome = match result {
+        Ok(outcome) => outcome,
+        Err(e) => {
+            targets.plot(false)?;
+            return Err(e);
+        }
+    };
     if json {
         println!(
             "{}",
@@ -19,21 +42,41 @@ pub fn run(section: Section, json: bool) -> Result<()> {
     } else {
         print_table(&transient, &outcome);
     }
-    if outcome.steps < transient.steps() {
+    targets.plot(!interrupted)?;
+    if interrupted {
         return Err(Error::Interrupted(format!(
-            "stopped at t = {:.2} of {} s",
+            "stopped at t = {:.2} of {} s{}",
             outcome.steps as f64 * outcome.dt,
-            transient.solver.duration
+            transient.solver.duration,
+            if targets.out.is_some() || targets.csv.is_some() {
+                "; results written so far are marked incomplete"
+            } else {
+                ""
+            }
         )));
     }
     Ok(())
+}
+
+/// The result file's `(steps, max_tension N, time s)` of `o`.
+fn attributes(o: &Outcome) -> [f64; 3] {
+    let max_tension = (o.spans.iter()).fold(0.0, |m: f64, s| m.max(s.max_tension));
+    [o.steps as f64, max_tension, o.steps as f64 * o.dt]
+}
+
+/// What steps the run, for its header.
+fn scheme(transient: &Transient) -> &'static str {
+    match transient.solver.scheme {
+        Scheme::Rk4 => "RK4 (explicit)",
+        scheme => Rule::of(scheme).map_or("", Rule::describe),
+    }
 }
 
 fn print_table(transient: &Transient, o: &Outcome) {
     println!(
         "{}: nonlinear geometry, {}, dt = {} s, {} steps (Newton: at most {} iterations a step)",
         transient.section.title,
-        Rule::of(transient.solver.scheme).map_or("", Rule::describe),
+        scheme(transient),
         o.dt,
         o.steps,
         o.most_iterations
@@ -54,6 +97,23 @@ fn print_table(transient: &Transient, o: &Outcome) {
             format!("{:.4}..{:.4}", m.horizontal_min, m.horizontal_max),
             format!("{:.4}..{:.4}", m.vertical_min, m.vertical_max)
         );
+    }
+    println!();
+    println!(
+        "orbit over the last {METRIC_CYCLES} cycles     vert p-p [m]  horiz p-p [m]    f [Hz]    state"
+    );
+    for m in &o.monitors {
+        match &m.metrics {
+            Some(orbit) => println!(
+                "{:<34} {:>12.4} {:>14.4} {:>9.4} {:>8}",
+                m.label,
+                orbit.vertical_peak_to_peak,
+                orbit.horizontal_peak_to_peak,
+                orbit.frequency,
+                format!("{:?}", orbit.state).to_lowercase()
+            ),
+            None => println!("{:<34} no oscillation over the record", m.label),
+        }
     }
     super::run_cmd::print_reactions(&o.supports);
 }

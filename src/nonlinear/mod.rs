@@ -9,7 +9,10 @@
 //!   the chain's own equilibrium under the same load;
 //! - [`newmark`]: the time step with a Newton loop: Newmark's average
 //!   acceleration, or the energy-momentum rule built on [`gradient`], the
-//!   discrete gradient of a bar's strain energy (`[solver] scheme = "energy"`).
+//!   discrete gradient of a bar's strain energy (`[solver] scheme = "energy"`),
+//!   or HHT-α;
+//! - [`rk4`]: the explicit step, its step bounded by the axial waves;
+//! - [`run`]: `gallop run` on the chains, its summary and output samples.
 //!
 //! This slice covers sections whose supports are all dead-ends (each span
 //! then moves on its own); suspension strings are refused by
@@ -18,6 +21,7 @@
 pub mod chain;
 pub mod gradient;
 pub mod newmark;
+pub mod rk4;
 pub mod run;
 
 use crate::error::{CaseError, SolveError};

@@ -1,6 +1,5 @@
-//! Time steps on a [`Chain`] with Newmark's average-acceleration kinematics
-//! (γ = ½, β = ¼: u₁ − u₀ = dt (v₀ + v₁)/2) and a Newton loop per step on the
-//! new displacement u₁, under one of two [`Rule`]s for the internal force:
+//! Time steps on a [`Chain`] with Newmark's kinematics and a Newton loop per
+//! step on the new displacement u₁, under one of three [`Rule`]s:
 //!
 //! - [`Rule::Trapezoidal`], Newmark proper: the balance at the step's end,
 //!   r(u₁) = f_ext − M a₁ − C v₁ − f_int(u₁), a₁ = 4/dt² (u₁ − u₀ − dt v₀) − a₀,
@@ -12,7 +11,18 @@
 //!   ([`Chain::discrete_gradient`]), J = 2/dt² M + 1/dt C + ∂f_alg/∂u₁
 //!   (made symmetric). Undamped, it keeps kinetic + strain energy − the
 //!   load's work exactly (to Newton's tolerance and round-off), slack
-//!   included; its `a` is the step's mean acceleration (v₁ − v₀)/dt.
+//!   included; its `a` is the step's mean acceleration (v₁ − v₀)/dt;
+//! - [`Rule::Hht`], HHT-α (Hilber, Hughes & Taylor 1977) with the linear
+//!   path's convention (`crate::integrate::newmark`): α ∈ [0, ⅓],
+//!   γ = ½ + α, β = (1 + α)²/4, the balance
+//!   M a₁ + (1 − α)(C v₁ + f_int(u₁)) + α (C v₀ + f_int(u₀)) = f_ext
+//!   (the load is constant), a₁ = (u₁ − u₀ − dt v₀)/(β dt²) − (1/(2β) − 1) a₀,
+//!   v₁ = v₀ + dt ((1 − γ) a₀ + γ a₁),
+//!   J = M/(β dt²) + (1 − α)(γ/(β dt) C + K_t(u₁)). It damps the chain's
+//!   highest (axial) modes and keeps second order.
+//!
+//! The first two use the average-acceleration kinematics (γ = ½, β = ¼:
+//! u₁ − u₀ = dt (v₀ + v₁)/2).
 //!
 //! The iteration matrix is refactorised per iteration in place (band
 //! Cholesky, the pattern fixed). Damping is Rayleigh, C = α M + β K_t(u_s),
@@ -27,26 +37,36 @@ use crate::model::solver::Scheme;
 /// at least 1 mm) below which a step has converged.
 pub const TOLERANCE: f64 = 1e-10;
 
+/// How far `solver.gamma` and `solver.beta` may be from ½ and ¼ for the
+/// average-acceleration rule: a case's decimal 0.5 and 0.25 are exact, but
+/// a value computed elsewhere (1/2 printed to 16 digits) is not.
+const AVERAGE_ACCELERATION_TOLERANCE: f64 = 1e-12;
+
 /// Where a step takes the internal force (module docs).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Rule {
     /// Newmark average acceleration: the balance at the step's end.
     Trapezoidal,
     /// The energy-momentum midpoint rule with the discrete gradient.
     EnergyMomentum,
+    /// HHT-α, α ∈ [0, ⅓] (validated with `solver.alpha`).
+    Hht { alpha: f64 },
 }
 
 impl Rule {
-    /// The rule of a case's `solver.scheme` in the nonlinear geometry:
-    /// `"newmark"` with its default γ = ½, β = ¼, or `"energy"`; `None` for
-    /// the schemes the nonlinear geometry does not step.
+    /// The implicit rule of a case's `solver.scheme` in the nonlinear
+    /// geometry: `"newmark"` with γ = ½, β = ¼ (within
+    /// [`AVERAGE_ACCELERATION_TOLERANCE`]), `"hht"`, or `"energy"`; `None`
+    /// for other γ, β and for RK4 (stepped by [`super::rk4::Rk4`]).
     pub fn of(scheme: Scheme) -> Option<Self> {
+        let near = |x: f64, target: f64| (x - target).abs() <= AVERAGE_ACCELERATION_TOLERANCE;
         match scheme {
-            Scheme::Newmark { gamma, beta } if gamma == 0.5 && beta == 0.25 => {
+            Scheme::Newmark { gamma, beta } if near(gamma, 0.5) && near(beta, 0.25) => {
                 Some(Self::Trapezoidal)
             }
+            Scheme::Hht { alpha } => Some(Self::Hht { alpha }),
             Scheme::Energy => Some(Self::EnergyMomentum),
-            _ => None,
+            Scheme::Newmark { .. } | Scheme::Rk4 => None,
         }
     }
 
@@ -55,8 +75,16 @@ impl Rule {
         match self {
             Self::Trapezoidal => "Newmark average acceleration",
             Self::EnergyMomentum => "energy-momentum (discrete gradient)",
+            Self::Hht { .. } => "HHT-alpha",
         }
     }
+}
+
+/// HHT's second-order γ and β for `alpha` (the linear path's
+/// [`crate::integrate::newmark::NewmarkParams::hht`]).
+fn hht_gamma_beta(alpha: f64) -> (f64, f64) {
+    let p = crate::integrate::newmark::NewmarkParams::hht(alpha);
+    (p.gamma, p.beta)
 }
 
 /// One chain stepped in time.
@@ -76,13 +104,15 @@ pub struct Newmark {
     pub a: Vec<f64>,
     /// N·s/m, C's pattern values.
     damping: Vec<f64>,
-    /// Work vectors: last step's state, the internal force, C v, residual.
+    /// Work vectors: last step's state, the internal force, C v, residual;
+    /// HHT's f_int(u₀) + C v₀ (empty for the other rules).
     u0: Vec<f64>,
     v0: Vec<f64>,
     a0: Vec<f64>,
     force: Vec<f64>,
     damped: Vec<f64>,
     residual: Vec<f64>,
+    start_force: Vec<f64>,
     tangent: Vec<f64>,
     factor: Option<BandCholesky>,
 }
@@ -115,6 +145,7 @@ impl Newmark {
             a0: vec![0.0; n],
             damped: vec![0.0; n],
             residual: vec![0.0; n],
+            start_force: Vec::new(),
             tangent: vec![0.0; chain.stored()],
             factor: None,
             u,
@@ -135,7 +166,15 @@ impl Newmark {
 
     /// The same start stepped by `rule`.
     pub fn with_rule(self, rule: Rule) -> Self {
-        Self { rule, ..self }
+        let start_force = match rule {
+            Rule::Hht { .. } => vec![0.0; self.chain.dofs()],
+            Rule::Trapezoidal | Rule::EnergyMomentum => Vec::new(),
+        };
+        Self {
+            rule,
+            start_force,
+            ..self
+        }
     }
 
     /// Advances one step; returns the Newton iterations it took.
@@ -149,6 +188,15 @@ impl Newmark {
         self.u0.copy_from_slice(&self.u);
         self.v0.copy_from_slice(&self.v);
         self.a0.copy_from_slice(&self.a);
+        if let Rule::Hht { .. } = self.rule {
+            // f_int(u₀) + C v₀, the old end of HHT's balance.
+            self.chain.internal(&self.u0, &mut self.start_force, None);
+            self.chain
+                .multiply(&self.damping, &self.v0, &mut self.damped);
+            for (f, c) in self.start_force.iter_mut().zip(&self.damped) {
+                *f += c;
+            }
+        }
         // Predictor: constant acceleration.
         for i in 0..n {
             self.u[i] += dt * self.v0[i] + 0.5 * dt * dt * self.a0[i];
@@ -185,6 +233,7 @@ impl Newmark {
             scheme: match self.rule {
                 Rule::Trapezoidal => "nonlinear newmark",
                 Rule::EnergyMomentum => "nonlinear energy-momentum",
+                Rule::Hht { .. } => "nonlinear hht",
             },
             t: self.time + dt,
             iterations: MAX_ITERATIONS,
@@ -195,49 +244,89 @@ impl Newmark {
     /// The velocity and acceleration of the present u₁ under the rule.
     fn kinematics(&mut self) {
         let dt = self.dt;
+        if let Rule::Hht { alpha } = self.rule {
+            let (gamma, beta) = hht_gamma_beta(alpha);
+            // Newmark's relations for γ, β.
+            let (ka, kr) = (1.0 / (beta * dt * dt), 1.0 / (2.0 * beta) - 1.0);
+            for i in 0..self.chain.dofs() {
+                let du = self.u[i] - self.u0[i];
+                self.a[i] = ka * (du - dt * self.v0[i]) - kr * self.a0[i];
+                self.v[i] = self.v0[i] + dt * ((1.0 - gamma) * self.a0[i] + gamma * self.a[i]);
+            }
+            return;
+        }
         let (ka, kv) = (4.0 / (dt * dt), 2.0 / dt);
         for i in 0..self.chain.dofs() {
             let du = self.u[i] - self.u0[i];
             self.v[i] = kv * du - self.v0[i];
-            self.a[i] = match self.rule {
-                Rule::Trapezoidal => ka * (du - dt * self.v0[i]) - self.a0[i],
-                Rule::EnergyMomentum => (self.v[i] - self.v0[i]) / dt,
+            self.a[i] = if self.rule == Rule::Trapezoidal {
+                ka * (du - dt * self.v0[i]) - self.a0[i]
+            } else {
+                // The energy-momentum rule's mean acceleration.
+                (self.v[i] - self.v0[i]) / dt
             };
         }
     }
 
     /// The residual r(u₁) and the iteration matrix of the rule at u₁.
     fn assemble(&mut self) {
+        if let Rule::Hht { alpha } = self.rule {
+            return self.assemble_hht(alpha);
+        }
         let dt = self.dt;
         let (load, m) = (self.chain.node_load, self.chain.node_mass);
-        // The rule's factors of M and C in the iteration matrix.
-        let (ka, kv) = match self.rule {
-            Rule::Trapezoidal => (4.0 / (dt * dt), 2.0 / dt),
-            Rule::EnergyMomentum => (2.0 / (dt * dt), 1.0 / dt),
+        let trapezoidal = self.rule == Rule::Trapezoidal;
+        // The rule's factors of M and C in the iteration matrix (else the
+        // energy-momentum rule's).
+        let (ka, kv) = if trapezoidal {
+            (4.0 / (dt * dt), 2.0 / dt)
+        } else {
+            (2.0 / (dt * dt), 1.0 / dt)
         };
         self.tangent.copy_from_slice(&self.damping);
         self.tangent.iter_mut().for_each(|c| *c *= kv);
         self.chain.add_diagonal(&mut self.tangent, ka * m);
         let tangent = Some(&mut self.tangent[..]);
-        match self.rule {
-            Rule::Trapezoidal => {
-                self.chain.internal(&self.u, &mut self.force, tangent);
-                self.chain
-                    .multiply(&self.damping, &self.v, &mut self.damped);
+        if trapezoidal {
+            self.chain.internal(&self.u, &mut self.force, tangent);
+            self.chain
+                .multiply(&self.damping, &self.v, &mut self.damped);
+        } else {
+            let ends = (&self.u0[..], &self.u[..]);
+            self.chain.discrete_gradient(ends, &mut self.force, tangent);
+            // C v_mid, the midpoint velocity held in `residual` meanwhile.
+            for i in 0..self.chain.dofs() {
+                self.residual[i] = 0.5 * (self.v0[i] + self.v[i]);
             }
-            Rule::EnergyMomentum => {
-                let ends = (&self.u0[..], &self.u[..]);
-                self.chain.discrete_gradient(ends, &mut self.force, tangent);
-                // C v_mid, the midpoint velocity held in `residual` meanwhile.
-                for i in 0..self.chain.dofs() {
-                    self.residual[i] = 0.5 * (self.v0[i] + self.v[i]);
-                }
-                self.chain
-                    .multiply(&self.damping, &self.residual, &mut self.damped);
-            }
+            self.chain
+                .multiply(&self.damping, &self.residual, &mut self.damped);
         }
         for i in 0..self.chain.dofs() {
             self.residual[i] = load[i % 3] - m * self.a[i] - self.damped[i] - self.force[i];
+        }
+    }
+
+    /// HHT's residual and iteration matrix at u₁ (module docs).
+    fn assemble_hht(&mut self, alpha: f64) {
+        let dt = self.dt;
+        let (gamma, beta) = hht_gamma_beta(alpha);
+        let (load, m) = (self.chain.node_load, self.chain.node_mass);
+        let w = 1.0 - alpha;
+        // (1 − α)(γ/(β dt) C + K_t) + M/(β dt²).
+        self.tangent.copy_from_slice(&self.damping);
+        let kv = gamma / (beta * dt);
+        self.tangent.iter_mut().for_each(|c| *c *= kv);
+        let tangent = Some(&mut self.tangent[..]);
+        self.chain.internal(&self.u, &mut self.force, tangent);
+        self.tangent.iter_mut().for_each(|c| *c *= w);
+        self.chain
+            .add_diagonal(&mut self.tangent, m / (beta * dt * dt));
+        self.chain
+            .multiply(&self.damping, &self.v, &mut self.damped);
+        for i in 0..self.chain.dofs() {
+            let new_end = self.damped[i] + self.force[i];
+            self.residual[i] =
+                load[i % 3] - m * self.a[i] - w * new_end - alpha * self.start_force[i];
         }
     }
 

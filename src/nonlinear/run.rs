@@ -1,17 +1,23 @@
 //! A `gallop run` in the nonlinear geometry: every dead-end span's chain
 //! from its own equilibrium, started as the linear run starts
 //! ([`Transient::initial_displacement`], [`Transient::initial_velocity`]),
-//! stepped by [`Newmark`], with the tensions, the monitored nodes and the
-//! support reactions tracked at every output sample.
+//! stepped by [`Newmark`] (an implicit [`Rule`]) or [`Rk4`], with the
+//! tensions, the monitored nodes (their orbit metrics as the linear run
+//! takes them) and the support reactions (their settled window too)
+//! tracked at every output sample, each sample handed to a [`SampleSink`]
+//! (the result files).
 
 use super::newmark::{Newmark, Rule};
+use super::rk4::Rk4;
 use super::{check_supported, equilibrium, Chain};
 use crate::error::{CaseError, Error, IntegrateError};
 use crate::mesh::Mesh;
 use crate::model::damping::DampingModel;
+use crate::model::solver::Scheme;
+use crate::orbit::OrbitMetrics;
 use crate::statics::MAX_ELASTIC_STRAIN;
 use crate::transient::peaks::{ReactionRecord, ReactionSummary};
-use crate::transient::Transient;
+use crate::transient::{Monitor, Transient, METRIC_CYCLES};
 use std::sync::atomic::{AtomicBool, Ordering};
 
 type Vec3 = [f64; 3];
@@ -32,7 +38,7 @@ pub struct SpanSummary {
 
 /// The extremes of one monitored node's displacement from its span's
 /// equilibrium (m, global y horizontal and z vertical, as the linear run's
-/// monitors).
+/// monitors), and its orbit metrics.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct MonitorExtremes {
     /// `span J mid-span`, or the label of a `[[monitor]]`.
@@ -45,6 +51,11 @@ pub struct MonitorExtremes {
     pub horizontal_min: f64,
     pub vertical_max: f64,
     pub vertical_min: f64,
+    /// The orbit metrics over the last [`METRIC_CYCLES`] cycles, as the
+    /// linear run's (`crate::orbit::orbit_metrics` on the same y, z
+    /// history); `None` (absent from the JSON) if it did not oscillate.
+    #[serde(flatten)]
+    pub metrics: Option<OrbitMetrics>,
 }
 
 /// A finished (or interrupted) nonlinear run.
@@ -54,15 +65,95 @@ pub struct Outcome {
     /// The mid-span of every span, then the case's `[[monitor]]` points.
     pub monitors: Vec<MonitorExtremes>,
     /// Per support, the extremes of the force the conductor exerts on it
-    /// (N, global x, y, z), from the end bars' tensions (no settled window:
-    /// `settled` is `null`).
+    /// (N, global x, y, z), from the end bars' tensions, over the run and
+    /// (`settled`) over the dominant orbit's last cycles.
     pub supports: Vec<ReactionSummary>,
     /// Steps taken.
     pub steps: usize,
     /// s.
     pub dt: f64,
-    /// Most Newton iterations one step took.
+    /// Most Newton iterations one step took (0 for RK4).
     pub most_iterations: usize,
+}
+
+/// One output sample of a nonlinear run, for the result files. Every
+/// slice is the run's own buffer, overwritten at the next sample.
+#[derive(Debug, Clone, Copy)]
+pub struct Sample<'a> {
+    /// s.
+    pub t: f64,
+    /// m, per mesh node, its displacement (global x, y, z) from its span's
+    /// equilibrium (0 at the supports).
+    pub displacement: &'a [Vec3],
+    /// m/s, per mesh node.
+    pub velocity: &'a [Vec3],
+    /// N, per span, the chord component of its first bar's tension minus
+    /// its value at the span's equilibrium: the linear run's added chord
+    /// tension h, measured at the left support.
+    pub added_tension: &'a [f64],
+    /// N, per mesh element (the mesh's cable order), its tension.
+    pub tension: &'a [f64],
+    /// N, per support, the force on it (global x, y, z).
+    pub reactions: &'a [Vec3],
+}
+
+/// Receives every output sample of a nonlinear run.
+pub trait SampleSink {
+    /// # Errors
+    /// [`Error::Output`] if the sample cannot be stored.
+    fn sample(&mut self, sample: &Sample) -> Result<(), Error>;
+}
+
+/// A sink that stores nothing.
+struct Discard;
+
+impl SampleSink for Discard {
+    fn sample(&mut self, _: &Sample) -> Result<(), Error> {
+        Ok(())
+    }
+}
+
+/// One chain's integrator.
+#[derive(Debug)]
+enum Stepper {
+    Implicit(Box<Newmark>),
+    Explicit(Box<Rk4>),
+}
+
+impl Stepper {
+    /// One step; the Newton iterations it took (0 for RK4).
+    fn step(&mut self) -> Result<usize, IntegrateError> {
+        match self {
+            Self::Implicit(s) => s.step(),
+            Self::Explicit(s) => {
+                s.step();
+                Ok(0)
+            }
+        }
+    }
+
+    fn chain(&self) -> &Chain {
+        match self {
+            Self::Implicit(s) => &s.chain,
+            Self::Explicit(s) => &s.chain,
+        }
+    }
+
+    /// m, m/s: the free-DOF displacement and velocity.
+    fn state(&self) -> (&[f64], &[f64]) {
+        match self {
+            Self::Implicit(s) => (&s.u, &s.v),
+            Self::Explicit(s) => (&s.u, &s.v),
+        }
+    }
+
+    /// s.
+    fn time(&self) -> f64 {
+        match self {
+            Self::Implicit(s) => s.time,
+            Self::Explicit(s) => s.time,
+        }
+    }
 }
 
 /// Refuses what this slice does not model, naming the key.
@@ -95,11 +186,11 @@ fn check(transient: &Transient) -> Result<(), CaseError> {
         ));
     }
     let solver = &transient.solver;
-    if Rule::of(solver.scheme).is_none() {
+    if solver.scheme != Scheme::Rk4 && Rule::of(solver.scheme).is_none() {
         return Err(invalid(
             "solver.scheme",
             "solver.geometry = \"nonlinear\" steps with scheme = \"newmark\" (gamma = 0.5, \
-             beta = 0.25) or \"energy\"",
+             beta = 0.25), \"hht\", \"rk4\" or \"energy\"",
         ));
     }
     if solver.divergence_limit.is_some() {
@@ -107,12 +198,6 @@ fn check(transient: &Transient) -> Result<(), CaseError> {
             "solver.divergence_limit",
             "does not apply to solver.geometry = \"nonlinear\" (a run stops as diverged when a \
              bar strains beyond 2 %)",
-        ));
-    }
-    if section.output_file.is_some() {
-        return Err(invalid(
-            "output.file",
-            "solver.geometry = \"nonlinear\" writes no result file yet",
         ));
     }
     if matches!(section.damping_model, DampingModel::Modal { .. }) && section.damping_ratio > 0.0 {
@@ -140,26 +225,62 @@ fn on_chain(mesh: &Mesh, span: usize, q: &[f64]) -> Vec<f64> {
     field
 }
 
-/// Runs the transient of `transient` (prepared by the linear path: its
-/// statics, modes, start, step and Rayleigh coefficients) in the nonlinear
-/// geometry, by the [`Rule`] of its `solver.scheme`. Each span starts at its
-/// chain's equilibrium plus the linear run's initial displacement, with its
-/// initial velocity (any `initial.kind`); `stop` ends it early (the outcome
-/// then covers the steps taken).
+/// Runs the transient of `transient` as [`run_into`] does, storing no
+/// sample.
 ///
 /// # Errors
-/// [`CaseError`] for what the slice does not model; the statics' and the
-/// steps' errors ([`crate::error::IntegrateError`] when Newton diverges).
+/// As [`run_into`].
 pub fn run(transient: &Transient, stop: &AtomicBool) -> Result<Outcome, Error> {
+    run_into(transient, stop, &mut Discard)
+}
+
+/// The integrator of span `j`'s chain from `u`, `v` about its equilibrium
+/// `rest`, under the case's scheme.
+fn stepper(
+    transient: &Transient,
+    chain: Chain,
+    (u, v): (Vec<f64>, Vec<f64>),
+    rest: &[f64],
+) -> Result<Stepper, CaseError> {
+    let rayleigh = transient.model.structural_damping.rayleigh;
+    let damping = (rayleigh.alpha, rayleigh.beta);
+    let dt = transient.dt;
+    Ok(match Rule::of(transient.solver.scheme) {
+        Some(rule) => {
+            let run = Newmark::new(chain, dt, (u, v), rest, damping).with_rule(rule);
+            Stepper::Implicit(Box::new(run))
+        }
+        None => {
+            let path = &transient.section.label;
+            Stepper::Explicit(Box::new(Rk4::new(chain, dt, (u, v), rest, damping, path)?))
+        }
+    })
+}
+
+/// Runs the transient of `transient` (prepared by the linear path: its
+/// statics, modes, start, step and Rayleigh coefficients) in the nonlinear
+/// geometry, by the [`Rule`] of its `solver.scheme` or by RK4. Each span
+/// starts at its chain's equilibrium plus the linear run's initial
+/// displacement, with its initial velocity (any `initial.kind`); every
+/// output sample goes to `sink`; `stop` ends it early (the outcome then
+/// covers the steps taken, without the settled reaction window).
+///
+/// # Errors
+/// [`CaseError`] for what the slice does not model (and RK4's `solver.dt`
+/// above its stable step); the statics' and the steps' errors
+/// ([`crate::error::IntegrateError`] when Newton diverges); the sink's.
+pub fn run_into(
+    transient: &Transient,
+    stop: &AtomicBool,
+    sink: &mut dyn SampleSink,
+) -> Result<Outcome, Error> {
     check(transient)?;
     let section = &transient.section;
     let mesh = &transient.model.mesh;
-    let rayleigh = transient.model.structural_damping.rayleigh;
     let (q0, v0) = (
         transient.initial_displacement(),
         transient.initial_velocity(),
     );
-    let rule = Rule::of(transient.solver.scheme).expect("checked");
     let mut runs = Vec::new();
     for (j, span) in transient.state.spans.iter().enumerate() {
         let chain = Chain::new(span, section.elements_per_span, section.conductor.ea);
@@ -167,15 +288,7 @@ pub fn run(transient: &Transient, stop: &AtomicBool) -> Result<Outcome, Error> {
         let mut u = on_chain(mesh, j, &q0);
         u.iter_mut().zip(&rest).for_each(|(u, r)| *u += r);
         let v = on_chain(mesh, j, &v0);
-        let run = Newmark::new(
-            chain,
-            transient.dt,
-            (u, v),
-            &rest,
-            (rayleigh.alpha, rayleigh.beta),
-        )
-        .with_rule(rule);
-        runs.push((run, rest));
+        runs.push((stepper(transient, chain, (u, v), &rest)?, rest));
     }
     let mut spans = (1..=runs.len())
         .map(|span| SpanSummary {
@@ -185,24 +298,18 @@ pub fn run(transient: &Transient, stop: &AtomicBool) -> Result<Outcome, Error> {
             slack: 0,
         })
         .collect::<Vec<_>>();
+    let window = transient.monitor_samples();
     let mut monitors = (transient.monitors().into_iter())
-        .map(|m| {
-            let k = m.node - mesh.spans[m.span].nodes.start;
-            let extremes = MonitorExtremes {
-                label: m.label,
-                span: m.span + 1,
-                position: m.position,
-                horizontal_max: f64::NEG_INFINITY,
-                horizontal_min: f64::INFINITY,
-                vertical_max: f64::NEG_INFINITY,
-                vertical_min: f64::INFINITY,
-            };
-            (k, extremes)
+        .map(|m| match window {
+            Some(w) => m.with_window(w),
+            None => m,
         })
         .collect::<Vec<_>>();
-    let mut forces = vec![[0.0; 3]; runs.len() + 1];
-    support_forces(&runs, true, &mut forces);
-    let mut reactions = ReactionRecord::new(&vec!["dead-end"; forces.len()], &forces, Some(1));
+    let mut extremes = monitors.iter().map(empty_extremes).collect::<Vec<_>>();
+    let mut samples = Samples::new(mesh, &runs);
+    support_forces(&runs, true, &mut samples.reactions);
+    let kinds = vec!["dead-end"; samples.reactions.len()];
+    let mut reactions = ReactionRecord::new(&kinds, &samples.reactions, window);
     let (steps, every) = (transient.steps(), transient.solver.output_every);
     let mut most_iterations = 0;
     let mut taken = 0;
@@ -215,27 +322,133 @@ pub fn run(transient: &Transient, stop: &AtomicBool) -> Result<Outcome, Error> {
         taken = step;
         let stopping = stop.load(Ordering::Relaxed);
         if step % every == 0 || step == steps || stopping {
-            for (j, (run, rest)) in runs.iter().enumerate() {
+            let t = step as f64 * transient.dt;
+            for (j, (run, _)) in runs.iter().enumerate() {
                 track(run, &mut spans[j])?;
-                for (k, extremes) in monitors.iter_mut().filter(|(_, m)| m.span == j + 1) {
-                    add_displacement(run, rest, *k, extremes);
-                }
             }
-            support_forces(&runs, false, &mut forces);
-            reactions.record(step as f64 * transient.dt, &forces);
+            samples.fill(mesh, &runs);
+            for (m, e) in monitors.iter_mut().zip(extremes.iter_mut()) {
+                let d = samples.displacement[m.node];
+                m.record_displacement(t, d);
+                add_displacement(d, e);
+            }
+            support_forces(&runs, false, &mut samples.reactions);
+            reactions.record(t, &samples.reactions);
+            sink.sample(&samples.at(t))?;
         }
         if stopping {
             break;
         }
     }
+    if taken == steps {
+        reactions.settle(&monitors, METRIC_CYCLES);
+    }
+    for (m, e) in monitors.iter().zip(extremes.iter_mut()) {
+        e.metrics = m.metrics(METRIC_CYCLES);
+    }
     Ok(Outcome {
         spans,
-        monitors: monitors.into_iter().map(|(_, m)| m).collect(),
+        monitors: extremes,
         supports: reactions.summaries,
         steps: taken,
         dt: transient.dt,
         most_iterations,
     })
+}
+
+/// A monitor's extremes before any sample.
+fn empty_extremes(m: &Monitor) -> MonitorExtremes {
+    MonitorExtremes {
+        label: m.label.clone(),
+        span: m.span + 1,
+        position: m.position,
+        horizontal_max: f64::NEG_INFINITY,
+        horizontal_min: f64::INFINITY,
+        vertical_max: f64::NEG_INFINITY,
+        vertical_min: f64::INFINITY,
+        metrics: None,
+    }
+}
+
+/// The buffers of one output sample ([`Sample`]), allocated once, and where
+/// each chain's nodes and elements sit in the mesh.
+struct Samples {
+    displacement: Vec<Vec3>,
+    velocity: Vec<Vec3>,
+    added_tension: Vec<f64>,
+    /// N, per span, the chord component of its first bar's tension at rest.
+    rest_tension: Vec<f64>,
+    tension: Vec<f64>,
+    /// Per mesh element, (span, chain element).
+    elements: Vec<(usize, usize)>,
+    reactions: Vec<Vec3>,
+}
+
+impl Samples {
+    fn new(mesh: &Mesh, runs: &[(Stepper, Vec<f64>)]) -> Self {
+        let elements = (mesh.cables.iter())
+            .map(|c| (c.span, c.nodes[0] - mesh.spans[c.span].nodes.start))
+            .collect::<Vec<_>>();
+        let rest_tension = (runs.iter())
+            .map(|(run, rest)| first_bar_pull(run.chain(), rest))
+            .collect();
+        Self {
+            displacement: vec![[0.0; 3]; mesh.nodes.len()],
+            velocity: vec![[0.0; 3]; mesh.nodes.len()],
+            added_tension: vec![0.0; runs.len()],
+            rest_tension,
+            tension: vec![0.0; elements.len()],
+            elements,
+            reactions: vec![[0.0; 3]; runs.len() + 1],
+        }
+    }
+
+    /// The nodal fields, the added tensions and the element tensions of
+    /// the chains' present state.
+    fn fill(&mut self, mesh: &Mesh, runs: &[(Stepper, Vec<f64>)]) {
+        for (j, (run, rest)) in runs.iter().enumerate() {
+            let (u, v) = run.state();
+            let first = mesh.spans[j].nodes.start + 1;
+            for k in 0..u.len() / 3 {
+                for c in 0..3 {
+                    let i = 3 * k + c;
+                    self.displacement[first + k][c] = u[i] - rest[i];
+                    self.velocity[first + k][c] = v[i];
+                }
+            }
+            self.added_tension[j] = first_bar_pull(run.chain(), u) - self.rest_tension[j];
+        }
+        for (t, &(j, e)) in self.tension.iter_mut().zip(&self.elements) {
+            let (run, _) = &runs[j];
+            *t = run.chain().tension(run.state().0, e).0;
+        }
+    }
+
+    fn at(&self, t: f64) -> Sample<'_> {
+        Sample {
+            t,
+            displacement: &self.displacement,
+            velocity: &self.velocity,
+            added_tension: &self.added_tension,
+            tension: &self.tension,
+            reactions: &self.reactions,
+        }
+    }
+}
+
+/// N, the chord component T e · along of the first bar of `chain` at `u`.
+fn first_bar_pull(chain: &Chain, u: &[f64]) -> f64 {
+    let (t, e) = bar_direction(chain, u, 0);
+    t * (0..3).map(|i| e[i] * chain.along[i]).sum::<f64>()
+}
+
+/// The tension (N) and unit vector (left to right) of element `element`.
+fn bar_direction(chain: &Chain, u: &[f64], element: usize) -> (f64, Vec3) {
+    let (t, _) = chain.tension(u, element);
+    let (a, b) = (chain.position(u, element), chain.position(u, element + 1));
+    let d = [b[0] - a[0], b[1] - a[1], b[2] - a[2]];
+    let l = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
+    (t, [d[0] / l, d[1] / l, d[2] / l])
 }
 
 /// Writes into `forces` (N, global x, y, z, one per support: one more
@@ -244,32 +457,25 @@ pub fn run(transient: &Transient, stop: &AtomicBool) -> Result<Outcome, Error> {
 /// support (support j) T e of its first bar, at its right one −T e of its
 /// last (e the bar's unit vector, left to right), each plus the half-bar
 /// share of the span's load the lumping leaves at the support node.
-fn support_forces(runs: &[(Newmark, Vec<f64>)], at_rest: bool, forces: &mut [Vec3]) {
+fn support_forces(runs: &[(Stepper, Vec<f64>)], at_rest: bool, forces: &mut [Vec3]) {
     forces.fill([0.0; 3]);
     for (j, (run, rest)) in runs.iter().enumerate() {
-        let (chain, u) = (&run.chain, if at_rest { rest } else { &run.u });
+        let chain = run.chain();
+        let u = if at_rest { rest } else { run.state().0 };
         let n = chain.elements();
         for (end, element, sign) in [(j, 0, 1.0), (j + 1, n - 1, -1.0)] {
-            let (t, _) = chain.tension(u, element);
-            let (a, b) = (chain.position(u, element), chain.position(u, element + 1));
-            let d = [b[0] - a[0], b[1] - a[1], b[2] - a[2]];
-            let l = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
+            let (t, e) = bar_direction(chain, u, element);
             for i in 0..3 {
-                forces[end][i] += sign * t * d[i] / l + 0.5 * chain.node_load[i];
+                forces[end][i] += sign * t * e[i] + 0.5 * chain.node_load[i];
             }
         }
     }
 }
 
-/// Adds node k's present displacement from its span's equilibrium `rest`
-/// to its extremes (a support node does not move).
-fn add_displacement(run: &Newmark, rest: &[f64], k: usize, m: &mut MonitorExtremes) {
-    let (y, z) = if k == 0 || k == run.chain.elements() {
-        (0.0, 0.0)
-    } else {
-        let i = 3 * (k - 1);
-        (run.u[i + 1] - rest[i + 1], run.u[i + 2] - rest[i + 2])
-    };
+/// Adds a monitored node's present displacement `d` (m, from its span's
+/// equilibrium) to its extremes.
+fn add_displacement(d: Vec3, m: &mut MonitorExtremes) {
+    let (y, z) = (d[1], d[2]);
     m.horizontal_max = m.horizontal_max.max(y);
     m.horizontal_min = m.horizontal_min.min(y);
     m.vertical_max = m.vertical_max.max(z);
@@ -282,13 +488,13 @@ fn add_displacement(run: &Newmark, rest: &[f64], k: usize, m: &mut MonitorExtrem
 /// [`IntegrateError::Diverged`] when an element is strained beyond
 /// [`MAX_ELASTIC_STRAIN`]: no conductor survives that, so the step is
 /// unstable (or the case wrong), and its numbers must not be reported.
-fn track(run: &Newmark, summary: &mut SpanSummary) -> Result<(), IntegrateError> {
-    let chain = &run.chain;
+fn track(run: &Stepper, summary: &mut SpanSummary) -> Result<(), IntegrateError> {
+    let chain = run.chain();
     for e in 0..chain.elements() {
-        let (t, strain) = chain.tension(&run.u, e);
+        let (t, strain) = chain.tension(run.state().0, e);
         if strain.is_nan() || strain > MAX_ELASTIC_STRAIN {
             return Err(IntegrateError::Diverged {
-                t: run.time,
+                t: run.time(),
                 cause: format!(
                     "span {}, element {}: strain {strain:.3e} beyond the {} a conductor survives \
                      (the step is unstable: reduce dt, or the motion snaps the cable)",

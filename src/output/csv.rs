@@ -4,7 +4,6 @@
 //! support the force on it along x, y, z), one row a sample, time in s.
 
 use crate::error::{Error, OutputError, Result};
-use crate::output::model_data::NodalMap;
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
@@ -15,7 +14,6 @@ pub struct CsvSink {
     monitors: std::io::BufWriter<std::fs::File>,
     tension: std::io::BufWriter<std::fs::File>,
     reactions: std::io::BufWriter<std::fs::File>,
-    scratch: Vec<[f64; 3]>,
 }
 
 const CSV_FILES: [&str; 3] = ["monitors.csv", "span_tension.csv", "support_reactions.csv"];
@@ -41,7 +39,7 @@ pub fn column_prefix(label: &str, span: usize, midspan: bool) -> String {
 
 impl CsvSink {
     /// `monitors`: (column prefix) per monitor, in recording order.
-    pub fn create(dir: &Path, spans: usize, prefixes: &[String], nodes: usize) -> Result<Self> {
+    pub fn create(dir: &Path, spans: usize, prefixes: &[String]) -> Result<Self> {
         let fail = |source| OutputError::Io {
             path: dir.to_path_buf(),
             action: "write",
@@ -84,17 +82,18 @@ impl CsvSink {
             monitors,
             tension,
             reactions,
-            scratch: vec![[0.0; 3]; nodes],
         })
     }
 
+    /// Writes the sample at `t` (s): `displacement` (m, per mesh node,
+    /// global x, y, z) at the monitored `nodes`, the spans' added tension
+    /// `h` (N) and the supports' `reactions` (N).
     pub fn sample(
         &mut self,
         t: f64,
-        q: &[f64],
+        displacement: &[[f64; 3]],
         h: &[f64],
         reactions: &[[f64; 3]],
-        map: &NodalMap,
         nodes: &[usize],
     ) -> Result<()> {
         let fail = |source| {
@@ -104,10 +103,9 @@ impl CsvSink {
                 source,
             })
         };
-        map.nodal_into(q, &mut self.scratch);
         write!(self.monitors, "{t}").map_err(fail)?;
         for &n in nodes {
-            let d = self.scratch[n];
+            let d = displacement[n];
             write!(self.monitors, ",{},{}", d[1], d[2]).map_err(fail)?;
         }
         writeln!(self.monitors).map_err(fail)?;

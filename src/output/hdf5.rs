@@ -63,8 +63,8 @@ mod writer;
 pub use header::write_results;
 pub use meshio::write_meshio_series;
 pub use read::{
-    read_den_hartog, read_field_steps, read_modes, read_stability, read_transient,
-    read_twist_steps, ModesRecord, MonitorRecord, TransientRecord,
+    read_den_hartog, read_field_steps, read_modes, read_stability, read_tension_steps,
+    read_transient, read_twist_steps, ModesRecord, MonitorRecord, TransientRecord,
 };
 pub use sidecar::write_sidecar;
 pub use sweep_file::SweepDataset;
@@ -86,6 +86,8 @@ const SPAN_ADDED_TENSION: &str = "transient/span_added_tension";
 const ELEMENT_ADDED_TENSION: &str = "transient/element_added_tension";
 /// The twist of every node, per step (a mesh with twist DOFs).
 const TWIST: &str = "transient/twist";
+/// The tension of every element, per step (the nonlinear geometry).
+const TENSION: &str = "transient/tension";
 /// Where format 1 kept [`SPAN_ADDED_TENSION`] (read still).
 const SPAN_TENSION_FORMAT_1: &str = "transient/span_tension_h";
 

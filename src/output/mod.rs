@@ -29,9 +29,9 @@ pub mod plot;
 pub mod xdmf;
 
 pub use hdf5::{
-    read_den_hartog, read_field_steps, read_modes, read_stability, read_transient,
-    read_twist_steps, write_results, write_sidecar, ModesRecord, MonitorRecord, ResultWriter, Step,
-    TransientRecord, WrittenFiles,
+    read_den_hartog, read_field_steps, read_modes, read_stability, read_tension_steps,
+    read_transient, read_twist_steps, write_results, write_sidecar, ModesRecord, MonitorRecord,
+    ResultWriter, Step, TransientRecord, WrittenFiles,
 };
 
 use crate::error::Error;
@@ -180,6 +180,9 @@ pub struct TransientSetup {
     /// s, orbit metrics (amplitudes) use only steps at or after this time, so
     /// the start-up transient can be left out.
     pub metrics_after: f64,
+    /// Each step records every element's tension (`/transient/tension`, N:
+    /// the nonlinear geometry's actual tensions).
+    pub element_tension: bool,
 }
 
 /// `Error::Output` naming the path.

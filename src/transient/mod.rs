@@ -409,6 +409,13 @@ impl Transient {
         }
     }
 
+    /// The output samples the monitors keep at least: those of
+    /// [`Self::monitor_window`] (`None`: all).
+    pub fn monitor_samples(&self) -> Option<usize> {
+        let sample_time = self.dt * self.solver.output_every as f64;
+        (self.monitor_window).map(|w| (w / sample_time).ceil() as usize + 1)
+    }
+
     /// The monitors of a run, empty: the mid-span of every span, then the
     /// case's `[[monitor]]` points.
     pub fn monitors(&self) -> Vec<Monitor> {
@@ -670,10 +677,7 @@ impl Sampler {
     /// Monitors (keeping [`Transient::monitor_window`]) and records for
     /// `run` stepped by `stepper`.
     fn new(run: &Transient, stepper: &Stepper) -> Result<Self, Error> {
-        let sample_time = run.dt * run.solver.output_every as f64;
-        let window = run
-            .monitor_window
-            .map(|w| (w / sample_time).ceil() as usize + 1);
+        let window = run.monitor_samples();
         let monitors = (run.monitors().into_iter())
             .map(|m| match window {
                 Some(w) => m.with_window(w),

@@ -163,12 +163,29 @@ impl Monitor {
     /// Records the state at time `t`.
     pub fn record(&mut self, t: f64, q: &[f64]) {
         let d = self.displacement(q);
-        self.time.push(t);
-        self.horizontal.push(d[1]);
-        self.vertical.push(d[2]);
         if let Some(i) = self.twist_dof {
             self.twist.push(q[i]);
         }
+        self.push(t, d);
+    }
+
+    /// Records the node's displacement `d` (m, global x, y, z) at time `t`,
+    /// given directly rather than through the DOFs (the nonlinear chains,
+    /// whose nodes also move along the line).
+    ///
+    /// # Panics
+    /// If the node has a twist DOF: its twist would go unrecorded.
+    pub fn record_displacement(&mut self, t: f64, d: Vec3) {
+        assert!(self.twist_dof.is_none(), "a monitor with a twist DOF");
+        self.push(t, d);
+    }
+
+    /// Appends `d`'s horizontal and vertical parts at `t` (after the twist,
+    /// if any), dropping the oldest samples beyond the window.
+    fn push(&mut self, t: f64, d: Vec3) {
+        self.time.push(t);
+        self.horizontal.push(d[1]);
+        self.vertical.push(d[2]);
         if let Some(old) = excess(self.time.len(), self.window) {
             for v in [&mut self.time, &mut self.horizontal, &mut self.vertical] {
                 v.drain(..old);

@@ -146,6 +146,7 @@ pub fn setup_with(per_span: usize) -> TransientSetup {
             .collect(),
         supports: 0,
         metrics_after: 0.0,
+        element_tension: false,
     }
 }
 

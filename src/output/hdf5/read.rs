@@ -3,7 +3,7 @@
 
 use super::{
     as_u64, has, open, read_f64_in, read_i64_in, read_strings_in, shape_in, title_in, to3,
-    SPAN_ADDED_TENSION, SPAN_TENSION_FORMAT_1, TWIST,
+    SPAN_ADDED_TENSION, SPAN_TENSION_FORMAT_1, TENSION, TWIST,
 };
 use crate::error::Result;
 use crate::output::{output_error, DenHartogData, ModesData, StabilityData};
@@ -187,6 +187,19 @@ pub fn read_twist_steps(path: &Path, start: usize, count: usize) -> Result<Vec<V
     read_node_rows(path, TWIST, 1, start, count)
 }
 
+/// Reads `count` steps of `/transient/tension` (N, per element) from
+/// `start`: `result[step - start][element]`.
+///
+/// # Errors
+///
+/// [`Error::Output`] naming the path if the file has no element tensions
+/// (a run in the linear geometry).
+///
+/// [`Error::Output`]: crate::error::Error::Output
+pub fn read_tension_steps(path: &Path, start: usize, count: usize) -> Result<Vec<Vec<f64>>> {
+    read_rows(path, TENSION, "mesh/elements", 1, start, count)
+}
+
 /// Steps `start..start + count` (those that exist) of the per-step dataset
 /// `name` holding `width` values per node, a row per step.
 fn read_node_rows(
@@ -196,8 +209,21 @@ fn read_node_rows(
     start: usize,
     count: usize,
 ) -> Result<Vec<Vec<f64>>> {
+    read_rows(path, name, "mesh/nodes", width, start, count)
+}
+
+/// Steps `start..start + count` of the per-step dataset `name` holding
+/// `width` values per entry of the dataset `entries` (its first dimension).
+fn read_rows(
+    path: &Path,
+    name: &str,
+    entries: &str,
+    width: usize,
+    start: usize,
+    count: usize,
+) -> Result<Vec<Vec<f64>>> {
     let file = open(path)?;
-    let n = shape_in(&file, path, "mesh/nodes")?
+    let n = shape_in(&file, path, entries)?
         .first()
         .copied()
         .unwrap_or(0);

@@ -6,7 +6,7 @@ use super::header::{add_header, validate_header};
 use super::{
     as_i64, as_u64, check_finite, describe, f64_dataset, i64_dataset, invalid, meshio, param_attr,
     string_dataset, summary, vstr, write_atomically, write_sidecar, WrittenFiles, CHUNK_VALUES,
-    DEFLATE_LEVEL, ELEMENT_ADDED_TENSION, MAX_CHUNK_VALUES, SPAN_ADDED_TENSION, TWIST,
+    DEFLATE_LEVEL, ELEMENT_ADDED_TENSION, MAX_CHUNK_VALUES, SPAN_ADDED_TENSION, TENSION, TWIST,
 };
 use crate::error::OutputError;
 use crate::error::Result;
@@ -48,6 +48,7 @@ struct Pending {
     monitors: Vec<f64>,
     support_reaction: Vec<f64>,
     twist: Vec<f64>,
+    tension: Vec<f64>,
 }
 
 impl Pending {
@@ -60,6 +61,7 @@ impl Pending {
         self.monitors.clear();
         self.support_reaction.clear();
         self.twist.clear();
+        self.tension.clear();
     }
 }
 
@@ -82,6 +84,9 @@ pub struct Step<'a> {
     /// DOF); one per node in a file whose mesh has twist DOFs (its DOF map
     /// names `twist`), empty otherwise.
     pub twist: &'a [f64],
+    /// N, per element, its tension: in a file whose setup asks for it
+    /// ([`TransientSetup::element_tension`]), empty otherwise.
+    pub tension: &'a [f64],
 }
 
 /// Streams a transient to an HDF5 file as the run goes; see the module docs
@@ -106,6 +111,8 @@ pub struct ResultWriter {
     supports: usize,
     /// The mesh has twist DOFs: the file has `/transient/twist`.
     twist: bool,
+    /// The file has `/transient/tension`.
+    tension: bool,
     chunk_steps: usize,
     pending: Pending,
     steps_written: usize,
@@ -194,6 +201,7 @@ impl ResultWriter {
             monitors: m,
             supports: setup.supports,
             twist,
+            tension: setup.element_tension,
             chunk_steps,
             pending: Pending::default(),
             steps_written: 0,
@@ -256,6 +264,7 @@ impl ResultWriter {
             monitors,
             support_reaction,
             twist: &[],
+            tension: &[],
         })
     }
 
@@ -276,6 +285,7 @@ impl ResultWriter {
             monitors,
             support_reaction,
             twist,
+            tension,
         } = *step;
         let path = self.path.clone();
         let lengths = [
@@ -288,6 +298,15 @@ impl ResultWriter {
                 "twist",
                 twist.len(),
                 if self.twist { self.nodes } else { 0 },
+            ),
+            (
+                "tension",
+                tension.len(),
+                if self.tension {
+                    self.element_span.len()
+                } else {
+                    0
+                },
             ),
         ];
         for (what, got, want) in lengths {
@@ -319,6 +338,7 @@ impl ResultWriter {
             support_reaction.iter().flatten().copied(),
         )?;
         check_finite(&path, &at("twist"), twist.iter().copied())?;
+        check_finite(&path, &at("tension"), tension.iter().copied())?;
         if self.file.is_none() {
             return Err(output_error(&path, "the writer is already closed"));
         }
@@ -335,6 +355,7 @@ impl ResultWriter {
         p.monitors.extend(monitors.iter().flatten());
         p.support_reaction.extend(support_reaction.iter().flatten());
         p.twist.extend_from_slice(twist);
+        p.tension.extend_from_slice(tension);
         if t >= self.metrics_after {
             for (o, d) in self.orbits.iter_mut().zip(monitors) {
                 o.add([d[1], d[2]]);
@@ -372,6 +393,9 @@ impl ResultWriter {
         }
         if self.twist {
             fields.push((TWIST, &p.twist));
+        }
+        if self.tension {
+            fields.push((TENSION, &p.tension));
         }
         // `time` last: its length is the number of complete steps.
         fields.push(("transient/time", &p.time));
@@ -637,6 +661,17 @@ fn add_transient(
             "N",
             "force of the conductor system on each support (static plus dynamic), \
              [step × support × (x, y, z)] flattened row-major, supports in case order",
+        );
+    }
+    if setup.element_tension {
+        appendable(
+            &mut g,
+            leaf(TENSION),
+            &[e],
+            chunk_steps,
+            "N",
+            "tension of each element from its current length (the nonlinear geometry: \
+             tension-only, 0 when slack), [step × element] flattened row-major",
         );
     }
     if twist {

@@ -1,0 +1,169 @@
+//! The result files of `gallop run` in the nonlinear geometry (issue 22,
+//! "Tension outputs … appear in the table, `--json`, CSV and HDF5"): the
+//! HDF5 file read back gives the JSON summary's figures (element tensions,
+//! slack, monitor extremes, support reactions), the CSV files the same
+//! histories, the plots are drawn, the orbit metrics and the settled
+//! reaction window are reported as in a linear run; a bad output path
+//! fails before any work, leaving no file.
+
+mod cli_common;
+
+use cli_common::gallop;
+use gallop::output::{read_tension_steps, read_transient};
+use std::path::{Path, PathBuf};
+
+/// The reference span of issue 22 at 100 elements, nonlinear Newmark at
+/// dt 0.01 s for 30 s, from 0.05 m/s · sin(πx/l) in-plane (small: a few
+/// centimetres), undamped.
+fn case_text() -> String {
+    include_str!("reference/span-300m.toml")
+        .replace("elements_per_span = 200", "elements_per_span = 100")
+        + "[solver]\ngeometry = \"nonlinear\"\ndt = 0.01\nduration = 30.0\n\
+           [initial]\nkind = \"velocity\"\namplitude = 0.05\n"
+}
+
+/// An empty scratch folder `name` with the case written in it.
+fn scratch(name: &str, text: &str) -> (PathBuf, PathBuf) {
+    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
+        .join("nonlinear_files")
+        .join(name);
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("case.toml");
+    std::fs::write(&path, text).unwrap();
+    (dir, path)
+}
+
+fn s(p: &Path) -> &str {
+    p.to_str().unwrap()
+}
+
+/// Goal: `--out`, `--csv` and `--plot` on a nonlinear run write what the
+/// JSON reports: per span the largest and least element tension and the
+/// slack element-steps are those of `/transient/tension`; each monitor's
+/// extremes those of `/transient/monitors/displacement`; each support's
+/// largest |R| that of `/transient/support_reaction`; the file's
+/// `/transient/summary` is the printed JSON. At this small amplitude the
+/// monitor's orbit metrics are the linear geometry's run's (issue 22
+/// validation 1: frequency within 0.3 %; the vertical peak-to-peak of this
+/// modulated signal within 2 %), and the settled window is reported.
+#[test]
+fn result_files_read_back_as_the_json() {
+    let (dir, path) = scratch("files", &case_text());
+    let (h5, csv, plots) = (dir.join("run.h5"), dir.join("csv"), dir.join("plots"));
+    let (code, out, err) = gallop(&[
+        "run",
+        s(&path),
+        "--json",
+        "--out",
+        s(&h5),
+        "--csv",
+        s(&csv),
+        "--plot",
+        s(&plots),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let json: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(json["steps"], 3000);
+
+    let record = read_transient(&h5).unwrap();
+    assert!(record.complete, "{}", record.status);
+    assert_eq!(record.time.len(), 3001);
+    let tension = read_tension_steps(&h5, 0, record.time.len()).unwrap();
+    assert_eq!(tension.len(), 3001);
+    assert_eq!(tension[0].len(), 100);
+    let all = tension.iter().flatten().copied();
+    let (max, min) = all.fold((f64::NEG_INFINITY, f64::INFINITY), |(a, b), t| {
+        (a.max(t), b.min(t))
+    });
+    let span = &json["spans"][0];
+    assert_eq!(span["max_tension"].as_f64().unwrap(), max);
+    assert_eq!(span["min_tension"].as_f64().unwrap(), min);
+    let slack = tension.iter().flatten().filter(|&&t| t == 0.0).count();
+    assert_eq!(span["slack"].as_u64().unwrap() as usize, slack);
+    assert!(min > 24_000.0 && max < 26_000.0, "{min} … {max}");
+
+    let monitor = &json["monitors"][0];
+    let z = &record.monitors[0].displacement[2];
+    let largest = z.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    let least = z.iter().copied().fold(f64::INFINITY, f64::min);
+    assert_eq!(monitor["vertical_max"].as_f64().unwrap(), largest);
+    assert_eq!(monitor["vertical_min"].as_f64().unwrap(), least);
+    // The linear geometry's run of the same case: its orbit metrics.
+    let linear = case_text().replace("\"nonlinear\"", "\"linear\"");
+    let (_, linear) = scratch("linear", &linear);
+    let (code, out, err) = gallop(&["run", s(&linear), "--json"]);
+    assert_eq!(code, 0, "{err}");
+    let linear: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let orbit = |v: &serde_json::Value, key: &str| v[key].as_f64().unwrap();
+    let reference = &linear["monitors"][0];
+    let (f, f_linear) = (orbit(monitor, "frequency"), orbit(reference, "frequency"));
+    eprintln!("orbit frequency {f} Hz, linear {f_linear} Hz");
+    assert!((f / f_linear - 1.0).abs() < 3e-3);
+    let p2p = orbit(monitor, "vertical_peak_to_peak");
+    let p2p_linear = orbit(reference, "vertical_peak_to_peak");
+    eprintln!("vertical peak-to-peak {p2p} m, linear {p2p_linear} m");
+    assert!((p2p / p2p_linear - 1.0).abs() < 0.02);
+    assert!(p2p <= largest - least + 1e-15);
+    assert_eq!(monitor["state"], reference["state"]);
+
+    let supports = json["supports"].as_array().unwrap();
+    assert_eq!(record.support_reaction.len(), supports.len());
+    for (j, r) in supports.iter().zip(&record.support_reaction) {
+        let largest = (r.iter())
+            .map(|x| x.iter().map(|c| c * c).sum::<f64>().sqrt())
+            .fold(0.0, f64::max);
+        assert_eq!(j["max_magnitude"].as_f64().unwrap(), largest);
+        let settled = &j["settled"];
+        assert!(settled["from"].as_f64().unwrap() > 0.0, "{settled}");
+        assert!(settled["max_magnitude"].as_f64().unwrap() <= largest);
+    }
+
+    let file = hdf5_pure::File::open(&h5).unwrap();
+    let summary = file.group("transient/summary").unwrap().attrs().unwrap();
+    let text = summary.get("json").and_then(|a| a.as_str()).unwrap();
+    let stored: serde_json::Value = serde_json::from_str(&text).unwrap();
+    assert_eq!(stored, json);
+
+    let monitors = std::fs::read_to_string(csv.join("monitors.csv")).unwrap();
+    let rows: Vec<&str> = monitors.lines().collect();
+    assert_eq!(rows.len(), 3002);
+    let last: Vec<f64> = rows[3001].split(',').map(|x| x.parse().unwrap()).collect();
+    assert_eq!(last[0], 30.0);
+    assert_eq!(last[2], *z.last().unwrap());
+    for name in ["span_tension.csv", "support_reactions.csv"] {
+        assert_eq!(
+            std::fs::read_to_string(csv.join(name))
+                .unwrap()
+                .lines()
+                .count(),
+            3002
+        );
+    }
+    for name in ["orbit.png", "history.png", "envelope.png"] {
+        assert!(plots.join(name).is_file(), "{name}");
+    }
+}
+
+/// Goal: an output path that cannot be written (its folder is a file)
+/// exits 2 before the run, naming it, and leaves no result file or
+/// temporary beside it.
+#[test]
+fn a_bad_output_path_leaves_no_file() {
+    let (dir, path) = scratch("bad", &case_text());
+    let blocker = dir.join("not-a-folder");
+    std::fs::write(&blocker, "").unwrap();
+    let h5 = blocker.join("run.h5");
+    let (code, _, err) = gallop(&["run", s(&path), "--out", s(&h5)]);
+    assert_eq!(code, 2, "{err}");
+    assert!(
+        err.contains("not-a-folder") && !err.contains("panicked"),
+        "{err}"
+    );
+    let mut left: Vec<_> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name())
+        .collect();
+    left.sort();
+    assert_eq!(left, ["case.toml", "not-a-folder"]);
+}
