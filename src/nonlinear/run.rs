@@ -234,7 +234,7 @@ pub fn run(transient: &Transient, stop: &AtomicBool) -> Result<Outcome, Error> {
     run_into(transient, stop, &mut Discard)
 }
 
-/// The integrator of span `j`'s chain from `u`, `v` about its equilibrium
+/// The integrator of a span's `chain` from `u`, `v` about its equilibrium
 /// `rest`, under the case's scheme.
 fn stepper(
     transient: &Transient,
