@@ -122,7 +122,7 @@ fn result_files_read_back_as_the_json() {
     let file = hdf5_pure::File::open(&h5).unwrap();
     let summary = file.group("transient/summary").unwrap().attrs().unwrap();
     let text = summary.get("json").and_then(|a| a.as_str()).unwrap();
-    let stored: serde_json::Value = serde_json::from_str(&text).unwrap();
+    let stored: serde_json::Value = serde_json::from_str(text).unwrap();
     assert_eq!(stored, json);
 
     let monitors = std::fs::read_to_string(csv.join("monitors.csv")).unwrap();
