@@ -167,3 +167,35 @@ fn a_bad_output_path_leaves_no_file() {
     left.sort();
     assert_eq!(left, ["case.toml", "not-a-folder"]);
 }
+
+/// Goal: a release that goes slack (the shipped 300 m Drake span lifted
+/// 1.3 m, a fifth of its sag, as in `tests/nonlinear_run.rs`) writes its
+/// zero tensions: the file's count of zero element tensions is the JSON's
+/// slack count (more than none), its least tension exactly 0, and the
+/// CSV's added tension of the span dips below the static value.
+#[test]
+fn slack_reads_back_from_the_file() {
+    let text = format!(
+        "{}[damping]\nratio = 0.0\n[solver]\ngeometry = \"nonlinear\"\ndt = 0.005\n\
+         duration = 20.0\n[initial]\nkind = \"perturbation\"\namplitude = 1.3\n",
+        include_str!("../meshes/single-span-300m.toml")
+    );
+    let (dir, path) = scratch("slack", &text);
+    let (h5, csv) = (dir.join("run.h5"), dir.join("csv"));
+    let (code, out, err) = gallop(&["run", s(&path), "--json", "--out", s(&h5), "--csv", s(&csv)]);
+    assert_eq!(code, 0, "{err}");
+    let json: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let span = &json["spans"][0];
+    let tension = read_tension_steps(&h5, 0, 4001).unwrap();
+    assert_eq!(tension.len(), 4001);
+    let slack = tension.iter().flatten().filter(|&&t| t == 0.0).count();
+    assert!(slack > 0);
+    assert_eq!(span["slack"].as_u64().unwrap() as usize, slack);
+    assert_eq!(span["min_tension"].as_f64().unwrap(), 0.0);
+    assert!(tension.iter().flatten().all(|&t| t >= 0.0));
+    let rows = std::fs::read_to_string(csv.join("span_tension.csv")).unwrap();
+    let least = (rows.lines().skip(1))
+        .map(|r| r.split(',').nth(1).unwrap().parse::<f64>().unwrap())
+        .fold(f64::INFINITY, f64::min);
+    assert!(least < 0.0, "{least}");
+}

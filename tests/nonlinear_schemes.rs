@@ -322,3 +322,22 @@ fn rk4_energy_drift_is_small() {
         assert!(loss < bound * oscillation, "{loss}");
     }
 }
+
+/// Goal: `Rule::of` takes Newmark's γ, β as average acceleration within
+/// 1e-12 of ½ and ¼ (a value computed elsewhere and printed), not only the
+/// exact decimals, and refuses a real departure.
+#[test]
+fn average_acceleration_is_recognised_within_round_off() {
+    use gallop::model::solver::Scheme;
+    use gallop::nonlinear::newmark::Rule;
+    let of = |gamma: f64, beta: f64| Rule::of(Scheme::Newmark { gamma, beta });
+    assert_eq!(of(0.5, 0.25), Some(Rule::Trapezoidal));
+    assert_eq!(of(0.5 + 1e-15, 0.25 - 1e-15), Some(Rule::Trapezoidal));
+    assert_eq!(of(0.5 + 1e-9, 0.25), None);
+    assert_eq!(of(0.6, 0.3025), None);
+    assert_eq!(
+        Rule::of(Scheme::Hht { alpha: 0.1 }),
+        Some(Rule::Hht { alpha: 0.1 })
+    );
+    assert_eq!(Rule::of(Scheme::Rk4), None);
+}
