@@ -5,7 +5,6 @@
 //! support the force on it along x, y, z), one row a sample, time in s.
 
 use crate::error::{Error, OutputError, Result};
-use crate::output::model_data::NodalMap;
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
@@ -16,9 +15,8 @@ pub struct CsvSink {
     monitors: std::io::BufWriter<std::fs::File>,
     tension: std::io::BufWriter<std::fs::File>,
     reactions: std::io::BufWriter<std::fs::File>,
-    scratch: Vec<[f64; 3]>,
-    /// rad, every node's twist; empty without torsion (no twist columns).
-    twist: Vec<f64>,
+    /// Whether `monitors.csv` has a twist column per monitor.
+    twist: bool,
 }
 
 const CSV_FILES: [&str; 3] = ["monitors.csv", "span_tension.csv", "support_reactions.csv"];
@@ -44,8 +42,8 @@ pub fn column_prefix(label: &str, span: usize, midspan: bool) -> String {
 
 impl CsvSink {
     /// `prefixes`: the column prefix of each monitor, in recording order;
-    /// `map` gives the node count and whether twist columns are written.
-    pub fn create(dir: &Path, spans: usize, prefixes: &[String], map: &NodalMap) -> Result<Self> {
+    /// `twist`: whether each monitor also gets its twist column.
+    pub fn create(dir: &Path, spans: usize, prefixes: &[String], twist: bool) -> Result<Self> {
         let fail = |source| OutputError::Io {
             path: dir.to_path_buf(),
             action: "write",
@@ -73,7 +71,7 @@ impl CsvSink {
         let mut header_r = String::from("t_s");
         for p in prefixes {
             header_m += &format!(",{p}_horizontal_m,{p}_vertical_m");
-            if map.has_twist() {
+            if twist {
                 header_m += &format!(",{p}_twist_rad");
             }
         }
@@ -91,18 +89,21 @@ impl CsvSink {
             monitors,
             tension,
             reactions,
-            scratch: vec![[0.0; 3]; map.len()],
-            twist: vec![0.0; if map.has_twist() { map.len() } else { 0 }],
+            twist,
         })
     }
 
+    /// Writes the sample at `t` (s): `displacement` (m, per mesh node,
+    /// global x, y, z) and, in files with twist columns, `twist` (rad, per
+    /// mesh node) at the monitored `nodes`, the spans' added tension `h` (N)
+    /// and the supports' `reactions` (N).
     pub fn sample(
         &mut self,
         t: f64,
-        q: &[f64],
+        displacement: &[[f64; 3]],
+        twist: &[f64],
         h: &[f64],
         reactions: &[[f64; 3]],
-        map: &NodalMap,
         nodes: &[usize],
     ) -> Result<()> {
         let fail = |source| {
@@ -112,17 +113,12 @@ impl CsvSink {
                 source,
             })
         };
-        map.nodal_into(q, &mut self.scratch);
-        let twist = !self.twist.is_empty();
-        if twist {
-            map.twist_into(q, &mut self.twist);
-        }
         write!(self.monitors, "{t}").map_err(fail)?;
         for &n in nodes {
-            let d = self.scratch[n];
+            let d = displacement[n];
             write!(self.monitors, ",{},{}", d[1], d[2]).map_err(fail)?;
-            if twist {
-                write!(self.monitors, ",{}", self.twist[n]).map_err(fail)?;
+            if self.twist {
+                write!(self.monitors, ",{}", twist[n]).map_err(fail)?;
             }
         }
         writeln!(self.monitors).map_err(fail)?;
