@@ -57,7 +57,12 @@ impl LinearModel {
     /// # Panics
     /// If `state` does not belong to `section`.
     pub fn new(section: &Section, state: &StaticState) -> Self {
-        let mesh = Mesh::new(section, state);
+        Self::of_mesh(Mesh::new(section, state))
+    }
+
+    /// Assembles a mesh (of a section, or of a line: [`Mesh::of_line`]).
+    /// Damping starts at zero.
+    pub fn of_mesh(mesh: Mesh) -> Self {
         let pattern = Pattern::new(&mesh);
         let lowrank = pattern.span_factor_zeros();
         let symbolic =
@@ -122,6 +127,30 @@ impl LinearModel {
     /// Number of DOFs.
     pub fn dof_count(&self) -> usize {
         self.mesh.dof_count()
+    }
+
+    /// Per line of the mesh, the fraction of φᵀMφ carried by its DOFs (they
+    /// sum to 1; no element couples the mass of two lines, so the shares
+    /// split φᵀMφ exactly). All zero for φ = 0.
+    pub fn line_shares(&self, phi: faer::ColRef<'_, f64>) -> Vec<f64> {
+        let (col_ptr, rows) = (self.mass.symbolic().col_ptr(), self.mass.symbolic().row_idx());
+        let values = self.mass.val();
+        let mut shares = vec![0.0; self.mesh.lines.len()];
+        let mut line = 0;
+        for j in 0..self.dof_count() {
+            while !self.mesh.lines[line].dofs.contains(&j) {
+                line += 1;
+            }
+            let m_phi: f64 = (col_ptr[j]..col_ptr[j + 1])
+                .map(|k| values[k] * phi[rows[k]])
+                .sum();
+            shares[line] += phi[j] * m_phi;
+        }
+        let total: f64 = shares.iter().sum();
+        if total > 0.0 {
+            shares.iter_mut().for_each(|s| *s /= total);
+        }
+        shares
     }
 
     /// The matrices as the integrators take them (values copied, one shared

@@ -1,11 +1,14 @@
 //! `gallop modes`: the lowest natural modes of a section, with the damping
-//! ratio `gallop run` gives each of them.
+//! ratio `gallop run` gives each of them; of a line of several wires
+//! (`[[phase]]`), the modes of the whole line with each mode's share per
+//! wire.
 
 use crate::assemble::LinearModel;
 use crate::error::OutputError;
 use crate::error::{Error, Result};
 use crate::mesh::Family;
 use crate::modal::{self, Symmetry};
+use crate::model::line::Line;
 use crate::model::Section;
 use crate::statics;
 use serde::Serialize;
@@ -24,6 +27,15 @@ pub struct ModeReport {
     /// Fraction of critical damping of the structural damping a run applies,
     /// φᵀCφ / (2ω).
     damping_ratio: f64,
+    /// A line of several wires: the wire holding the largest share of the
+    /// mode's kinetic energy (`span` is that of the span holding the most,
+    /// counted on its own wire).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    phase: Option<String>,
+    /// A line of several wires: per wire, in the case's order, the fraction
+    /// of the mode's kinetic energy φᵀMφ it carries (they sum to 1).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    participation: Option<Vec<f64>>,
 }
 
 /// What `gallop modes --json` prints.
@@ -79,6 +91,8 @@ pub fn compute(section: &Section, count: usize) -> Result<Computed> {
                 span: m.span + 1,
                 modal_mass: m.modal_mass,
                 damping_ratio: damping.ratio_of(&model, modes.shapes.col(k), m.omega),
+                phase: None,
+                participation: None,
             })
             .collect(),
     };
@@ -101,7 +115,18 @@ pub fn compute(section: &Section, count: usize) -> Result<Computed> {
 /// Runs `gallop modes`; with `out`, also writes the modes to an HDF5 file
 /// (with an XDMF sidecar, one grid per mode shape).
 pub fn run(case: &Path, count: usize, json: bool, out: Option<&Path>) -> Result<()> {
-    let section = Section::from_file(case)?;
+    let line = Line::from_file(case)?;
+    if line.multi {
+        if out.is_some() {
+            return Err(Error::Usage(
+                "--out: not yet for a line of several wires ([[phase]]); the table and \
+                 --json give its modes"
+                    .into(),
+            ));
+        }
+        return run_line(&line, count, json);
+    }
+    let section = line.wires.into_iter().next().expect("one wire").section;
     if let Some(path) = out {
         crate::output::check_not_input(path, case)?;
         crate::output::check_output_path(path)?;
@@ -124,7 +149,18 @@ pub fn run(case: &Path, count: usize, json: bool, out: Option<&Path>) -> Result<
         return Ok(());
     }
     println!("{} ({} DOFs)", section.title, model.dof_count());
-    println!(
+    print_table(&report, &[]);
+    println!("zeta: {}", damping_note(&section, &damping));
+    if report.modes.iter().any(|m| m.family == Family::Torsional) {
+        println!("modal mass: of the shape scaled to a largest translation of 1 m; torsional modes: kg m^2, largest twist 1 rad");
+    }
+    Ok(())
+}
+
+/// The modes table; `wires` (a line's wire names) adds the phase and the
+/// participation columns.
+fn print_table(report: &ModesReport, wires: &[&str]) {
+    print!(
         "{:>4} {:>12} {:>10} {:>13} {:>14} {:>4} {:>14} {:>9}",
         "mode",
         "omega [rad/s]",
@@ -135,8 +171,13 @@ pub fn run(case: &Path, count: usize, json: bool, out: Option<&Path>) -> Result<
         "modal mass [kg]",
         "zeta [1]"
     );
+    if !wires.is_empty() {
+        print!(" {:>8}", "phase");
+        wires.iter().for_each(|w| print!(" {:>8}", w));
+    }
+    println!();
     for m in &report.modes {
-        println!(
+        print!(
             "{:>4} {:>12.6} {:>10.6} {:>13} {:>14} {:>4} {:>14.3} {:>9.6}",
             m.index,
             m.omega,
@@ -147,11 +188,115 @@ pub fn run(case: &Path, count: usize, json: bool, out: Option<&Path>) -> Result<
             m.modal_mass,
             m.damping_ratio
         );
+        if let (Some(phase), Some(shares)) = (&m.phase, &m.participation) {
+            print!(" {phase:>8}");
+            shares.iter().for_each(|s| print!(" {s:>8.4}"));
+        }
+        println!();
     }
-    println!("zeta: {}", damping_note(&section, &damping));
-    if report.modes.iter().any(|m| m.family == Family::Torsional) {
-        println!("modal mass: of the shape scaled to a largest translation of 1 m; torsional modes: kg m^2, largest twist 1 rad");
+}
+
+/// The modes of a line of several wires as `gallop modes` computes them:
+/// the report and the model they are about.
+#[derive(Debug)]
+pub struct LineComputed {
+    pub report: ModesReport,
+    pub model: LinearModel,
+    pub modes: crate::modal::Modes,
+    pub damping: crate::assemble::Damping,
+}
+
+/// The lowest `count` modes of the whole `line` (its wires joined by its
+/// interphase spacers), each with its share per wire. The damping keys are
+/// the line's (shared by its wires), applied to the line's modes.
+///
+/// # Errors
+/// As [`compute`]; a wire's statics error.
+pub fn compute_line(line: &Line, count: usize) -> Result<LineComputed> {
+    for w in &line.wires {
+        super::resources::check(&w.section, super::resources::Work::Setup)?;
     }
+    let states = super::static_cmd::solve_line(line)?;
+    let wires: Vec<_> = line.wires.iter().map(|w| &w.section).zip(&states).collect();
+    let model = LinearModel::of_mesh(crate::mesh::Mesh::of_line(&wires, &line.spacers));
+    if count > model.dof_count() {
+        return Err(Error::Usage(format!(
+            "--count {count}: the line has only {} degrees of freedom (raise \
+             mesh.elements_per_span for more modes)",
+            model.dof_count()
+        )));
+    }
+    let section = &line.wires[0].section;
+    let runs = crate::transient::MODES.min(model.dof_count());
+    let (modes, damping) = modal::with_damping(&model, section, runs, count)?;
+    let modes = modes.truncated(count);
+    let mesh = &model.mesh;
+    let report = ModesReport {
+        modes: (modes.modes.iter().enumerate())
+            .map(|(k, m)| {
+                let shape = modes.shapes.col(k);
+                let shares = model.line_shares(shape);
+                let phase = (0..shares.len())
+                    .max_by(|&a, &b| shares[a].total_cmp(&shares[b]))
+                    .expect("a wire");
+                let wire = mesh.line_of_span(m.span);
+                ModeReport {
+                    index: m.index,
+                    omega: m.omega,
+                    frequency: m.frequency,
+                    family: m.family,
+                    symmetry: m.symmetry,
+                    span: m.span - mesh.line(wire).spans.start + 1,
+                    modal_mass: m.modal_mass,
+                    damping_ratio: damping.ratio_of(&model, shape, m.omega),
+                    phase: Some(line.wires[phase].name.clone()),
+                    participation: Some(shares),
+                }
+            })
+            .collect(),
+    };
+    if let Some(bad) = report
+        .modes
+        .iter()
+        .find(|m| !(m.omega.is_finite() && m.modal_mass.is_finite() && m.damping_ratio.is_finite()))
+    {
+        return Err(OutputError::NonFiniteMode { index: bad.index }.into());
+    }
+    Ok(LineComputed {
+        report,
+        model,
+        modes,
+        damping,
+    })
+}
+
+/// `gallop modes` of a line of several wires.
+fn run_line(line: &Line, count: usize, json: bool) -> Result<()> {
+    let LineComputed {
+        report,
+        model,
+        damping,
+        ..
+    } = compute_line(line, count)?;
+    if json {
+        let text = serde_json::to_string_pretty(&report).map_err(OutputError::from)?;
+        println!("{text}");
+        return Ok(());
+    }
+    let names: Vec<&str> = line.wires.iter().map(|w| w.name.as_str()).collect();
+    println!(
+        "{} ({} wires, {} interphase spacers, {} DOFs)",
+        line.title,
+        names.len(),
+        line.spacers.len(),
+        model.dof_count()
+    );
+    print_table(&report, &names);
+    println!("zeta: {}", damping_note(&line.wires[0].section, &damping));
+    println!(
+        "phase columns: each wire's share of the mode's kinetic energy; the wires are coupled \
+         by the interphase spacers only (the towers are rigid)"
+    );
     Ok(())
 }
 

@@ -16,12 +16,15 @@
 //! twist spring ([`torsion`]), and the twist's devices (issue 24): a
 //! [`detuning`] pendulum and a [`twist_damper`].
 //! Attachments are built from the case by the builders in [`ATTACHMENTS`];
-//! a new kind is one file and one line there (docs/architecture.md).
+//! a new kind is one file and one line there (docs/architecture.md). An
+//! element between two wires of a line, the [`interphase_spacer`], is
+//! built by [`Mesh::of_line`] once the wires are joined.
 
 pub mod attachment;
 pub mod cable;
 pub mod damper;
 pub mod detuning;
+pub mod interphase_spacer;
 pub mod longitudinal;
 pub mod pendulum;
 pub mod point_mass;

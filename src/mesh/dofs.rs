@@ -110,6 +110,16 @@ impl DofMap {
         }
     }
 
+    /// Appends `other`'s nodes and DOFs after this map's, their directions
+    /// kept (a line's wires numbered one after the other).
+    pub(super) fn append(&mut self, other: &DofMap) {
+        let (nodes, dofs) = (self.first.len() - 1, self.len());
+        self.first.extend(other.first[1..].iter().map(|f| f + dofs));
+        self.kinds.extend_from_slice(&other.kinds);
+        self.nodes.extend(other.nodes.iter().map(|k| k + nodes));
+        self.directions.extend_from_slice(&other.directions);
+    }
+
     /// Sets the direction of global DOF `i` (a unit vector, global x, y, z).
     pub(super) fn set_direction(&mut self, i: usize, direction: [f64; 3]) {
         self.directions[i] = direction;

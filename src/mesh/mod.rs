@@ -23,8 +23,10 @@
 //! the span's condensed stretch is then a fixed linear form in v.
 
 pub mod dofs;
+pub mod lines;
 
 pub use dofs::{DofKind, DofMap, Family};
+pub use lines::LineMesh;
 
 use crate::element::cable::Projection;
 use crate::element::{
@@ -133,9 +135,12 @@ pub struct SpanMesh {
 }
 
 /// The mesh of a whole section about its static state: its nodes, DOFs
-/// and elements.
+/// and elements; or of a line of several wires ([`Mesh::of_line`]), each
+/// meshed as a section and numbered after the one before.
 #[derive(Debug, Clone)]
 pub struct Mesh {
+    /// Where each line's nodes, spans and DOFs are (one for a section).
+    pub lines: Vec<LineMesh>,
     pub nodes: Vec<Node>,
     /// The cable elements, span by span.
     pub cables: Vec<CableElement>,
@@ -223,7 +228,13 @@ impl Mesh {
                 kind.dofs()
             }
         }));
+        let line = LineMesh {
+            nodes: 0..node_count,
+            spans: 0..spans,
+            dofs: 0..dofs.len(),
+        };
         let mut mesh = Self {
+            lines: vec![line],
             nodes: Vec::with_capacity(node_count),
             cables: Vec::with_capacity(spans * ne),
             spans: Vec::with_capacity(spans),
@@ -245,8 +256,10 @@ impl Mesh {
     /// sparsity pattern).
     ///
     /// # Panics
-    /// If `state` does not match the section the mesh was built for.
+    /// If `state` does not match the section the mesh was built for, or the
+    /// mesh is of several lines.
     pub fn update(&mut self, section: &Section, state: &StaticState) {
+        assert_eq!(self.lines.len(), 1, "a mesh of several lines is built anew");
         let kinds: Vec<NodeKind> = self.nodes.iter().map(|n| n.kind).collect();
         assert!(kinds.len() == section.span_count() * section.elements_per_span + 1);
         self.nodes.clear();

@@ -135,6 +135,9 @@ pub struct CaseFile {
     /// The phases and shield wires; none in a single-conductor case.
     #[serde(default, rename = "phase")]
     pub phases: Vec<super::line::PhaseTable>,
+    /// Insulating rods between two phases; see [`super::interphase`].
+    #[serde(default, rename = "interphase_spacer")]
+    pub interphase_spacers: Vec<super::interphase::InterphaseSpacerTable>,
     // Torsion devices (issue 24); see [`super::devices`].
     /// Detuning pendulums on the spans.
     #[serde(default, rename = "pendulum")]

@@ -5,12 +5,13 @@
 //! gives x, the kind and the strings) and each wire's attachment points
 //! (y, z) per tower in its `[[phase]]`; a wire takes the shared
 //! `[conductor]`, `[ice]`, `[tension]`, aero, wind and solver unless its
-//! table overrides them. The wires are independent: no interphase spacer
-//! couples them yet, and the towers are rigid. A case without `[[phase]]`
-//! is a line of one phase named by the case's title.
+//! table overrides them. The wires are independent except through the
+//! interphase spacers ([`super::interphase`]); the towers are rigid. A case
+//! without `[[phase]]` is a line of one phase named by the case's title.
 
 use super::case::{self, CaseFile, ConductorTable, IceTable, TensionTable};
 use super::clearance::{Clearance, Ground};
+use super::interphase::{self, InterphaseSpacer};
 use super::Section;
 use crate::error::CaseError;
 use serde::Deserialize;
@@ -72,6 +73,9 @@ pub struct Line {
     pub ground: Option<Ground>,
     /// Required clearances (`[clearance]`).
     pub clearance: Clearance,
+    /// The rods between phases (`[[interphase_spacer]]`; none in a
+    /// single-conductor case).
+    pub spacers: Vec<InterphaseSpacer>,
     /// The case has `[[phase]]` tables (a single-conductor case has none
     /// and its reports keep their one-section shape).
     pub multi: bool,
@@ -126,6 +130,7 @@ impl Line {
                     kind: WireKind::Phase,
                     section,
                 }],
+                spacers: Vec::new(),
                 multi: false,
             });
         }
@@ -191,11 +196,17 @@ impl Line {
                 "the line has no shield wire (a [[phase]] with kind = \"shield\")",
             ));
         }
+        let names: Vec<&str> = wires.iter().map(|w| w.name.as_str()).collect();
+        let shield: Vec<bool> = wires.iter().map(|w| w.kind == WireKind::Shield).collect();
+        let span_count = case.supports.len().saturating_sub(1);
+        let spacers =
+            interphase::validate(&case.interphase_spacers, &names, &shield, span_count, label)?;
         Ok(Self {
             title: case.title,
             wires,
             ground,
             clearance,
+            spacers,
             multi: true,
         })
     }
@@ -239,6 +250,7 @@ fn shared_keys(case: &CaseFile, label: &str) -> Result<(), CaseError> {
 fn wire_case(case: &CaseFile, p: &PhaseTable) -> CaseFile {
     let mut c = case.clone();
     c.phases.clear();
+    c.interphase_spacers.clear();
     if let Some(t) = &p.conductor {
         c.conductor = t.clone();
     }

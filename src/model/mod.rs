@@ -9,6 +9,7 @@ pub mod case;
 pub mod clearance;
 pub mod damping;
 pub mod devices;
+pub mod interphase;
 pub mod line;
 pub mod solver;
 pub mod torsion;
@@ -210,6 +211,13 @@ impl Section {
                      ellipses` read it; this command reads single-conductor cases only for now",
                     case.phases.len()
                 ),
+            ));
+        }
+        if !case.interphase_spacers.is_empty() {
+            return Err(check.invalid(
+                "interphase_spacer",
+                "joins two phases: describe the line's wires in [[phase]] tables \
+                 (docs/phases.md)",
             ));
         }
         let gravity = check.positive("gravity", case.gravity)?;
