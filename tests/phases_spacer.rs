@@ -129,13 +129,14 @@ fn roots(mu: f64, kappa: f64, a: f64, count: usize) -> Vec<f64> {
     found
 }
 
-/// The pinned string's roots ξ = nπ/a ∪ nπ/b (a rigid rod, out of phase).
+/// The pinned string's roots ξ = nπ/a ∪ nπ/b (a rigid rod, out of phase):
+/// the pin parts the string into two fixed-fixed strings, so a ξ of both
+/// lists (3π at a third) is a double root.
 fn pinned_roots(a: f64, count: usize) -> Vec<f64> {
     let mut found: Vec<f64> = (1..=2 * count)
         .flat_map(|n| [n as f64 * PI / a, n as f64 * PI / (1.0 - a)])
         .collect();
     found.sort_by(f64::total_cmp);
-    found.dedup_by(|p, q| (*p - *q).abs() < 1e-9 * *q);
     found.truncate(count);
     found
 }
@@ -183,7 +184,10 @@ fn the_reference_roots_have_their_limits() {
         assert!((xi / ((n + 1) as f64 * PI) - 1.0).abs() < 1e-9, "root {xi}");
     }
     for (stiff, pinned) in roots(0.0, 1e9, AT, 6).iter().zip(pinned_roots(AT, 6)) {
-        assert!((stiff / pinned - 1.0).abs() < 1e-6, "{stiff} against {pinned}");
+        assert!(
+            (stiff / pinned - 1.0).abs() < 1e-6,
+            "{stiff} against {pinned}"
+        );
     }
 }
 
@@ -273,7 +277,10 @@ fn modes_json_of_a_line_gives_each_modes_participation() {
             .map(|s| s.as_f64().unwrap())
             .collect();
         assert_eq!(shares.len(), 2);
-        assert!((shares.iter().sum::<f64>() - 1.0).abs() < 1e-12, "{shares:?}");
+        assert!(
+            (shares.iter().sum::<f64>() - 1.0).abs() < 1e-12,
+            "{shares:?}"
+        );
         assert!(["A", "B"].contains(&m["phase"].as_str().unwrap()));
     }
     // The lowest out-of-plane mode is in phase (the rod is not stretched)
@@ -285,16 +292,19 @@ fn modes_json_of_a_line_gives_each_modes_participation() {
     assert!((share - 0.5).abs() < 1e-6, "{share}");
     let (code, out, _) = cli_common::gallop(&["modes", case.to_str().unwrap(), "--count", "4"]);
     assert_eq!(code, 0);
-    assert!(out.contains("1 interphase spacers") && out.contains("phase"), "{out}");
+    assert!(
+        out.contains("1 interphase spacers") && out.contains("phase"),
+        "{out}"
+    );
 }
 
 /// The spacer's keys are refused naming `interphase_spacer[k].<key>`, from
 /// the library and with exit 2 from the CLI.
 #[test]
 fn bad_spacer_keys_are_named() {
-    let key = |extra: &str| {
-        let err = Line::from_toml(&two_strings(extra), "bad").unwrap_err();
-        err.key().unwrap_or_default().to_string()
+    let key = |extra: &str| match Line::from_toml(&two_strings(extra), "bad") {
+        Ok(_) => String::new(),
+        Err(e) => e.key().unwrap_or_default().to_string(),
     };
     let good = spacer("1.0e4", 5.0);
     for (bad, named) in [
@@ -302,13 +312,34 @@ fn bad_spacer_keys_are_named() {
             good.replace("position = 0.3333333333333333", "position = 1.0"),
             "interphase_spacer[1].position",
         ),
-        (good.replace("span = 1", "span = 2"), "interphase_spacer[1].span"),
-        (good.replace("\"B\"]", "\"C\"]"), "interphase_spacer[1].phases"),
-        (good.replace("\"B\"]", "\"A\"]"), "interphase_spacer[1].phases"),
-        (good.replace("[\"A\", \"B\"]", "[\"A\"]"), "interphase_spacer[1].phases"),
-        (good.replace("1.0e4", "-1.0"), "interphase_spacer[1].stiffness"),
-        (good.replace("1.0e4", "\"stiff\""), "interphase_spacer[1].stiffness"),
-        (good.replace("mass = 5", "mass = -5"), "interphase_spacer[1].mass"),
+        (
+            good.replace("span = 1", "span = 2"),
+            "interphase_spacer[1].span",
+        ),
+        (
+            good.replace("\"B\"]", "\"C\"]"),
+            "interphase_spacer[1].phases",
+        ),
+        (
+            good.replace("\"B\"]", "\"A\"]"),
+            "interphase_spacer[1].phases",
+        ),
+        (
+            good.replace("[\"A\", \"B\"]", "[\"A\"]"),
+            "interphase_spacer[1].phases",
+        ),
+        (
+            good.replace("1.0e4", "-1.0"),
+            "interphase_spacer[1].stiffness",
+        ),
+        (
+            good.replace("1.0e4", "\"stiff\""),
+            "interphase_spacer[1].stiffness",
+        ),
+        (
+            good.replace("mass = 5", "mass = -5"),
+            "interphase_spacer[1].mass",
+        ),
     ] {
         assert_eq!(key(&bad), named, "{bad}");
     }

@@ -133,7 +133,10 @@ impl LinearModel {
     /// sum to 1; no element couples the mass of two lines, so the shares
     /// split φᵀMφ exactly). All zero for φ = 0.
     pub fn line_shares(&self, phi: faer::ColRef<'_, f64>) -> Vec<f64> {
-        let (col_ptr, rows) = (self.mass.symbolic().col_ptr(), self.mass.symbolic().row_idx());
+        let (col_ptr, rows) = (
+            self.mass.symbolic().col_ptr(),
+            self.mass.symbolic().row_idx(),
+        );
         let values = self.mass.val();
         let mut shares = vec![0.0; self.mesh.lines.len()];
         let mut line = 0;

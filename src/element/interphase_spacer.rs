@@ -156,7 +156,9 @@ impl Element for SpacerElement {
         for (i, p) in self.locals.iter().enumerate() {
             for (j, q) in self.locals.iter().enumerate() {
                 out[i * n + j] = match matrix {
-                    Matrix::Stiffness => self.stiffness * self.stretch_rate(i) * self.stretch_rate(j),
+                    Matrix::Stiffness => {
+                        self.stiffness * self.stretch_rate(i) * self.stretch_rate(j)
+                    }
                     Matrix::Mass if p.0 == q.0 => 0.5 * self.mass * p.1 * q.1 * dot(p.2, q.2),
                     _ => 0.0,
                 };
@@ -174,7 +176,8 @@ impl Element for SpacerElement {
                 let stretch = dot(self.axis, [b[0] - a[0], b[1] - a[1], b[2] - a[2]]);
                 // The rod pulls its first end towards the second when stretched.
                 let sign = if end == 0 { 1.0 } else { -1.0 };
-                self.axis.map(|e| sign * weight * self.stiffness * stretch * e)
+                self.axis
+                    .map(|e| sign * weight * self.stiffness * stretch * e)
             }
             Matrix::Mass => self.motion(end, x).map(|r| -0.5 * self.mass * weight * r),
             Matrix::Damping => [0.0; 3],

@@ -91,7 +91,11 @@ impl Mesh {
                 part.attachments.is_empty() && mesh.attachments.is_empty(),
                 "attachments on a wire of a line"
             );
-            assert_eq!(part.spans.len(), mesh.lines[0].spans.len(), "wires on other towers");
+            assert_eq!(
+                part.spans.len(),
+                mesh.lines[0].spans.len(),
+                "wires on other towers"
+            );
             mesh.append(part);
         }
         mesh
@@ -128,23 +132,25 @@ impl Mesh {
                 ends: span.ends.map(|end| end.map(|(d, c)| (s.dof(d), c))),
                 ..span
             }));
-        self.pendulums.extend(part.pendulums.into_iter().map(|mut p| {
-            p.node += s.node;
-            p.dofs = p.dofs.map(|d| s.dof(d));
-            p
-        }));
+        self.pendulums
+            .extend(part.pendulums.into_iter().map(|mut p| {
+                p.node += s.node;
+                p.dofs = p.dofs.map(|d| s.dof(d));
+                p
+            }));
         self.longitudinal
             .extend(part.longitudinal.into_iter().map(|mut l| {
                 l.nodes = s.nodes(l.nodes);
                 l.dofs = l.dofs.map(|d| s.dof(d));
                 l
             }));
-        self.stretches.extend(part.stretches.into_iter().map(|mut t| {
-            t.span += s.span;
-            t.nodes.iter_mut().for_each(|k| *k += s.node);
-            t.dofs.iter_mut().for_each(|d| *d = s.dof(*d));
-            t
-        }));
+        self.stretches
+            .extend(part.stretches.into_iter().map(|mut t| {
+                t.span += s.span;
+                t.nodes.iter_mut().for_each(|k| *k += s.node);
+                t.dofs.iter_mut().for_each(|d| *d = s.dof(*d));
+                t
+            }));
         self.torsion.extend(part.torsion.into_iter().map(|mut t| {
             t.span += s.span;
             t.nodes = s.nodes(t.nodes);

@@ -91,12 +91,15 @@ pub fn validate(
                 ));
             };
             let wire = |name: &String| -> Result<usize, CaseError> {
-                let i = names.iter().position(|n| *n == name.trim()).ok_or_else(|| {
-                    invalid(
-                        "phases",
-                        format!("`{name}` is not a [[phase]] name (the line has {names:?})"),
-                    )
-                })?;
+                let i = names
+                    .iter()
+                    .position(|n| *n == name.trim())
+                    .ok_or_else(|| {
+                        invalid(
+                            "phases",
+                            format!("`{name}` is not a [[phase]] name (the line has {names:?})"),
+                        )
+                    })?;
                 if shield[i] {
                     return Err(invalid(
                         "phases",
