@@ -193,4 +193,20 @@ mod tests {
         assert_eq!((map.node(5), map.kind(5)), (3, DofKind::OutOfPlane));
         assert_eq!(map.kind(2).family(), Family::InPlane);
     }
+
+    #[test]
+    fn an_appended_map_numbers_its_nodes_and_dofs_after_the_first() {
+        let fixed: &[DofKind] = &[];
+        let interior: &[DofKind] = &[DofKind::InPlane, DofKind::OutOfPlane];
+        let mut map = DofMap::new([fixed, interior, fixed]);
+        let mut second = DofMap::new([fixed, interior, interior, fixed]);
+        second.set_direction(3, [0.0, 1.0, 0.0]);
+        map.append(&second);
+        assert_eq!(map.len(), 6);
+        assert_eq!(map.of_node(3), 2..2);
+        assert_eq!(map.of_node(5), 4..6);
+        assert_eq!(map.dof(5, DofKind::OutOfPlane), Some(5));
+        assert_eq!((map.node(5), map.kind(5)), (5, DofKind::OutOfPlane));
+        assert_eq!(map.direction(5), [0.0, 1.0, 0.0]);
+    }
 }
