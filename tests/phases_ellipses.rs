@@ -162,8 +162,8 @@ fn a_one_phase_case_keeps_its_json_without_overlaps() {
 #[test]
 fn single_conductor_commands_refuse_a_line_naming_the_key() {
     // `gallop modes` reads a line since issue 23's interphase spacers
-    // (tests/phases_spacer.rs); `stability` does not yet.
-    let (code, stdout, stderr) = gallop(&["stability", LINE]);
+    // (tests/phases_spacer.rs); `run` does not yet.
+    let (code, stdout, stderr) = gallop(&["run", LINE]);
     assert_eq!(code, 2, "{stderr}");
     assert!(stdout.is_empty());
     assert!(

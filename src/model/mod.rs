@@ -207,8 +207,9 @@ impl Section {
             return Err(check.invalid(
                 "phase",
                 format!(
-                    "a line of {} wires ([[phase]] tables): `gallop static` and `gallop \
-                     ellipses` read it; this command reads single-conductor cases only for now",
+                    "a line of {} wires ([[phase]] tables): `gallop static`, `gallop \
+                     ellipses` and `gallop modes` read it; this command reads \
+                     single-conductor cases only for now",
                     case.phases.len()
                 ),
             ));
