@@ -357,3 +357,45 @@ fn bad_spacer_keys_are_named() {
     let err = gallop::model::Section::from_toml(&single, "single").unwrap_err();
     assert_eq!(err.key(), Some("interphase_spacer"));
 }
+
+/// The modes of the shipped line with spacers (four wires, 1,592 DOFs)
+/// analyse its model once (`tests/symbolic_once.rs` for a section), and
+/// the in-plane antisymmetric modes of span 2, with a node at the mid-span
+/// rods, keep the frequency they have without spacers.
+#[test]
+fn the_shipped_spacer_line_is_analysed_once_and_keeps_its_mid_span_nodes() {
+    let path = std::path::Path::new("meshes/lines/three-phase-vertical-spacers.toml");
+    let line = Line::from_file(path).expect("shipped line");
+    assert_eq!(line.spacers.len(), 4);
+    let states: Vec<_> = (line.wires.iter())
+        .map(|w| statics::solve(&w.section).expect("statics"))
+        .collect();
+    let wires: Vec<_> = line.wires.iter().map(|w| &w.section).zip(&states).collect();
+    let before = gallop::linalg::symbolic_analyses();
+    let model = LinearModel::of_mesh(Mesh::of_line(&wires, &line.spacers));
+    let mut options = ModalOptions::new(16);
+    options.method = modal::Method::Lanczos;
+    let with = modal::solve(&model, &options).expect("modes");
+    assert_eq!(gallop::linalg::symbolic_analyses() - before, 1);
+    let free = LinearModel::of_mesh(Mesh::of_line(&wires, &[]));
+    let without = modal::solve(&free, &ModalOptions::new(16)).expect("modes");
+    let antisymmetric_in_plane = |modes: &modal::Modes| -> Vec<f64> {
+        (modes.modes.iter())
+            .filter(|m| m.family == Family::InPlane && m.symmetry == modal::Symmetry::Antisymmetric)
+            .filter(|m| model.mesh.line_of_span(m.span) < 3 && m.omega > 1.8)
+            .map(|m| m.omega)
+            .collect()
+    };
+    let (a, b) = (
+        antisymmetric_in_plane(&with),
+        antisymmetric_in_plane(&without),
+    );
+    assert!(!a.is_empty() && !b.is_empty(), "{a:?} {b:?}");
+    for omega in a {
+        assert!(
+            (omega / b[0] - 1.0).abs() < 1e-6,
+            "{omega} against {}",
+            b[0]
+        );
+    }
+}
