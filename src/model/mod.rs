@@ -9,6 +9,7 @@ pub mod case;
 pub mod clearance;
 pub mod damping;
 pub mod devices;
+pub mod interphase;
 pub mod line;
 pub mod solver;
 pub mod torsion;
@@ -206,10 +207,18 @@ impl Section {
             return Err(check.invalid(
                 "phase",
                 format!(
-                    "a line of {} wires ([[phase]] tables): `gallop static` and `gallop \
-                     ellipses` read it; this command reads single-conductor cases only for now",
+                    "a line of {} wires ([[phase]] tables): `gallop static`, `gallop \
+                     ellipses` and `gallop modes` read it; this command reads \
+                     single-conductor cases only for now",
                     case.phases.len()
                 ),
+            ));
+        }
+        if !case.interphase_spacers.is_empty() {
+            return Err(check.invalid(
+                "interphase_spacer",
+                "joins two phases: describe the line's wires in [[phase]] tables \
+                 (docs/phases.md)",
             ));
         }
         let gravity = check.positive("gravity", case.gravity)?;
