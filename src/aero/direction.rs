@@ -78,37 +78,13 @@ impl DirectionTable {
     /// Tabulates `coefficients` at α = `ice_angle` + φ for every relative-wind
     /// direction φ.
     pub fn new(coefficients: &Coefficients, ice_angle: f64) -> Self {
-        let dp = 1.0 / CELLS_PER_QUADRANT as f64;
-        // Value and slope per cell width at each cell end.
-        let node = |j: usize| {
-            let p = j as f64 * dp;
-            let (y, z) = diamond_point(p);
-            let s = coefficients.exact(ice_angle + z.atan2(y));
-            let dphi_dp = 1.0 / (y * y + z * z);
-            [
-                s.cd,
-                s.cd_slope * dphi_dp * dp,
-                s.cl,
-                s.cl_slope * dphi_dp * dp,
-            ]
-        };
-        let mut cells = Vec::with_capacity(CELLS);
-        let mut left = node(0);
-        for j in 0..CELLS {
-            let right = node(j + 1);
-            let cubic = |k: usize| {
-                let (y0, m0, y1, m1) = (left[k], left[k + 1], right[k], right[k + 1]);
-                [
-                    y0,
-                    m0,
-                    3.0 * (y1 - y0) - 2.0 * m0 - m1,
-                    2.0 * (y0 - y1) + m0 + m1,
-                ]
-            };
-            let (d, l) = (cubic(0), cubic(2));
-            cells.push(Cell(std::array::from_fn(|power| [d[power], l[power]])));
-            left = right;
-        }
+        let cells = hermite_cells(ice_angle, |alpha| {
+            let s = coefficients.exact(alpha);
+            [(s.cd, s.cd_slope), (s.cl, s.cl_slope)]
+        });
+        let cells: Vec<Cell> = (cells.into_iter())
+            .map(|[d, l]| Cell(std::array::from_fn(|power| [d[power], l[power]])))
+            .collect();
         let cells = cells.into_boxed_slice().try_into().expect("CELLS cells");
         Self { cells }
     }
@@ -156,6 +132,78 @@ impl DirectionTable {
     #[inline(always)]
     pub fn drag_lift(&self, ry: f64, rz: f64) -> (f64, f64) {
         self.drag_lift_at(Self::position(pseudo_angle(ry, rz)))
+    }
+}
+
+/// Per cell, the cubic coefficients c0..c3 in t ∈ [0, 1] of the `V`
+/// curves `curves(α)` (value and slope per rad each) at α = `ice_angle` +
+/// φ: the Hermite interpolant in p of the values and slopes
+/// dC/dp = C'(α)·dφ/dp at the cell ends.
+fn hermite_cells<const V: usize>(
+    ice_angle: f64,
+    curves: impl Fn(f64) -> [(f64, f64); V],
+) -> Vec<[[f64; 4]; V]> {
+    let dp = 1.0 / CELLS_PER_QUADRANT as f64;
+    // Value and slope per cell width at each cell end.
+    let node = |j: usize| {
+        let p = j as f64 * dp;
+        let (y, z) = diamond_point(p);
+        let dphi_dp = 1.0 / (y * y + z * z);
+        curves(ice_angle + z.atan2(y)).map(|(value, slope)| [value, slope * dphi_dp * dp])
+    };
+    let mut cells = Vec::with_capacity(CELLS);
+    let mut left = node(0);
+    for j in 0..CELLS {
+        let right = node(j + 1);
+        cells.push(std::array::from_fn(|k| {
+            let ([y0, m0], [y1, m1]) = (left[k], right[k]);
+            [
+                y0,
+                m0,
+                3.0 * (y1 - y0) - 2.0 * m0 - m1,
+                2.0 * (y0 - y1) + m0 + m1,
+            ]
+        }));
+        left = right;
+    }
+    cells
+}
+
+/// C_M of one section at a fixed ice angle against the pseudo-angle of the
+/// relative wind, on the cells of [`DirectionTable`] (the same
+/// [`DirectionTable::locate`] finds both): the twist path reads its moment
+/// without the angle of attack, hence without atan2. Resampled as C_D and
+/// C_L are, to the same error.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MomentTable {
+    cells: Box<[MomentCell; CELLS]>,
+}
+
+/// The cubic coefficients c0..c3 of C_M over one cell: two cells per
+/// cache line.
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[repr(align(32))]
+struct MomentCell([f64; 4]);
+
+impl MomentTable {
+    /// Tabulates the moment coefficient of `coefficients` at α =
+    /// `ice_angle` + φ for every relative-wind direction φ.
+    pub fn new(coefficients: &Coefficients, ice_angle: f64) -> Self {
+        let moment = coefficients.moment();
+        let cells: Vec<MomentCell> = hermite_cells(ice_angle, |alpha| [moment.eval(alpha)])
+            .into_iter()
+            .map(|[c]| MomentCell(c))
+            .collect();
+        let cells = cells.into_boxed_slice().try_into().expect("CELLS cells");
+        Self { cells }
+    }
+
+    /// C_M at offset `t` ∈ [0, 1] of cell `cell` (from
+    /// [`DirectionTable::locate`]).
+    #[inline(always)]
+    pub fn moment_in(&self, cell: usize, t: f64) -> f64 {
+        let [c0, c1, c2, c3] = self.cells[cell & (CELLS - 1)].0;
+        ((c3 * t + c2) * t + c1) * t + c0
     }
 }
 

@@ -37,8 +37,10 @@
 //! Den Hartog's criterion for instability is `dC_L/dα + C_D < 0`.
 
 use super::coefficients::{Coefficients, Sample};
-use super::direction::{pseudo_angle, DirectionTable};
+use super::direction::{pseudo_angle, DirectionTable, MomentTable};
+use super::turn;
 use super::wind::Wind;
+use std::sync::OnceLock;
 
 /// Nodes per block of [`QuasiSteady::forces_into`]: speeds and table cells
 /// and offsets of a block are computed first (a loop the compiler
@@ -53,6 +55,10 @@ pub struct QuasiSteady {
     coefficients: Coefficients,
     /// C_D, C_L against the relative-wind direction at this ice angle.
     table: DirectionTable,
+    /// C_M on the same cells, built on the twist path's first use (the
+    /// 2-DOF path never reads it, and a section of many spans would carry
+    /// one per span).
+    moments: OnceLock<MomentTable>,
     /// m/s, mean wind components (y, z).
     wind_y: f64,
     wind_z: f64,
@@ -65,6 +71,17 @@ pub struct QuasiSteady {
     half_rho_d: f64,
     /// m, reference diameter D.
     diameter: f64,
+}
+
+/// The motion of a segment's nodes as the twist path reads it, per node:
+/// the velocity (ẏ, ż) in m/s, the twist ϑ from the untwisted static state
+/// (rad) and its rate ϑ̇ (rad/s).
+#[derive(Debug, Clone, Copy)]
+pub struct SectionMotion<'a> {
+    pub vel_y: &'a [f64],
+    pub vel_z: &'a [f64],
+    pub twist: &'a [f64],
+    pub twist_rate: &'a [f64],
 }
 
 impl QuasiSteady {
@@ -83,6 +100,7 @@ impl QuasiSteady {
         let [wind_y, wind_z] = wind.velocity();
         Self {
             table: DirectionTable::new(&coefficients, ice_angle),
+            moments: OnceLock::new(),
             coefficients,
             wind_y,
             wind_z,
@@ -216,7 +234,8 @@ impl QuasiSteady {
     }
 
     /// Moment per unit length about +x (N·m/m) on a conductor moving at
-    /// (ẏ, ż), untwisted: `−½ρD²|U_r|² C_M(α)`, exact curve.
+    /// (ẏ, ż), untwisted: `−½ρD²|U_r|² C_M(α)`, C_M from its direction
+    /// table ([`MomentTable`]), as [`Self::section_load`] reads it.
     pub fn moment(&self, vel_y: f64, vel_z: f64) -> f64 {
         self.section_load(vel_y, vel_z, 0.0, 0.0, 0.0)[2]
     }
@@ -232,14 +251,50 @@ impl QuasiSteady {
         self.relative_wind(vel_y + spin * sin, vel_z - spin * cos)
     }
 
+    /// The direction-table cell and offset of the relative wind (ry, rz)
+    /// turned by −ϑ (`twist`, rad): the tables hold C(θ + direction), and
+    /// α = θ + φ − ϑ. Exact trigonometry ([`turn::sin_cos`]), no atan2.
+    #[inline(always)]
+    fn twisted_cell(ry: f64, rz: f64, twist: f64) -> (usize, f64) {
+        let (sin, cos) = turn::sin_cos(twist);
+        let (turned_y, turned_z) = (ry * cos + rz * sin, rz * cos - ry * sin);
+        DirectionTable::locate(DirectionTable::position(pseudo_angle(turned_y, turned_z)))
+    }
+
+    /// The C_M table, built on first use.
+    #[inline(always)]
+    fn moment_table(&self) -> &MomentTable {
+        (self.moments).get_or_init(|| MomentTable::new(&self.coefficients, self.ice_angle))
+    }
+
+    /// The force and moment for relative wind (ry, rz) of magnitude `speed`
+    /// at offset `t` of table cell `cell`, C_M from `moments`.
+    #[inline(always)]
+    fn section_load_at(
+        &self,
+        [ry, rz]: [f64; 2],
+        speed: f64,
+        (cell, t): (usize, f64),
+        moments: &MomentTable,
+    ) -> [f64; 3] {
+        let [f_y, f_z] = self.force_at(ry, rz, speed, cell, t);
+        let cm = moments.moment_in(cell, t);
+        [
+            f_y,
+            f_z,
+            -self.half_rho_d * self.diameter * (speed * speed) * cm,
+        ]
+    }
+
     /// The force and moment per unit length (F_y, F_z in N/m, M_x in N·m/m)
     /// on a section moving at (ẏ, ż) (m/s), twisted by ϑ (rad, from the
     /// untwisted static state) and turning at ϑ̇ (rad/s), the relative wind
     /// taken at the point `radius` (m) upwind (docs/torsion.md): α = θ + φ −
-    /// ϑ. The twist path of the aerodynamic load. C_D and C_L come from the
-    /// direction table, read at the relative wind turned by −ϑ (the table
-    /// holds C(θ + direction)), so that an untwisted section gets bit for
-    /// bit the force of [`Self::force`]; C_M from its exact curve.
+    /// ϑ. The twist path of the aerodynamic load, bit for bit what
+    /// [`Self::section_loads_into`] gives. C_D, C_L and C_M come from the
+    /// direction tables, read at the relative wind turned by −ϑ (the tables
+    /// hold C(θ + direction)), so that an untwisted section gets bit for bit
+    /// the force of [`Self::force`].
     #[inline(always)]
     pub fn section_load(
         &self,
@@ -249,16 +304,65 @@ impl QuasiSteady {
         twist_rate: f64,
         radius: f64,
     ) -> [f64; 3] {
-        let [ry, rz] = self.relative_wind_at(vel_y, vel_z, twist_rate, radius);
-        let (sin, cos) = twist.sin_cos();
-        let (turned_y, turned_z) = (ry * cos + rz * sin, rz * cos - ry * sin);
-        let squared = ry * ry + rz * rz;
-        let speed = squared.sqrt();
-        let (cell, t) =
-            DirectionTable::locate(DirectionTable::position(pseudo_angle(turned_y, turned_z)));
-        let [f_y, f_z] = self.force_at(ry, rz, speed, cell, t);
-        let (cm, _) = (self.coefficients.moment()).eval(self.ice_angle + rz.atan2(ry) - twist);
-        [f_y, f_z, -self.half_rho_d * self.diameter * squared * cm]
+        let r = self.relative_wind_at(vel_y, vel_z, twist_rate, radius);
+        let speed = (r[0] * r[0] + r[1] * r[1]).sqrt();
+        let cell = Self::twisted_cell(r[0], r[1], twist);
+        self.section_load_at(r, speed, cell, self.moment_table())
+    }
+
+    /// The twist path's loads over flat arrays, less a load per node:
+    /// `out[i] = section_load(motion[i]) − minus[i]` (N/m, N/m, N·m/m), for
+    /// rotation radius `radius` (m). In blocks, as [`Self::forces_into`]:
+    /// the turned wind's table cells first (trigonometry included, a loop
+    /// that vectorises), then the tables. No allocation.
+    ///
+    /// # Panics
+    /// If the slices do not all have the same length.
+    #[inline(always)]
+    pub fn section_loads_into(
+        &self,
+        radius: f64,
+        motion: SectionMotion<'_>,
+        minus: &[[f64; 3]],
+        out: [&mut [f64]; 3],
+    ) {
+        let SectionMotion {
+            vel_y,
+            vel_z,
+            twist,
+            twist_rate,
+        } = motion;
+        let n = vel_y.len();
+        assert!(
+            vel_z.len() == n
+                && twist.len() == n
+                && twist_rate.len() == n
+                && minus.len() == n
+                && out.iter().all(|o| o.len() == n),
+            "section loads: all slices must have the same length"
+        );
+        let moments = self.moment_table();
+        let [out_y, out_z, out_m] = out;
+        let (mut cell, mut offset, mut speed) = ([0usize; BLOCK], [0.0; BLOCK], [0.0; BLOCK]);
+        let inputs = (vel_y.chunks(BLOCK).zip(vel_z.chunks(BLOCK)))
+            .zip(twist.chunks(BLOCK).zip(twist_rate.chunks(BLOCK)));
+        let outputs = (out_y.chunks_mut(BLOCK).zip(out_z.chunks_mut(BLOCK)))
+            .zip(out_m.chunks_mut(BLOCK).zip(minus.chunks(BLOCK)));
+        for (((vy, vz), (tw, tr)), ((oy, oz), (om, minus))) in inputs.zip(outputs) {
+            let first = cell.iter_mut().zip(offset.iter_mut()).zip(speed.iter_mut());
+            let motion = vy.iter().zip(vz).zip(tw.iter().zip(tr));
+            for (((j, t), s), ((&vy, &vz), (&twist, &rate))) in first.zip(motion) {
+                let [ry, rz] = self.relative_wind_at(vy, vz, rate, radius);
+                *s = (ry * ry + rz * rz).sqrt();
+                (*j, *t) = Self::twisted_cell(ry, rz, twist);
+            }
+            for i in 0..vy.len() {
+                let r = self.relative_wind_at(vy[i], vz[i], tr[i], radius);
+                let load = self.section_load_at(r, speed[i], (cell[i], offset[i]), moments);
+                let m = minus[i];
+                (oy[i], oz[i], om[i]) = (load[0] - m[0], load[1] - m[1], load[2] - m[2]);
+            }
+        }
     }
 
     /// The force and moment per unit length (N/m, N/m, N·m/m) at rest on a

@@ -8,6 +8,7 @@
 //! - [`knots`]: the knots both interpolants share;
 //! - [`direction`]: the coefficients tabulated against the relative-wind
 //!   direction, read by the force kernel;
+//! - [`turn`]: sin and cos of the twist, vectorised, for the twist path;
 //! - [`wind`]: the steady mean wind;
 //! - [`forces`]: forces, moment and their velocity Jacobian;
 //! - [`den_hartog`]: the 1-DOF instability criterion and onset speed;
@@ -25,6 +26,7 @@ pub mod linear;
 pub mod section;
 pub mod spline;
 pub mod table;
+pub mod turn;
 pub mod wind;
 
 pub use coefficients::{Coefficients, Curve, Interpolation};

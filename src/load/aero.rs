@@ -31,6 +31,7 @@
 //! 2-DOF kernel above runs unchanged.
 
 use super::Forcing;
+use crate::aero::forces::SectionMotion;
 use crate::aero::{span_aerodynamics, QuasiSteady};
 use crate::mesh::{DofKind, Mesh, NodeKind};
 use crate::model::Section;
@@ -172,6 +173,17 @@ fn scatter(w: &[f64], fy: &[f64], fz: &[f64], layout: [usize; 3], block: &mut [f
     }
 }
 
+/// N·m, the interior nodes' consistent twist loads from the segment's
+/// moment densities `m` (N·m/m) and element weights `w` (m) into the twist
+/// slot of their DOFs' `block` laid out as `[stride, slot]`.
+#[inline(always)]
+fn scatter_moment(w: &[f64], m: &[f64], [stride, slot]: [usize; 2], block: &mut [f64]) {
+    let stencils = m.windows(3).zip(w.windows(2));
+    for ((m, w), node) in stencils.zip(block.chunks_exact_mut(stride)) {
+        node[slot] = consistent(w[0], w[1], m[0], m[1], m[2]);
+    }
+}
+
 /// One span's force model and its segment.
 #[derive(Debug, Clone)]
 struct SpanKernel {
@@ -234,6 +246,10 @@ pub struct AeroLoad {
     /// Per position, the moment density (N·m/m), mean removed; empty
     /// without twist.
     moment: Vec<f64>,
+    /// Per node of one segment, its twist from the untwisted state ϑ_s + ϑ
+    /// (rad) and twist rate (rad/s); empty without twist.
+    twist_angle: Vec<f64>,
+    twist_rate: Vec<f64>,
 }
 
 /// What the twist path (issue 21, docs/torsion.md) adds to the load: per
@@ -246,10 +262,15 @@ struct TwistLoad {
     radius: Vec<f64>,
     /// Per position, its node's twist DOF, [`NONE`] where the twist is held.
     dofs: Vec<usize>,
+    /// Per span, the offset of the twist in its interior nodes' DOF blocks
+    /// ([`InteriorDofs`]).
+    slot: Vec<usize>,
     /// Per position, rad, its node's static twist ϑ_s.
     statics: Vec<f64>,
     /// Per position, the load at rest (F_y', F_z' in N/m, M_x in N·m/m),
-    /// which the static state carries.
+    /// which the static state carries: the force from the exact curves, as
+    /// the 2-DOF load takes it, the moment from the C_M table the load
+    /// reads, so that the moment's increments come from one curve.
     mean: Vec<[f64; 3]>,
 }
 
@@ -334,9 +355,11 @@ impl AeroLoad {
                 .collect();
             TwistLoad::new(&spans, &radius, state, mesh)
         });
-        let moment = vec![0.0; if twist.is_some() { positions } else { 0 }];
         let longest = mesh.spans.iter().map(|s| s.nodes.len()).max().unwrap_or(0);
         let zeros = |len: usize| vec![0.0; len];
+        let twisted = |len: usize| zeros(if twist.is_some() { len } else { 0 });
+        let (moment, twist_angle, twist_rate) =
+            (twisted(positions), twisted(longest), twisted(longest));
         Some(Self {
             spans,
             dofs,
@@ -350,6 +373,8 @@ impl AeroLoad {
             unloaded,
             twist,
             moment,
+            twist_angle,
+            twist_rate,
         })
     }
 
@@ -574,6 +599,7 @@ impl AeroLoad {
         let block = &mut f[interior.range()];
         match interior.layout() {
             [2, 0, 1] => scatter(w, fy, fz, [2, 0, 1], block),
+            [3, 0, 1] => scatter(w, fy, fz, [3, 0, 1], block),
             layout => scatter(w, fy, fz, layout, block),
         }
         for (end, local) in span.ends.iter().zip([0, span.last()]) {
@@ -587,9 +613,9 @@ impl AeroLoad {
     }
 
     /// The twist path of [`Forcing::force`]: per node the section's force
-    /// and moment at its twist and twist rate ([`QuasiSteady::section_load`]),
-    /// less the load at rest, spread like the 2-DOF force; the moment goes
-    /// onto the twist DOFs.
+    /// and moment at its twist and twist rate
+    /// ([`QuasiSteady::section_loads_into`]), less the load at rest, spread
+    /// like the 2-DOF force; the moment goes onto the twist DOFs.
     fn load_twist_into(&mut self, q: &[f64], v: &[f64], f: &mut [f64]) {
         let Some(twist) = &self.twist else {
             return;
@@ -600,29 +626,37 @@ impl AeroLoad {
         self.clear_shared(f);
         for (j, span) in self.spans.iter().enumerate() {
             let r = span.positions();
-            let (vel_y, vel_z) = (&mut self.vel_y[..r.len()], &mut self.vel_z[..r.len()]);
+            let len = r.len();
+            let (vel_y, vel_z) = (&mut self.vel_y[..len], &mut self.vel_z[..len]);
             span_velocities(span, v, vel_y, vel_z);
-            let radius = twist.radius[j];
-            for (i, p) in r.clone().enumerate() {
-                let d = twist.dofs[p];
-                let (angle, rate) = if d == NONE { (0.0, 0.0) } else { (q[d], v[d]) };
-                let load = (span.model).section_load(
-                    vel_y[i],
-                    vel_z[i],
-                    twist.statics[p] + angle,
-                    rate,
-                    radius,
-                );
-                let mean = twist.mean[p];
-                self.force_y[p] = load[0] - mean[0];
-                self.force_z[p] = load[1] - mean[1];
-                self.moment[p] = load[2] - mean[2];
-            }
+            let (angle, rate) = (&mut self.twist_angle[..len], &mut self.twist_rate[..len]);
+            twist.motion_into(span, twist.slot[j], [q, v], angle, rate);
+            let motion = SectionMotion {
+                vel_y,
+                vel_z,
+                twist: angle,
+                twist_rate: rate,
+            };
+            let out = [&mut self.force_y, &mut self.force_z, &mut self.moment];
+            (span.model).section_loads_into(
+                twist.radius[j],
+                motion,
+                &twist.mean[r.clone()],
+                out.map(|o| &mut o[r.clone()]),
+            );
             self.spread_force(span, f);
-            // Interior twist DOFs were zeroed by the spread, a clamp's by
-            // `clear_shared`: both spans of a clamp add.
-            for (local, p) in r.enumerate() {
-                let d = twist.dofs[p];
+            // The interior twist DOFs were zeroed by the spread and take
+            // their moment here; a clamp's were zeroed by `clear_shared`,
+            // and both of its spans add.
+            let interior = &span.interior;
+            let (w, moment) = (&self.weights[r.clone()], &self.moment[r.clone()]);
+            let block = &mut f[interior.range()];
+            match (interior.stride, twist.slot[j]) {
+                (3, 2) => scatter_moment(w, moment, [3, 2], block),
+                layout => scatter_moment(w, moment, layout.into(), block),
+            }
+            for local in [0, span.last()] {
+                let d = twist.dofs[span.start + local];
                 if d != NONE {
                     f[d] += self.stencil(&self.moment, span, local);
                 }
@@ -708,26 +742,82 @@ enum Slopes {
 impl TwistLoad {
     /// The twist data of the kernels `spans` (one rotation radius per span,
     /// m) on `mesh`, about the static twist of `state`.
+    ///
+    /// # Panics
+    /// If a span's interior node lacks a twist DOF at one offset of its
+    /// DOF block (the mesh gives every interior node the same kinds).
     fn new(spans: &[SpanKernel], radius: &[f64], state: &StaticState, mesh: &Mesh) -> Self {
         let nodes = spans.iter().flat_map(|s| s.nodes.clone());
         let dofs: Vec<usize> = (nodes.clone())
             .map(|k| mesh.dofs.dof(k, DofKind::Twist).unwrap_or(NONE))
             .collect();
+        let slot = (spans.iter())
+            .map(|span| {
+                let interior = &span.interior;
+                let twists = &dofs[span.start + 1..span.start + span.last()];
+                let slot = twists
+                    .first()
+                    .map_or(0, |&d| d.wrapping_sub(interior.first));
+                for (i, &d) in twists.iter().enumerate() {
+                    assert!(
+                        slot < interior.stride && d == interior.first + interior.stride * i + slot,
+                        "interior twist DOFs at one offset of each node's block"
+                    );
+                }
+                slot
+            })
+            .collect();
         let statics: Vec<f64> = nodes
             .map(|k| state.twist.get(k).copied().unwrap_or(0.0))
             .collect();
-        let mean = spans
-            .iter()
-            .flat_map(|span| {
+        let mean = (spans.iter().zip(radius))
+            .flat_map(|(span, &radius)| {
                 let statics = &statics[span.positions()];
-                statics.iter().map(|&t| span.model.mean_load(t))
+                statics.iter().map(move |&t| {
+                    let [f_y, f_z, _] = span.model.mean_load(t);
+                    let [.., m_x] = span.model.section_load(0.0, 0.0, t, 0.0, radius);
+                    [f_y, f_z, m_x]
+                })
             })
             .collect();
         Self {
             radius: radius.to_vec(),
             dofs,
+            slot,
             statics,
             mean,
+        }
+    }
+
+    /// The twist ϑ_s + ϑ (rad) and rate ϑ̇ (rad/s) of span `span`'s
+    /// segment at the DOF displacements and velocities `[q, v]` into
+    /// `angle`, `rate`; its interior nodes' twist at offset `slot` of their
+    /// DOF blocks, a held end's at its static twist and at rest.
+    #[inline(always)]
+    fn motion_into(
+        &self,
+        span: &SpanKernel,
+        slot: usize,
+        [q, v]: [&[f64]; 2],
+        angle: &mut [f64],
+        rate: &mut [f64],
+    ) {
+        let statics = &self.statics[span.positions()];
+        for local in [0, span.last()] {
+            let d = self.dofs[span.start + local];
+            (angle[local], rate[local]) = if d == NONE {
+                (statics[local], 0.0)
+            } else {
+                (statics[local] + q[d], v[d])
+            };
+        }
+        let (range, stride) = (span.interior.range(), span.interior.stride);
+        let nodes = q[range.clone()]
+            .chunks_exact(stride)
+            .zip(v[range].chunks_exact(stride));
+        let own = angle[1..].iter_mut().zip(&mut rate[1..]).zip(&statics[1..]);
+        for (((angle, rate), statics), (q, v)) in own.zip(nodes) {
+            (*angle, *rate) = (statics + q[slot], v[slot]);
         }
     }
 }
@@ -747,6 +837,7 @@ fn span_velocities(span: &SpanKernel, v: &[f64], vel_y: &mut [f64], vel_z: &mut 
     // code with its own.
     match interior.layout() {
         [2, 0, 1] => gather(block, [2, 0, 1], vy, vz),
+        [3, 0, 1] => gather(block, [3, 0, 1], vy, vz),
         layout => gather(block, layout, vy, vz),
     }
 }
