@@ -107,16 +107,12 @@ mod tests {
         assert_eq!(sin_cos(0.0), (0.0, 1.0));
         let (s, c) = sin_cos(-0.0);
         assert!(s == 0.0 && c == 1.0);
-        for (x, want) in [
-            (FRAC_PI_2, (1.0, 0.0)),
-            (-FRAC_PI_2, (-1.0, 0.0)),
-            (std::f64::consts::PI, (0.0, -1.0)),
-        ] {
-            let (s, c) = sin_cos(x);
-            assert!(
-                (s - want.0).abs() < 1e-16 && (c - want.1).abs() < 1e-16,
-                "{x}"
-            );
+        // At the doubles nearest ±π/2 and π the small one of the pair is
+        // the double's own offset from the true angle (6.1e-17, 1.2e-16):
+        // the third part of π/2 recovers it.
+        for x in [FRAC_PI_2, -FRAC_PI_2, std::f64::consts::PI] {
+            let ((s, c), (rs, rc)) = (sin_cos(x), x.sin_cos());
+            assert!((s - rs).abs() < 1e-30 && (c - rc).abs() < 1e-30, "{x}");
         }
         let (s, c) = sin_cos(f64::NAN);
         assert!(s.is_nan() && c.is_nan());
