@@ -14,6 +14,7 @@
 
 mod common;
 
+use common::cpu_time::ThreadCpuTime;
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
 use gallop::assemble::{Damping, LinearModel, Rayleigh};
 use gallop::integrate::newmark::{LoadCoupling, Newmark, NewmarkParams};
@@ -113,8 +114,10 @@ fn bench_steps(c: &mut Criterion) {
 /// chains, [`common::torsion_line_section`]; with the ice on the axis, and
 /// 1 cm off it so that the twist couples with both translations) against the same section without it,
 /// for each scheme at 10 and 100 spans, in one group so that the ratio is
-/// measured in one sitting. Rayleigh damping as in [`bench_steps`].
-fn bench_torsion_steps(c: &mut Criterion) {
+/// measured in one sitting. Rayleigh damping as in [`bench_steps`]. Timed
+/// by the thread's CPU time ([`ThreadCpuTime`]): the ratio is wanted on
+/// shared machines too.
+fn bench_torsion_steps(c: &mut Criterion<ThreadCpuTime>) {
     let mut group = c.benchmark_group("step-torsion");
     group.sample_size(10);
     for spans in [10, 100] {
@@ -236,6 +239,11 @@ fn bench_bandwidth(c: &mut Criterion) {
 criterion_group! {
     name = benches;
     config = Criterion::default().without_plots();
-    targets = bench_steps, bench_torsion_steps, bench_step_parts, bench_bandwidth
+    targets = bench_steps, bench_step_parts, bench_bandwidth
 }
-criterion_main!(benches);
+criterion_group! {
+    name = torsion;
+    config = Criterion::default().without_plots().with_measurement(ThreadCpuTime);
+    targets = bench_torsion_steps
+}
+criterion_main!(benches, torsion);

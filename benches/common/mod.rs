@@ -6,6 +6,8 @@
 // Each bench (and that test) includes this module and uses a part of it.
 #![allow(dead_code)]
 
+pub mod cpu_time;
+
 use gallop::model::Section;
 
 /// Span counts over which cost per DOF should stay flat.
