@@ -519,11 +519,15 @@ fn frame_slopes(jac: &[[f64; 2]; 2], axes: [Vec3; 2], p: &[[f64; 2]; 2]) -> [Vec
 
 impl Forcing for AeroLoad {
     fn force(&mut self, _t: f64, q: &[f64], v: &[f64], f: &mut [f64]) {
-        if self.twist.is_some() {
-            return self.load_twist_into(q, v, f);
-        }
         // AVX2 where the CPU has it: the kernel and the stencil take 8 %
-        // less time (`benches/README.md`).
+        // less time (`benches/README.md`); the twist path's sin/cos
+        // polynomial and table reads run in its four lanes too.
+        if self.twist.is_some() {
+            return crate::linalg::wide(
+                #[inline(always)]
+                || self.load_twist_into(q, v, f),
+            );
+        }
         crate::linalg::wide(
             #[inline(always)]
             || self.load_into(v, f),
@@ -616,6 +620,7 @@ impl AeroLoad {
     /// and moment at its twist and twist rate
     /// ([`QuasiSteady::section_loads_into`]), less the load at rest, spread
     /// like the 2-DOF force; the moment goes onto the twist DOFs.
+    #[inline(always)]
     fn load_twist_into(&mut self, q: &[f64], v: &[f64], f: &mut [f64]) {
         let Some(twist) = &self.twist else {
             return;
