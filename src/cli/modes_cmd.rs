@@ -63,8 +63,8 @@ pub fn compute(section: &Section, count: usize) -> Result<Computed> {
         )));
     }
     let runs = crate::transient::MODES.min(model.dof_count());
-    let (modes, damping) = modal::with_damping(&model, section, runs, count)?;
-    let modes = modes.truncated(count);
+    let (mut modes, damping) = modal::with_damping(&model, section, runs, count)?;
+    modes.truncate(count);
     let report = ModesReport {
         modes: modes
             .modes

@@ -68,7 +68,7 @@ impl SpdSolver {
         let pattern = symbolic.pattern();
         assert_eq!(u.nrows(), pattern.ncols());
         let u_is_zero = (0..u.ncols()).all(|j| u.col(j).iter().all(|&x| x == 0.0));
-        let blocks = Blocks::of(pattern, values).filter(|_| u_is_zero);
+        let blocks = u_is_zero.then(|| Blocks::of(pattern, values)).flatten();
         let factor = if let Some(blocks) = blocks {
             Factor::Blocks(blocks)
         } else if u.ncols() > 0 {

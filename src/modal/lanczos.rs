@@ -93,12 +93,8 @@ impl<'a> Basis<'a> {
 
     /// Grows Q and M Q to at least `len` columns (within their capacity).
     fn grow(&mut self, len: usize) {
-        let n = self.mass.nrows();
-        for m in [&mut self.q, &mut self.mq] {
-            if m.ncols() < len {
-                m.resize_with(n, len, |_, _| 0.0);
-            }
-        }
+        grow_columns(&mut self.q, len);
+        grow_columns(&mut self.mq, len);
     }
 
     /// M-orthogonalises the columns of `w` against basis columns `range`
@@ -196,7 +192,7 @@ fn column_mut<'m>(m: MatMut<'m, f64>, c: usize) -> &'m mut [f64] {
 
 /// An n × 0 matrix with room for n × cap, or an error saying how much
 /// memory the basis needs when it cannot be had (faer's `Mat::zeros` would
-/// abort).
+/// abort). Its columns are laid out as `Mat::zeros(n, cap)` lays them out.
 fn reserve_or_refuse(n: usize, cap: usize) -> Result<Mat<f64>, SolveError> {
     let mut m = Mat::new();
     m.try_reserve(n, cap)
@@ -208,8 +204,17 @@ fn reserve_or_refuse(n: usize, cap: usize) -> Result<Mat<f64>, SolveError> {
     Ok(m)
 }
 
-/// The projected matrix T = Qᵀ M Op Q (kept explicitly, cap × cap) and the
-/// workspace of its Ritz pairs.
+/// Appends zero columns to `m` up to `len` (within its capacity): memory is
+/// written, and its pages touched, only as far as it is used.
+fn grow_columns(m: &mut Mat<f64>, len: usize) {
+    if m.ncols() < len {
+        m.resize_with(m.nrows(), len, |_, _| 0.0);
+    }
+}
+
+/// The projected matrix T = Qᵀ M Op Q (kept explicitly, cap rows, its
+/// columns added as the basis grows) and the workspace of its Ritz pairs
+/// (columns added as the checks need them).
 struct Projected {
     t: Mat<f64>,
     sym: Mat<f64>,
@@ -219,11 +224,13 @@ struct Projected {
 }
 
 impl Projected {
-    fn new(cap: usize) -> Self {
-        Self {
-            t: Mat::zeros(cap, cap),
-            sym: Mat::zeros(cap, cap),
-            vectors: Mat::zeros(cap, cap),
+    /// # Errors
+    /// As [`reserve_or_refuse`].
+    fn new(cap: usize) -> Result<Self, SolveError> {
+        Ok(Self {
+            t: reserve_or_refuse(cap, cap)?,
+            sym: reserve_or_refuse(cap, cap)?,
+            vectors: reserve_or_refuse(cap, cap)?,
             values: faer::diag::Diag::zeros(cap),
             evd_buffer: MemBuffer::new(evd::self_adjoint_evd_scratch::<f64>(
                 cap,
@@ -231,12 +238,14 @@ impl Projected {
                 Par::Seq,
                 Default::default(),
             )),
-        }
+        })
     }
 
     /// The Ritz pairs of the symmetrised T[0..end, 0..end], eigenvalues
     /// ascending in `values`, eigenvectors in `vectors`.
     fn ritz(&mut self, end: usize) -> Result<(), SolveError> {
+        grow_columns(&mut self.sym, end);
+        grow_columns(&mut self.vectors, end);
         let t = &self.t;
         let mut s = self.sym.as_mut().submatrix_mut(0, 0, end, end);
         for i in 0..end {
@@ -316,6 +325,7 @@ fn expand(
 ) {
     let Block { w, w0, mw } = block;
     let b = end - start;
+    grow_columns(t, end);
     w.copy_from(basis.mq.as_ref().subcols(start, b));
     op.solve_in_place(w.as_mut());
     w0.copy_from(&*w);
@@ -359,7 +369,7 @@ pub fn largest(
     );
     let cap = (max_blocks + 1) * b;
     let mut basis = Basis::new(mass, b, cap)?;
-    let mut projected = Projected::new(cap);
+    let mut projected = Projected::new(cap)?;
     let mut block = Block {
         w: Mat::zeros(n, b),
         w0: Mat::zeros(n, b),

@@ -347,6 +347,15 @@ pub fn with_damping(
 }
 
 impl Modes {
+    /// Keeps the lowest `count` of these modes (in place: no copy of the
+    /// shapes); more than there are keeps them all.
+    pub fn truncate(&mut self, count: usize) {
+        let count = count.min(self.modes.len());
+        self.modes.truncate(count);
+        self.eigenvalues.truncate(count);
+        self.shapes.truncate(self.shapes.nrows(), count);
+    }
+
     /// The lowest `count` of these modes.
     ///
     /// # Panics
