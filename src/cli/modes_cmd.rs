@@ -8,6 +8,7 @@ use crate::mesh::Family;
 use crate::modal::{self, Symmetry};
 use crate::model::Section;
 use crate::statics;
+use rayon::prelude::*;
 use serde::Serialize;
 use std::path::Path;
 
@@ -66,10 +67,7 @@ pub fn compute(section: &Section, count: usize) -> Result<Computed> {
     let (mut modes, damping) = modal::with_damping(&model, section, runs, count)?;
     modes.truncate(count);
     let report = ModesReport {
-        modes: modes
-            .modes
-            .iter()
-            .enumerate()
+        modes: (modes.modes.par_iter().enumerate())
             .map(|(k, m)| ModeReport {
                 index: m.index,
                 omega: m.omega,
