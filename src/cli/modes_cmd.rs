@@ -11,6 +11,7 @@ use crate::modal::{self, Symmetry};
 use crate::model::line::Line;
 use crate::model::Section;
 use crate::statics;
+use rayon::prelude::*;
 use serde::Serialize;
 use std::path::Path;
 
@@ -75,13 +76,10 @@ pub fn compute(section: &Section, count: usize) -> Result<Computed> {
         )));
     }
     let runs = crate::transient::MODES.min(model.dof_count());
-    let (modes, damping) = modal::with_damping(&model, section, runs, count)?;
-    let modes = modes.truncated(count);
+    let (mut modes, damping) = modal::with_damping(&model, section, runs, count)?;
+    modes.truncate(count);
     let report = ModesReport {
-        modes: modes
-            .modes
-            .iter()
-            .enumerate()
+        modes: (modes.modes.par_iter().enumerate())
             .map(|(k, m)| ModeReport {
                 index: m.index,
                 omega: m.omega,
