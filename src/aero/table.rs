@@ -101,6 +101,10 @@ pub struct AeroTable {
     /// validated with the torsion keys, `crate::model::torsion`). Case files
     /// only.
     pub rotation_radius: Option<f64>,
+    /// Bundles only (issue 24, `crate::model::bundle`): one coefficient
+    /// table file per subconductor, in the bundle's numbering, instead of
+    /// `table`. Case files only.
+    pub subconductor_tables: Option<Vec<String>>,
 }
 
 impl AeroTable {
@@ -154,7 +158,7 @@ impl AeroTable {
             source,
         })?;
         let table: AeroTable = crate::model::case::parse_toml(&text, &label)?;
-        if table.table.is_some() {
+        if table.table.is_some() || table.subconductor_tables.is_some() {
             return Err(invalid(
                 &label,
                 "table",

@@ -7,8 +7,24 @@
 //! numbering (`crate::mesh::DofMap`), written into caller-owned vectors.
 
 pub mod aero;
+pub mod bundle_aero;
 
 pub use aero::AeroLoad;
+pub use bundle_aero::BundleAero;
+
+/// The aerodynamic load of `section` on `mesh` (meshed about `state`): a
+/// bundle's ([`BundleAero`]) or a single conductor's ([`AeroLoad`]); `None`
+/// without `[aero]` and `[wind]`.
+pub fn aerodynamic(
+    section: &crate::model::Section,
+    state: &crate::statics::StaticState,
+    mesh: &crate::mesh::Mesh,
+) -> Option<Box<dyn Part>> {
+    if section.bundle.is_some() {
+        return BundleAero::new(section, state, mesh).map(|b| Box::new(b) as Box<dyn Part>);
+    }
+    AeroLoad::new(section, state, mesh).map(|a| Box::new(a) as Box<dyn Part>)
+}
 
 /// An external load on the DOFs: aerodynamics, a dashpot, or anything else.
 pub trait Forcing {
@@ -119,6 +135,11 @@ impl Loads {
     /// Appends `part`.
     pub fn push(&mut self, part: impl Part + 'static) {
         self.parts.push(Box::new(part));
+    }
+
+    /// Appends a part already boxed.
+    pub fn push_boxed(&mut self, part: Box<dyn Part>) {
+        self.parts.push(part);
     }
 
     /// Whether there is no forcing (free vibration).

@@ -12,8 +12,16 @@
 //! the element's static tension (Nigol & Buchan, IEEE Trans. PAS-100(2),
 //! 1981). The subconductors' weights cancel about the axis (Σ rᵢ = 0), so
 //! they add no gravity stiffness to the twist.
+//!
+//! With `[aero]` each subconductor takes its own coefficient table
+//! (`[aero] subconductor_tables`, or the one `[aero]` table for all), read
+//! at the bundle's angle of attack (docs/bundles.md § Subconductor
+//! aerodynamics); the statics take the whole bundle's load at rest as one
+//! equivalent table ([`Bundle::equivalent_coefficients`]).
 
 use super::{Conductor, Ice, TensionTarget, Torsion};
+use crate::aero::coefficients::ColumnValues::Table;
+use crate::aero::{AeroTable, Coefficients, Interpolation};
 use crate::error::CaseError;
 use serde::Deserialize;
 
@@ -48,7 +56,14 @@ pub struct Bundle {
     pub radius: f64,
     /// One subconductor, as `[conductor]` gives it.
     pub subconductor: Conductor,
+    /// Per subconductor (in the bundle's numbering), its coefficients
+    /// against the bundle's angle of attack, referred to one subconductor's
+    /// diameter; empty without `[aero]`.
+    pub tables: Vec<Coefficients>,
 }
+
+/// Degrees between the samples of [`Bundle::equivalent_coefficients`].
+const EQUIVALENT_STEP_DEG: f64 = 0.5;
 
 impl Bundle {
     /// N·m²/rad, the torsional stiffness the subconductors' tension adds to
@@ -60,6 +75,63 @@ impl Bundle {
 
     fn scale(&self) -> f64 {
         self.count as f64
+    }
+
+    /// rad, the direction of subconductor `i` (0-based) from the axis,
+    /// counter-clockwise from +y, in the untwisted section.
+    pub fn direction(&self, i: usize) -> f64 {
+        self.orientation + std::f64::consts::TAU * i as f64 / self.scale()
+    }
+
+    /// N·m²/rad, the twist stiffness the static twist takes for the chain
+    /// of a section with tension target `tension` (N, the chain's): n GJ_s
+    /// is in `Torsion::stiffness`, this adds T r² with T the horizontal
+    /// tension (the elements' T = H ds/dx differ by the slope's square,
+    /// docs/bundles.md). Zero for a target that does not give the tension
+    /// (refused with `[aero]`, [`validate`]).
+    pub fn static_tension_stiffness(&self, tension: &TensionTarget) -> f64 {
+        match tension {
+            TensionTarget::Horizontal(h) => self.tension_stiffness(*h),
+            _ => 0.0,
+        }
+    }
+
+    /// The coefficients of the whole bundle at rest as one section of
+    /// diameter `diameter` (m, one subconductor's reference) with ice angle
+    /// `ice_angle` (rad): at the bundle's angle of attack α,
+    /// C_D = Σ C_D,s, C_L = Σ C_L,s and
+    /// C_M = Σ [C_M,s + (r/D)(C_D,s sin(ψ_s + θ − α) − C_L,s cos(ψ_s + θ − α))],
+    /// the second term the moment of subconductor s's drag and lift about the
+    /// axis (at rest subconductor s sits at ψ_s + ϑ from +y and the wind
+    /// comes at β, ψ_s + ϑ − β = ψ_s + θ − α). Sampled every
+    /// [`EQUIVALENT_STEP_DEG`]° and interpolated as the subconductors' tables
+    /// are. The statics' drag, lift and static twist read it; `None` without
+    /// `[aero]`.
+    pub fn equivalent_coefficients(&self, diameter: f64, ice_angle: f64) -> Option<Coefficients> {
+        let first = self.tables.first()?;
+        let count = (360.0 / EQUIVALENT_STEP_DEG) as usize;
+        let angle_deg: Vec<f64> = (0..count).map(|k| EQUIVALENT_STEP_DEG * k as f64).collect();
+        let arm = self.radius / diameter;
+        let (mut cd, mut cl, mut cm) = (vec![0.0; count], vec![0.0; count], vec![0.0; count]);
+        for (i, table) in self.tables.iter().enumerate() {
+            for (k, a) in angle_deg.iter().enumerate() {
+                let alpha = a.to_radians();
+                let s = table.exact(alpha);
+                let (m, _) = table.moment().eval(alpha);
+                let (sin, cos) = (self.direction(i) + ice_angle - alpha).sin_cos();
+                cd[k] += s.cd;
+                cl[k] += s.cl;
+                cm[k] += m + arm * (s.cd * sin - s.cl * cos);
+            }
+        }
+        let equivalent = Coefficients::from_columns_with(
+            Some(&angle_deg),
+            Table(&cd),
+            Table(&cl),
+            Table(&cm),
+            first.interpolation(),
+        );
+        Some(equivalent.expect("sums of validated tables on a regular grid"))
     }
 
     /// The equivalent chain's conductor: n times the mass, EA and rated
@@ -105,18 +177,34 @@ impl Bundle {
     }
 }
 
+/// What a bundle's aerodynamics needs from the rest of the case.
+#[derive(Debug, Clone, Copy)]
+pub struct AeroContext<'a> {
+    /// `[aero]` as written.
+    pub table: Option<&'a AeroTable>,
+    /// The `[aero]` coefficients when it gives one table (not
+    /// `subconductor_tables`).
+    pub coefficients: Option<&'a Coefficients>,
+    /// Whether `[ice] spans` leaves some span bare.
+    pub partly_iced: bool,
+    /// The tension target (of one subconductor).
+    pub tension: &'a TensionTarget,
+}
+
 /// The bundle of `table` for the subconductor `conductor`; `label` names
-/// the case. `torsion`, `aero` and `eccentric` say whether the case has the
-/// twist DOF, aerodynamic coefficients and eccentric ice.
+/// the case. `torsion` and `eccentric` say whether the case has the twist
+/// DOF and eccentric ice; `aero` gives its aerodynamics.
 ///
 /// # Errors
 /// [`CaseError::Invalid`] naming `conductor.bundle.count`, `.spacing`,
-/// `.orientation_deg`, or the key a bundle cannot have yet (`aero`,
-/// `ice.eccentricity`) or needs (`conductor.torsional_stiffness`).
+/// `.orientation_deg`, `aero.subconductor_tables`, or the key a bundle
+/// cannot have yet (`ice.eccentricity`, `ice.spans` and a `tension` other
+/// than `horizontal` with `[aero]`) or needs (`conductor.torsional_stiffness`).
 pub fn validate(
     table: &BundleTable,
     conductor: &Conductor,
-    (torsion, aero, eccentric): (bool, bool, bool),
+    (torsion, eccentric): (bool, bool),
+    aero: AeroContext<'_>,
     label: &str,
 ) -> Result<Bundle, CaseError> {
     let invalid = |key: &str, reason: String| CaseError::Invalid {
@@ -160,15 +248,6 @@ pub fn validate(
                 .into(),
         ));
     }
-    if aero {
-        return Err(invalid(
-            "aero",
-            "is not yet applied to bundles: the subconductors' aerodynamics (one table per \
-             position, the wake of the leeward ones) is not modelled; remove [aero] from the \
-             bundle case"
-                .into(),
-        ));
-    }
     if eccentric {
         return Err(invalid(
             "ice.eccentricity",
@@ -184,7 +263,80 @@ pub fn validate(
         orientation: table.orientation_deg.to_radians(),
         radius: spacing / (2.0 * (std::f64::consts::PI / count as f64).sin()),
         subconductor: conductor.clone(),
+        tables: subconductor_tables(count, aero, label)?,
     })
+}
+
+/// Per subconductor, its coefficients: the files of `[aero]
+/// subconductor_tables` (one per subconductor, resolved as `[aero] table`,
+/// interpolated as `[aero] interpolation` says), or the one `[aero] table`
+/// for all; empty without `[aero]`.
+fn subconductor_tables(
+    count: usize,
+    aero: AeroContext<'_>,
+    label: &str,
+) -> Result<Vec<Coefficients>, CaseError> {
+    let invalid = |key: &str, reason: String| CaseError::Invalid {
+        path: label.to_string(),
+        key: key.to_string(),
+        reason,
+    };
+    let Some(written) = aero.table else {
+        return Ok(Vec::new());
+    };
+    if aero.partly_iced {
+        return Err(invalid(
+            "ice.spans",
+            "is not yet applied to a bundle with [aero]: a bare span's subconductors would need \
+             their own tables; ice every span or none"
+                .into(),
+        ));
+    }
+    if !matches!(aero.tension, TensionTarget::Horizontal(_)) {
+        return Err(invalid(
+            "tension",
+            "a bundle with [aero] needs tension.horizontal for now: the static twist under the \
+             mean aerodynamic moment takes the subconductors' stiffness T r^2 from it"
+                .into(),
+        ));
+    }
+    let Some(files) = &written.subconductor_tables else {
+        let one = aero.coefficients.expect("[aero] validated as one table");
+        return Ok(vec![one.clone(); count]);
+    };
+    let key = "aero.subconductor_tables";
+    let inline = written.angle_deg.is_some() || written.cd.is_some() || written.cl.is_some();
+    if written.table.is_some() || inline || written.cm.is_some() {
+        return Err(invalid(
+            key,
+            "give either one table for every subconductor ([aero] table or inline \
+             coefficients) or subconductor_tables, not both"
+                .into(),
+        ));
+    }
+    if files.len() != count {
+        return Err(invalid(
+            key,
+            format!(
+                "must list one coefficient table per subconductor ({count}, in the bundle's \
+                 numbering), got {}",
+                files.len()
+            ),
+        ));
+    }
+    let interpolation = written.interpolation.unwrap_or(Interpolation::Spline);
+    let base = crate::aero::table::table_base(label);
+    (files.iter().enumerate())
+        .map(|(i, file)| {
+            AeroTable::from_file_with(&base.join(file), interpolation).map_err(|e| match e {
+                CaseError::Read { path, source } => invalid(
+                    &format!("{key}[{}]", i + 1),
+                    format!("cannot read the coefficient table {path}: {source}"),
+                ),
+                other => other,
+            })
+        })
+        .collect()
 }
 
 #[cfg(test)]
@@ -200,13 +352,24 @@ mod tests {
         }
     }
 
+    const HORIZONTAL: TensionTarget = TensionTarget::Horizontal(2e4);
+
+    fn no_aero() -> AeroContext<'static> {
+        AeroContext {
+            table: None,
+            coefficients: None,
+            partly_iced: false,
+            tension: &HORIZONTAL,
+        }
+    }
+
     fn bundle(count: i64, spacing: f64) -> Result<Bundle, CaseError> {
         let table = BundleTable {
             count,
             spacing,
             orientation_deg: 45.0,
         };
-        validate(&table, &conductor(), (true, false, false), "t")
+        validate(&table, &conductor(), (true, false), no_aero(), "t")
     }
 
     /// The polygon's radius: half the spacing for a twin, s/√2 for a quad,
@@ -217,6 +380,63 @@ mod tests {
         for (n, r) in [(2, s / 2.0), (4, s / 2f64.sqrt()), (6, s)] {
             let b = bundle(n, s).unwrap();
             assert!((b.radius / r - 1.0).abs() < 1e-15, "n = {n}: {}", b.radius);
+        }
+    }
+
+    /// The equivalent section's coefficients against the moment of each
+    /// subconductor's force vector about the axis, computed here as a cross
+    /// product: in a horizontal wind (1, 0) a section twisted by ϑ = θ − α
+    /// puts subconductor s at r (cos, sin)(ψ_s + ϑ), its force (per q D) is
+    /// (C_D, C_L) and the bundle's moment (per q D²) −C_M = Σ (−C_M,s +
+    /// r_s × F_s / D).
+    #[test]
+    fn the_equivalent_moment_is_the_subconductors_moments_about_the_axis() {
+        use crate::aero::coefficients::ColumnValues;
+        let angles: Vec<f64> = (0..36).map(|k| 10.0 * k as f64).collect();
+        let column = |f: &dyn Fn(f64) -> f64| angles.iter().map(|a| f(a.to_radians())).collect();
+        let tables: Vec<Coefficients> = (0..4)
+            .map(|s| {
+                let s = s as f64;
+                let cd: Vec<f64> = column(&|a| 1.0 + 0.1 * s + 0.2 * (a + s).cos());
+                let cl: Vec<f64> = column(&|a| 0.3 * (a - s).sin());
+                let cm: Vec<f64> = column(&|a| 0.05 * s * (2.0 * a).sin());
+                Coefficients::from_columns_with(
+                    Some(&angles),
+                    ColumnValues::Table(&cd),
+                    ColumnValues::Table(&cl),
+                    ColumnValues::Table(&cm),
+                    Interpolation::Linear,
+                )
+                .unwrap()
+            })
+            .collect();
+        let bundle = Bundle {
+            tables,
+            ..bundle(4, 0.45).unwrap()
+        };
+        let (d, theta) = (0.03, 0.4);
+        let equivalent = bundle.equivalent_coefficients(d, theta).unwrap();
+        for alpha_deg in [0.0, 30.0, 130.0, 250.0] {
+            let alpha: f64 = f64::to_radians(alpha_deg);
+            let twist = theta - alpha;
+            let (mut cd, mut cl, mut minus_cm) = (0.0, 0.0, 0.0);
+            for (s, table) in bundle.tables.iter().enumerate() {
+                let c = table.exact(alpha);
+                let (m, _) = table.moment().eval(alpha);
+                let a = bundle.orientation + std::f64::consts::FRAC_PI_2 * s as f64 + twist;
+                let arm = [bundle.radius / d * a.cos(), bundle.radius / d * a.sin()];
+                cd += c.cd;
+                cl += c.cl;
+                minus_cm += -m + (arm[0] * c.cl - arm[1] * c.cd);
+            }
+            let e = equivalent.exact(alpha);
+            let (cm, _) = equivalent.moment().eval(alpha);
+            for (got, want) in [(e.cd, cd), (e.cl, cl), (cm, -minus_cm)] {
+                assert!(
+                    (got - want).abs() < 1e-12,
+                    "{alpha_deg}: {got} against {want}"
+                );
+            }
         }
     }
 
@@ -235,9 +455,8 @@ mod tests {
             spacing: 0.45,
             orientation_deg: 0.0,
         };
-        let with = |flags| key(validate(&table, &conductor(), flags, "t"));
-        assert_eq!(with((false, false, false)), "conductor.torsional_stiffness");
-        assert_eq!(with((true, true, false)), "aero");
-        assert_eq!(with((true, false, true)), "ice.eccentricity");
+        let with = |flags| key(validate(&table, &conductor(), flags, no_aero(), "t"));
+        assert_eq!(with((false, false)), "conductor.torsional_stiffness");
+        assert_eq!(with((true, true)), "ice.eccentricity");
     }
 }

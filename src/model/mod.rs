@@ -277,7 +277,11 @@ impl Section {
         }
         let damping_model = damping::validate(&case.damping, label)?;
 
-        let aero = case.aero.as_ref().map(|a| a.validate(label)).transpose()?;
+        // A bundle's `subconductor_tables` are read with the bundle below.
+        let aero = (case.aero.as_ref())
+            .filter(|a| a.subconductor_tables.is_none())
+            .map(|a| a.validate(label))
+            .transpose()?;
         let wind = case.wind.as_ref().map(|w| w.validate(label)).transpose()?;
         if case.solver.is_none() && case.initial.is_some() {
             return Err(check.invalid(
@@ -304,16 +308,36 @@ impl Section {
         let bundle = (case.conductor.bundle.as_ref())
             .map(|b| {
                 let eccentric = torsion.as_ref().is_some_and(|t| t.eccentricity > 0.0);
-                let flags = (twist_on, aero.is_some(), eccentric);
-                bundle::validate(b, &conductor, flags, label)
+                let context = bundle::AeroContext {
+                    table: case.aero.as_ref(),
+                    coefficients: aero.as_ref(),
+                    partly_iced: ice.as_ref().is_some_and(|i| i.iced.contains(&false)),
+                    tension: &tension,
+                };
+                bundle::validate(b, &conductor, (twist_on, eccentric), context, label)
             })
             .transpose()?;
-        let (conductor, ice, tension, torsion) = match (&bundle, torsion) {
+        if bundle.is_none()
+            && case
+                .aero
+                .as_ref()
+                .is_some_and(|a| a.subconductor_tables.is_some())
+        {
+            return Err(check.invalid(
+                "aero.subconductor_tables",
+                "applies to a bundle ([conductor] bundle) only; give [aero] table for a single \
+                 conductor",
+            ));
+        }
+        let (conductor, ice, tension, torsion, aero) = match (&bundle, torsion) {
             (Some(b), Some(t)) => {
+                let diameter = ice.as_ref().map_or(conductor.diameter, |i| i.diameter);
+                let ice_angle = ice.as_ref().map_or(0.0, |i| i.angle);
+                let aero = b.equivalent_coefficients(diameter, ice_angle);
                 let (c, i, h, t) = b.equivalent(ice, tension, t);
-                (c, i, h, Some(t))
+                (c, i, h, Some(t), aero)
             }
-            (_, torsion) => (conductor, ice, tension, torsion),
+            (_, torsion) => (conductor, ice, tension, torsion, aero),
         };
         let x_range = (supports[0].x, supports[span_count].x);
         let ground = case

@@ -60,7 +60,6 @@ use crate::aero::{den_hartog_coefficient, onset_speed, span_aerodynamics};
 use crate::assemble::{Damping, LinearModel};
 use crate::error::{Error, SolveError};
 use crate::linalg::SpdSolver;
-use crate::load::AeroLoad;
 use crate::mesh::Family;
 use crate::modal::{self, classify, ModalOptions, Mode, Modes};
 use crate::model::damping::DampingModel;
@@ -322,9 +321,10 @@ impl Stability {
         let state = statics::solve_at(&section, &self.lengths).map_err(|e| at_speed(e, speed))?;
         let mut model = self.model.clone();
         model.refill(&section, &state);
-        let load = AeroLoad::new(&section, &state, &model.mesh).expect("aero and wind checked");
-        let damping = forcing_damping(&model, &load);
-        let stiffness = forcing_stiffness(&model, &load);
+        let load =
+            crate::load::aerodynamic(&section, &state, &model.mesh).expect("aero and wind checked");
+        let damping = forcing_damping(&model, &*load);
+        let stiffness = forcing_stiffness(&model, &*load);
         Ok(Linearised {
             model,
             state,

@@ -90,6 +90,9 @@ pub fn solve(section: &Section, lengths: &[f64]) -> Result<Vec<f64>, SolveError>
     let aero = crate::aero::span_aerodynamics(section);
     let spans = span_torques(section, t, lengths, aero.as_deref());
     let psi0 = t.eccentricity_angle;
+    // A bundle's subconductors add T r² (docs/bundles.md).
+    let stiffness = t.stiffness
+        + (section.bundle.as_ref()).map_or(0.0, |b| b.static_tension_stiffness(&section.tension));
     let mut twist = vec![0.0; n];
     let (mut diag, mut off, mut rhs) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
     let mut residual = f64::INFINITY;
@@ -101,7 +104,7 @@ pub fn solve(section: &Section, lengths: &[f64]) -> Result<Vec<f64>, SolveError>
         }
         for (j, span) in spans.iter().enumerate() {
             let l = span.element;
-            let gj = t.stiffness / l;
+            let gj = stiffness / l;
             for e in 0..ne {
                 let a = j * ne + e;
                 let (ta, tb) = (twist[a], twist[a + 1]);

@@ -33,7 +33,7 @@ use crate::error::{CaseError, Error, IntegrateError};
 use crate::integrate::newmark::{Newmark, NewmarkParams};
 use crate::integrate::rk4::Rk4;
 use crate::integrate::{stability, State, Structure};
-use crate::load::{AeroLoad, Forcing, Loads};
+use crate::load::{Forcing, Loads};
 use crate::mesh::{DofKind, Mesh};
 use crate::modal::{self, Modes};
 use crate::model::solver::{InitialKind, Scheme, Solver};
@@ -344,8 +344,8 @@ impl Transient {
             .map_err(|e| crate::validity::explain_uplift(&section, &state, e))?;
         model.set_damping(damping);
         let mut loads = Loads::new(model.dof_count());
-        if let Some(aero) = AeroLoad::new(&section, &state, &model.mesh) {
-            loads.push(aero);
+        if let Some(aero) = crate::load::aerodynamic(&section, &state, &model.mesh) {
+            loads.push_boxed(aero);
         }
         let (dt, step_choice) = match solver.dt {
             Some(dt) => (dt, None),

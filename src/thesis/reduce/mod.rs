@@ -217,6 +217,16 @@ fn prepare(section: &Section, span: usize) -> Result<Prepared> {
     if section.aero.is_none() {
         return Err(missing("aero"));
     }
+    if section.bundle.is_some() {
+        return Err(CaseError::Invalid {
+            path: section.label.clone(),
+            key: "conductor.bundle".into(),
+            reason: "the thesis reduction is of a single conductor; a bundle's subconductor \
+                     aerodynamics (docs/bundles.md) is not reduced"
+                .into(),
+        }
+        .into());
+    }
     if section.wind.is_none() {
         return Err(missing("wind"));
     }
