@@ -73,6 +73,7 @@ fn bundle_linearisation_is_that_of_the_load() {
     let s = section(&two_spans());
     let state = gallop::statics::solve(&s).expect("statics");
     let largest = state.twist.iter().fold(0.0f64, |m, t| m.max(t.abs()));
+    eprintln!("largest static twist {largest} rad");
     assert!(largest > 1e-2, "a static twist: {largest}");
     let model = LinearModel::new(&s, &state);
     let mut load = aerodynamic(&s, &state, &model.mesh).expect("wind");

@@ -138,8 +138,10 @@ fn bad_bundle_keys_are_named() {
         1,
     );
     assert_eq!(key(&no_twist), "conductor.torsional_stiffness");
-    let with_aero = bundle(2) + "[aero]\ncd = 1.0\ncl = 0.0\n";
-    assert_eq!(key(&with_aero), "aero");
+    // `[aero]` on a bundle is accepted since the subconductors'
+    // aerodynamics (tests/bundle_aero.rs); one table per subconductor.
+    let one_table = bundle(2) + "[aero]\nsubconductor_tables = [\"aero/a.toml\"]\n";
+    assert_eq!(key(&one_table), "aero.subconductor_tables");
 }
 
 /// The shipped quad case: the keys are one subconductor's and the section

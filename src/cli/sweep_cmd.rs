@@ -34,6 +34,14 @@ pub struct SweepArgs {
     /// sets the ice mass ρ_i π t (d + t) and the iced diameter d + 2t).
     #[arg(long, value_name = "START:STOP:STEP", allow_hyphen_values = true)]
     ice_thickness: Option<String>,
+    /// Masses START:STOP:STEP in kg of the first [[pendulum]] (a detuning
+    /// pendulum study).
+    #[arg(long, value_name = "START:STOP:STEP", allow_hyphen_values = true)]
+    pendulum_mass: Option<String>,
+    /// Positions START:STOP:STEP (fractions of its span, strictly between 0
+    /// and 1) of the first [[pendulum]].
+    #[arg(long, value_name = "START:STOP:STEP", allow_hyphen_values = true)]
+    pendulum_position: Option<String>,
     /// What every case computes: `run` (a transient, its mid-span orbit) or
     /// `stability` (onset speed over the --wind scan).
     #[arg(long, default_value = "run", value_parser = ["run", "stability"])]
@@ -90,6 +98,8 @@ fn grid(args: &SweepArgs, run: bool) -> Result<Grid> {
         (Axis::Incidence, args.beta.as_deref()),
         (Axis::Damping, args.damping.as_deref()),
         (Axis::IceThickness, args.ice_thickness.as_deref()),
+        (Axis::PendulumMass, args.pendulum_mass.as_deref()),
+        (Axis::PendulumPosition, args.pendulum_position.as_deref()),
     ];
     for (axis, text) in options {
         if let Some(text) = text {
@@ -122,6 +132,8 @@ fn option(axis: Axis) -> &'static str {
         Axis::Incidence => "--beta",
         Axis::Damping => "--damping",
         Axis::IceThickness => "--ice-thickness",
+        Axis::PendulumMass => "--pendulum-mass",
+        Axis::PendulumPosition => "--pendulum-position",
     }
 }
 

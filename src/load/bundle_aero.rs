@@ -48,7 +48,7 @@ struct Span {
     /// Per subconductor, its force model in the span's frame.
     models: Vec<QuasiSteady>,
     /// Per subconductor, (cos, sin) of its direction in the span's frame,
-    /// untwisted: ψ_s − swing.
+    /// untwisted: ψ_s (at the span's ice angle) − swing.
     directions: Vec<[f64; 2]>,
     /// Frame axes y' and z' (global unit vectors).
     axes: [Vec3; 2],
@@ -120,7 +120,7 @@ impl BundleAero {
                 models: subconductor_models(bundle, a, wind, swing),
                 directions: (0..bundle.count)
                     .map(|i| {
-                        let (sin, cos) = (bundle.direction(i) - swing).sin_cos();
+                        let (sin, cos) = (bundle.direction(i, a.ice_angle) - swing).sin_cos();
                         [cos, sin]
                     })
                     .collect(),

@@ -49,8 +49,12 @@ pub struct Bundle {
     pub count: usize,
     /// m, between neighbours.
     pub spacing: f64,
-    /// rad, direction of subconductor 1 counter-clockwise from +y.
+    /// rad, direction of subconductor 1 counter-clockwise from +y, at the
+    /// case's ice angle [`Self::ice_angle`].
     pub orientation: f64,
+    /// rad, the ice angle θ of the case (0 without `[ice]`): the bundle
+    /// turns with θ (an ice-angle sweep turns it, [`Self::direction`]).
+    pub ice_angle: f64,
     /// m, r = spacing / (2 sin(π/n)), the subconductors' distance from the
     /// axis.
     pub radius: f64,
@@ -78,9 +82,12 @@ impl Bundle {
     }
 
     /// rad, the direction of subconductor `i` (0-based) from the axis,
-    /// counter-clockwise from +y, in the untwisted section.
-    pub fn direction(&self, i: usize) -> f64 {
-        self.orientation + std::f64::consts::TAU * i as f64 / self.scale()
+    /// counter-clockwise from +y, in the untwisted section at ice angle
+    /// `ice_angle` (rad): the angle of attack at rest θ + β turns the
+    /// bundle, which stands at `orientation` at the case's θ, by −Δθ.
+    pub fn direction(&self, i: usize, ice_angle: f64) -> f64 {
+        self.orientation + std::f64::consts::TAU * i as f64 / self.scale() + self.ice_angle
+            - ice_angle
     }
 
     /// N·m²/rad, the twist stiffness the static twist takes for the chain
@@ -97,17 +104,18 @@ impl Bundle {
     }
 
     /// The coefficients of the whole bundle at rest as one section of
-    /// diameter `diameter` (m, one subconductor's reference) with ice angle
-    /// `ice_angle` (rad): at the bundle's angle of attack α,
+    /// diameter `diameter` (m, one subconductor's reference): at the
+    /// bundle's angle of attack α,
     /// C_D = Σ C_D,s, C_L = Σ C_L,s and
     /// C_M = Σ [C_M,s + (r/D)(C_D,s sin(ψ_s + θ − α) − C_L,s cos(ψ_s + θ − α))],
     /// the second term the moment of subconductor s's drag and lift about the
     /// axis (at rest subconductor s sits at ψ_s + ϑ from +y and the wind
-    /// comes at β, ψ_s + ϑ − β = ψ_s + θ − α). Sampled every
+    /// comes at β, ψ_s + ϑ − β = ψ_s + θ − α, which does not depend on θ:
+    /// the bundle turns with the ice angle). Sampled every
     /// [`EQUIVALENT_STEP_DEG`]° and interpolated as the subconductors' tables
     /// are. The statics' drag, lift and static twist read it; `None` without
     /// `[aero]`.
-    pub fn equivalent_coefficients(&self, diameter: f64, ice_angle: f64) -> Option<Coefficients> {
+    pub fn equivalent_coefficients(&self, diameter: f64) -> Option<Coefficients> {
         let first = self.tables.first()?;
         let count = (360.0 / EQUIVALENT_STEP_DEG) as usize;
         let angle_deg: Vec<f64> = (0..count).map(|k| EQUIVALENT_STEP_DEG * k as f64).collect();
@@ -118,7 +126,7 @@ impl Bundle {
                 let alpha = a.to_radians();
                 let s = table.exact(alpha);
                 let (m, _) = table.moment().eval(alpha);
-                let (sin, cos) = (self.direction(i) + ice_angle - alpha).sin_cos();
+                let (sin, cos) = (self.direction(i, 0.0) - alpha).sin_cos();
                 cd[k] += s.cd;
                 cl[k] += s.cl;
                 cm[k] += m + arm * (s.cd * sin - s.cl * cos);
@@ -189,6 +197,8 @@ pub struct AeroContext<'a> {
     pub partly_iced: bool,
     /// The tension target (of one subconductor).
     pub tension: &'a TensionTarget,
+    /// rad, the ice angle θ (0 without `[ice]`).
+    pub ice_angle: f64,
 }
 
 /// The bundle of `table` for the subconductor `conductor`; `label` names
@@ -263,6 +273,7 @@ pub fn validate(
         orientation: table.orientation_deg.to_radians(),
         radius: spacing / (2.0 * (std::f64::consts::PI / count as f64).sin()),
         subconductor: conductor.clone(),
+        ice_angle: aero.ice_angle,
         tables: subconductor_tables(count, aero, label)?,
     })
 }
@@ -360,6 +371,7 @@ mod tests {
             coefficients: None,
             partly_iced: false,
             tension: &HORIZONTAL,
+            ice_angle: 0.0,
         }
     }
 
@@ -410,12 +422,13 @@ mod tests {
                 .unwrap()
             })
             .collect();
+        let (d, theta) = (0.03, 0.4);
         let bundle = Bundle {
             tables,
+            ice_angle: theta,
             ..bundle(4, 0.45).unwrap()
         };
-        let (d, theta) = (0.03, 0.4);
-        let equivalent = bundle.equivalent_coefficients(d, theta).unwrap();
+        let equivalent = bundle.equivalent_coefficients(d).unwrap();
         for alpha_deg in [0.0, 30.0, 130.0, 250.0] {
             let alpha: f64 = f64::to_radians(alpha_deg);
             let twist = theta - alpha;

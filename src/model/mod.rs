@@ -313,6 +313,7 @@ impl Section {
                     coefficients: aero.as_ref(),
                     partly_iced: ice.as_ref().is_some_and(|i| i.iced.contains(&false)),
                     tension: &tension,
+                    ice_angle: ice.as_ref().map_or(0.0, |i| i.angle),
                 };
                 bundle::validate(b, &conductor, (twist_on, eccentric), context, label)
             })
@@ -332,8 +333,7 @@ impl Section {
         let (conductor, ice, tension, torsion, aero) = match (&bundle, torsion) {
             (Some(b), Some(t)) => {
                 let diameter = ice.as_ref().map_or(conductor.diameter, |i| i.diameter);
-                let ice_angle = ice.as_ref().map_or(0.0, |i| i.angle);
-                let aero = b.equivalent_coefficients(diameter, ice_angle);
+                let aero = b.equivalent_coefficients(diameter);
                 let (c, i, h, t) = b.equivalent(ice, tension, t);
                 (c, i, h, Some(t), aero)
             }

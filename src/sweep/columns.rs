@@ -244,7 +244,7 @@ pub const STABILITY: [ColumnInfo; 7] = [
 ];
 
 /// The axis columns, in the units of the command line.
-const AXES: [ColumnInfo; 5] = [
+const AXES: [ColumnInfo; 7] = [
     info(
         "wind_speed_m_s",
         Kind::Num,
@@ -274,6 +274,18 @@ const AXES: [ColumnInfo; 5] = [
         Kind::Num,
         "m",
         "equivalent radial ice thickness",
+    ),
+    info(
+        "pendulum_mass_kg",
+        Kind::Num,
+        "kg",
+        "mass of the first detuning pendulum",
+    ),
+    info(
+        "pendulum_position",
+        Kind::Num,
+        "1",
+        "position of the first detuning pendulum, fraction of its span",
     ),
 ];
 

@@ -18,16 +18,23 @@ pub enum Axis {
     /// m, equivalent radial ice thickness t: ice mass ρ_i π t (d + t) per
     /// metre and iced diameter d + 2t, d the bare diameter.
     IceThickness,
+    /// kg, the mass of the first `[[pendulum]]` (issue 24's device study).
+    PendulumMass,
+    /// Fraction of its span (0 < p < 1), the position of the first
+    /// `[[pendulum]]`.
+    PendulumPosition,
 }
 
 impl Axis {
     /// The axes in the order of the grid (the last varies fastest).
-    pub const ALL: [Axis; 5] = [
+    pub const ALL: [Axis; 7] = [
         Axis::WindSpeed,
         Axis::IceAngle,
         Axis::Incidence,
         Axis::Damping,
         Axis::IceThickness,
+        Axis::PendulumMass,
+        Axis::PendulumPosition,
     ];
 
     /// The column of the results table, with its unit.
@@ -38,6 +45,8 @@ impl Axis {
             Axis::Incidence => "incidence_deg",
             Axis::Damping => "damping_ratio",
             Axis::IceThickness => "ice_thickness_m",
+            Axis::PendulumMass => "pendulum_mass_kg",
+            Axis::PendulumPosition => "pendulum_position",
         }
     }
 
@@ -54,6 +63,8 @@ impl Axis {
             Axis::Incidence => "wind incidence β [°]",
             Axis::Damping => "structural damping ratio ζ [1]",
             Axis::IceThickness => "radial ice thickness t [m]",
+            Axis::PendulumMass => "pendulum mass [kg]",
+            Axis::PendulumPosition => "pendulum position [fraction of the span]",
         }
     }
 
@@ -69,6 +80,16 @@ impl Axis {
                 "ice",
                 &format!("{why} an [ice] table (which spans are iced)"),
             )),
+            // One subconductor's ice thickness would set the chain's ice
+            // mass and the bundle's reference diameter (docs/bundles.md).
+            Axis::IceThickness if section.bundle.is_some() => Err(CaseError::Invalid {
+                path: section.label.clone(),
+                key: "conductor.bundle".into(),
+                reason: format!("{why} a single conductor: not yet applied to a bundle"),
+            }),
+            Axis::PendulumMass | Axis::PendulumPosition if section.pendulums.is_empty() => {
+                Err(section.missing("pendulum", &format!("{why} a [[pendulum]] to vary")))
+            }
             _ => Ok(()),
         }
     }
@@ -106,6 +127,14 @@ impl Axis {
                 "ice.thickness",
                 format!("{value} m: the thickness must not be negative"),
             )),
+            Axis::PendulumMass if value <= 0.0 => Err(invalid(
+                "pendulum[1].mass",
+                format!("{value} kg: the mass must be positive"),
+            )),
+            Axis::PendulumPosition if !(value > 0.0 && value < 1.0) => Err(invalid(
+                "pendulum[1].position",
+                format!("{value}: the position must lie strictly between 0 and 1"),
+            )),
             Axis::WindSpeed => {
                 section.wind.as_mut().expect("checked").speed = value;
                 Ok(())
@@ -127,6 +156,14 @@ impl Axis {
                 ice.mass_per_length =
                     ice.density * std::f64::consts::PI * value * (bare_diameter + value);
                 ice.diameter = bare_diameter + 2.0 * value;
+                Ok(())
+            }
+            Axis::PendulumMass => {
+                section.pendulums[0].mass = value;
+                Ok(())
+            }
+            Axis::PendulumPosition => {
+                section.pendulums[0].position = value;
                 Ok(())
             }
         }
