@@ -240,3 +240,81 @@ fn bundle_aero_keys_are_validated() {
     let partly = good.replace("angle_deg = 22.0\n", "angle_deg = 22.0\nspans = [1]\n");
     assert_eq!(key(&partly), "ice.spans");
 }
+
+/// The shipped quad case, read as a case in `meshes/`.
+fn shipped() -> String {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/meshes/quad-bundle-300m.toml");
+    std::fs::read_to_string(path).expect("the shipped case")
+}
+
+/// The load at DOF velocities `v` of `s` at its static state.
+fn load_at(s: &Section, v: impl Fn(usize) -> f64) -> Vec<f64> {
+    let state = gallop::statics::solve(s).expect("statics");
+    let model = LinearModel::new(s, &state);
+    let mut load = aerodynamic(s, &state, &model.mesh).expect("wind");
+    let n = model.dof_count();
+    let (q, v): (Vec<f64>, Vec<f64>) = (vec![0.0; n], (0..n).map(v).collect());
+    let mut f = vec![0.0; n];
+    load.force(0.0, &q, &v, &mut f);
+    f
+}
+
+/// An ice angle set as `gallop stability --theta` and `gallop sweep
+/// --theta` set it turns the bundle with its ice: the shipped case (θ = 52°,
+/// orientation 128°) at θ = 40° loads the chain as the case written at
+/// θ = 40° with orientation 140° (the same bundle 12° further
+/// counter-clockwise), to round-off.
+#[test]
+fn the_bundle_turns_with_the_ice_angle() {
+    let mut turned = section(&shipped());
+    turned.ice.as_mut().expect("iced").angle = 40f64.to_radians();
+    let written = section(
+        &shipped()
+            .replace("orientation_deg = 128.0", "orientation_deg = 140.0")
+            .replace("angle_deg = 52.0 ", "angle_deg = 40.0 "),
+    );
+    assert_eq!(written.ice.as_ref().unwrap().angle, 40f64.to_radians());
+    let v = |i: usize| 0.05 * (0.37 * i as f64).sin();
+    let (a, b) = (load_at(&turned, v), load_at(&written, v));
+    let scale = b.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+    let error = a
+        .iter()
+        .zip(&b)
+        .fold(0.0f64, |m, (x, y)| m.max((x - y).abs()));
+    assert!(
+        scale > 0.0 && error < 1e-9 * scale,
+        "{error:e} against {scale:e}"
+    );
+}
+
+/// `gallop sweep --pendulum-mass / --pendulum-position` set the first
+/// pendulum; impossible values and a case without a pendulum name their
+/// key, and the ice-thickness axis is refused on a bundle.
+#[test]
+fn the_pendulum_axes_set_the_first_pendulum() {
+    use gallop::sweep::Axis;
+    let mut s = section(&shipped());
+    Axis::PendulumMass.apply(&mut s, 35.0).expect("a mass");
+    Axis::PendulumPosition
+        .apply(&mut s, 0.5)
+        .expect("a position");
+    assert_eq!((s.pendulums[0].mass, s.pendulums[0].position), (35.0, 0.5));
+    let named = |r: Result<(), CaseError>| match r {
+        Err(CaseError::Invalid { key, .. }) => key,
+        other => panic!("{other:?}"),
+    };
+    assert_eq!(
+        named(Axis::PendulumMass.apply(&mut s, 0.0)),
+        "pendulum[1].mass"
+    );
+    assert_eq!(
+        named(Axis::PendulumPosition.apply(&mut s, 1.0)),
+        "pendulum[1].position"
+    );
+    assert_eq!(
+        named(Axis::IceThickness.apply(&mut s, 0.01)),
+        "conductor.bundle"
+    );
+    s.pendulums.clear();
+    assert_eq!(named(Axis::PendulumMass.apply(&mut s, 10.0)), "pendulum");
+}
