@@ -21,6 +21,8 @@ PARAMETERS: Dict[str, str] = {
     "incidence_deg": "incidence_deg",
     "damping_ratio": "damping_ratio",
     "ice_thickness": "ice_thickness_m",
+    "pendulum_mass": "pendulum_mass_kg",
+    "pendulum_position": "pendulum_position",
 }
 
 
@@ -225,7 +227,9 @@ class Case:
     def with_(self, **parameters: float) -> "Case":
         """A copy with sweep parameters changed, as `gallop sweep` changes
         them: `wind_speed` (m/s), `ice_angle_deg`, `incidence_deg`,
-        `damping_ratio` (1), `ice_thickness` (m, radial)."""
+        `damping_ratio` (1), `ice_thickness` (m, radial), `pendulum_mass`
+        (kg) and `pendulum_position` (fraction of its span) of the first
+        `[[pendulum]]`."""
         native = self._native
         for name, value in parameters.items():
             if name not in PARAMETERS:

@@ -136,5 +136,7 @@ UNITS: Dict[str, Dict[str, str]] = {
         "incidence_deg": "deg",
         "damping_ratio": "1",
         "ice_thickness_m": "m",
+        "pendulum_mass_kg": "kg",
+        "pendulum_position": "1",
     },
 }
