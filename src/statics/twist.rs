@@ -11,7 +11,9 @@
 //! linear elements per span as the dynamics, unstretched lengths) with the
 //! torque integrated by two-point Gauss in every element, so the
 //! nonlinear cos ψ and C_M(α) are resolved to O(h⁴) and the nodal twist
-//! converges as the linear elements' O(h²).
+//! converges as the linear elements' O(h²). The load is applied by
+//! continuation from the untwisted state and only stable equilibria are
+//! accepted ([`solve`]): the equation can have unstable solutions too.
 //!
 //! Neither term depends on the swing: the weight acts through the mass
 //! centre whatever the swing, and the angle of attack at rest is θ + β − ϑ
@@ -26,10 +28,14 @@ use crate::model::{Section, SupportKind, Torsion, TwistHold};
 
 /// Newton stops when no nodal twist changes by more than this (rad).
 const TOLERANCE: f64 = 1e-12;
-/// Largest Newton step (rad) at any node, so a twist of several radians is
-/// approached without overshoot.
+/// Largest Newton step (rad) at any node within one load step: a larger
+/// one means the load step left the branch's basin, and it is halved.
 const MAX_STEP: f64 = 0.5;
-const MAX_ITERATIONS: usize = 200;
+/// Newton iterations allowed per load step.
+const MAX_ITERATIONS: usize = 50;
+/// Smallest load step (fraction of the full load) before the branch is
+/// declared to end.
+const MIN_LOAD_STEP: f64 = 1.0 / 4096.0;
 
 /// Two-point Gauss on [0, 1]: abscissae (weights ½ each).
 const GAUSS: [f64; 2] = [0.211_324_865_405_187_1, 0.788_675_134_594_812_9];
@@ -48,8 +54,8 @@ struct SpanTorque<'a> {
 
 impl SpanTorque<'_> {
     /// N·m/m, f(ϑ) and df/dϑ (N·m/m per rad) at twist `twist` (rad), the
-    /// ice's mass centre at ψ₀ + ϑ.
-    fn at(&self, psi0: f64, twist: f64) -> (f64, f64) {
+    /// ice's mass centre at ψ₀ + ϑ, both loads scaled by `factor`.
+    fn at(&self, psi0: f64, twist: f64, factor: f64) -> (f64, f64) {
         let psi = psi0 + twist;
         let (mut f, mut slope) = (self.ice * psi.cos(), -self.ice * psi.sin());
         if let Some((aero, wind, pressure)) = self.moment {
@@ -58,7 +64,104 @@ impl SpanTorque<'_> {
             f += pressure * cm;
             slope -= pressure * cm_slope;
         }
-        (f, slope)
+        (factor * f, factor * slope)
+    }
+}
+
+/// The twist's equilibrium problem on the mesh's nodes.
+struct Problem<'a> {
+    spans: Vec<SpanTorque<'a>>,
+    /// GJ, N·m²/rad.
+    stiffness: f64,
+    elements: usize,
+    /// rad, ψ₀.
+    psi0: f64,
+    /// Per node: held.
+    held: Vec<bool>,
+    /// Per node: its clamp spring (N·m/rad, 0 when free).
+    spring: Vec<f64>,
+}
+
+impl Problem<'_> {
+    /// Newton from `twist` (rad per node) to the equilibrium under
+    /// `factor` × the full load. The equilibrium is accepted only if every
+    /// step stays below [`MAX_STEP`] and the tangent stiffness there is
+    /// positive definite, i.e. it is a stable equilibrium of the twist.
+    ///
+    /// # Errors
+    /// The residual (N·m) of the last iterate when Newton leaves the basin,
+    /// does not converge, or converges on an unstable equilibrium.
+    fn newton(&self, twist: &mut [f64], factor: f64) -> Result<(), f64> {
+        let n = twist.len();
+        let (mut diag, mut off, mut rhs) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
+        let mut residual = f64::INFINITY;
+        for _ in 0..MAX_ITERATIONS {
+            residual = self.linearise(twist, factor, &mut diag, &mut off, &mut rhs);
+            let positive = solve_tridiagonal(&mut diag, &off, &mut rhs);
+            let largest = rhs.iter().fold(0.0, |m: f64, d| m.max(d.abs()));
+            if !(largest.is_finite() && largest <= MAX_STEP) {
+                break;
+            }
+            for (x, d) in twist.iter_mut().zip(&rhs) {
+                *x += d;
+            }
+            if largest <= TOLERANCE {
+                // The tangent at the previous iterate, 1e-12 rad away.
+                return if positive { Ok(()) } else { Err(residual) };
+            }
+        }
+        Err(residual)
+    }
+
+    /// Fills the tangent stiffness (`diag`, `off`: symmetric tridiagonal,
+    /// N·m/rad) and the out-of-balance torque `rhs` (N·m) at `twist` under
+    /// `factor` × the load; returns the largest |rhs|.
+    fn linearise(
+        &self,
+        twist: &[f64],
+        factor: f64,
+        diag: &mut [f64],
+        off: &mut [f64],
+        rhs: &mut [f64],
+    ) -> f64 {
+        let ne = self.elements;
+        diag.copy_from_slice(&self.spring);
+        off.fill(0.0);
+        for (k, r) in rhs.iter_mut().enumerate() {
+            *r = -self.spring[k] * twist[k];
+        }
+        for (j, span) in self.spans.iter().enumerate() {
+            let l = span.element;
+            let gj = self.stiffness / l;
+            for e in 0..ne {
+                let a = j * ne + e;
+                let (ta, tb) = (twist[a], twist[a + 1]);
+                diag[a] += gj;
+                diag[a + 1] += gj;
+                off[a] -= gj;
+                rhs[a] -= gj * (ta - tb);
+                rhs[a + 1] -= gj * (tb - ta);
+                for xi in GAUSS {
+                    let shape = [1.0 - xi, xi];
+                    let (q, dq) = span.at(self.psi0, shape[0] * ta + shape[1] * tb, factor);
+                    let w = 0.5 * l;
+                    rhs[a] -= w * shape[0] * q;
+                    rhs[a + 1] -= w * shape[1] * q;
+                    diag[a] += w * shape[0] * shape[0] * dq;
+                    diag[a + 1] += w * shape[1] * shape[1] * dq;
+                    off[a] += w * shape[0] * shape[1] * dq;
+                }
+            }
+        }
+        for k in (0..twist.len()).filter(|&k| self.held[k]) {
+            diag[k] = 1.0;
+            rhs[k] = 0.0;
+            off[k] = 0.0;
+            if k > 0 {
+                off[k - 1] = 0.0;
+            }
+        }
+        rhs.iter().fold(0.0, |m: f64, r| m.max(r.abs()))
     }
 }
 
@@ -66,17 +169,27 @@ impl SpanTorque<'_> {
 /// elements_per_span + 1, node-major along the line) for the unstretched
 /// span `lengths` (m); empty without torsion.
 ///
+/// The twist's equilibrium can have several solutions (C_M(α) and cos ψ are
+/// not monotonic), some unstable: Newton from the untwisted state straight
+/// to the full load can land on one of those. The static twist is instead
+/// the stable equilibrium the line reaches as its load grows from zero:
+/// continuation in a load factor s (ice torque and mean moment both × s,
+/// s = 0 … 1; for the moment s is (U_s/U)²), each load step by Newton from
+/// the previous equilibrium, accepted only if Newton stays near it (steps
+/// below 0.5 rad) and ends where the tangent stiffness is positive definite;
+/// a rejected step is halved.
+///
 /// # Errors
-/// [`SolveError::NoConvergence`] if Newton does not converge (with a mean
-/// aerodynamic moment whose slope ½ρU²D² C_M′ exceeds GJ (π/L)² no
-/// equilibrium near the untwisted state exists: torsional divergence).
+/// [`SolveError::NoConvergence`] if the stable branch ends before the full
+/// load (a load step shrinks below 1/4096): the twist's stiffness
+/// GJ k² − ½ρU²D² C_M′ − (gravity) has reached zero, static torsional
+/// divergence, and no nearby stable equilibrium exists.
 pub fn solve(section: &Section, lengths: &[f64]) -> Result<Vec<f64>, SolveError> {
     let Some(t) = &section.torsion else {
         return Ok(Vec::new());
     };
     let ne = section.elements_per_span;
     let n = lengths.len() * ne + 1;
-    // Per node: held, or its spring (N·m/rad, 0 when free).
     let mut held = vec![false; n];
     let mut spring = vec![0.0; n];
     for (i, s) in section.supports.iter().enumerate() {
@@ -88,82 +201,54 @@ pub fn solve(section: &Section, lengths: &[f64]) -> Result<Vec<f64>, SolveError>
         }
     }
     let aero = crate::aero::span_aerodynamics(section);
-    let spans = span_torques(section, t, lengths, aero.as_deref());
-    let psi0 = t.eccentricity_angle;
+    let problem = Problem {
+        spans: span_torques(section, t, lengths, aero.as_deref()),
+        stiffness: t.stiffness,
+        elements: ne,
+        psi0: t.eccentricity_angle,
+        held,
+        spring,
+    };
     let mut twist = vec![0.0; n];
-    let (mut diag, mut off, mut rhs) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
-    let mut residual = f64::INFINITY;
-    for iteration in 1..=MAX_ITERATIONS {
-        diag.copy_from_slice(&spring);
-        off.fill(0.0);
-        for (k, r) in rhs.iter_mut().enumerate() {
-            *r = -spring[k] * twist[k];
-        }
-        for (j, span) in spans.iter().enumerate() {
-            let l = span.element;
-            let gj = t.stiffness / l;
-            for e in 0..ne {
-                let a = j * ne + e;
-                let (ta, tb) = (twist[a], twist[a + 1]);
-                diag[a] += gj;
-                diag[a + 1] += gj;
-                off[a] -= gj;
-                rhs[a] -= gj * (ta - tb);
-                rhs[a + 1] -= gj * (tb - ta);
-                for xi in GAUSS {
-                    let shape = [1.0 - xi, xi];
-                    let (q, dq) = span.at(psi0, shape[0] * ta + shape[1] * tb);
-                    let w = 0.5 * l;
-                    rhs[a] -= w * shape[0] * q;
-                    rhs[a + 1] -= w * shape[1] * q;
-                    diag[a] += w * shape[0] * shape[0] * dq;
-                    diag[a + 1] += w * shape[1] * shape[1] * dq;
-                    off[a] += w * shape[0] * shape[1] * dq;
+    let (mut reached, mut step) = (0.0, 1.0);
+    let mut trial = twist.clone();
+    while reached < 1.0 {
+        let target = f64::min(reached + step, 1.0);
+        trial.copy_from_slice(&twist);
+        match problem.newton(&mut trial, target) {
+            Ok(()) => {
+                std::mem::swap(&mut twist, &mut trial);
+                reached = target;
+                step *= 2.0;
+            }
+            Err(residual) => {
+                step *= 0.5;
+                if step < MIN_LOAD_STEP {
+                    return Err(divergence(aero.is_some(), reached, residual));
                 }
             }
         }
-        for k in (0..n).filter(|&k| held[k]) {
-            diag[k] = 1.0;
-            rhs[k] = 0.0;
-            off[k] = 0.0;
-            if k > 0 {
-                off[k - 1] = 0.0;
-            }
-        }
-        residual = rhs.iter().fold(0.0, |m: f64, r| m.max(r.abs()));
-        solve_tridiagonal(&mut diag, &off, &mut rhs);
-        let largest = rhs.iter().fold(0.0, |m: f64, d| m.max(d.abs()));
-        let scale = if largest > MAX_STEP {
-            MAX_STEP / largest
-        } else {
-            1.0
-        };
-        for (x, d) in twist.iter_mut().zip(&rhs) {
-            *x += scale * d;
-        }
-        if !largest.is_finite() {
-            break;
-        }
-        if largest <= TOLERANCE {
-            return Ok(twist);
-        }
-        if iteration == MAX_ITERATIONS {
-            break;
-        }
     }
-    let what = match aero {
-        Some(_) => {
-            "the static twist under the eccentric ice and the mean aerodynamic moment \
-                    (a moment slope 1/2 rho U^2 D^2 dC_M/dalpha above GJ (pi/L)^2 diverges \
-                    the twist)"
-        }
-        None => "the static twist under the eccentric ice",
+    Ok(twist)
+}
+
+/// The error of a stable branch that ends at load factor `reached`.
+fn divergence(wind: bool, reached: f64, residual: f64) -> SolveError {
+    let load = if wind {
+        "the eccentric ice and the mean aerodynamic moment"
+    } else {
+        "the eccentric ice"
     };
-    Err(SolveError::NoConvergence {
-        what: what.into(),
+    SolveError::NoConvergence {
+        what: format!(
+            "the static twist under {load} (its stable equilibrium ends at {:.1} % of the \
+             load: the twist's stiffness GJ k^2 - 1/2 rho U^2 D^2 dC_M/dalpha - m_ice g e sin psi \
+             reaches zero there, static torsional divergence)",
+            100.0 * reached
+        ),
         iterations: MAX_ITERATIONS,
         residual,
-    })
+    }
 }
 
 /// Per span, its element length, ice torque and mean aerodynamic moment.
@@ -193,8 +278,10 @@ fn span_torques<'a>(
 
 /// Solves the symmetric tridiagonal system (diagonal `diag`, `off[k]`
 /// coupling k and k + 1) in place: `rhs` becomes the solution (Thomas
-/// algorithm; `diag` is overwritten).
-fn solve_tridiagonal(diag: &mut [f64], off: &[f64], rhs: &mut [f64]) {
+/// algorithm; `diag` is overwritten by the pivots). Returns whether every
+/// pivot is positive, i.e. whether the matrix is positive definite
+/// (Sylvester: the pivots are the ratios of the leading minors).
+fn solve_tridiagonal(diag: &mut [f64], off: &[f64], rhs: &mut [f64]) -> bool {
     let n = diag.len();
     for k in 1..n {
         let m = off[k - 1] / diag[k - 1];
@@ -205,6 +292,7 @@ fn solve_tridiagonal(diag: &mut [f64], off: &[f64], rhs: &mut [f64]) {
     for k in (0..n - 1).rev() {
         rhs[k] = (rhs[k] - off[k] * rhs[k + 1]) / diag[k];
     }
+    diag.iter().all(|&d| d > 0.0)
 }
 
 #[cfg(test)]
@@ -226,12 +314,13 @@ mod tests {
         let wind = section.wind.as_ref().unwrap();
         let spans = super::span_torques(&section, torsion, &[200.0], Some(&aero));
         for twist in [0.0, -0.3, 0.2] {
-            let (f, slope) = spans[0].at(0.0, twist);
+            let (f, slope) = spans[0].at(0.0, twist, 1.0);
             let moment = aero[0].twisted(twist).global(wind).moment(0.0, 0.0);
             assert!((f + moment).abs() < 1e-12 * moment.abs(), "{f} {moment}");
             let h = 1e-6;
-            let difference =
-                (spans[0].at(0.0, twist + h).0 - spans[0].at(0.0, twist - h).0) / (2.0 * h);
+            let difference = (spans[0].at(0.0, twist + h, 1.0).0
+                - spans[0].at(0.0, twist - h, 1.0).0)
+                / (2.0 * h);
             assert!(
                 (slope - difference).abs() < 1e-6 * slope.abs(),
                 "{slope} {difference}"
@@ -242,7 +331,7 @@ mod tests {
     #[test]
     fn thomas_solves_a_tridiagonal_system() {
         let (mut d, off, mut r) = (vec![4.0, 5.0, 6.0], vec![1.0, 2.0], vec![6.0, 17.0, 22.0]);
-        super::solve_tridiagonal(&mut d, &off, &mut r);
+        assert!(super::solve_tridiagonal(&mut d, &off, &mut r));
         // x = (1, 2, 3): 4 + 2 = 6, 1 + 10 + 6 = 17, 4 + 18 = 22.
         for (x, e) in r.iter().zip([1.0, 2.0, 3.0]) {
             assert!((x - e).abs() < 1e-14);
