@@ -84,30 +84,46 @@ struct Problem<'a> {
 
 impl Problem<'_> {
     /// Newton from `twist` (rad per node) to the equilibrium under
-    /// `factor` × the full load. The equilibrium is accepted only if every
-    /// step stays below [`MAX_STEP`] and the tangent stiffness there is
-    /// positive definite, i.e. it is a stable equilibrium of the twist.
+    /// `factor` × the full load. With `stable_only` the equilibrium is
+    /// accepted only if every step stays below [`MAX_STEP`] and the tangent
+    /// stiffness there is positive definite, i.e. it is a stable
+    /// equilibrium of the twist; without, steps are scaled down to
+    /// [`MAX_STEP`] and any equilibrium is accepted.
     ///
     /// # Errors
     /// The residual (N·m) of the last iterate when Newton leaves the basin,
     /// does not converge, or converges on an unstable equilibrium.
-    fn newton(&self, twist: &mut [f64], factor: f64) -> Result<(), f64> {
+    fn newton(&self, twist: &mut [f64], factor: f64, stable_only: bool) -> Result<(), f64> {
         let n = twist.len();
         let (mut diag, mut off, mut rhs) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
         let mut residual = f64::INFINITY;
-        for _ in 0..MAX_ITERATIONS {
+        let iterations = if stable_only {
+            MAX_ITERATIONS
+        } else {
+            4 * MAX_ITERATIONS
+        };
+        for _ in 0..iterations {
             residual = self.linearise(twist, factor, &mut diag, &mut off, &mut rhs);
             let positive = solve_tridiagonal(&mut diag, &off, &mut rhs);
             let largest = rhs.iter().fold(0.0, |m: f64, d| m.max(d.abs()));
-            if !(largest.is_finite() && largest <= MAX_STEP) {
+            if !largest.is_finite() || (stable_only && largest > MAX_STEP) {
                 break;
             }
+            let scale = if largest > MAX_STEP {
+                MAX_STEP / largest
+            } else {
+                1.0
+            };
             for (x, d) in twist.iter_mut().zip(&rhs) {
-                *x += d;
+                *x += scale * d;
             }
             if largest <= TOLERANCE {
                 // The tangent at the previous iterate, 1e-12 rad away.
-                return if positive { Ok(()) } else { Err(residual) };
+                return if positive || !stable_only {
+                    Ok(())
+                } else {
+                    Err(residual)
+                };
             }
         }
         Err(residual)
@@ -177,13 +193,15 @@ impl Problem<'_> {
 /// s = 0 … 1; for the moment s is (U_s/U)²), each load step by Newton from
 /// the previous equilibrium, accepted only if Newton stays near it (steps
 /// below 0.5 rad) and ends where the tangent stiffness is positive definite;
-/// a rejected step is halved.
+/// a rejected step is halved. If the stable branch ends before the full
+/// load (a load step shrinks below 1/4096: the twist's stiffness
+/// GJ k² − ½ρU²D² C_M′ − m_ice g e sin ψ has reached zero, static
+/// torsional divergence), the static twist is the equilibrium Newton
+/// reaches from the untwisted state at the full load, an unstable one.
 ///
 /// # Errors
-/// [`SolveError::NoConvergence`] if the stable branch ends before the full
-/// load (a load step shrinks below 1/4096): the twist's stiffness
-/// GJ k² − ½ρU²D² C_M′ − (gravity) has reached zero, static torsional
-/// divergence, and no nearby stable equilibrium exists.
+/// [`SolveError::NoConvergence`] if the stable branch ends and Newton from
+/// the untwisted state does not converge either.
 pub fn solve(section: &Section, lengths: &[f64]) -> Result<Vec<f64>, SolveError> {
     let Some(t) = &section.torsion else {
         return Ok(Vec::new());
@@ -215,24 +233,34 @@ pub fn solve(section: &Section, lengths: &[f64]) -> Result<Vec<f64>, SolveError>
     while reached < 1.0 {
         let target = f64::min(reached + step, 1.0);
         trial.copy_from_slice(&twist);
-        match problem.newton(&mut trial, target) {
+        match problem.newton(&mut trial, target, true) {
             Ok(()) => {
                 std::mem::swap(&mut twist, &mut trial);
                 reached = target;
                 step *= 2.0;
             }
-            Err(residual) => {
+            Err(_) => {
                 step *= 0.5;
                 if step < MIN_LOAD_STEP {
-                    return Err(divergence(aero.is_some(), reached, residual));
+                    break;
                 }
             }
         }
     }
+    if reached < 1.0 {
+        // Past the end of the stable branch (static torsional divergence):
+        // the equilibrium Newton reaches from the untwisted state, whose
+        // instability the stability scan then shows as a real root.
+        twist.fill(0.0);
+        problem
+            .newton(&mut twist, 1.0, false)
+            .map_err(|residual| divergence(aero.is_some(), reached, residual))?;
+    }
     Ok(twist)
 }
 
-/// The error of a stable branch that ends at load factor `reached`.
+/// The error of a stable branch that ends at load factor `reached`, with
+/// no equilibrium beyond.
 fn divergence(wind: bool, reached: f64, residual: f64) -> SolveError {
     let load = if wind {
         "the eccentric ice and the mean aerodynamic moment"
@@ -243,7 +271,7 @@ fn divergence(wind: bool, reached: f64, residual: f64) -> SolveError {
         what: format!(
             "the static twist under {load} (its stable equilibrium ends at {:.1} % of the \
              load: the twist's stiffness GJ k^2 - 1/2 rho U^2 D^2 dC_M/dalpha - m_ice g e sin psi \
-             reaches zero there, static torsional divergence)",
+             reaches zero there, static torsional divergence; Newton from the untwisted state fails too)",
             100.0 * reached
         ),
         iterations: MAX_ITERATIONS,
