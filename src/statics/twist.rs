@@ -331,7 +331,9 @@ mod tests {
     use crate::model::Section;
 
     /// The twist's aerodynamic torque f = −M_x is minus the moment of the
-    /// force model (`QuasiSteady::moment`) at rest, at the twisted angle.
+    /// force model at rest, at the twisted angle, from the exact curves
+    /// (`QuasiSteady::mean_load`; `moment` reads the direction table, whose
+    /// resampling differs by ~1e-11).
     #[test]
     fn the_aerodynamic_torque_is_minus_the_force_models_moment() {
         let text = "title = \"t\"\n[conductor]\ndiameter = 0.03\nmass_per_length = 1.6\n\
@@ -346,7 +348,7 @@ mod tests {
         let spans = super::span_torques(&section, torsion, &[200.0], Some(&aero));
         for twist in [0.0, -0.3, 0.2] {
             let (f, slope) = spans[0].at(0.0, twist, 1.0);
-            let moment = aero[0].twisted(twist).global(wind).moment(0.0, 0.0);
+            let moment = aero[0].twisted(twist).global(wind).mean_load(0.0)[2];
             assert!((f + moment).abs() < 1e-12 * moment.abs(), "{f} {moment}");
             let h = 1e-6;
             let difference = (spans[0].at(0.0, twist + h, 1.0).0
