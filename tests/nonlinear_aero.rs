@@ -10,7 +10,10 @@
 //!   rate and the frequency of the nonlinear run are the linear run's within
 //!   0.3 %. Reference: the linear transient of the same case (the linear
 //!   model is the nonlinear one's small-amplitude limit), both measured the
-//!   same way; the stability scan's Re λ is printed beside them.
+//!   same way; the stability scan's Re λ is printed beside them. HHT with
+//!   α = 0 is the trapezoidal rule written as HHT's weighted balance, so it
+//!   must step the wind as Newmark does (to round-off), and RK4, which takes
+//!   the wind at every stage, must grow at the same rate.
 
 mod stability_support;
 
@@ -20,6 +23,7 @@ use gallop::modal::Symmetry;
 use gallop::model::Section;
 use gallop::nonlinear::aero::BarAero;
 use gallop::nonlinear::newmark::{Newmark, Rule};
+use gallop::nonlinear::rk4::Rk4;
 use gallop::nonlinear::{equilibrium, Chain};
 use gallop::stability::{Stability, StabilityOptions};
 use gallop::transient::{Sink, Transient};
@@ -190,6 +194,17 @@ fn small_amplitude_galloping_grows_at_the_linear_rate() {
     let rest = equilibrium(&chain).unwrap();
     let v = chain.half_sine(v0, chain.up);
     let up = chain.up;
+    // RK4 at a sixteenth of the implicit step, inside its axial limit.
+    let substeps = 16;
+    let mut explicit = Rk4::new(
+        chain.clone(),
+        DT / substeps as f64,
+        (rest.clone(), v.clone()),
+        &rest,
+        (0.0, 0.0),
+        "case",
+    )
+    .unwrap();
     let start = Newmark::new(chain, DT, (rest.clone(), v), &rest, (0.0, 0.0));
     let k = 3 * (ELEMENTS / 2 - 1);
     let along_up = |x: &[f64]| (0..3).map(|i| x[i] * up[i]).sum::<f64>();
@@ -197,7 +212,11 @@ fn small_amplitude_galloping_grows_at_the_linear_rate() {
     // energy-momentum step (the load at its midpoint).
     let mut records = Vec::new();
     let mut most = 0;
-    for rule in [Rule::Trapezoidal, Rule::EnergyMomentum] {
+    for rule in [
+        Rule::Trapezoidal,
+        Rule::EnergyMomentum,
+        Rule::Hht { alpha: 0.0 },
+    ] {
         let mut run = start.clone().with_rule(rule);
         let mut record = Record::default();
         for step in 0..=(DURATION / DT).round() as usize {
@@ -209,7 +228,15 @@ fn small_amplitude_galloping_grows_at_the_linear_rate() {
         }
         records.push(record);
     }
-    let (record, energy) = (&records[0], &records[1]);
+    let (record, energy, hht) = (&records[0], &records[1], &records[2]);
+    let mut rk4 = Record::default();
+    for step in 0..=(DURATION / DT).round() as usize {
+        if step > 0 {
+            (0..substeps).for_each(|_| explicit.step());
+        }
+        let w: Vec<f64> = (0..3).map(|i| explicit.u[k + i] - rest[k + i]).collect();
+        rk4.push(explicit.time, along_up(&w), along_up(&explicit.v[k..k + 3]));
+    }
 
     let analysis = Stability::prepare(section.clone(), WIND, StabilityOptions::default()).unwrap();
     let scan = analysis.scan(&[WIND]).unwrap();
@@ -235,6 +262,18 @@ fn small_amplitude_galloping_grows_at_the_linear_rate() {
     assert!((omega_nl / omega_linear - 1.0).abs() < 3e-3);
     assert!((sigma_energy / sigma_linear - 1.0).abs() < 3e-3);
     assert!((energy.frequency() / omega_linear - 1.0).abs() < 3e-3);
+
+    let hht_apart = (hht.w.iter().zip(&record.w)).fold(0.0_f64, |m, (a, b)| m.max((a - b).abs()));
+    let sigma_rk4 = rk4.growth_rate(omega);
+    eprintln!(
+        "HHT α = 0 against Newmark: {hht_apart:.2e} m; RK4 {sigma_rk4:.6e} 1/s ({:.2e}), \
+         frequency {:.6} rad/s",
+        sigma_rk4 / sigma_linear - 1.0,
+        rk4.frequency()
+    );
+    assert!(hht_apart < 1e-9 * peak, "{hht_apart} m against {peak} m");
+    assert!((sigma_rk4 / sigma_linear - 1.0).abs() < 3e-3);
+    assert!((rk4.frequency() / omega_linear - 1.0).abs() < 3e-3);
 }
 
 /// Goal: `gallop run` steps a galloping case in the nonlinear geometry (the
