@@ -15,8 +15,8 @@
 //! - [`Rule::Hht`], HHT-α (Hilber, Hughes & Taylor 1977) with the linear
 //!   path's convention (`crate::integrate::newmark`): α ∈ [0, ⅓],
 //!   γ = ½ + α, β = (1 + α)²/4, the balance
-//!   M a₁ + (1 − α)(C v₁ + f_int(u₁) − f_ext(u₁, v₁))
-//!   + α (C v₀ + f_int(u₀) − f_ext(u₀, v₀)) = 0, a₁ = (u₁ − u₀ − dt v₀)/(β dt²) − (1/(2β) − 1) a₀,
+//!   M a₁ + (1 − α)(C v₁ + f_int(u₁) − f_ext(u₁, v₁)) +
+//!   α (C v₀ + f_int(u₀) − f_ext(u₀, v₀)) = 0, a₁ = (u₁ − u₀ − dt v₀)/(β dt²) − (1/(2β) − 1) a₀,
 //!   v₁ = v₀ + dt ((1 − γ) a₀ + γ a₁),
 //!   J = M/(β dt²) + (1 − α)(γ/(β dt) C + K_t(u₁)). It damps the chain's
 //!   highest (axial) modes and keeps second order.
