@@ -45,6 +45,17 @@ pub struct ModesReport {
     pub modes: Vec<ModeReport>,
 }
 
+/// [`OutputError::NonFiniteMode`] naming the first mode of `report` whose
+/// frequency, modal mass or damping ratio is not finite.
+fn refuse_non_finite(report: &ModesReport) -> Result<()> {
+    match (report.modes.iter())
+        .find(|m| !(m.omega.is_finite() && m.modal_mass.is_finite() && m.damping_ratio.is_finite()))
+    {
+        Some(bad) => Err(OutputError::NonFiniteMode { index: bad.index }.into()),
+        None => Ok(()),
+    }
+}
+
 /// The modes of a section as `gallop modes` computes them: the report, the
 /// static state and linear model they are about, the shapes.
 #[derive(Debug)]
@@ -94,13 +105,7 @@ pub fn compute(section: &Section, count: usize) -> Result<Computed> {
             })
             .collect(),
     };
-    if let Some(bad) = report
-        .modes
-        .iter()
-        .find(|m| !(m.omega.is_finite() && m.modal_mass.is_finite() && m.damping_ratio.is_finite()))
-    {
-        return Err(OutputError::NonFiniteMode { index: bad.index }.into());
-    }
+    refuse_non_finite(&report)?;
     Ok(Computed {
         report,
         state,
@@ -253,13 +258,7 @@ pub fn compute_line(line: &Line, count: usize) -> Result<LineComputed> {
             })
             .collect(),
     };
-    if let Some(bad) = report
-        .modes
-        .iter()
-        .find(|m| !(m.omega.is_finite() && m.modal_mass.is_finite() && m.damping_ratio.is_finite()))
-    {
-        return Err(OutputError::NonFiniteMode { index: bad.index }.into());
-    }
+    refuse_non_finite(&report)?;
     Ok(LineComputed {
         report,
         model,

@@ -41,9 +41,9 @@ use std::ops::Range;
 type Vec3 = [f64; 3];
 
 /// Marks a DOF slot that a node does not have.
-const NONE: usize = usize::MAX;
+pub(super) const NONE: usize = usize::MAX;
 
-fn dot(a: Vec3, b: Vec3) -> f64 {
+pub(super) fn dot(a: Vec3, b: Vec3) -> f64 {
     a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 }
 
@@ -481,12 +481,13 @@ impl AeroLoad {
     }
 }
 
-/// Components on `axes` (y', z') of the DOF directions of a node with
-/// `dofs` along `directions`; exactly the identity (in-plane on z',
+/// Components on `axes` (y', z') of the translation DOF directions of a
+/// node with `dofs` (its first two slots: in-plane or longitudinal, then
+/// out-of-plane) along `directions`; exactly the identity (in-plane on z',
 /// out-of-plane on y') for an interior node, as in the mesh's element
 /// matrices, where dot products would leave round-off.
-fn projection(
-    dofs: &[usize; 2],
+pub(super) fn projection(
+    dofs: &[usize],
     directions: &[Vec3; 2],
     interior: bool,
     axes: [Vec3; 2],

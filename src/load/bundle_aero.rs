@@ -13,6 +13,7 @@
 //! element, projected on the DOF directions, as the single conductor's
 //! ([`super::aero`]).
 
+use super::aero::{dot, projection, NONE};
 use super::Forcing;
 use crate::aero::{span_aerodynamics, QuasiSteady, SpanAero};
 use crate::mesh::{DofKind, Mesh, NodeKind};
@@ -21,9 +22,6 @@ use crate::statics::StaticState;
 use std::ops::Range;
 
 type Vec3 = [f64; 3];
-
-/// Marks a DOF a node does not have.
-const NONE: usize = usize::MAX;
 
 /// One node of a span as that span sees it.
 #[derive(Debug, Clone)]
@@ -71,10 +69,6 @@ pub struct BundleAero {
     /// Per position, the densities of the latest [`Forcing::force`], mean
     /// removed.
     densities: Vec<Vec3>,
-}
-
-fn dot(a: Vec3, b: Vec3) -> f64 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 }
 
 impl BundleAero {
@@ -289,29 +283,6 @@ fn subconductor_models(
             own.in_swung_plane(wind, swing)
         })
         .collect()
-}
-
-/// Components on `axes` (y', z') of the translation DOF directions of a
-/// node with `dofs`; the exact identity (in-plane on z', out-of-plane on
-/// y') inside a span, as the single conductor's load takes it.
-fn projection(
-    dofs: &[usize; 3],
-    directions: &[Vec3; 2],
-    interior: bool,
-    axes: [Vec3; 2],
-) -> [[f64; 2]; 2] {
-    if interior {
-        return [[0.0, 1.0], [1.0, 0.0]];
-    }
-    std::array::from_fn(|axis| {
-        std::array::from_fn(|slot| {
-            if dofs[slot] == NONE {
-                0.0
-            } else {
-                dot(directions[slot], axes[axis])
-            }
-        })
-    })
 }
 
 impl Forcing for BundleAero {
