@@ -4,14 +4,15 @@
 //! torsional string under a uniform moment, the limit of a vanishing
 //! spacing against the single conductor, and the keys' validation.
 
+#[path = "torsion_support/linearisation.rs"]
+mod linearisation;
 mod torsion_support;
 
 use gallop::assemble::LinearModel;
 use gallop::error::CaseError;
 use gallop::load::aerodynamic;
-use gallop::mesh::DofKind;
 use gallop::model::Section;
-use gallop::stability::{forcing_damping, forcing_stiffness, Stability, StabilityOptions};
+use gallop::stability::{Stability, StabilityOptions};
 
 /// Resolves the shipped tables (`aero/…`) as a case in `meshes/` does.
 const LABEL: &str = "meshes/bundle-aero-test.toml";
@@ -77,38 +78,7 @@ fn bundle_linearisation_is_that_of_the_load() {
     assert!(largest > 1e-2, "a static twist: {largest}");
     let model = LinearModel::new(&s, &state);
     let mut load = aerodynamic(&s, &state, &model.mesh).expect("wind");
-    let n = model.dof_count();
-    let zero = vec![0.0; n];
-    let direction: Vec<f64> = (0..n).map(|i| 0.01 * (0.37 * i as f64).sin()).collect();
-    let scaled = |e: f64| direction.iter().map(|x| e * x).collect::<Vec<_>>();
-    let eps = 1e-4;
-    let (mut plus, mut minus) = (vec![0.0; n], vec![0.0; n]);
-    for (name, matrix, moves_q) in [
-        ("velocity", forcing_damping(&model, &*load), false),
-        (
-            "displacement",
-            forcing_stiffness(&model, &*load).expect("K_a with the twist"),
-            true,
-        ),
-    ] {
-        let (p, m) = (scaled(eps), scaled(-eps));
-        if moves_q {
-            load.force(0.0, &p, &zero, &mut plus);
-            load.force(0.0, &m, &zero, &mut minus);
-        } else {
-            load.force(0.0, &zero, &p, &mut plus);
-            load.force(0.0, &zero, &m, &mut minus);
-        }
-        let dense = matrix.to_dense();
-        // [translation rows, twist rows]: (largest error, largest term).
-        let mut worst = [(0.0f64, 0.0f64); 2];
-        for i in 0..n {
-            let linear: f64 = -(0..n).map(|j| dense[(i, j)] * direction[j]).sum::<f64>();
-            let difference = (plus[i] - minus[i]) / (2.0 * eps);
-            let rows = &mut worst[usize::from(model.mesh.dofs.kind(i) == DofKind::Twist)];
-            rows.0 = rows.0.max((difference - linear).abs());
-            rows.1 = rows.1.max(linear.abs());
-        }
+    for (name, worst) in linearisation::errors(&model, &mut *load) {
         eprintln!("{name}: {worst:?}");
         for (error, scale) in worst {
             assert!(scale > 0.0, "{name}");
@@ -116,9 +86,7 @@ fn bundle_linearisation_is_that_of_the_load() {
         }
     }
     // At rest the load is zero on the twist: its mean is subtracted.
-    load.force(0.0, &zero, &zero, &mut plus);
-    let twists = (0..n).filter(|&i| model.mesh.dofs.kind(i) == DofKind::Twist);
-    assert!(twists.map(|i| plus[i]).all(|m| m == 0.0));
+    assert!(linearisation::zero_twist_load_at_rest(&model, &mut *load));
 }
 
 /// Reference: a twin bundle of identical subconductors under constant

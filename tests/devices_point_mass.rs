@@ -23,6 +23,7 @@
 mod modal_support;
 
 mod devices_support;
+mod loaded_string;
 mod stability_support;
 
 use devices_support::{bare_model, case, out_of_plane_block, scatter, string, MASS, SPAN};
@@ -36,43 +37,6 @@ use std::f64::consts::PI;
 /// Relative tolerance on a frequency: the discretisation error of the
 /// lowest six out-of-plane modes at 120 elements is below 8e-5.
 const TOLERANCE: f64 = 1e-4;
-
-/// The lowest `count` roots ξ = k l of the loaded string, mass ratio `mu`
-/// at fraction `a` of the length.
-fn loaded_string_roots(mu: f64, a: f64, count: usize) -> Vec<f64> {
-    let b = 1.0 - a;
-    let f = |x: f64| 1.0 / (x * a).tan() + 1.0 / (x * b).tan() - mu * x;
-    let mut poles: Vec<f64> = (1..=2 * count)
-        .flat_map(|n| [n as f64 * PI / a, n as f64 * PI / b])
-        .collect();
-    poles.sort_by(f64::total_cmp);
-    poles.dedup_by(|p, q| (*p - *q).abs() < 1e-9 * *q);
-    let mut roots = Vec::new();
-    let mut low = 0.0;
-    for &pole in &poles {
-        let (mut x0, mut x1) = (low + 1e-12 * pole, pole * (1.0 - 1e-12));
-        for _ in 0..200 {
-            let mid = 0.5 * (x0 + x1);
-            if f(mid) > 0.0 {
-                x0 = mid;
-            } else {
-                x1 = mid;
-            }
-        }
-        roots.push(0.5 * (x0 + x1));
-        // A pole of both cotangents: sin ka = sin kb = 0, a mode with a node
-        // at the mass.
-        if (pole * a / PI - (pole * a / PI).round()).abs() < 1e-9
-            && (pole * b / PI - (pole * b / PI).round()).abs() < 1e-9
-        {
-            roots.push(pole);
-        }
-        low = pole;
-    }
-    roots.sort_by(f64::total_cmp);
-    roots.truncate(count);
-    roots
-}
 
 /// The lowest `count` out-of-plane frequencies (rad/s) of the case, with
 /// the string's (l, H, m per horizontal length).
@@ -103,7 +67,7 @@ fn assert_loaded_string(found: &[f64], a: f64, ratio: f64, (l, h, m): (f64, f64,
     let mass = ratio * MASS * SPAN;
     let mu = mass / (m * l);
     let c = (h / m).sqrt() / l;
-    let roots = loaded_string_roots(mu, a, found.len());
+    let roots = loaded_string::roots(mu, 0.0, a, found.len());
     for (n, (omega, xi)) in found.iter().zip(roots).enumerate() {
         let error = omega / (xi * c) - 1.0;
         assert!(
@@ -157,7 +121,10 @@ fn the_point_mass_element_gives_the_loaded_string() {
 /// cases rely on).
 #[test]
 fn the_bare_span_is_the_taut_string() {
-    for (n, xi) in loaded_string_roots(0.0, 1.0 / 3.0, 6).iter().enumerate() {
+    for (n, xi) in loaded_string::roots(0.0, 0.0, 1.0 / 3.0, 6)
+        .iter()
+        .enumerate()
+    {
         assert!((xi / ((n + 1) as f64 * PI) - 1.0).abs() < 1e-9, "root {xi}");
     }
     let (found, l, h, m) = out_of_plane(&case(""), 6);
@@ -171,7 +138,7 @@ fn the_bare_span_is_the_taut_string() {
 /// modes (the first by about 9 %) and leaves the antisymmetric ones.
 #[test]
 fn a_mass_at_mid_span_follows_the_loaded_string() {
-    let roots = loaded_string_roots(0.1, 0.5, 2);
+    let roots = loaded_string::roots(0.1, 0.0, 0.5, 2);
     assert!(roots[0] < 0.95 * PI && (roots[1] / (2.0 * PI) - 1.0).abs() < 1e-12);
     check(0.5, 0.1);
 }

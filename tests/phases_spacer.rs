@@ -29,6 +29,7 @@
 
 mod cli_common;
 mod devices_support;
+mod loaded_string;
 mod modal_support;
 
 use devices_support::{string, EA, ELEMENTS, H, MASS, SPAN};
@@ -95,40 +96,6 @@ fn line_model(text: &str) -> (Line, Vec<StaticState>, LinearModel) {
     (line, states, model)
 }
 
-/// The lowest `count` roots ξ of cot(ξ a) + cot(ξ (1 − a)) = μ ξ − κ/ξ
-/// (module documentation; `a` a fraction of the length).
-fn roots(mu: f64, kappa: f64, a: f64, count: usize) -> Vec<f64> {
-    let b = 1.0 - a;
-    let f = |x: f64| 1.0 / (x * a).tan() + 1.0 / (x * b).tan() - mu * x + kappa / x;
-    let mut poles: Vec<f64> = (1..=2 * count)
-        .flat_map(|n| [n as f64 * PI / a, n as f64 * PI / b])
-        .collect();
-    poles.sort_by(f64::total_cmp);
-    poles.dedup_by(|p, q| (*p - *q).abs() < 1e-9 * *q);
-    let mut found = Vec::new();
-    let mut low = 0.0;
-    for &pole in &poles {
-        let (mut x0, mut x1) = (low + 1e-12 * pole, pole * (1.0 - 1e-12));
-        for _ in 0..200 {
-            let mid = 0.5 * (x0 + x1);
-            if f(mid) > 0.0 {
-                x0 = mid;
-            } else {
-                x1 = mid;
-            }
-        }
-        found.push(0.5 * (x0 + x1));
-        let whole = |x: f64| (x / PI - (x / PI).round()).abs() < 1e-9;
-        if whole(pole * a) && whole(pole * b) {
-            found.push(pole);
-        }
-        low = pole;
-    }
-    found.sort_by(f64::total_cmp);
-    found.truncate(count);
-    found
-}
-
 /// The pinned string's roots ξ = nπ/a ∪ nπ/b (a rigid rod, out of phase):
 /// the pin parts the string into two fixed-fixed strings, so a ξ of both
 /// lists (3π at a third) is a double root.
@@ -180,10 +147,13 @@ fn assert_roots(found: &[f64], xi: &[f64], state: &StaticState, what: &str) {
 /// large κ tends to the pinned string's roots.
 #[test]
 fn the_reference_roots_have_their_limits() {
-    for (n, xi) in roots(0.0, 0.0, AT, 6).iter().enumerate() {
+    for (n, xi) in loaded_string::roots(0.0, 0.0, AT, 6).iter().enumerate() {
         assert!((xi / ((n + 1) as f64 * PI) - 1.0).abs() < 1e-9, "root {xi}");
     }
-    for (stiff, pinned) in roots(0.0, 1e9, AT, 6).iter().zip(pinned_roots(AT, 6)) {
+    for (stiff, pinned) in loaded_string::roots(0.0, 1e9, AT, 6)
+        .iter()
+        .zip(pinned_roots(AT, 6))
+    {
         assert!(
             (stiff / pinned - 1.0).abs() < 1e-6,
             "{stiff} against {pinned}"
@@ -216,8 +186,8 @@ fn an_elastic_spacer_with_mass_follows_the_two_half_problems() {
     let (mu, kappa) = (rod_mass / (2.0 * m * l), 2.0 * k * l / h);
     let count = 10;
     let xi = merged(
-        roots(mu, 0.0, AT, count),
-        roots(mu, kappa, AT, count),
+        loaded_string::roots(mu, 0.0, AT, count),
+        loaded_string::roots(mu, kappa, AT, count),
         count,
     );
     assert_roots(&out_of_plane(&model, count), &xi, &states[0], "elastic rod");

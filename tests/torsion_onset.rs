@@ -12,14 +12,15 @@
 //! Jacobians, on a two-span section with a continuous clamp, eccentric ice
 //! and a static twist), and `aero.rotation_radius` is validated.
 
+#[path = "torsion_support/linearisation.rs"]
+mod linearisation;
 mod torsion_support;
 
 use gallop::assemble::LinearModel;
 use gallop::error::{CaseError, Error};
-use gallop::load::{AeroLoad, Forcing};
-use gallop::mesh::DofKind;
+use gallop::load::AeroLoad;
 use gallop::model::Section;
-use gallop::stability::{forcing_damping, forcing_stiffness, Stability, StabilityOptions};
+use gallop::stability::{Stability, StabilityOptions};
 use torsion_support::section::onset_speed;
 use torsion_support::span::{case, section_model};
 
@@ -108,11 +109,11 @@ fn two_spans() -> String {
 
 /// Reference: the central difference (f(x + εd) − f(x − εd)) / 2ε of the
 /// load along a smooth direction d, against J d from the Jacobians. The
-/// moment reads the exact C_M curve, as the Jacobians do: on the twist rows
-/// only the truncation error O(ε²) separates them (1e-6 of the largest). The
-/// force reads C_D, C_L from the resampled direction table, the Jacobians
-/// the exact curves: on the translation rows they differ by the table's
-/// resampling error (1e-3, as in `tests/stability_checks.rs`).
+/// load reads C_D, C_L and C_M from the resampled direction table, the
+/// Jacobians the exact curves: on the translation rows they differ by the
+/// table's resampling error (1e-3, as in `tests/stability_checks.rs`); on
+/// the twist rows, whose moment curve here is smooth and small, the
+/// difference stays within 1e-6 of the largest term.
 #[test]
 fn twist_linearisation_is_that_of_the_load() {
     let s = section(&two_spans());
@@ -120,38 +121,7 @@ fn twist_linearisation_is_that_of_the_load() {
     assert!(state.twist.iter().any(|t| t.abs() > 1e-3), "a static twist");
     let model = LinearModel::new(&s, &state);
     let mut load = AeroLoad::new(&s, &state, &model.mesh).expect("wind");
-    let n = model.dof_count();
-    let zero = vec![0.0; n];
-    let direction: Vec<f64> = (0..n).map(|i| 0.01 * (0.37 * i as f64).sin()).collect();
-    let scaled = |e: f64| direction.iter().map(|x| e * x).collect::<Vec<_>>();
-    let eps = 1e-4;
-    let (mut plus, mut minus) = (vec![0.0; n], vec![0.0; n]);
-    for (name, matrix, moves_q) in [
-        ("velocity", forcing_damping(&model, &load), false),
-        (
-            "displacement",
-            forcing_stiffness(&model, &load).expect("K_a with the twist"),
-            true,
-        ),
-    ] {
-        let (p, m) = (scaled(eps), scaled(-eps));
-        if moves_q {
-            load.force(0.0, &p, &zero, &mut plus);
-            load.force(0.0, &m, &zero, &mut minus);
-        } else {
-            load.force(0.0, &zero, &p, &mut plus);
-            load.force(0.0, &zero, &m, &mut minus);
-        }
-        let dense = matrix.to_dense();
-        // [translation rows, twist rows]: (largest error, largest term).
-        let mut worst = [(0.0f64, 0.0f64); 2];
-        for i in 0..n {
-            let linear: f64 = -(0..n).map(|j| dense[(i, j)] * direction[j]).sum::<f64>();
-            let difference = (plus[i] - minus[i]) / (2.0 * eps);
-            let rows = &mut worst[usize::from(model.mesh.dofs.kind(i) == DofKind::Twist)];
-            rows.0 = rows.0.max((difference - linear).abs());
-            rows.1 = rows.1.max(linear.abs());
-        }
+    for (name, worst) in linearisation::errors(&model, &mut load) {
         for ((error, scale), tolerance) in worst.into_iter().zip([1e-3, 1e-6]) {
             assert!(scale > 0.0, "{name}");
             assert!(
@@ -160,12 +130,10 @@ fn twist_linearisation_is_that_of_the_load() {
             );
         }
     }
-    // At rest the moment is zero: its mean, carried by the static state, is
-    // subtracted from the same curve (the force keeps the table's resampling
-    // error at rest, as in the 2-DOF load).
-    load.force(0.0, &zero, &zero, &mut plus);
-    let twists = (0..n).filter(|&i| model.mesh.dofs.kind(i) == DofKind::Twist);
-    assert!(twists.map(|i| plus[i]).all(|m| m == 0.0));
+    // At rest the moment is zero: its mean is subtracted from the same C_M
+    // table the load reads (the force keeps the table's resampling error at
+    // rest, as in the 2-DOF load).
+    assert!(linearisation::zero_twist_load_at_rest(&model, &mut load));
 }
 
 fn case_error(text: &str) -> CaseError {
