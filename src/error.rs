@@ -152,6 +152,35 @@ pub enum SolveError {
     /// A failure at one mean wind speed (m/s) of a scan.
     #[error("at the mean wind speed {speed} m/s: {source}")]
     AtSpeed { speed: f64, source: Box<SolveError> },
+    /// The static twist has no equilibrium: its stable branch ends at load
+    /// factor `reached` (static torsional divergence, docs/torsion.md
+    /// "Which equilibrium") and Newton from the untwisted state does not
+    /// converge either (`residual`, N·m/m, after `iterations`).
+    #[error(
+        "the static twist under {load} has no equilibrium: its stable branch ends at {:.1} % of \
+         the load (the twist's stiffness GJ k^2 - 1/2 rho U^2 D^2 dC_M/dalpha - m_ice g e sin psi \
+         reaches zero there: static torsional divergence), and Newton from the untwisted state \
+         did not converge after {iterations} iterations (residual {residual:.3e} N m/m)",
+        100.0 * reached
+    )]
+    TwistDivergence {
+        load: &'static str,
+        reached: f64,
+        iterations: usize,
+        residual: f64,
+    },
+}
+
+impl SolveError {
+    /// Whether this is (or wraps, at one wind speed) a static twist with no
+    /// equilibrium.
+    pub fn is_twist_divergence(&self) -> bool {
+        match self {
+            SolveError::TwistDivergence { .. } => true,
+            SolveError::AtSpeed { source, .. } => source.is_twist_divergence(),
+            _ => false,
+        }
+    }
 }
 
 /// A time integration that cannot start or cannot go on.

@@ -131,7 +131,12 @@ pub struct Report {
     theta_deg: f64,
     /// Mean angle of attack θ + β of the iced spans, degrees.
     mean_angle_deg: f64,
+    /// m/s, the speeds scanned: those asked up to `twist_divergence_speed`.
     wind_speeds: Vec<f64>,
+    /// m/s, the first speed asked at which the static twist has no
+    /// equilibrium (static torsional divergence); the scan ends before it.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    twist_divergence_speed: Option<f64>,
     modes: Vec<ModeReport>,
     den_hartog: Vec<ChartPoint>,
     /// Ranges of α (degrees) where dC_L/dα + C_D < 0.
@@ -200,6 +205,12 @@ fn print_tables(r: &Report) {
         r.theta_deg,
         r.mean_angle_deg
     );
+    if let Some(u) = r.twist_divergence_speed {
+        println!(
+            "static torsional divergence at {u} m/s: the static twist has no equilibrium there \
+             (docs/torsion.md, Which equilibrium), so the scan ends at the speed before it"
+        );
+    }
     println!(
         "{:>4} {:>13} {:>13} {:>4} {:>10} {:>10} {:>12} {:>12}",
         "mode",
@@ -327,7 +338,8 @@ pub fn compute(
         title: section.title.clone(),
         theta_deg: scan.ice_angle.to_degrees(),
         mean_angle_deg: (scan.ice_angle + incidence).to_degrees(),
-        wind_speeds: speeds.to_vec(),
+        wind_speeds: scan.speeds.clone(),
+        twist_divergence_speed: scan.twist_divergence_speed,
         modes: mode_reports(&scan),
         den_hartog: chart
             .alpha

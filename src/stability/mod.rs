@@ -126,8 +126,14 @@ pub struct Branch {
 /// The result of a scan at one ice angle.
 #[derive(Debug, Clone)]
 pub struct Scan {
-    /// m/s, ascending.
+    /// m/s, ascending: the speeds asked, up to the first without a static
+    /// twist (`twist_divergence_speed`).
     pub speeds: Vec<f64>,
+    /// m/s, the first speed asked at which the static twist has no
+    /// equilibrium (static torsional divergence,
+    /// [`SolveError::TwistDivergence`]); the scan ends before it. `None`
+    /// when every speed has a static state.
+    pub twist_divergence_speed: Option<f64>,
     /// rad, the ice angle θ of the iced spans.
     pub ice_angle: f64,
     pub branches: Vec<Branch>,
@@ -408,9 +414,14 @@ impl Stability {
         Ok(spectrum)
     }
 
-    /// ζ of the mode whose shape matches `shape` best at `speed`.
+    /// ζ of the mode whose shape matches `shape` best at `speed`. A speed
+    /// whose static twist has no equilibrium counts as unstable (static
+    /// torsional divergence), with ζ = [`NO_STATIC_TWIST`].
     fn ratio_like(&self, speed: f64, shape: &[c64]) -> Result<f64, Error> {
-        let s = self.spectrum(speed)?;
+        let s = match self.spectrum(speed) {
+            Err(Error::Solve(e)) if e.is_twist_divergence() => return Ok(NO_STATIC_TWIST),
+            s => s?,
+        };
         let (j, _) = track::assign(&[shape.to_vec()], s.shapes.as_ref())[0];
         Ok(damping_ratio(s.eigenvalues[j]))
     }
@@ -439,10 +450,13 @@ impl Stability {
 
     /// Scans `speeds` (m/s, ascending, the first at or above the reference
     /// speed for a meaningful basis), follows the lowest
-    /// [`StabilityOptions::modes`] modes and refines their onsets.
+    /// [`StabilityOptions::modes`] modes and refines their onsets. A speed
+    /// past the first one whose static twist has no equilibrium ends the
+    /// scan there ([`Scan::twist_divergence_speed`]).
     ///
     /// # Errors
-    /// A statics or eigensolver failure at any speed.
+    /// A statics or eigensolver failure at a scanned speed, or a static
+    /// twist without equilibrium at the first speed.
     ///
     /// # Panics
     /// If `speeds` is empty, not ascending, or holds a negative or non-finite
@@ -455,9 +469,18 @@ impl Stability {
             "scan: speeds must be finite, non-negative and ascending"
         );
         let parallel = self.options.parallel;
-        let spectra: Vec<Spectrum> = map(speeds, parallel, |&u| self.spectrum(u))
-            .into_iter()
-            .collect::<Result<_, _>>()?;
+        let mut results = map(speeds, parallel, |&u| self.spectrum(u));
+        // The scan ends at the first speed whose static twist has no
+        // equilibrium (static torsional divergence): there is no state to
+        // linearise about.
+        let end = (results.iter())
+            .position(|r| matches!(r, Err(Error::Solve(e)) if e.is_twist_divergence()))
+            .filter(|&j| j > 0)
+            .unwrap_or(results.len());
+        let twist_divergence_speed = speeds.get(end).copied();
+        results.truncate(end);
+        let speeds = &speeds[..end];
+        let spectra: Vec<Spectrum> = results.into_iter().collect::<Result<_, _>>()?;
         let count = self.options.modes;
         let size = self.basis.shapes.ncols();
         let mut previous: Vec<Vec<c64>> = (0..count)
@@ -528,6 +551,7 @@ impl Stability {
         }
         Ok(Scan {
             speeds: speeds.to_vec(),
+            twist_divergence_speed,
             ice_angle: self.section.ice.as_ref().map_or(0.0, |i| i.angle),
             branches,
         })
@@ -570,6 +594,11 @@ pub fn stability_map(
         })
         .collect()
 }
+/// The damping ratio an onset's refinement takes at a speed without a
+/// static twist: unstable, and far enough below any mode's ζ that the
+/// secant leans to the speeds that have a state.
+const NO_STATIC_TWIST: f64 = -1.0;
+
 /// A statics failure at one wind speed of a scan, saying which speed: the
 /// case itself may be fine at the others.
 fn at_speed(e: Error, speed: f64) -> Error {

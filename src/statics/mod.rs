@@ -138,6 +138,11 @@ pub struct StaticState {
     /// elements_per_span + 1, along the line); empty without torsion
     /// ([`twist::solve`]).
     pub twist: Vec<f64>,
+    /// The load factor at which the static twist's stable branch ended
+    /// (static torsional divergence, [`twist::StaticTwist::branch_end`]):
+    /// `twist` is then an unstable equilibrium. `None` without torsion or
+    /// when the twist is stable.
+    pub twist_branch_end: Option<f64>,
 }
 
 impl StaticState {
@@ -247,7 +252,7 @@ pub fn solve(section: &Section) -> Result<StaticState, Error> {
 /// [`SolveError`] from the twist or the section solve.
 pub fn solve_at(section: &Section, lengths: &[f64]) -> Result<StaticState, Error> {
     let twist = twist::solve(section, lengths)?;
-    let loads = twisted_loads(section, &twist);
+    let loads = twisted_loads(section, &twist.nodes);
     equilibrium(section, lengths, &loads, twist)
 }
 
@@ -313,7 +318,7 @@ fn equilibrium(
     section: &Section,
     lengths: &[f64],
     loads: &[[f64; 2]],
-    twist: Vec<f64>,
+    twist: twist::StaticTwist,
 ) -> Result<StaticState, Error> {
     let (solved, supports, iterations) = section::solve_section(section, lengths, loads)?;
     let spans = solved
@@ -345,6 +350,7 @@ fn equilibrium(
         spans,
         supports,
         iterations,
-        twist,
+        twist: twist.nodes,
+        twist_branch_end: twist.branch_end,
     })
 }

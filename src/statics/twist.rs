@@ -200,11 +200,11 @@ impl Problem<'_> {
 /// reaches from the untwisted state at the full load, an unstable one.
 ///
 /// # Errors
-/// [`SolveError::NoConvergence`] if the stable branch ends and Newton from
+/// [`SolveError::TwistDivergence`] if the stable branch ends and Newton from
 /// the untwisted state does not converge either.
-pub fn solve(section: &Section, lengths: &[f64]) -> Result<Vec<f64>, SolveError> {
+pub fn solve(section: &Section, lengths: &[f64]) -> Result<StaticTwist, SolveError> {
     let Some(t) = &section.torsion else {
-        return Ok(Vec::new());
+        return Ok(StaticTwist::default());
     };
     let ne = section.elements_per_span;
     let n = lengths.len() * ne + 1;
@@ -259,25 +259,34 @@ pub fn solve(section: &Section, lengths: &[f64]) -> Result<Vec<f64>, SolveError>
             .newton(&mut twist, 1.0, false)
             .map_err(|residual| divergence(aero.is_some(), reached, residual))?;
     }
-    Ok(twist)
+    Ok(StaticTwist {
+        nodes: twist,
+        branch_end: (reached < 1.0).then_some(reached),
+    })
+}
+
+/// The static twist [`solve`] finds.
+#[derive(Debug, Clone, Default)]
+pub struct StaticTwist {
+    /// rad, the twist at every mesh node; empty without torsion.
+    pub nodes: Vec<f64>,
+    /// The load factor at which the stable branch ended (static torsional
+    /// divergence), when `nodes` is the unstable equilibrium past it;
+    /// `None` when the stable branch carries the full load.
+    pub branch_end: Option<f64>,
 }
 
 /// The error of a stable branch that ends at load factor `reached`, with
 /// no equilibrium beyond.
 fn divergence(wind: bool, reached: f64, residual: f64) -> SolveError {
-    let load = if wind {
-        "the eccentric ice and the mean aerodynamic moment"
-    } else {
-        "the eccentric ice"
-    };
-    SolveError::NoConvergence {
-        what: format!(
-            "the static twist under {load} (its stable equilibrium ends at {:.1} % of the \
-             load: the twist's stiffness GJ k^2 - 1/2 rho U^2 D^2 dC_M/dalpha - m_ice g e sin psi \
-             reaches zero there, static torsional divergence; Newton from the untwisted state fails too)",
-            100.0 * reached
-        ),
-        iterations: MAX_ITERATIONS,
+    SolveError::TwistDivergence {
+        load: if wind {
+            "the eccentric ice and the mean aerodynamic moment"
+        } else {
+            "the eccentric ice"
+        },
+        reached,
+        iterations: 4 * MAX_ITERATIONS,
         residual,
     }
 }

@@ -144,6 +144,22 @@ pub fn check_statics(section: &Section, state: &StaticState) -> Vec<Finding> {
             ));
         }
     }
+    if let Some(reached) = state.twist_branch_end {
+        found.push(finding(
+            if section.wind.is_some() {
+                "wind.speed"
+            } else {
+                "ice.eccentricity"
+            },
+            format!(
+                "the static twist is past static torsional divergence: its stable equilibrium \
+                 ends at {:.1} % of the load, so the state used is the unstable one Newton \
+                 reaches from the untwisted state; modes and runs about it are not a line at \
+                 rest (docs/torsion.md, Which equilibrium)",
+                100.0 * reached
+            ),
+        ));
+    }
     found
 }
 
