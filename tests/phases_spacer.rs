@@ -92,7 +92,7 @@ fn line_model(text: &str) -> (Line, Vec<StaticState>, LinearModel) {
         .map(|w| statics::solve(&w.section).expect("statics"))
         .collect();
     let wires: Vec<_> = line.wires.iter().map(|w| &w.section).zip(&states).collect();
-    let model = LinearModel::of_mesh(Mesh::of_line(&wires, &line.spacers));
+    let model = LinearModel::of_mesh(Mesh::of_line(&wires, &line.spacers).expect("a line"));
     (line, states, model)
 }
 
@@ -342,12 +342,12 @@ fn the_shipped_spacer_line_is_analysed_once_and_keeps_its_mid_span_nodes() {
         .collect();
     let wires: Vec<_> = line.wires.iter().map(|w| &w.section).zip(&states).collect();
     let before = gallop::linalg::symbolic_analyses();
-    let model = LinearModel::of_mesh(Mesh::of_line(&wires, &line.spacers));
+    let model = LinearModel::of_mesh(Mesh::of_line(&wires, &line.spacers).expect("a line"));
     let mut options = ModalOptions::new(16);
     options.method = modal::Method::Lanczos;
     let with = modal::solve(&model, &options).expect("modes");
     assert_eq!(gallop::linalg::symbolic_analyses() - before, 1);
-    let free = LinearModel::of_mesh(Mesh::of_line(&wires, &[]));
+    let free = LinearModel::of_mesh(Mesh::of_line(&wires, &[]).expect("a line"));
     let without = modal::solve(&free, &ModalOptions::new(16)).expect("modes");
     let antisymmetric_in_plane = |modes: &modal::Modes| -> Vec<f64> {
         (modes.modes.iter())

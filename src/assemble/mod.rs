@@ -94,6 +94,20 @@ impl LinearModel {
         self.fill();
     }
 
+    /// Recomputes every value for `mesh`, the mesh of a new static state of
+    /// the same line ([`Mesh::joined`] of the same wires and spacers: the
+    /// same DOFs and elements), keeping the pattern, as [`Self::refill`]
+    /// does for a section.
+    ///
+    /// # Panics
+    /// If `mesh` has another DOF count or element count.
+    pub fn refill_with(&mut self, mesh: Mesh) {
+        assert_eq!(mesh.dof_count(), self.dof_count(), "the same line's mesh");
+        assert_eq!(mesh.elements().count(), self.mesh.elements().count());
+        self.mesh = mesh;
+        self.fill();
+    }
+
     fn fill(&mut self) {
         let values = Values {
             mass: self.mass.val_mut(),

@@ -221,7 +221,7 @@ pub fn compute_line(line: &Line, count: usize) -> Result<LineComputed> {
     }
     let states = super::static_cmd::solve_line(line)?;
     let wires: Vec<_> = line.wires.iter().map(|w| &w.section).zip(&states).collect();
-    let model = LinearModel::of_mesh(crate::mesh::Mesh::of_line(&wires, &line.spacers));
+    let model = LinearModel::of_mesh(crate::mesh::Mesh::of_line(&wires, &line.spacers)?);
     if count > model.dof_count() {
         return Err(Error::Usage(format!(
             "--count {count}: the line has only {} degrees of freedom (raise \

@@ -5,6 +5,7 @@
 use crate::error::OutputError;
 use crate::error::{Error, Result};
 use crate::mesh::Family;
+use crate::model::line::Line;
 use crate::model::Section;
 use crate::output::model_data::{mesh_data, modes_data, static_series};
 use crate::output::{self, CaseInfo, DenHartogData, ResultsHeader};
@@ -102,6 +103,15 @@ pub struct ModeReport {
     min_damping_ratio: f64,
     /// m/s, 1-DOF Den Hartog onset of the dominant span (in-plane modes).
     closed_form_onset: Option<f64>,
+    /// A line of several wires: the wire holding the largest share of the
+    /// reference mode's kinetic energy (`span` is counted on the wire
+    /// holding the dominant span).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    phase: Option<String>,
+    /// A line of several wires: per wire, in the case's order, the fraction
+    /// of the reference mode's kinetic energy φᵀMφ it carries (sum 1).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    participation: Option<Vec<f64>>,
 }
 
 #[derive(Debug, Serialize)]
@@ -156,6 +166,8 @@ fn mode_reports(scan: &Scan) -> Vec<ModeReport> {
             onset_speed: b.onset_speed,
             min_damping_ratio: b.min_damping_ratio,
             closed_form_onset: b.closed_form_onset,
+            phase: None,
+            participation: None,
         })
         .collect()
 }
@@ -190,17 +202,10 @@ fn print_validity(v: &crate::validity::ScanValidity) {
     );
 }
 
-fn print_tables(r: &Report) {
-    println!("{}", r.title);
-    println!(
-        "wind {}..{} m/s ({} speeds), ice angle {:.1}°, mean angle of attack {:.1}°",
-        r.wind_speeds[0],
-        r.wind_speeds[r.wind_speeds.len() - 1],
-        r.wind_speeds.len(),
-        r.theta_deg,
-        r.mean_angle_deg
-    );
-    println!(
+/// The onsets table; `wires` (a line's wire names) adds the phase and
+/// participation columns.
+fn print_modes(modes: &[ModeReport], wires: &[&str]) {
+    print!(
         "{:>4} {:>13} {:>13} {:>4} {:>10} {:>10} {:>12} {:>12}",
         "mode",
         "omega [rad/s]",
@@ -211,8 +216,13 @@ fn print_tables(r: &Report) {
         "onset [m/s]",
         "1-DOF [m/s]"
     );
-    for m in &r.modes {
-        println!(
+    if !wires.is_empty() {
+        print!(" {:>8}", "phase");
+        wires.iter().for_each(|w| print!(" {w:>8}"));
+    }
+    println!();
+    for m in modes {
+        print!(
             "{:>4} {:>13.5} {:>13} {:>4} {:>10.5} {:>10.5} {:>12} {:>12}",
             m.index,
             m.omega,
@@ -223,13 +233,20 @@ fn print_tables(r: &Report) {
             speed(m.onset_speed),
             speed(m.closed_form_onset)
         );
+        if let (Some(phase), Some(shares)) = (&m.phase, &m.participation) {
+            print!(" {phase:>8}");
+            shares.iter().for_each(|s| print!(" {s:>8.4}"));
+        }
+        println!();
     }
-    if r.unstable_ranges_deg.is_empty() {
+}
+
+/// The angles of attack where the Den Hartog criterion is negative.
+fn print_den_hartog(unstable_ranges_deg: &[[f64; 2]]) {
+    if unstable_ranges_deg.is_empty() {
         println!("Den Hartog: dC_L/dα + C_D ≥ 0 at every angle of attack");
     } else {
-        let ranges: Vec<String> = r
-            .unstable_ranges_deg
-            .iter()
+        let ranges: Vec<String> = (unstable_ranges_deg.iter())
             .map(|[a, b]| format!("{a:.1}°..{b:.1}°"))
             .collect();
         println!(
@@ -237,6 +254,20 @@ fn print_tables(r: &Report) {
             ranges.join(", ")
         );
     }
+}
+
+fn print_tables(r: &Report) {
+    println!("{}", r.title);
+    println!(
+        "wind {}..{} m/s ({} speeds), ice angle {:.1}°, mean angle of attack {:.1}°",
+        r.wind_speeds[0],
+        r.wind_speeds[r.wind_speeds.len() - 1],
+        r.wind_speeds.len(),
+        r.theta_deg,
+        r.mean_angle_deg
+    );
+    print_modes(&r.modes, &[]);
+    print_den_hartog(&r.unstable_ranges_deg);
     print_validity(&r.validity);
     if let Some(map) = &r.map {
         println!("{:>9} {:>12} {:>5}", "theta [°]", "onset [m/s]", "mode");
@@ -397,7 +428,11 @@ pub fn run(args: StabilityArgs) -> Result<()> {
             args.basis, args.modes
         )));
     }
-    let section = Section::from_file(&args.case)?;
+    let line = Line::from_file(&args.case)?;
+    if line.multi {
+        return run_line(&args, &line, &speeds, thetas.is_some());
+    }
+    let section = line.wires.into_iter().next().expect("one wire").section;
     super::resources::check(&section, super::resources::Work::Setup)?;
     let out = super::output_paths(args.out.clone(), args.plot.as_deref(), &args.case)?;
     let Computed {
@@ -436,5 +471,176 @@ pub fn run(args: StabilityArgs) -> Result<()> {
         }
     }
     super::remove_plot_source(out.as_deref(), args.plot.as_deref())?;
+    Ok(())
+}
+
+/// What `gallop stability --json` prints for a line of several wires
+/// (`[[phase]]`): the onsets of the whole line's modes, each with its
+/// share per wire, and the validity of every wire's static states.
+#[derive(Debug, Serialize)]
+pub struct LineReport {
+    title: String,
+    /// The wires' names, in the case's order (the order of
+    /// `participation`).
+    phases: Vec<String>,
+    /// Ice angle of the first wire, degrees.
+    theta_deg: f64,
+    /// Mean angle of attack θ + β of its iced spans, degrees.
+    mean_angle_deg: f64,
+    wind_speeds: Vec<f64>,
+    modes: Vec<ModeReport>,
+    /// Ranges of α (degrees) where dC_L/dα + C_D < 0, of the first wire's
+    /// table (the line shares `[aero]`).
+    unstable_ranges_deg: Vec<[f64; 2]>,
+    /// Per wire, its static states checked against the linear model's
+    /// range at every scanned speed and onset.
+    validity: Vec<WireValidity>,
+}
+
+/// One wire's [`crate::validity::ScanValidity`].
+#[derive(Debug, Serialize)]
+pub struct WireValidity {
+    phase: String,
+    #[serde(flatten)]
+    validity: crate::validity::ScanValidity,
+}
+
+/// A line's stability scan as `gallop stability` computes it.
+#[derive(Debug)]
+pub struct LineComputed {
+    pub report: LineReport,
+    pub analysis: Stability,
+    pub scan: Scan,
+}
+
+/// The stability of the whole `line` (its wires joined by its interphase
+/// spacers) over `speeds` (m/s, ascending, not negative): `modes` modes
+/// followed on a basis of `basis`, each with its share per wire.
+///
+/// # Errors
+/// As [`compute`], for any wire.
+pub fn compute_line(
+    line: &Line,
+    speeds: &[f64],
+    modes: usize,
+    basis: usize,
+) -> Result<LineComputed> {
+    for w in &line.wires {
+        super::resources::check(&w.section, super::resources::Work::Setup)?;
+    }
+    let options = StabilityOptions {
+        modes,
+        basis,
+        ..StabilityOptions::default()
+    };
+    let sections: Vec<Section> = line.wires.iter().map(|w| w.section.clone()).collect();
+    let analysis = Stability::prepare_line(&sections, &line.spacers, speeds[0], options)?;
+    let wires = analysis.line.as_ref().expect("a line's analysis");
+    for (section, state) in wires.sections.iter().zip(&wires.states) {
+        super::warn_implausible(section, Some(state));
+    }
+    let scan = analysis.scan(speeds)?;
+    let validity = (line.wires.iter())
+        .map(|w| {
+            crate::validity::scan_validity(&w.section, &scan).map(|validity| WireValidity {
+                phase: w.name.clone(),
+                validity,
+            })
+        })
+        .collect::<Result<Vec<_>>>()?;
+    let mesh = &analysis.model.mesh;
+    let mut reports = mode_reports(&scan);
+    for (k, m) in reports.iter_mut().enumerate() {
+        let shares = analysis.model.line_shares(analysis.basis.shapes.col(k));
+        let phase = (0..shares.len())
+            .max_by(|&a, &b| shares[a].total_cmp(&shares[b]))
+            .expect("a wire");
+        let span = scan.branches[k].mode.span;
+        m.span = span - mesh.line(mesh.line_of_span(span)).spans.start + 1;
+        m.phase = Some(line.wires[phase].name.clone());
+        m.participation = Some(shares);
+    }
+    let section = &analysis.section;
+    let coefficients = section.aero.as_ref().expect("checked by prepare");
+    let chart = den_hartog_chart(coefficients, CHART_SAMPLES);
+    let incidence = section.wind.as_ref().map_or(0.0, |w| w.incidence);
+    let report = LineReport {
+        title: line.title.clone(),
+        phases: line.wires.iter().map(|w| w.name.clone()).collect(),
+        theta_deg: scan.ice_angle.to_degrees(),
+        mean_angle_deg: (scan.ice_angle + incidence).to_degrees(),
+        wind_speeds: speeds.to_vec(),
+        modes: reports,
+        unstable_ranges_deg: (chart.unstable.iter())
+            .map(|r| [r.start.to_degrees(), r.end.to_degrees()])
+            .collect(),
+        validity,
+    };
+    if let Some(bad) = (report.modes.iter())
+        .find(|m| !(m.omega.is_finite() && m.min_damping_ratio.is_finite()))
+    {
+        return Err(OutputError::NonFiniteMode { index: bad.index }.into());
+    }
+    Ok(LineComputed {
+        report,
+        analysis,
+        scan,
+    })
+}
+
+/// `gallop stability` on a line of several wires: the table or `--json`;
+/// `--theta`, `--out` and `--plot` are refused (not yet).
+fn run_line(args: &StabilityArgs, line: &Line, speeds: &[f64], map: bool) -> Result<()> {
+    for (option, given) in [
+        ("--theta", map),
+        ("--out", args.out.is_some()),
+        ("--plot", args.plot.is_some()),
+    ] {
+        if given {
+            return Err(Error::Usage(format!(
+                "{option}: not yet for a line of several wires ([[phase]]); the table and \
+                 --json give its onsets"
+            )));
+        }
+    }
+    let LineComputed {
+        report, analysis, ..
+    } = compute_line(line, speeds, args.modes as usize, args.basis as usize)?;
+    for v in &report.validity {
+        for warning in &v.validity.warnings {
+            eprintln!("gallop: warning: phase `{}`: {warning}", v.phase);
+        }
+    }
+    if args.json {
+        let text = serde_json::to_string_pretty(&report).map_err(OutputError::from)?;
+        println!("{text}");
+        return Ok(());
+    }
+    let names: Vec<&str> = report.phases.iter().map(String::as_str).collect();
+    println!(
+        "{} ({} wires, {} interphase spacers, {} DOFs)",
+        report.title,
+        names.len(),
+        line.spacers.len(),
+        analysis.model.dof_count()
+    );
+    println!(
+        "wind {}..{} m/s ({} speeds), ice angle {:.1}°, mean angle of attack {:.1}°",
+        speeds[0],
+        speeds[speeds.len() - 1],
+        speeds.len(),
+        report.theta_deg,
+        report.mean_angle_deg
+    );
+    print_modes(&report.modes, &names);
+    print_den_hartog(&report.unstable_ranges_deg);
+    for v in &report.validity {
+        print!("phase {}: ", v.phase);
+        print_validity(&v.validity);
+    }
+    println!(
+        "phase columns: each wire's share of the reference mode's kinetic energy; the wires \
+         are coupled by the interphase spacers only (the towers are rigid)"
+    );
     Ok(())
 }

@@ -8,9 +8,11 @@
 
 pub mod aero;
 pub mod bundle_aero;
+pub mod line;
 
 pub use aero::AeroLoad;
 pub use bundle_aero::BundleAero;
+pub use line::LineLoad;
 
 /// The aerodynamic load of `section` on `mesh` (meshed about `state`): a
 /// bundle's ([`BundleAero`]) or a single conductor's ([`AeroLoad`]); `None`
@@ -24,6 +26,21 @@ pub fn aerodynamic(
         return BundleAero::new(section, state, mesh).map(|b| Box::new(b) as Box<dyn Part>);
     }
     AeroLoad::new(section, state, mesh).map(|a| Box::new(a) as Box<dyn Part>)
+}
+
+/// The aerodynamic load of a line (issue 23): each wire's
+/// ([`aerodynamic`], its own section, tables and diameter) built on its own
+/// mesh `parts[w]` (meshed about `wires[w].1`) and placed at `lines[w]` of
+/// the line's mesh; `None` if a wire has no `[aero]` and `[wind]`.
+pub fn aerodynamic_line(
+    wires: &[(&crate::model::Section, &crate::statics::StaticState)],
+    parts: &[crate::mesh::Mesh],
+    lines: &[crate::mesh::LineMesh],
+) -> Option<LineLoad> {
+    let loads = (wires.iter().zip(parts))
+        .map(|((section, state), mesh)| aerodynamic(section, state, mesh))
+        .collect::<Option<Vec<_>>>()?;
+    Some(LineLoad::new(loads.into_iter().zip(lines.iter().cloned())))
 }
 
 /// An external load on the DOFs: aerodynamics, a dashpot, or anything else.

@@ -7,6 +7,7 @@
 
 use super::{Mesh, SpanMesh};
 use crate::element::interphase_spacer;
+use crate::error::CaseError;
 use crate::model::interphase::InterphaseSpacer;
 use crate::model::Section;
 use crate::statics::StaticState;
@@ -51,16 +52,72 @@ impl Mesh {
     /// state (`wires`, in the line's order), numbered one after the other,
     /// and the `spacers` joining them.
     ///
+    /// # Errors
+    /// [`CaseError::Invalid`] naming `phase` if a wire carries an attachment
+    /// (point masses, dampers and the twist's devices name no wire: a line
+    /// refuses them when it is read, a line built in code is refused here),
+    /// or `support` if the wires have different numbers of spans.
+    ///
     /// # Panics
-    /// If a state does not belong to its section, the wires have different
-    /// numbers of spans, or a wire carries an attachment (point masses,
-    /// dampers and the twist's devices name no wire: a line refuses them).
-    pub fn of_line(wires: &[(&Section, &StaticState)], spacers: &[InterphaseSpacer]) -> Self {
+    /// If a state does not belong to its section.
+    pub fn of_line(
+        wires: &[(&Section, &StaticState)],
+        spacers: &[InterphaseSpacer],
+    ) -> Result<Self, CaseError> {
         let parts: Vec<Mesh> = wires.iter().map(|(s, st)| Mesh::new(s, st)).collect();
-        let mut mesh = Self::join(parts);
+        let label = |w: usize| wires[w].0.label.clone();
+        Self::joined(parts, spacers, label)
+    }
+
+    /// The mesh of a line from its wires' own meshes (`parts`, each of one
+    /// line, in the line's order) and the `spacers` joining them; `label(w)`
+    /// names wire w's case in errors.
+    ///
+    /// # Errors
+    /// As [`Mesh::of_line`].
+    pub fn joined(
+        parts: Vec<Mesh>,
+        spacers: &[InterphaseSpacer],
+        label: impl Fn(usize) -> String,
+    ) -> Result<Self, CaseError> {
+        let invalid = |w: usize, key: &str, reason: String| CaseError::Invalid {
+            path: label(w),
+            key: key.into(),
+            reason,
+        };
+        let spans = parts.first().map_or(0, |p| p.spans.len());
+        for (w, part) in parts.iter().enumerate() {
+            if parts.len() > 1 && !part.attachments.is_empty() {
+                return Err(invalid(
+                    w,
+                    "phase",
+                    format!(
+                        "wire {} of the line carries {} attachments (point masses, dampers, \
+                         pendulums or twist dampers): not yet on a wire of a line",
+                        w + 1,
+                        part.attachments.len()
+                    ),
+                ));
+            }
+            if part.spans.len() != spans {
+                return Err(invalid(
+                    w,
+                    "support",
+                    format!(
+                        "wire {} has {} spans, wire 1 {spans}: the wires of a line hang on the \
+                         same towers",
+                        w + 1,
+                        part.spans.len()
+                    ),
+                ));
+            }
+        }
+        let mut parts = parts.into_iter();
+        let mut mesh = parts.next().expect("a line has a wire");
+        parts.for_each(|part| mesh.append(part));
         let built = interphase_spacer::build(&mesh, spacers);
         mesh.attachments.extend(built);
-        mesh
+        Ok(mesh)
     }
 
     /// The line `line` of the mesh's lines.
@@ -80,25 +137,6 @@ impl Mesh {
         (self.lines.iter())
             .position(|l| l.spans.contains(&span))
             .expect("a span of the mesh")
-    }
-
-    /// Joins meshes of one line each into one mesh of several.
-    fn join(parts: Vec<Mesh>) -> Self {
-        let mut parts = parts.into_iter();
-        let mut mesh = parts.next().expect("a line has a wire");
-        for part in parts {
-            assert!(
-                part.attachments.is_empty() && mesh.attachments.is_empty(),
-                "attachments on a wire of a line"
-            );
-            assert_eq!(
-                part.spans.len(),
-                mesh.lines[0].spans.len(),
-                "wires on other towers"
-            );
-            mesh.append(part);
-        }
-        mesh
     }
 
     /// Appends `part` (a mesh of one line) behind this mesh's lines.

@@ -49,11 +49,13 @@
 
 pub mod chart;
 pub mod damping;
+pub mod line;
 pub mod reduced;
 pub mod track;
 
 pub use chart::{den_hartog_chart, DenHartogChart};
 pub use damping::{forcing_damping, forcing_stiffness};
+pub use line::LineWires;
 pub use reduced::{damping_ratio, Reduced, Spectrum, StructuralDamping};
 
 use crate::aero::{den_hartog_coefficient, onset_speed, span_aerodynamics};
@@ -63,6 +65,7 @@ use crate::linalg::SpdSolver;
 use crate::mesh::Family;
 use crate::modal::{self, classify, ModalOptions, Mode, Modes};
 use crate::model::damping::DampingModel;
+use crate::model::interphase::InterphaseSpacer;
 use crate::model::Section;
 use crate::statics::{self, StaticState};
 use faer::linalg::matmul::matmul;
@@ -155,6 +158,7 @@ impl Scan {
 pub struct Linearised {
     /// The model refilled about `state`.
     pub model: LinearModel,
+    /// The static state (of a line: its first wire's).
     pub state: StaticState,
     /// N·s/m, C_a: F ≈ −C_a v.
     pub damping: faer::sparse::SparseColMat<usize, f64>,
@@ -164,13 +168,19 @@ pub struct Linearised {
 }
 
 /// A stability analysis prepared at one ice angle: the reference state,
-/// model and basis.
+/// model and basis; of a section, or of a line of several wires
+/// ([`Stability::prepare_line`]).
 #[derive(Debug, Clone)]
 pub struct Stability {
+    /// The section (of a line: its first wire's, whose damping keys, wind
+    /// and ice angle the line shares).
     pub section: Section,
     /// m/s, the speed of the reference state and basis.
     pub reference_speed: f64,
+    /// The reference static state (of a line: its first wire's).
     pub state: StaticState,
+    /// The line's wires, `None` for a section.
+    pub line: Option<LineWires>,
     pub model: LinearModel,
     /// The undamped modes of the basis, M-orthonormal at the reference state.
     pub basis: Modes,
@@ -183,6 +193,27 @@ pub struct Stability {
     /// n × N, M Φ at the reference state: maps shapes to reference
     /// coordinates, η_ref = (MΦ)ᵀ x.
     mass_basis: Mat<f64>,
+}
+
+/// What a model is assembled about: the section (of a line, its first
+/// wire), the reference speed (m/s), the static state, the unstretched
+/// lengths (m; a line keeps each wire's in `line`).
+struct Reference {
+    section: Section,
+    speed: f64,
+    state: StaticState,
+    lengths: Vec<f64>,
+    line: Option<LineWires>,
+}
+
+/// The preparations' programmer checks: a finite, non-negative reference
+/// speed and a positive onset tolerance.
+fn check_entry(reference_speed: f64, options: StabilityOptions) {
+    assert!(reference_speed.is_finite() && reference_speed >= 0.0);
+    assert!(
+        options.tolerance.is_finite() && options.tolerance > 0.0,
+        "the onset tolerance must be positive"
+    );
 }
 
 /// `section` with its mean wind at `speed` (m/s).
@@ -233,17 +264,66 @@ impl Stability {
         reference_speed: f64,
         options: StabilityOptions,
     ) -> Result<Self, Error> {
-        assert!(reference_speed.is_finite() && reference_speed >= 0.0);
-        assert!(
-            options.tolerance.is_finite() && options.tolerance > 0.0,
-            "the onset tolerance must be positive"
-        );
+        check_entry(reference_speed, options);
         section.require_aerodynamics("a stability scan")?;
         let section = with_speed(&section, reference_speed);
         let lengths = statics::reference_lengths(&section)?;
         let state =
             statics::solve_at(&section, &lengths).map_err(|e| at_speed(e, reference_speed))?;
         let model = LinearModel::new(&section, &state);
+        let reference = Reference {
+            section,
+            speed: reference_speed,
+            state,
+            lengths,
+            line: None,
+        };
+        Self::about(reference, model, options)
+    }
+
+    /// As [`Self::prepare`] for the line of `wires` (each a wire's section,
+    /// in the line's order) joined by `spacers`: the statics of every wire,
+    /// the line's model and its basis. The damping keys, ice angle and wind
+    /// are the first wire's (the line shares them).
+    ///
+    /// # Errors
+    /// As [`Self::prepare`], for any wire; [`crate::error::CaseError`] if the
+    /// wires cannot be joined ([`crate::mesh::Mesh::joined`]).
+    ///
+    /// # Panics
+    /// As [`Self::prepare`], or if `wires` is empty.
+    pub fn prepare_line(
+        wires: &[Section],
+        spacers: &[InterphaseSpacer],
+        reference_speed: f64,
+        options: StabilityOptions,
+    ) -> Result<Self, Error> {
+        check_entry(reference_speed, options);
+        let (line, mesh) = LineWires::prepare(wires, spacers, reference_speed)?;
+        let reference = Reference {
+            section: line.sections[0].clone(),
+            speed: reference_speed,
+            state: line.states[0].clone(),
+            lengths: Vec::new(),
+            line: Some(line),
+        };
+        Self::about(reference, LinearModel::of_mesh(mesh), options)
+    }
+
+    /// The basis and structural damping of `model`, assembled about
+    /// `reference`.
+    fn about(
+        reference: Reference,
+        model: LinearModel,
+        options: StabilityOptions,
+    ) -> Result<Self, Error> {
+        let Reference {
+            section,
+            speed: reference_speed,
+            state,
+            lengths,
+            line,
+        } = reference;
         let n = model.dof_count();
         if options.modes == 0 || options.modes > n || options.basis < options.modes {
             return Err(SolveError::ModesExceedBasis {
@@ -282,6 +362,7 @@ impl Stability {
             section,
             reference_speed,
             state,
+            line,
             model,
             basis,
             damping,
@@ -317,6 +398,9 @@ impl Stability {
     /// # Errors
     /// A statics failure.
     pub fn linearised_at(&self, speed: f64) -> Result<Linearised, Error> {
+        if let Some(line) = &self.line {
+            return line.linearised_at(&self.model, speed);
+        }
         let section = with_speed(&self.section, speed);
         let state = statics::solve_at(&section, &self.lengths).map_err(|e| at_speed(e, speed))?;
         let mut model = self.model.clone();
@@ -422,13 +506,17 @@ impl Stability {
         if mode.family != Family::InPlane {
             return None;
         }
-        let wind = self.section.wind.as_ref()?;
-        let aero = span_aerodynamics(&self.section)?;
-        let span = &aero[mode.span];
+        let (section, state, j) = match &self.line {
+            Some(line) => line.span_owner(&self.model.mesh, mode.span),
+            None => (&self.section, &self.state, mode.span),
+        };
+        let wind = section.wind.as_ref()?;
+        let aero = span_aerodynamics(section)?;
+        let span = &aero[j];
         let coefficient =
             den_hartog_coefficient(&span.coefficients, span.ice_angle + wind.incidence);
         onset_speed(
-            self.state.spans[mode.span].mass_per_length,
+            state.spans[j].mass_per_length,
             ratio,
             mode.omega,
             wind.air_density,

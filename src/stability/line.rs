@@ -1,0 +1,115 @@
+//! The stability of a line of several wires (issue 23): the scan of
+//! [`super::Stability`] on the whole line's model, its wires joined by their
+//! interphase spacers.
+//!
+//! At every wind speed each wire's statics are re-solved with its own
+//! unstretched lengths (the wires are independent at rest: the rods carry no
+//! static load), the line's mesh is rebuilt from the wires' meshes on the
+//! same numbering and the model refilled on its pattern
+//! ([`LinearModel::refill_with`]); the aerodynamic damping and stiffness
+//! are those of the line's load, each wire's own load on its DOFs
+//! ([`crate::load::LineLoad`]). The projection, the mode tracking and the
+//! onset refinement are the section's.
+
+use super::{at_speed, forcing_damping, forcing_stiffness, with_speed, Linearised};
+use crate::assemble::LinearModel;
+use crate::error::Error;
+use crate::mesh::Mesh;
+use crate::model::interphase::InterphaseSpacer;
+use crate::model::Section;
+use crate::statics::{self, StaticState};
+
+/// The wires of a line under a stability scan, at its reference speed.
+#[derive(Debug, Clone)]
+pub struct LineWires {
+    /// Each wire's section with the mean wind at the reference speed, in
+    /// the line's order.
+    pub sections: Vec<Section>,
+    /// Each wire's static state at the reference speed.
+    pub states: Vec<StaticState>,
+    pub spacers: Vec<InterphaseSpacer>,
+    /// m, each wire's unstretched span lengths, kept over the scan.
+    lengths: Vec<Vec<f64>>,
+}
+
+/// The mesh of the line `sections` about `states`, with each wire's own
+/// mesh (what its load is built on).
+fn meshes(
+    sections: &[Section],
+    states: &[StaticState],
+    spacers: &[InterphaseSpacer],
+) -> Result<(Mesh, Vec<Mesh>), Error> {
+    let parts: Vec<Mesh> = (sections.iter().zip(states))
+        .map(|(s, st)| Mesh::new(s, st))
+        .collect();
+    let line = Mesh::joined(parts.clone(), spacers, |w| sections[w].label.clone())?;
+    Ok((line, parts))
+}
+
+impl LineWires {
+    /// Solves every wire's statics at `speed` (m/s) and meshes the line
+    /// about them.
+    ///
+    /// # Errors
+    /// A wire without `[aero]` or `[wind]`, a statics failure (saying the
+    /// speed), [`crate::error::CaseError`] from [`Mesh::joined`].
+    pub fn prepare(
+        sections: &[Section],
+        spacers: &[InterphaseSpacer],
+        speed: f64,
+    ) -> Result<(Self, Mesh), Error> {
+        let mut wires = Self {
+            sections: Vec::with_capacity(sections.len()),
+            states: Vec::with_capacity(sections.len()),
+            spacers: spacers.to_vec(),
+            lengths: Vec::with_capacity(sections.len()),
+        };
+        for section in sections {
+            section.require_aerodynamics("a stability scan")?;
+            let section = with_speed(section, speed);
+            let lengths = statics::reference_lengths(&section)?;
+            let state = statics::solve_at(&section, &lengths).map_err(|e| at_speed(e, speed))?;
+            wires.sections.push(section);
+            wires.states.push(state);
+            wires.lengths.push(lengths);
+        }
+        let (mesh, _) = meshes(&wires.sections, &wires.states, spacers)?;
+        Ok((wires, mesh))
+    }
+
+    /// `reference` (the line's model at the reference speed) refilled
+    /// about the wires' static states at `speed` (m/s), with the line
+    /// load's C_a and K_a there; `state` is the first wire's.
+    ///
+    /// # Errors
+    /// A statics failure.
+    pub fn linearised_at(&self, reference: &LinearModel, speed: f64) -> Result<Linearised, Error> {
+        let sections: Vec<Section> = (self.sections.iter())
+            .map(|s| with_speed(s, speed))
+            .collect();
+        let states = (sections.iter().zip(&self.lengths))
+            .map(|(s, l)| statics::solve_at(s, l).map_err(|e| at_speed(e, speed)))
+            .collect::<Result<Vec<_>, _>>()?;
+        let (mesh, parts) = meshes(&sections, &states, &self.spacers)?;
+        let wires: Vec<_> = sections.iter().zip(&states).collect();
+        let load = crate::load::aerodynamic_line(&wires, &parts, &mesh.lines)
+            .expect("aero and wind checked");
+        let mut model = reference.clone();
+        model.refill_with(mesh);
+        let damping = forcing_damping(&model, &load);
+        let stiffness = forcing_stiffness(&model, &load);
+        Ok(Linearised {
+            model,
+            state: states.into_iter().next().expect("a wire"),
+            damping,
+            stiffness,
+        })
+    }
+
+    /// The section and static state of the wire holding the line's span
+    /// `span` (global in the line's mesh), and the span's index on it.
+    pub fn span_owner<'a>(&'a self, mesh: &Mesh, span: usize) -> (&'a Section, &'a StaticState, usize) {
+        let w = mesh.line_of_span(span);
+        (&self.sections[w], &self.states[w], span - mesh.line(w).spans.start)
+    }
+}
