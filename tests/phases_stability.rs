@@ -7,7 +7,9 @@
 //!   bit for bit (the same mesh, numbering, load and arithmetic);
 //! - a line of two identical wires without spacers has every mode of the
 //!   wire twice, and a basis of twice the wire's modes spans the same shapes
-//!   on each wire: its onsets are the wire's, each twice;
+//!   on each wire: at every speed its eigenvalues are the wire's, each
+//!   twice (the branches that follow them are not compared: the tracking
+//!   by MAC cannot tell the two copies of a degenerate pair apart);
 //! - a rod between two identical wires, along the line joining them, is not
 //!   stretched when they move in phase (w_A = w_B) and their loads are equal:
 //!   the in-phase modes keep the wire's frequencies and onsets whatever the
@@ -102,27 +104,37 @@ fn a_line_of_one_phase_scans_as_its_section_bit_for_bit() {
     );
 }
 
+/// The eigenvalues λ (1/s) of the projected system at every scanned speed,
+/// the lowest `count` by damped frequency.
+fn spectra(analysis: &Stability, count: usize) -> Vec<Vec<faer::c64>> {
+    (SPEEDS.iter())
+        .map(|&u| {
+            let mut lambda = analysis.spectrum(u).expect("a spectrum").eigenvalues;
+            lambda.sort_by(|a, b| a.im.total_cmp(&b.im));
+            lambda.truncate(count);
+            lambda
+        })
+        .collect()
+}
+
 #[test]
-fn two_uncoupled_identical_wires_have_every_onset_of_the_wire_twice() {
-    let wire = wire_scan(8, 30);
-    let line = line_scan(&line_text(&[(0.0, 30.0), (3.0, 30.0)], ""), 16, 60);
-    for (k, b) in wire.branches.iter().enumerate() {
-        for copy in &line.branches[2 * k..2 * k + 2] {
-            let omega = copy.mode.omega;
-            assert!(
-                (omega - b.mode.omega).abs() < 1e-8 * b.mode.omega,
-                "mode {}: {omega} against {}",
-                k + 1,
-                b.mode.omega
-            );
-            for (z, zw) in copy.damping_ratio.iter().zip(&b.damping_ratio) {
-                assert!((z - zw).abs() < 1e-8, "mode {}: zeta {z} against {zw}", k + 1);
-            }
-            match (copy.onset_speed, b.onset_speed) {
-                (None, None) => {}
-                // Both refined to 0.01 m/s from the same bracket.
-                (Some(u), Some(uw)) => assert!((u - uw).abs() < 0.01, "{u} against {uw}"),
-                other => panic!("mode {}: onsets {other:?}", k + 1),
+fn two_uncoupled_identical_wires_have_every_eigenvalue_of_the_wire_twice() {
+    let section = Section::from_toml(&wire_text(), "test wire").expect("a valid case");
+    let wire = Stability::prepare(section, SPEEDS[0], options(8, 30)).expect("prepared");
+    let line = Line::from_toml(&line_text(&[(0.0, 30.0), (3.0, 30.0)], ""), "line").unwrap();
+    let sections: Vec<Section> = line.wires.iter().map(|w| w.section.clone()).collect();
+    let both = Stability::prepare_line(&sections, &[], SPEEDS[0], options(16, 60)).unwrap();
+    // A basis of twice the wire's modes: the wire's 30 lowest on each wire.
+    let (alone, twice) = (spectra(&wire, 16), spectra(&both, 32));
+    for ((u, a), b) in SPEEDS.iter().zip(&alone).zip(&twice) {
+        for (k, lambda) in a.iter().enumerate() {
+            for copy in &b[2 * k..2 * k + 2] {
+                // The Lanczos modes' own accuracy, far above round-off.
+                assert!(
+                    (copy - lambda).norm() < 1e-8 * lambda.norm(),
+                    "{u} m/s, eigenvalue {}: {copy} against {lambda}",
+                    k + 1
+                );
             }
         }
     }
