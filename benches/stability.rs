@@ -5,9 +5,13 @@
 //! (one core: the speeds in turn, faer's own parallelism off) against the
 //! speeds on rayon's pool, and one wind speed alone; and the serial scan of
 //! the same case with the twist DOF (issue 21: under 3 s on one core).
+//! And a line (issue 23: a three-phase line at most 3.3× one phase): the
+//! serial scan of phases A, B and C of `meshes/lines/three-phase-vertical.toml`
+//! (the shield wire left out) against phase A alone, 21 speeds 0–20 m/s.
 //! Run: `cargo bench --bench stability`; numbers in benches/README.md.
 
 use criterion::{criterion_group, criterion_main, Criterion};
+use gallop::model::line::Line;
 use gallop::model::Section;
 use gallop::stability::{Stability, StabilityOptions};
 use std::hint::black_box;
@@ -78,9 +82,41 @@ fn scan(c: &mut Criterion) {
     });
 }
 
+const LINE: &str = "meshes/lines/three-phase-vertical.toml";
+
+/// The wires of the shipped vertical line named in `phases`, in order.
+fn line_wires(phases: &[&str]) -> Vec<Section> {
+    let line = Line::from_file(std::path::Path::new(LINE)).expect("line");
+    (line.wires.into_iter())
+        .filter(|w| phases.contains(&w.name.as_str()))
+        .map(|w| w.section)
+        .collect()
+}
+
+fn line(c: &mut Criterion) {
+    let speeds: Vec<f64> = (0..21).map(|i| i as f64).collect();
+    let options = StabilityOptions {
+        parallel: false,
+        ..StabilityOptions::default()
+    };
+    faer::set_global_parallelism(faer::Par::Seq);
+    let mut group = c.benchmark_group("stability/line-21-speeds");
+    group.sample_size(10);
+    for (name, phases) in [("one-phase", &["A"][..]), ("three-phases", &["A", "B", "C"])] {
+        let wires = line_wires(phases);
+        let run = || {
+            let analysis =
+                Stability::prepare_line(&wires, &[], speeds[0], options).expect("prepare");
+            analysis.scan(&speeds).expect("scan")
+        };
+        group.bench_function(name, |b| b.iter(|| black_box(run())));
+    }
+    group.finish();
+}
+
 criterion_group! {
     name = benches;
     config = Criterion::default().without_plots();
-    targets = scan
+    targets = scan, line
 }
 criterion_main!(benches);

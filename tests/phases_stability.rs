@@ -89,7 +89,10 @@ fn lowest_in_plane_onset(scan: &Scan) -> f64 {
 
 #[test]
 fn a_line_of_one_phase_scans_as_its_section_bit_for_bit() {
-    let (single, line) = (wire_scan(10, 30), line_scan(&line_text(&[(0.0, 30.0)], ""), 10, 30));
+    let (single, line) = (
+        wire_scan(10, 30),
+        line_scan(&line_text(&[(0.0, 30.0)], ""), 10, 30),
+    );
     assert_eq!(single.branches.len(), line.branches.len());
     for (a, b) in single.branches.iter().zip(&line.branches) {
         assert_eq!(a.mode.omega.to_bits(), b.mode.omega.to_bits());
@@ -172,7 +175,15 @@ fn a_rigid_rod_between_stacked_phases_keeps_the_in_phase_onset_and_moves_the_oth
 fn stability_on_the_shipped_line_reports_every_phase() {
     let case = "meshes/lines/three-phase-vertical.toml";
     let (code, stdout, stderr) = cli_common::gallop(&[
-        "stability", case, "--wind", "0:16:4", "--modes", "6", "--basis", "30", "--json",
+        "stability",
+        case,
+        "--wind",
+        "0:16:4",
+        "--modes",
+        "6",
+        "--basis",
+        "30",
+        "--json",
     ]);
     assert_eq!(code, 0, "{stderr}");
     let v: serde_json::Value = serde_json::from_str(&stdout).expect("JSON");
@@ -185,16 +196,21 @@ fn stability_on_the_shipped_line_reports_every_phase() {
             .map(|s| s.as_f64().expect("a share"))
             .collect();
         assert_eq!(shares.len(), 4);
-        assert!((shares.iter().sum::<f64>() - 1.0).abs() < 1e-12, "{shares:?}");
+        assert!(
+            (shares.iter().sum::<f64>() - 1.0).abs() < 1e-12,
+            "{shares:?}"
+        );
         assert!(phases.contains(&m["phase"]));
     }
     assert_eq!(v["validity"].as_array().expect("per wire").len(), 4);
     for option in [["--theta", "0:90:45"], ["--out", "x.h5"]] {
-        let (code, _, stderr) = cli_common::gallop(&[
-            "stability", case, "--wind", "0:16:4", option[0], option[1],
-        ]);
+        let (code, _, stderr) =
+            cli_common::gallop(&["stability", case, "--wind", "0:16:4", option[0], option[1]]);
         assert_eq!(code, 2, "{stderr}");
-        assert!(stderr.contains(option[0]) && stderr.contains("not yet"), "{stderr}");
+        assert!(
+            stderr.contains(option[0]) && stderr.contains("not yet"),
+            "{stderr}"
+        );
     }
 }
 
@@ -210,8 +226,14 @@ fn a_line_built_of_a_wire_with_an_attachment_is_refused_naming_the_key() {
     match Mesh::of_line(&wires, &[]) {
         Err(gallop::error::CaseError::Invalid { key, reason, .. }) => {
             assert_eq!(key, "phase");
-            assert!(reason.contains("wire 2") && reason.contains("not yet"), "{reason}");
+            assert!(
+                reason.contains("wire 2") && reason.contains("not yet"),
+                "{reason}"
+            );
         }
-        other => panic!("expected the key `phase`, got {:?}", other.map(|m| m.dof_count())),
+        other => panic!(
+            "expected the key `phase`, got {:?}",
+            other.map(|m| m.dof_count())
+        ),
     }
 }

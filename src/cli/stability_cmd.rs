@@ -576,8 +576,8 @@ pub fn compute_line(
             .collect(),
         validity,
     };
-    if let Some(bad) = (report.modes.iter())
-        .find(|m| !(m.omega.is_finite() && m.min_damping_ratio.is_finite()))
+    if let Some(bad) =
+        (report.modes.iter()).find(|m| !(m.omega.is_finite() && m.min_damping_ratio.is_finite()))
     {
         return Err(OutputError::NonFiniteMode { index: bad.index }.into());
     }

@@ -84,7 +84,8 @@ impl Forcing for LineLoad {
         for w in &mut self.wires {
             let (q, v) = (slice(q, &w.dofs), slice(v, &w.dofs));
             let r = w.dofs.clone();
-            w.load.add_force(t, q, v, &mut f[r.clone()], &mut scratch[r]);
+            w.load
+                .add_force(t, q, v, &mut f[r.clone()], &mut scratch[r]);
         }
     }
 

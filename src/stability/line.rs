@@ -108,8 +108,16 @@ impl LineWires {
 
     /// The section and static state of the wire holding the line's span
     /// `span` (global in the line's mesh), and the span's index on it.
-    pub fn span_owner<'a>(&'a self, mesh: &Mesh, span: usize) -> (&'a Section, &'a StaticState, usize) {
+    pub fn span_owner<'a>(
+        &'a self,
+        mesh: &Mesh,
+        span: usize,
+    ) -> (&'a Section, &'a StaticState, usize) {
         let w = mesh.line_of_span(span);
-        (&self.sections[w], &self.states[w], span - mesh.line(w).spans.start)
+        (
+            &self.sections[w],
+            &self.states[w],
+            span - mesh.line(w).spans.start,
+        )
     }
 }
