@@ -102,7 +102,10 @@ fn line(c: &mut Criterion) {
     faer::set_global_parallelism(faer::Par::Seq);
     let mut group = c.benchmark_group("stability/line-21-speeds");
     group.sample_size(10);
-    for (name, phases) in [("one-phase", &["A"][..]), ("three-phases", &["A", "B", "C"])] {
+    for (name, phases) in [
+        ("one-phase", &["A"][..]),
+        ("three-phases", &["A", "B", "C"]),
+    ] {
         let wires = line_wires(phases);
         let run = || {
             let analysis =
