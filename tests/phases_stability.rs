@@ -27,7 +27,7 @@ mod stability_support;
 use gallop::mesh::Family;
 use gallop::model::line::Line;
 use gallop::model::Section;
-use gallop::stability::{Scan, Stability, StabilityOptions};
+use gallop::stability::{stability_map, stability_map_line, Scan, Stability, StabilityOptions};
 use stability_support::{level_span, sine_lift};
 
 const ELEMENTS: usize = 40;
@@ -203,7 +203,31 @@ fn stability_on_the_shipped_line_reports_every_phase() {
         assert!(phases.contains(&m["phase"]));
     }
     assert_eq!(v["validity"].as_array().expect("per wire").len(), 4);
-    for option in [["--theta", "0:90:45"], ["--out", "x.h5"]] {
+    assert!(v.get("map").is_none());
+    let (code, stdout, stderr) = cli_common::gallop(&[
+        "stability",
+        case,
+        "--wind",
+        "0:16:4",
+        "--modes",
+        "6",
+        "--basis",
+        "30",
+        "--theta",
+        "0:20:10",
+        "--json",
+    ]);
+    assert_eq!(code, 0, "{stderr}");
+    let v: serde_json::Value = serde_json::from_str(&stdout).expect("JSON");
+    let map = v["map"].as_array().expect("a map");
+    let thetas: Vec<f64> = (map.iter())
+        .map(|p| p["theta_deg"].as_f64().unwrap())
+        .collect();
+    assert_eq!(thetas, [0.0, 10.0, 20.0]);
+    assert!(map
+        .iter()
+        .all(|p| p["modes"].as_array().unwrap().len() == 6));
+    for option in [["--out", "x.h5"], ["--plot", "plots-x"]] {
         let (code, _, stderr) =
             cli_common::gallop(&["stability", case, "--wind", "0:16:4", option[0], option[1]]);
         assert_eq!(code, 2, "{stderr}");
@@ -236,4 +260,25 @@ fn a_line_built_of_a_wire_with_an_attachment_is_refused_naming_the_key() {
             other.map(|m| m.dof_count())
         ),
     }
+}
+
+#[test]
+fn the_map_of_a_line_of_one_phase_is_its_sections_bit_for_bit() {
+    let angles = [0.0, 0.2];
+    let section = Section::from_toml(&wire_text(), "test wire").expect("a valid case");
+    let single = stability_map(&section, &SPEEDS, &angles, options(6, 30)).expect("map");
+    let line = Line::from_toml(&line_text(&[(0.0, 30.0)], ""), "test line").expect("line");
+    let wires: Vec<Section> = line.wires.iter().map(|w| w.section.clone()).collect();
+    let joined = stability_map_line(&wires, &[], &SPEEDS, &angles, options(6, 30)).expect("map");
+    assert_eq!(single.len(), joined.len());
+    for (a, b) in single.iter().zip(&joined) {
+        assert_eq!(a.ice_angle, b.ice_angle);
+        for (x, y) in a.branches.iter().zip(&b.branches) {
+            assert_eq!(x.damping_ratio, y.damping_ratio);
+            assert_eq!(x.onset_speed, y.onset_speed);
+        }
+    }
+    // The angle reaches the scan: dC_L/dα + C_D = 1 − 3 cos α moves.
+    let onsets = |s: &Scan| lowest_in_plane_onset(s);
+    assert_ne!(onsets(&joined[0]), onsets(&joined[1]));
 }

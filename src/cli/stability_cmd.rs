@@ -153,6 +153,22 @@ pub struct Report {
     validity: crate::validity::ScanValidity,
 }
 
+/// The map's onsets, one point per scanned ice angle.
+fn map_points(scans: &[Scan]) -> Vec<MapPoint> {
+    (scans.iter())
+        .map(|s| MapPoint {
+            theta_deg: s.ice_angle.to_degrees(),
+            modes: (s.branches.iter())
+                .map(|b| MapOnset {
+                    index: b.mode.index,
+                    onset_speed: b.onset_speed,
+                    min_damping_ratio: b.min_damping_ratio,
+                })
+                .collect(),
+        })
+        .collect()
+}
+
 fn mode_reports(scan: &Scan) -> Vec<ModeReport> {
     scan.branches
         .iter()
@@ -270,17 +286,22 @@ fn print_tables(r: &Report) {
     print_den_hartog(&r.unstable_ranges_deg);
     print_validity(&r.validity);
     if let Some(map) = &r.map {
-        println!("{:>9} {:>12} {:>5}", "theta [°]", "onset [m/s]", "mode");
-        for p in map {
-            let lowest = p
-                .modes
-                .iter()
-                .filter_map(|m| m.onset_speed.map(|u| (u, m.index)))
-                .min_by(|a, b| a.0.total_cmp(&b.0));
-            match lowest {
-                Some((u, k)) => println!("{:>9.1} {:>12.2} {:>5}", p.theta_deg, u, k),
-                None => println!("{:>9.1} {:>12} {:>5}", p.theta_deg, "-", "-"),
-            }
+        print_map(map);
+    }
+}
+
+/// The lowest onset at every ice angle of the map.
+fn print_map(map: &[MapPoint]) {
+    println!("{:>9} {:>12} {:>5}", "theta [°]", "onset [m/s]", "mode");
+    for p in map {
+        let lowest = p
+            .modes
+            .iter()
+            .filter_map(|m| m.onset_speed.map(|u| (u, m.index)))
+            .min_by(|a, b| a.0.total_cmp(&b.0));
+        match lowest {
+            Some((u, k)) => println!("{:>9.1} {:>12.2} {:>5}", p.theta_deg, u, k),
+            None => println!("{:>9.1} {:>12} {:>5}", p.theta_deg, "-", "-"),
         }
     }
 }
@@ -374,23 +395,7 @@ pub fn compute(
             .iter()
             .map(|r| [r.start.to_degrees(), r.end.to_degrees()])
             .collect(),
-        map: map.map(|scans| {
-            scans
-                .iter()
-                .map(|s| MapPoint {
-                    theta_deg: s.ice_angle.to_degrees(),
-                    modes: s
-                        .branches
-                        .iter()
-                        .map(|b| MapOnset {
-                            index: b.mode.index,
-                            onset_speed: b.onset_speed,
-                            min_damping_ratio: b.min_damping_ratio,
-                        })
-                        .collect(),
-                })
-                .collect()
-        }),
+        map: map.as_deref().map(map_points),
         validity,
     };
     if let Some(bad) = report
@@ -430,7 +435,7 @@ pub fn run(args: StabilityArgs) -> Result<()> {
     }
     let line = Line::from_file(&args.case)?;
     if line.multi {
-        return run_line(&args, &line, &speeds, thetas.is_some());
+        return run_line(&args, &line, &speeds, thetas.as_deref());
     }
     let section = line.wires.into_iter().next().expect("one wire").section;
     super::resources::check(&section, super::resources::Work::Setup)?;
@@ -495,6 +500,10 @@ pub struct LineReport {
     /// Per wire, its static states checked against the linear model's
     /// range at every scanned speed and onset.
     validity: Vec<WireValidity>,
+    /// With `--theta`: the onsets at every ice angle, every iced wire's
+    /// ice at that angle.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    map: Option<Vec<MapPoint>>,
 }
 
 /// One wire's [`crate::validity::ScanValidity`].
@@ -515,13 +524,15 @@ pub struct LineComputed {
 
 /// The stability of the whole `line` (its wires joined by its interphase
 /// spacers) over `speeds` (m/s, ascending, not negative): `modes` modes
-/// followed on a basis of `basis`, each with its share per wire.
+/// followed on a basis of `basis`, each with its share per wire; with
+/// `thetas_deg`, the onsets over those ice angles too (the map).
 ///
 /// # Errors
 /// As [`compute`], for any wire.
 pub fn compute_line(
     line: &Line,
     speeds: &[f64],
+    thetas_deg: Option<&[f64]>,
     modes: usize,
     basis: usize,
 ) -> Result<LineComputed> {
@@ -534,6 +545,13 @@ pub fn compute_line(
         ..StabilityOptions::default()
     };
     let sections: Vec<Section> = line.wires.iter().map(|w| w.section.clone()).collect();
+    // The map first: a line without ice fails before any other work.
+    let map = thetas_deg
+        .map(|t| {
+            let angles: Vec<f64> = t.iter().map(|d| d.to_radians()).collect();
+            stability::stability_map_line(&sections, &line.spacers, speeds, &angles, options)
+        })
+        .transpose()?;
     let analysis = Stability::prepare_line(&sections, &line.spacers, speeds[0], options)?;
     let wires = analysis.line.as_ref().expect("a line's analysis");
     for (section, state) in wires.sections.iter().zip(&wires.states) {
@@ -575,6 +593,7 @@ pub fn compute_line(
             .map(|r| [r.start.to_degrees(), r.end.to_degrees()])
             .collect(),
         validity,
+        map: map.as_deref().map(map_points),
     };
     if let Some(bad) =
         (report.modes.iter()).find(|m| !(m.omega.is_finite() && m.min_damping_ratio.is_finite()))
@@ -588,11 +607,16 @@ pub fn compute_line(
     })
 }
 
-/// `gallop stability` on a line of several wires: the table or `--json`;
-/// `--theta`, `--out` and `--plot` are refused (not yet).
-fn run_line(args: &StabilityArgs, line: &Line, speeds: &[f64], map: bool) -> Result<()> {
+/// `gallop stability` on a line of several wires: the table or `--json`,
+/// with the map over `thetas` (degrees); `--out` and `--plot` are refused
+/// (not yet).
+fn run_line(
+    args: &StabilityArgs,
+    line: &Line,
+    speeds: &[f64],
+    thetas: Option<&[f64]>,
+) -> Result<()> {
     for (option, given) in [
-        ("--theta", map),
         ("--out", args.out.is_some()),
         ("--plot", args.plot.is_some()),
     ] {
@@ -605,7 +629,13 @@ fn run_line(args: &StabilityArgs, line: &Line, speeds: &[f64], map: bool) -> Res
     }
     let LineComputed {
         report, analysis, ..
-    } = compute_line(line, speeds, args.modes as usize, args.basis as usize)?;
+    } = compute_line(
+        line,
+        speeds,
+        thetas,
+        args.modes as usize,
+        args.basis as usize,
+    )?;
     for v in &report.validity {
         for warning in &v.validity.warnings {
             eprintln!("gallop: warning: phase `{}`: {warning}", v.phase);
@@ -637,6 +667,9 @@ fn run_line(args: &StabilityArgs, line: &Line, speeds: &[f64], map: bool) -> Res
     for v in &report.validity {
         print!("phase {}: ", v.phase);
         print_validity(&v.validity);
+    }
+    if let Some(map) = &report.map {
+        print_map(map);
     }
     println!(
         "phase columns: each wire's share of the reference mode's kinetic energy; the wires \

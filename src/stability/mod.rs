@@ -649,14 +649,57 @@ pub fn stability_map(
     ice_angles
         .iter()
         .map(|&theta| {
-            assert!(theta.is_finite(), "stability_map: ice angle not finite");
-            let mut s = section.clone();
-            if let Some(ice) = s.ice.as_mut() {
-                ice.angle = theta;
-            }
-            Stability::prepare(s, speeds[0], options)?.scan(speeds)
+            Stability::prepare(with_ice_angle(section, theta), speeds[0], options)?.scan(speeds)
         })
         .collect()
+}
+
+/// The stability map of a line ([`Stability::prepare_line`]): as
+/// [`stability_map`], every iced wire's ice at each angle of `ice_angles`
+/// (rad) in turn.
+///
+/// # Errors
+/// [`CaseError`](crate::error::CaseError) naming `ice` if no wire has ice;
+/// as [`Stability::prepare_line`] and [`Stability::scan`].
+///
+/// # Panics
+/// As [`stability_map`], or if `wires` is empty.
+pub fn stability_map_line(
+    wires: &[Section],
+    spacers: &[InterphaseSpacer],
+    speeds: &[f64],
+    ice_angles: &[f64],
+    options: StabilityOptions,
+) -> Result<Vec<Scan>, Error> {
+    if wires.iter().all(|w| w.ice.is_none()) {
+        return Err(wires[0]
+            .missing(
+                "ice",
+                "an ice-angle sweep needs ice on a wire (the angle it varies)",
+            )
+            .into());
+    }
+    assert!(!speeds.is_empty(), "stability_map: no wind speeds");
+    ice_angles
+        .iter()
+        .map(|&theta| {
+            let iced: Vec<Section> = wires.iter().map(|w| with_ice_angle(w, theta)).collect();
+            Stability::prepare_line(&iced, spacers, speeds[0], options)?.scan(speeds)
+        })
+        .collect()
+}
+
+/// `section` with its ice (if any) at angle `theta` (rad).
+///
+/// # Panics
+/// If `theta` is not finite.
+fn with_ice_angle(section: &Section, theta: f64) -> Section {
+    assert!(theta.is_finite(), "stability_map: ice angle not finite");
+    let mut s = section.clone();
+    if let Some(ice) = s.ice.as_mut() {
+        ice.angle = theta;
+    }
+    s
 }
 /// A statics failure at one wind speed of a scan, saying which speed: the
 /// case itself may be fine at the others.
