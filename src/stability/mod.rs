@@ -49,11 +49,13 @@
 
 pub mod chart;
 pub mod damping;
+pub mod line;
 pub mod reduced;
 pub mod track;
 
 pub use chart::{den_hartog_chart, DenHartogChart};
 pub use damping::{forcing_damping, forcing_stiffness};
+pub use line::LineWires;
 pub use reduced::{damping_ratio, Reduced, Spectrum, StructuralDamping};
 
 use crate::aero::{den_hartog_coefficient, onset_speed, span_aerodynamics};
@@ -63,6 +65,7 @@ use crate::linalg::SpdSolver;
 use crate::mesh::Family;
 use crate::modal::{self, classify, ModalOptions, Mode, Modes};
 use crate::model::damping::DampingModel;
+use crate::model::interphase::InterphaseSpacer;
 use crate::model::Section;
 use crate::statics::{self, StaticState};
 use faer::linalg::matmul::matmul;
@@ -161,6 +164,7 @@ impl Scan {
 pub struct Linearised {
     /// The model refilled about `state`.
     pub model: LinearModel,
+    /// The static state (of a line: its first wire's).
     pub state: StaticState,
     /// N·s/m, C_a: F ≈ −C_a v.
     pub damping: faer::sparse::SparseColMat<usize, f64>,
@@ -170,13 +174,19 @@ pub struct Linearised {
 }
 
 /// A stability analysis prepared at one ice angle: the reference state,
-/// model and basis.
+/// model and basis; of a section, or of a line of several wires
+/// ([`Stability::prepare_line`]).
 #[derive(Debug, Clone)]
 pub struct Stability {
+    /// The section (of a line: its first wire's, whose damping keys, wind
+    /// and ice angle the line shares).
     pub section: Section,
     /// m/s, the speed of the reference state and basis.
     pub reference_speed: f64,
+    /// The reference static state (of a line: its first wire's).
     pub state: StaticState,
+    /// The line's wires, `None` for a section.
+    pub line: Option<LineWires>,
     pub model: LinearModel,
     /// The undamped modes of the basis, M-orthonormal at the reference state.
     pub basis: Modes,
@@ -189,6 +199,27 @@ pub struct Stability {
     /// n × N, M Φ at the reference state: maps shapes to reference
     /// coordinates, η_ref = (MΦ)ᵀ x.
     mass_basis: Mat<f64>,
+}
+
+/// What a model is assembled about: the section (of a line, its first
+/// wire), the reference speed (m/s), the static state, the unstretched
+/// lengths (m; a line keeps each wire's in `line`).
+struct Reference {
+    section: Section,
+    speed: f64,
+    state: StaticState,
+    lengths: Vec<f64>,
+    line: Option<LineWires>,
+}
+
+/// The preparations' programmer checks: a finite, non-negative reference
+/// speed and a positive onset tolerance.
+fn check_entry(reference_speed: f64, options: StabilityOptions) {
+    assert!(reference_speed.is_finite() && reference_speed >= 0.0);
+    assert!(
+        options.tolerance.is_finite() && options.tolerance > 0.0,
+        "the onset tolerance must be positive"
+    );
 }
 
 /// `section` with its mean wind at `speed` (m/s).
@@ -239,17 +270,66 @@ impl Stability {
         reference_speed: f64,
         options: StabilityOptions,
     ) -> Result<Self, Error> {
-        assert!(reference_speed.is_finite() && reference_speed >= 0.0);
-        assert!(
-            options.tolerance.is_finite() && options.tolerance > 0.0,
-            "the onset tolerance must be positive"
-        );
+        check_entry(reference_speed, options);
         section.require_aerodynamics("a stability scan")?;
         let section = with_speed(&section, reference_speed);
         let lengths = statics::reference_lengths(&section)?;
         let state =
             statics::solve_at(&section, &lengths).map_err(|e| at_speed(e, reference_speed))?;
         let model = LinearModel::new(&section, &state);
+        let reference = Reference {
+            section,
+            speed: reference_speed,
+            state,
+            lengths,
+            line: None,
+        };
+        Self::about(reference, model, options)
+    }
+
+    /// As [`Self::prepare`] for the line of `wires` (each a wire's section,
+    /// in the line's order) joined by `spacers`: the statics of every wire,
+    /// the line's model and its basis. The damping keys, ice angle and wind
+    /// are the first wire's (the line shares them).
+    ///
+    /// # Errors
+    /// As [`Self::prepare`], for any wire; [`crate::error::CaseError`] if the
+    /// wires cannot be joined ([`crate::mesh::Mesh::joined`]).
+    ///
+    /// # Panics
+    /// As [`Self::prepare`], or if `wires` is empty.
+    pub fn prepare_line(
+        wires: &[Section],
+        spacers: &[InterphaseSpacer],
+        reference_speed: f64,
+        options: StabilityOptions,
+    ) -> Result<Self, Error> {
+        check_entry(reference_speed, options);
+        let (line, mesh) = LineWires::prepare(wires, spacers, reference_speed)?;
+        let reference = Reference {
+            section: line.sections[0].clone(),
+            speed: reference_speed,
+            state: line.states[0].clone(),
+            lengths: Vec::new(),
+            line: Some(line),
+        };
+        Self::about(reference, LinearModel::of_mesh(mesh), options)
+    }
+
+    /// The basis and structural damping of `model`, assembled about
+    /// `reference`.
+    fn about(
+        reference: Reference,
+        model: LinearModel,
+        options: StabilityOptions,
+    ) -> Result<Self, Error> {
+        let Reference {
+            section,
+            speed: reference_speed,
+            state,
+            lengths,
+            line,
+        } = reference;
         let n = model.dof_count();
         if options.modes == 0 || options.modes > n || options.basis < options.modes {
             return Err(SolveError::ModesExceedBasis {
@@ -288,6 +368,7 @@ impl Stability {
             section,
             reference_speed,
             state,
+            line,
             model,
             basis,
             damping,
@@ -323,6 +404,9 @@ impl Stability {
     /// # Errors
     /// A statics failure.
     pub fn linearised_at(&self, speed: f64) -> Result<Linearised, Error> {
+        if let Some(line) = &self.line {
+            return line.linearised_at(&self.model, speed);
+        }
         let section = with_speed(&self.section, speed);
         let state = statics::solve_at(&section, &self.lengths).map_err(|e| at_speed(e, speed))?;
         let mut model = self.model.clone();
@@ -433,13 +517,17 @@ impl Stability {
         if mode.family != Family::InPlane {
             return None;
         }
-        let wind = self.section.wind.as_ref()?;
-        let aero = span_aerodynamics(&self.section)?;
-        let span = &aero[mode.span];
+        let (section, state, j) = match &self.line {
+            Some(line) => line.span_owner(&self.model.mesh, mode.span),
+            None => (&self.section, &self.state, mode.span),
+        };
+        let wind = section.wind.as_ref()?;
+        let aero = span_aerodynamics(section)?;
+        let span = &aero[j];
         let coefficient =
             den_hartog_coefficient(&span.coefficients, span.ice_angle + wind.incidence);
         onset_speed(
-            self.state.spans[mode.span].mass_per_length,
+            state.spans[j].mass_per_length,
             ratio,
             mode.omega,
             wind.air_density,
@@ -585,15 +673,59 @@ pub fn stability_map(
     ice_angles
         .iter()
         .map(|&theta| {
-            assert!(theta.is_finite(), "stability_map: ice angle not finite");
-            let mut s = section.clone();
-            if let Some(ice) = s.ice.as_mut() {
-                ice.angle = theta;
-            }
-            Stability::prepare(s, speeds[0], options)?.scan(speeds)
+            Stability::prepare(with_ice_angle(section, theta), speeds[0], options)?.scan(speeds)
         })
         .collect()
 }
+
+/// The stability map of a line ([`Stability::prepare_line`]): as
+/// [`stability_map`], every iced wire's ice at each angle of `ice_angles`
+/// (rad) in turn.
+///
+/// # Errors
+/// [`CaseError`](crate::error::CaseError) naming `ice` if no wire has ice;
+/// as [`Stability::prepare_line`] and [`Stability::scan`].
+///
+/// # Panics
+/// As [`stability_map`], or if `wires` is empty.
+pub fn stability_map_line(
+    wires: &[Section],
+    spacers: &[InterphaseSpacer],
+    speeds: &[f64],
+    ice_angles: &[f64],
+    options: StabilityOptions,
+) -> Result<Vec<Scan>, Error> {
+    if wires.iter().all(|w| w.ice.is_none()) {
+        return Err(wires[0]
+            .missing(
+                "ice",
+                "an ice-angle sweep needs ice on a wire (the angle it varies)",
+            )
+            .into());
+    }
+    assert!(!speeds.is_empty(), "stability_map: no wind speeds");
+    ice_angles
+        .iter()
+        .map(|&theta| {
+            let iced: Vec<Section> = wires.iter().map(|w| with_ice_angle(w, theta)).collect();
+            Stability::prepare_line(&iced, spacers, speeds[0], options)?.scan(speeds)
+        })
+        .collect()
+}
+
+/// `section` with its ice (if any) at angle `theta` (rad).
+///
+/// # Panics
+/// If `theta` is not finite.
+fn with_ice_angle(section: &Section, theta: f64) -> Section {
+    assert!(theta.is_finite(), "stability_map: ice angle not finite");
+    let mut s = section.clone();
+    if let Some(ice) = s.ice.as_mut() {
+        ice.angle = theta;
+    }
+    s
+}
+
 /// The damping ratio an onset's refinement takes at a speed without a
 /// static twist: unstable, and far enough below any mode's ζ that the
 /// secant leans to the speeds that have a state.
