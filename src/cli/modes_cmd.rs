@@ -220,8 +220,7 @@ pub fn compute_line(line: &Line, count: usize) -> Result<LineComputed> {
         super::resources::check(&w.section, super::resources::Work::Setup)?;
     }
     let states = super::static_cmd::solve_line(line)?;
-    let wires: Vec<_> = line.wires.iter().map(|w| &w.section).zip(&states).collect();
-    let model = LinearModel::of_mesh(crate::mesh::Mesh::of_line(&wires, &line.spacers));
+    let model = LinearModel::of_mesh(crate::mesh::Mesh::of_line_case(line, &states));
     if count > model.dof_count() {
         return Err(Error::Usage(format!(
             "--count {count}: the line has only {} degrees of freedom (raise \
@@ -281,18 +280,24 @@ fn run_line(line: &Line, count: usize, json: bool) -> Result<()> {
         return Ok(());
     }
     let names: Vec<&str> = line.wires.iter().map(|w| w.name.as_str()).collect();
+    let (joints, joined) = match &line.bundle {
+        Some(b) => (format!("{} bundle spacers", b.spacers.len()), "the bundle's spacers"),
+        None => (
+            format!("{} interphase spacers", line.spacers.len()),
+            "the interphase spacers",
+        ),
+    };
     println!(
-        "{} ({} wires, {} interphase spacers, {} DOFs)",
+        "{} ({} wires, {joints}, {} DOFs)",
         line.title,
         names.len(),
-        line.spacers.len(),
         model.dof_count()
     );
     print_table(&report, &names);
     println!("zeta: {}", damping_note(&line.wires[0].section, &damping));
     println!(
         "phase columns: each wire's share of the mode's kinetic energy; the wires are coupled \
-         by the interphase spacers only (the towers are rigid)"
+         by {joined} only (the towers are rigid)"
     );
     Ok(())
 }

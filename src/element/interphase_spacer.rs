@@ -51,7 +51,7 @@ fn dot(a: Vec3, b: Vec3) -> f64 {
 }
 
 /// The static position of an attachment's point.
-fn point(mesh: &Mesh, at: &Attachment) -> Vec3 {
+pub(crate) fn point(mesh: &Mesh, at: &Attachment) -> Vec3 {
     let mut r = [0.0; 3];
     for (&k, w) in at.nodes.iter().zip(at.weights) {
         let n = &mesh.nodes[k];
@@ -63,7 +63,7 @@ fn point(mesh: &Mesh, at: &Attachment) -> Vec3 {
 }
 
 /// N/m, T/l of the cable element holding an attachment.
-fn cable_stiffness(mesh: &Mesh, span: usize, at: &Attachment) -> f64 {
+pub(crate) fn cable_stiffness(mesh: &Mesh, span: usize, at: &Attachment) -> f64 {
     mesh.cables[mesh.spans[span].elements.clone()]
         .iter()
         .find(|e| e.nodes == at.nodes)

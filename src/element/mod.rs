@@ -18,9 +18,11 @@
 //! Attachments are built from the case by the builders in [`ATTACHMENTS`];
 //! a new kind is one file and one line there (docs/architecture.md). An
 //! element between two wires of a line, the [`interphase_spacer`], is
-//! built by [`Mesh::of_line`] once the wires are joined.
+//! built by [`Mesh::of_line`] once the wires are joined; so is a bundle's
+//! [`bundle_spacer`] between its subconductor lines.
 
 pub mod attachment;
+pub mod bundle_spacer;
 pub mod cable;
 pub mod damper;
 pub mod detuning;

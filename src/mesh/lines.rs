@@ -8,6 +8,7 @@
 use super::{Mesh, SpanMesh};
 use crate::element::interphase_spacer;
 use crate::model::interphase::InterphaseSpacer;
+use crate::model::line::Line;
 use crate::model::Section;
 use crate::statics::StaticState;
 use std::ops::Range;
@@ -60,6 +61,22 @@ impl Mesh {
         let mut mesh = Self::join(parts);
         let built = interphase_spacer::build(&mesh, spacers);
         mesh.attachments.extend(built);
+        mesh
+    }
+
+    /// The mesh of a validated `line` about its wires' static `states` (in
+    /// its order): [`Self::of_line`] with its interphase spacers and, for a
+    /// bundle modelled as its subconductors (issue 24), the bundle's spacers.
+    ///
+    /// # Panics
+    /// As [`Self::of_line`].
+    pub fn of_line_case(line: &Line, states: &[StaticState]) -> Self {
+        let wires: Vec<_> = line.wires.iter().map(|w| &w.section).zip(states).collect();
+        let mut mesh = Self::of_line(&wires, &line.spacers);
+        if let Some(bundle) = &line.bundle {
+            let built = crate::element::bundle_spacer::build(&mesh, bundle);
+            mesh.attachments.extend(built);
+        }
         mesh
     }
 

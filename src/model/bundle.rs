@@ -40,6 +40,23 @@ pub struct BundleTable {
     /// counter-clockwise from +y (towards +z); 0 when absent.
     #[serde(default)]
     pub orientation_deg: f64,
+    /// `"equivalent"` (one chain, the default) or `"subconductors"` (a
+    /// chain per subconductor joined by spacer elements,
+    /// [`super::subconductors`]).
+    #[serde(default)]
+    pub model: BundleModel,
+}
+
+/// How a bundle is modelled (`[conductor] bundle.model`, docs/bundles.md
+/// § The two formulations).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum BundleModel {
+    /// One chain whose twist carries the subconductors.
+    #[default]
+    Equivalent,
+    /// A chain per subconductor at its place, the spacers as elements.
+    Subconductors,
 }
 
 /// A validated bundle.
@@ -64,6 +81,8 @@ pub struct Bundle {
     /// against the bundle's angle of attack, referred to one subconductor's
     /// diameter; empty without `[aero]`.
     pub tables: Vec<Coefficients>,
+    /// The formulation the case asks for.
+    pub model: BundleModel,
 }
 
 /// Degrees between the samples of [`Bundle::equivalent_coefficients`].
@@ -275,6 +294,7 @@ pub fn validate(
         subconductor: conductor.clone(),
         ice_angle: aero.ice_angle,
         tables: subconductor_tables(count, aero, label)?,
+        model: table.model,
     })
 }
 
@@ -380,6 +400,7 @@ mod tests {
             count,
             spacing,
             orientation_deg: 45.0,
+            model: BundleModel::Equivalent,
         };
         validate(&table, &conductor(), (true, false), no_aero(), "t")
     }
@@ -467,6 +488,7 @@ mod tests {
             count: 2,
             spacing: 0.45,
             orientation_deg: 0.0,
+            model: BundleModel::Equivalent,
         };
         let with = |flags| key(validate(&table, &conductor(), flags, no_aero(), "t"));
         assert_eq!(with((false, false)), "conductor.torsional_stiffness");

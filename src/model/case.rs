@@ -145,6 +145,12 @@ pub struct CaseFile {
     /// Rotational dashpots on the twist, to a fixed frame.
     #[serde(default, rename = "torsional_damper")]
     pub torsional_dampers: Vec<super::devices::TorsionalDamperTable>,
+    // A bundle's spacers (issue 24); see [`super::subconductors`].
+    /// Spacers evenly along every span.
+    pub spacers: Option<super::subconductors::SpacersTable>,
+    /// Spacers at given places.
+    #[serde(default, rename = "spacer")]
+    pub spacer_list: Vec<super::subconductors::SpacerTable>,
 }
 
 /// One `[[point_mass]]`: a concentrated mass fixed on a span.

@@ -77,8 +77,12 @@ pub struct Line {
     /// single-conductor case).
     pub spacers: Vec<InterphaseSpacer>,
     /// The case has `[[phase]]` tables (a single-conductor case has none
-    /// and its reports keep their one-section shape).
+    /// and its reports keep their one-section shape), or is a bundle
+    /// modelled as its subconductors.
     pub multi: bool,
+    /// A bundle as its subconductors (issue 24): the wires are its
+    /// subconductors, joined by these spacers ([`super::subconductors`]).
+    pub bundle: Option<super::subconductors::SubconductorBundle>,
 }
 
 fn invalid(label: &str, key: impl Into<String>, reason: impl Into<String>) -> CaseError {
@@ -105,6 +109,9 @@ impl Line {
     /// [`CaseError`] naming the key.
     pub fn from_toml(text: &str, label: &str) -> Result<Self, CaseError> {
         let case: CaseFile = case::parse_toml(text, label)?;
+        if case.phases.is_empty() && super::subconductors::wanted(&case) {
+            return super::subconductors::line(case, text, label);
+        }
         if case.phases.is_empty() {
             let section = Section::from_case(case, text, label)?;
             let c = section.clearance;
@@ -132,6 +139,7 @@ impl Line {
                 }],
                 spacers: Vec::new(),
                 multi: false,
+                bundle: None,
             });
         }
         shared_keys(&case, label)?;
@@ -208,6 +216,7 @@ impl Line {
             clearance,
             spacers,
             multi: true,
+            bundle: None,
         })
     }
 }

@@ -12,6 +12,7 @@ pub mod devices;
 pub mod interphase;
 pub mod line;
 pub mod solver;
+pub mod subconductors;
 pub mod torsion;
 
 use crate::aero::{Coefficients, Wind};
@@ -327,6 +328,8 @@ impl Section {
                 bundle::validate(b, &conductor, (twist_on, eccentric), context, label)
             })
             .transpose()?;
+        let lengths: Vec<f64> = supports.windows(2).map(|s| s[1].x - s[0].x).collect();
+        subconductors::check_section(&case, bundle.as_ref().map(|b| b.model), &lengths, label)?;
         if bundle.is_none()
             && case
                 .aero
