@@ -28,7 +28,7 @@ mod modal_support;
 
 use gallop::assemble::LinearModel;
 use gallop::error::CaseError;
-use gallop::mesh::{DofKind, Mesh};
+use gallop::mesh::{DofKind, Family, Mesh};
 use gallop::modal::{self, ModalOptions, Modes};
 use gallop::model::line::Line;
 use gallop::model::Section;
@@ -55,10 +55,10 @@ fn radius(count: usize) -> f64 {
 
 /// The span's case: a bundle of `count` in formulation `model`, with
 /// `extra` appended (spacer tables).
-fn case(count: usize, model: &str, extra: &str) -> String {
+fn case(count: usize, orientation_deg: f64, model: &str, extra: &str) -> String {
     let bundle = format!(
         "torsional_stiffness = {GJ}\npolar_inertia = {INERTIA}\nbundle = {{ count = {count}, \
-         spacing = {SPACING}, orientation_deg = {ORIENTATION_DEG}, model = \"{model}\" }}\n\
+         spacing = {SPACING}, orientation_deg = {orientation_deg}, model = \"{model}\" }}\n\
          [tension]"
     );
     level_case(&[SPAN], (0.0, 0.0), MASS, 3e7, TENSION, ELEMENTS).replacen("[tension]", &bundle, 1)
@@ -70,8 +70,9 @@ fn spaced(every: f64) -> String {
 }
 
 /// The equivalent bundle's lowest `count` modes.
-fn equivalent(count: usize, modes: usize) -> Modes {
-    let section = Section::from_toml(&case(count, "equivalent", ""), "equivalent").unwrap();
+fn equivalent(count: usize, orientation_deg: f64, modes: usize) -> Modes {
+    let text = case(count, orientation_deg, "equivalent", "");
+    let section = Section::from_toml(&text, "equivalent").unwrap();
     let state = statics::solve(&section).expect("statics");
     let model = LinearModel::new(&section, &state);
     modal::solve(&model, &ModalOptions::new(modes)).expect("modes")
@@ -102,7 +103,7 @@ enum Motion {
     Other,
 }
 
-fn motion(mesh: &Mesh, shape: faer::ColRef<'_, f64>, count: usize) -> Motion {
+fn motion(mesh: &Mesh, shape: faer::ColRef<'_, f64>, count: usize, orientation_deg: f64) -> Motion {
     let x = |node: usize, kind: DofKind| mesh.dofs.dof(node, kind).map_or(0.0, |d| shape[d]);
     let mut energy = [0.0; 4];
     for k in mesh.lines[0].nodes.clone() {
@@ -110,7 +111,7 @@ fn motion(mesh: &Mesh, shape: faer::ColRef<'_, f64>, count: usize) -> Motion {
         let moves: Vec<(f64, f64, f64)> = (0..count)
             .map(|s| {
                 let node = mesh.lines[s].nodes.start + k;
-                let c = (ORIENTATION_DEG.to_radians()) + 2.0 * PI * s as f64 / count as f64;
+                let c = orientation_deg.to_radians() + 2.0 * PI * s as f64 / count as f64;
                 let (v, w) = (x(node, DofKind::InPlane), x(node, DofKind::OutOfPlane));
                 // (y, z) ≈ (w, v) on a level span; the turn's direction at c.
                 (v, w, -c.sin() * w + c.cos() * v)
@@ -123,7 +124,7 @@ fn motion(mesh: &Mesh, shape: faer::ColRef<'_, f64>, count: usize) -> Motion {
         }
         let rest: f64 = (0..count)
             .map(|s| {
-                let c = (ORIENTATION_DEG.to_radians()) + 2.0 * PI * s as f64 / count as f64;
+                let c = orientation_deg.to_radians() + 2.0 * PI * s as f64 / count as f64;
                 let (v, w, _) = moves[s];
                 let dv = v - plunge - turn * c.cos();
                 let dw = w - sway + turn * c.sin();
@@ -142,58 +143,12 @@ fn motion(mesh: &Mesh, shape: faer::ColRef<'_, f64>, count: usize) -> Motion {
     [Motion::Plunge, Motion::Sway, Motion::Twist, Motion::Other][largest]
 }
 
-/// The twin and the quad, spacers every 50 m: the lowest 10 frequencies of
-/// the two formulations agree within 1 % (issue 24's validation; measured:
-/// within 6e-4), mode for mode in ascending order.
-#[test]
-fn the_two_formulations_agree_on_the_lowest_ten_frequencies() {
-    for count in [2, 4] {
-        let reference = equivalent(count, 10);
-        let (_, full, _) = subconductors(&case(count, "subconductors", &spaced(50.0)), 10);
-        for (k, (a, b)) in full.modes.iter().zip(&reference.modes).enumerate() {
-            let gap = a.omega / b.omega - 1.0;
-            eprintln!("{count}: mode {} {} {} {gap:e}", k + 1, a.omega, b.omega);
-            assert!(gap.abs() < 1e-2, "{count}: mode {}: {a:?} against {b:?}", k + 1);
-        }
-    }
-}
-
-/// The bundle's torsional frequencies of the subconductor model against
-/// the string equation of the reference, within 0.5 % with spacers every
-/// 25 m (measured: within …); the twist modes are those whose motion is
-/// mostly the bundle's turn.
-#[test]
-fn subconductor_twist_follows_the_tension_at_the_radius() {
-    for count in [2, 4] {
-        let r = radius(count);
-        let (model, full, l0) = subconductors(&case(count, "subconductors", &spaced(25.0)), 12);
-        let twists: Vec<f64> = (full.modes.iter().enumerate())
-            .filter(|(k, _)| motion(&model.mesh, full.shapes.col(*k), count) == Motion::Twist)
-            .map(|(_, m)| m.omega)
-            .take(3)
-            .collect();
-        assert_eq!(twists.len(), 3, "{count}: {twists:?}");
-        for (k, omega) in twists.iter().enumerate() {
-            let exact = (k + 1) as f64 * PI / l0
-                * ((GJ + TENSION * r * r) / (INERTIA + MASS * r * r)).sqrt();
-            eprintln!("{count}: twist {} {omega} {exact} {:e}", k + 1, omega / exact - 1.0);
-            assert!(
-                (omega / exact - 1.0).abs() < 5e-3,
-                "{count}: twist {}: {omega} against {exact}",
-                k + 1
-            );
-        }
-    }
-}
-
-/// Sway and plunge move the subconductors alike, so the rigid frames carry
-/// nothing: those modes are one subconductor's (the single conductor with
-/// its own twist), to 1e-8 (measured: …).
-#[test]
-fn the_bundle_sways_and_plunges_as_one_subconductor() {
-    let single = case(2, "equivalent", "").replace(
+/// One subconductor alone (the case without its bundle): its lowest
+/// out-of-plane and in-plane frequencies (rad/s), in order.
+fn one_subconductor() -> (Vec<f64>, Vec<f64>) {
+    let single = case(2, 0.0, "equivalent", "").replace(
         &format!(
-            "bundle = {{ count = 2, spacing = {SPACING}, orientation_deg = {ORIENTATION_DEG}, \
+            "bundle = {{ count = 2, spacing = {SPACING}, orientation_deg = 0, \
              model = \"equivalent\" }}\n"
         ),
         "",
@@ -201,28 +156,125 @@ fn the_bundle_sways_and_plunges_as_one_subconductor() {
     let section = Section::from_toml(&single, "single").unwrap();
     assert!(section.bundle.is_none());
     let state = statics::solve(&section).unwrap();
-    let alone = modal::solve(
-        &LinearModel::new(&section, &state),
-        &ModalOptions::new(6),
-    )
-    .unwrap();
-    let translations: Vec<f64> = (alone.modes.iter())
-        .filter(|m| m.family != gallop::mesh::Family::Torsional)
-        .map(|m| m.omega)
-        .collect();
-    for count in [2, 4] {
-        let (model, full, _) = subconductors(&case(count, "subconductors", &spaced(50.0)), 12);
-        let alike: Vec<f64> = (full.modes.iter().enumerate())
-            .filter(|(k, _)| {
-                let m = motion(&model.mesh, full.shapes.col(*k), count);
-                m == Motion::Sway || m == Motion::Plunge
-            })
+    let modes = modal::solve(&LinearModel::new(&section, &state), &ModalOptions::new(12)).unwrap();
+    let of = |family: Family| -> Vec<f64> {
+        (modes.modes.iter())
+            .filter(|m| m.family == family)
+            .map(|m| m.omega)
+            .collect()
+    };
+    (of(Family::OutOfPlane), of(Family::InPlane))
+}
+
+/// The estimate of the k-th bundle twist of the subconductor model: each
+/// subconductor moves r Θ along its circle, cos² c_s of it in its sagging
+/// span's plane, where its own stretch stiffens the symmetric modes
+/// (Irvine): with p the mean cos² c_s,
+///
+///   ω_k² = [((1 − p) ω_w,k² + p ω_v,k²) m_s r² + GJ_s (kπ/L₀)²] / (m_s r² + I_s),
+///
+/// ω_w,k, ω_v,k one subconductor's k-th out-of-plane and in-plane
+/// frequencies. At p = 0 (a vertical twin) it is the string equation of the
+/// reference; the equivalent model has p = 0 whatever the orientation.
+fn twist_estimate(k: usize, count: usize, orientation_deg: f64, l0: f64) -> f64 {
+    let (sway, plunge) = one_subconductor();
+    let r = radius(count);
+    let p = (0..count)
+        .map(|s| (orientation_deg.to_radians() + 2.0 * PI * s as f64 / count as f64).cos().powi(2))
+        .sum::<f64>()
+        / count as f64;
+    let mr2 = MASS * r * r;
+    let wave = (k + 1) as f64 * PI / l0;
+    let translation = (1.0 - p) * sway[k].powi(2) + p * plunge[k].powi(2);
+    ((translation * mr2 + GJ * wave * wave) / (mr2 + INERTIA)).sqrt()
+}
+
+/// A vertical twin (orientation 90°: a turn moves its subconductors across
+/// the wind, out of their spans' planes), spacers every 50 m: the lowest 10
+/// frequencies of the two formulations agree within 1 % (issue 24's
+/// validation), mode for mode in ascending order (measured: the sway and
+/// plunge modes within 3e-9, the twists 1.2e-3 to 3.5e-3 lower in the
+/// subconductor model, whose subconductors twist on their own GJ_s between
+/// spacers).
+#[test]
+fn a_vertical_twin_matches_the_equivalent_bundle() {
+    let reference = equivalent(2, 90.0, 10);
+    let (_, full, _) = subconductors(&case(2, 90.0, "subconductors", &spaced(50.0)), 10);
+    for (k, (a, b)) in full.modes.iter().zip(&reference.modes).enumerate() {
+        let gap = a.omega / b.omega - 1.0;
+        eprintln!("vertical twin: mode {} {} {} {gap:e}", k + 1, a.omega, b.omega);
+        assert!(gap.abs() < 1e-2, "mode {}: {a:?} against {b:?}", k + 1);
+    }
+}
+
+/// The bundle's twist in the subconductor model against [`twist_estimate`]
+/// within 0.5 % for the vertical twin (the string equation n (GJ_s + T_s
+/// r²) over n (I_s + m_s r²)), a horizontal twin (p = 1) and the quad at
+/// 45° (p = ½), spacers every 25 m (measured: within 6.2e-4, the first
+/// twists within 7e-5). The equivalent model misses the stretch: its first
+/// (symmetric) twist is 12.0 % (horizontal twin) and 6.2 % (quad) below the
+/// subconductor model's, 0.10 % above it for the vertical twin; its
+/// antisymmetric twists agree within 1 % (measured: 0.11 % to 0.12 %).
+#[test]
+fn subconductor_twist_follows_tension_radius_and_stretch() {
+    for (count, orientation) in [(2, 90.0), (2, 0.0), (4, 45.0)] {
+        let (model, full, l0) =
+            subconductors(&case(count, orientation, "subconductors", &spaced(25.0)), 14);
+        let twists: Vec<f64> = (full.modes.iter().enumerate())
+            .filter(|(k, _)| motion(&model.mesh, full.shapes.col(*k), count, orientation) == Motion::Twist)
             .map(|(_, m)| m.omega)
+            .take(3)
             .collect();
-        assert!(alike.len() >= 3, "{count}: {alike:?}");
-        for (a, b) in alike.iter().zip(&translations).take(3) {
-            eprintln!("{count}: {a} {b} {:e}", a / b - 1.0);
-            assert!((a / b - 1.0).abs() < 1e-8, "{count}: {a} against {b}");
+        assert_eq!(twists.len(), 3, "{count} at {orientation}: {twists:?}");
+        let reference = equivalent(count, orientation, 14);
+        let chain: Vec<f64> = (reference.modes.iter())
+            .filter(|m| m.family == Family::Torsional)
+            .map(|m| m.omega)
+            .collect();
+        for (k, omega) in twists.iter().enumerate() {
+            let estimate = twist_estimate(k, count, orientation, l0);
+            eprintln!(
+                "{count} at {orientation}: twist {} full {omega} estimate {estimate} ({:e}) equivalent {} ({:e})",
+                k + 1,
+                omega / estimate - 1.0,
+                chain[k],
+                omega / chain[k] - 1.0
+            );
+            assert!(
+                (omega / estimate - 1.0).abs() < 5e-3,
+                "{count} at {orientation}: twist {}: {omega} against {estimate}",
+                k + 1
+            );
+            if k % 2 == 1 {
+                assert!((omega / chain[k] - 1.0).abs() < 1e-2, "{omega} {}", chain[k]);
+            }
+        }
+    }
+}
+
+/// Sway and plunge move the subconductors alike, so the rigid frames carry
+/// nothing: those modes are one subconductor's, to 1e-7 (measured: 4e-9
+/// for the twin, 2.6e-8 for the quad: the eigensolver's round-off on the
+/// frames' penalty, 10⁶ times the cable's T/l).
+#[test]
+fn the_bundle_sways_and_plunges_as_one_subconductor() {
+    let (sway, plunge) = one_subconductor();
+    for count in [2, 4] {
+        let (model, full, _) =
+            subconductors(&case(count, ORIENTATION_DEG, "subconductors", &spaced(50.0)), 12);
+        let of = |want: Motion| -> Vec<f64> {
+            (full.modes.iter().enumerate())
+                .filter(|(k, _)| motion(&model.mesh, full.shapes.col(*k), count, ORIENTATION_DEG) == want)
+                .map(|(_, m)| m.omega)
+                .collect()
+        };
+        for (want, alone) in [(Motion::Sway, &sway), (Motion::Plunge, &plunge)] {
+            let got = of(want);
+            assert!(got.len() >= 2, "{count}: {want:?} {got:?}");
+            for (a, b) in got.iter().zip(alone.iter()) {
+                eprintln!("{count}: {want:?} {a} {b} {:e}", a / b - 1.0);
+                assert!((a / b - 1.0).abs() < 1e-7, "{count}: {a} against {b}");
+            }
         }
     }
 }
@@ -243,8 +295,8 @@ fn key(text: &str) -> String {
 
 #[test]
 fn bad_subconductor_keys_are_named() {
-    let sub = |extra: &str| case(2, "subconductors", extra);
-    assert_eq!(key(&case(2, "strands", "")), "conductor.bundle.model");
+    let sub = |extra: &str| case(2, ORIENTATION_DEG, "subconductors", extra);
+    assert_eq!(key(&case(2, 0.0, "strands", "")), "conductor.bundle.model");
     assert_eq!(key(&sub("")), "spacers");
     assert_eq!(key(&sub(&spaced(-5.0))), "spacers.every");
     assert_eq!(key(&sub("[spacers]\nevery = 50.0\nmass = -1.0\n")), "spacers.mass");
@@ -264,7 +316,7 @@ fn bad_subconductor_keys_are_named() {
     }
     // The equivalent model takes massless spacers, refuses their mass, and
     // spacers need a bundle.
-    let eq = |extra: &str| case(2, "equivalent", extra);
+    let eq = |extra: &str| case(2, ORIENTATION_DEG, "equivalent", extra);
     assert!(Section::from_toml(&eq(&spaced(50.0)), "eq").is_ok());
     assert_eq!(key(&eq("[spacers]\nevery = 50.0\nmass = 8.0\n")), "spacers.mass");
     let single = level_case(&[SPAN], (0.0, 0.0), MASS, 3e7, TENSION, 20) + &spaced(50.0);
