@@ -82,7 +82,10 @@ fn equivalent(count: usize, orientation_deg: f64, modes: usize) -> Modes {
 /// a subconductor's unstretched length L₀ (m).
 fn subconductors(text: &str, count: usize) -> (LinearModel, Modes, f64) {
     let line = Line::from_toml(text, "subconductors").expect("valid case");
-    assert_eq!(line.bundle.as_ref().map(|b| b.count), Some(line.wires.len()));
+    assert_eq!(
+        line.bundle.as_ref().map(|b| b.count),
+        Some(line.wires.len())
+    );
     let states: Vec<_> = (line.wires.iter())
         .map(|w| statics::solve(&w.section).expect("statics"))
         .collect();
@@ -132,14 +135,17 @@ fn motion(mesh: &Mesh, shape: faer::ColRef<'_, f64>, count: usize, orientation_d
             })
             .sum();
         let n = count as f64;
-        for (e, add) in energy
-            .iter_mut()
-            .zip([n * plunge * plunge, n * sway * sway, n * turn * turn, rest])
+        for (e, add) in
+            energy
+                .iter_mut()
+                .zip([n * plunge * plunge, n * sway * sway, n * turn * turn, rest])
         {
             *e += add;
         }
     }
-    let largest = (0..4).max_by(|&a, &b| energy[a].total_cmp(&energy[b])).unwrap();
+    let largest = (0..4)
+        .max_by(|&a, &b| energy[a].total_cmp(&energy[b]))
+        .unwrap();
     [Motion::Plunge, Motion::Sway, Motion::Twist, Motion::Other][largest]
 }
 
@@ -180,7 +186,11 @@ fn twist_estimate(k: usize, count: usize, orientation_deg: f64, l0: f64) -> f64 
     let (sway, plunge) = one_subconductor();
     let r = radius(count);
     let p = (0..count)
-        .map(|s| (orientation_deg.to_radians() + 2.0 * PI * s as f64 / count as f64).cos().powi(2))
+        .map(|s| {
+            (orientation_deg.to_radians() + 2.0 * PI * s as f64 / count as f64)
+                .cos()
+                .powi(2)
+        })
         .sum::<f64>()
         / count as f64;
     let mr2 = MASS * r * r;
@@ -202,7 +212,12 @@ fn a_vertical_twin_matches_the_equivalent_bundle() {
     let (_, full, _) = subconductors(&case(2, 90.0, "subconductors", &spaced(50.0)), 10);
     for (k, (a, b)) in full.modes.iter().zip(&reference.modes).enumerate() {
         let gap = a.omega / b.omega - 1.0;
-        eprintln!("vertical twin: mode {} {} {} {gap:e}", k + 1, a.omega, b.omega);
+        eprintln!(
+            "vertical twin: mode {} {} {} {gap:e}",
+            k + 1,
+            a.omega,
+            b.omega
+        );
         assert!(gap.abs() < 1e-2, "mode {}: {a:?} against {b:?}", k + 1);
     }
 }
@@ -218,10 +233,14 @@ fn a_vertical_twin_matches_the_equivalent_bundle() {
 #[test]
 fn subconductor_twist_follows_tension_radius_and_stretch() {
     for (count, orientation) in [(2, 90.0), (2, 0.0), (4, 45.0)] {
-        let (model, full, l0) =
-            subconductors(&case(count, orientation, "subconductors", &spaced(25.0)), 14);
+        let (model, full, l0) = subconductors(
+            &case(count, orientation, "subconductors", &spaced(25.0)),
+            14,
+        );
         let twists: Vec<f64> = (full.modes.iter().enumerate())
-            .filter(|(k, _)| motion(&model.mesh, full.shapes.col(*k), count, orientation) == Motion::Twist)
+            .filter(|(k, _)| {
+                motion(&model.mesh, full.shapes.col(*k), count, orientation) == Motion::Twist
+            })
             .map(|(_, m)| m.omega)
             .take(3)
             .collect();
@@ -246,7 +265,11 @@ fn subconductor_twist_follows_tension_radius_and_stretch() {
                 k + 1
             );
             if k % 2 == 1 {
-                assert!((omega / chain[k] - 1.0).abs() < 1e-2, "{omega} {}", chain[k]);
+                assert!(
+                    (omega / chain[k] - 1.0).abs() < 1e-2,
+                    "{omega} {}",
+                    chain[k]
+                );
             }
         }
     }
@@ -260,11 +283,15 @@ fn subconductor_twist_follows_tension_radius_and_stretch() {
 fn the_bundle_sways_and_plunges_as_one_subconductor() {
     let (sway, plunge) = one_subconductor();
     for count in [2, 4] {
-        let (model, full, _) =
-            subconductors(&case(count, ORIENTATION_DEG, "subconductors", &spaced(50.0)), 12);
+        let (model, full, _) = subconductors(
+            &case(count, ORIENTATION_DEG, "subconductors", &spaced(50.0)),
+            12,
+        );
         let of = |want: Motion| -> Vec<f64> {
             (full.modes.iter().enumerate())
-                .filter(|(k, _)| motion(&model.mesh, full.shapes.col(*k), count, ORIENTATION_DEG) == want)
+                .filter(|(k, _)| {
+                    motion(&model.mesh, full.shapes.col(*k), count, ORIENTATION_DEG) == want
+                })
                 .map(|(_, m)| m.omega)
                 .collect()
         };
@@ -299,15 +326,22 @@ fn bad_subconductor_keys_are_named() {
     assert_eq!(key(&case(2, 0.0, "strands", "")), "conductor.bundle.model");
     assert_eq!(key(&sub("")), "spacers");
     assert_eq!(key(&sub(&spaced(-5.0))), "spacers.every");
-    assert_eq!(key(&sub("[spacers]\nevery = 50.0\nmass = -1.0\n")), "spacers.mass");
+    assert_eq!(
+        key(&sub("[spacers]\nevery = 50.0\nmass = -1.0\n")),
+        "spacers.mass"
+    );
     let spacer = |body: &str| sub(&format!("[[spacer]]\n{body}\n"));
     assert_eq!(key(&spacer("span = 2\nposition = 0.5")), "spacer[1].span");
-    assert_eq!(key(&spacer("span = 1\nposition = 1.0")), "spacer[1].position");
+    assert_eq!(
+        key(&spacer("span = 1\nposition = 1.0")),
+        "spacer[1].position"
+    );
     assert_eq!(
         key(&spacer("span = 1\nposition = 0.5\nmass = -2.0")),
         "spacer[1].mass"
     );
-    let pendulum = "[[pendulum]]\nspan = 1\nposition = 0.5\nmass = 2.0\narm = 0.2\nangle_deg = -90.0\n";
+    let pendulum =
+        "[[pendulum]]\nspan = 1\nposition = 0.5\nmass = 2.0\narm = 0.2\nangle_deg = -90.0\n";
     assert_eq!(key(&sub(&(spaced(50.0) + pendulum))), "pendulum");
     // The single-section commands refuse the subconductor model.
     match Section::from_toml(&sub(&spaced(50.0)), "bundle case") {
@@ -318,7 +352,10 @@ fn bad_subconductor_keys_are_named() {
     // spacers need a bundle.
     let eq = |extra: &str| case(2, ORIENTATION_DEG, "equivalent", extra);
     assert!(Section::from_toml(&eq(&spaced(50.0)), "eq").is_ok());
-    assert_eq!(key(&eq("[spacers]\nevery = 50.0\nmass = 8.0\n")), "spacers.mass");
+    assert_eq!(
+        key(&eq("[spacers]\nevery = 50.0\nmass = 8.0\n")),
+        "spacers.mass"
+    );
     let single = level_case(&[SPAN], (0.0, 0.0), MASS, 3e7, TENSION, 20) + &spaced(50.0);
     assert_eq!(key(&single), "spacers");
     // A suspension tower is refused in the subconductor model.
@@ -331,4 +368,48 @@ fn bad_subconductor_keys_are_named() {
         1,
     ) + &spaced(50.0);
     assert_eq!(key(&towers), "support[2].kind");
+}
+
+/// `gallop modes --json` on a quad as subconductors: a wire per
+/// subconductor with its share of each mode (a bundle's sway moves the
+/// four alike: ¼ each, to 1e-6), and the single-section commands refuse
+/// the case naming the key, with exit 2.
+#[test]
+fn gallop_modes_reads_the_subconductor_model() {
+    let dir = std::env::temp_dir().join(format!("gallop-bundle-full-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("quad.toml");
+    let text = case(
+        4,
+        ORIENTATION_DEG,
+        "subconductors",
+        "[spacers]\nevery = 50.0\nmass = 8.0\n",
+    )
+    .replace("elements_per_span = 200", "elements_per_span = 60");
+    std::fs::write(&path, text).unwrap();
+    let gallop = |args: &[&str]| {
+        std::process::Command::new(env!("CARGO_BIN_EXE_gallop"))
+            .args(args)
+            .arg(&path)
+            .output()
+            .unwrap()
+    };
+    let out = gallop(&["modes", "--count", "4", "--json"]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let report: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let modes = report["modes"].as_array().unwrap();
+    assert_eq!(modes.len(), 4);
+    let first = modes[0]["participation"].as_array().unwrap();
+    assert_eq!(first.len(), 4);
+    for share in first {
+        assert!((share.as_f64().unwrap() - 0.25).abs() < 1e-6, "{first:?}");
+    }
+    let out = gallop(&["stability", "--wind", "1:2:1"]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("conductor.bundle.model"));
+    std::fs::remove_dir_all(&dir).ok();
 }

@@ -281,7 +281,10 @@ fn run_line(line: &Line, count: usize, json: bool) -> Result<()> {
     }
     let names: Vec<&str> = line.wires.iter().map(|w| w.name.as_str()).collect();
     let (joints, joined) = match &line.bundle {
-        Some(b) => (format!("{} bundle spacers", b.spacers.len()), "the bundle's spacers"),
+        Some(b) => (
+            format!("{} bundle spacers", b.spacers.len()),
+            "the bundle's spacers",
+        ),
         None => (
             format!("{} interphase spacers", line.spacers.len()),
             "the interphase spacers",

@@ -165,8 +165,12 @@ fn spacer(mesh: &Mesh, bundle: &SubconductorBundle, s: &BundleSpacer) -> Vec<Arc
         .map(|a| {
             let b = (a + 1) % n;
             let ends = [clamps[a].clone(), clamps[b].clone()];
-            Arc::new(SpacerLink::new(mesh, [spans[a], spans[b]], ends, bundle.radius))
-                as Arc<dyn Element>
+            Arc::new(SpacerLink::new(
+                mesh,
+                [spans[a], spans[b]],
+                ends,
+                bundle.radius,
+            )) as Arc<dyn Element>
         })
         .collect();
     if s.mass > 0.0 {

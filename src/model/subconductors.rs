@@ -156,7 +156,11 @@ pub fn spacers(
             mass,
         });
     }
-    placed.sort_by(|a, b| (a.span, a.position).partial_cmp(&(b.span, b.position)).expect("finite"));
+    placed.sort_by(|a, b| {
+        (a.span, a.position)
+            .partial_cmp(&(b.span, b.position))
+            .expect("finite")
+    });
     Ok(placed)
 }
 
@@ -214,7 +218,10 @@ pub fn line(case: CaseFile, text: &str, label: &str) -> Result<Line, CaseError> 
         .map(|s| s[1].x - s[0].x)
         .collect();
     let spacers = spacers(&case, &lengths, label)?;
-    let written = case.aero.as_ref().and_then(|a| a.subconductor_tables.clone());
+    let written = case
+        .aero
+        .as_ref()
+        .and_then(|a| a.subconductor_tables.clone());
     let wires = (0..bundle.count)
         .map(|s| {
             let mut c = case.clone();
@@ -273,7 +280,11 @@ pub fn check_section(
     let given = case.spacers.is_some() || !case.spacer_list.is_empty();
     match model {
         None if given => {
-            let key = if case.spacers.is_some() { "spacers" } else { "spacer" };
+            let key = if case.spacers.is_some() {
+                "spacers"
+            } else {
+                "spacer"
+            };
             Err(invalid(
                 label,
                 key,
