@@ -343,6 +343,8 @@ fn bad_subconductor_keys_are_named() {
     let pendulum =
         "[[pendulum]]\nspan = 1\nposition = 0.5\nmass = 2.0\narm = 0.2\nangle_deg = -90.0\n";
     assert_eq!(key(&sub(&(spaced(50.0) + pendulum))), "pendulum");
+    let wind = "[wind]\nspeed = 10.0\n";
+    assert_eq!(key(&sub(&(spaced(50.0) + wind))), "wind");
     // The single-section commands refuse the subconductor model.
     match Section::from_toml(&sub(&spaced(50.0)), "bundle case") {
         Err(CaseError::Invalid { key, .. }) => assert_eq!(key, "conductor.bundle.model"),
@@ -372,7 +374,8 @@ fn bad_subconductor_keys_are_named() {
 
 /// `gallop modes --json` on a quad as subconductors: a wire per
 /// subconductor with its share of each mode (a bundle's sway moves the
-/// four alike: ¼ each, to 1e-6), and the single-section commands refuse
+/// four alike: ¼ each, to 1e-6), the bundle's turn labelled torsional
+/// (`mesh::bundle_turn`), and the single-section commands refuse
 /// the case naming the key, with exit 2.
 #[test]
 fn gallop_modes_reads_the_subconductor_model() {
@@ -408,8 +411,26 @@ fn gallop_modes_reads_the_subconductor_model() {
     for share in first {
         assert!((share.as_f64().unwrap() - 0.25).abs() < 1e-6, "{first:?}");
     }
-    let out = gallop(&["stability", "--wind", "1:2:1"]);
-    assert_eq!(out.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&out.stderr).contains("conductor.bundle.model"));
+    // The bundle's turn is labelled its twist (the subconductors' shares
+    // alike there too): one of the lowest four, the second.
+    let families: Vec<&str> = modes
+        .iter()
+        .map(|m| m["family"].as_str().unwrap())
+        .collect();
+    assert_eq!(
+        families.iter().filter(|f| **f == "torsional").count(),
+        1,
+        "{families:?}"
+    );
+    assert_eq!(families[1], "torsional", "{families:?}");
+    for args in [&["stability", "--wind", "1:2:1"][..], &["ellipses"]] {
+        let out = gallop(args);
+        assert_eq!(out.status.code(), Some(2), "{args:?}");
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert!(
+            stderr.contains("conductor.bundle.model"),
+            "{args:?}: {stderr}"
+        );
+    }
     std::fs::remove_dir_all(&dir).ok();
 }

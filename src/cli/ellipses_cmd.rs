@@ -278,6 +278,17 @@ pub fn run(args: EllipsesArgs) -> Result<()> {
     let methods =
         Method::select(&args.method).map_err(|e| Error::Usage(format!("--method: {e}")))?;
     let line = Line::from_file(&args.case)?;
+    if line.bundle.is_some() {
+        // Its wires are one bundle's subconductors, not phases.
+        return Err(crate::error::CaseError::Invalid {
+            path: args.case.display().to_string(),
+            key: "conductor.bundle.model".into(),
+            reason: "\"subconductors\": `gallop ellipses` takes the equivalent bundle only \
+                     for now (model = \"equivalent\")"
+                .into(),
+        }
+        .into());
+    }
     if let Some(dir) = &args.plot {
         crate::output::check_output_dir(dir, "--plot")?;
     }

@@ -242,11 +242,15 @@ pub fn compute_line(line: &Line, count: usize) -> Result<LineComputed> {
                     .max_by(|&a, &b| shares[a].total_cmp(&shares[b]))
                     .expect("a wire");
                 let wire = mesh.line_of_span(m.span);
+                // A bundle as subconductors: its turn is its twist.
+                let turns = (line.bundle.as_ref()).is_some_and(|b| {
+                    crate::mesh::bundle_turn::turn_share(mesh, b.count, shape) > 0.5
+                });
                 ModeReport {
                     index: m.index,
                     omega: m.omega,
                     frequency: m.frequency,
-                    family: m.family,
+                    family: if turns { Family::Torsional } else { m.family },
                     symmetry: m.symmetry,
                     span: m.span - mesh.line(wire).spans.start + 1,
                     modal_mass: m.modal_mass,

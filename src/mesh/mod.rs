@@ -22,6 +22,7 @@
 //! because Irvine's inclined-cable theory is written in chord coordinates:
 //! the span's condensed stretch is then a fixed linear form in v.
 
+pub mod bundle_turn;
 pub mod dofs;
 pub mod lines;
 

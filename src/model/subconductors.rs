@@ -16,7 +16,9 @@
 //! Refused for now, naming the key: suspension towers (the bundle's yoke
 //! and string are not modelled: every support a dead-end), the devices
 //! placed on "the" conductor (`[[point_mass]]`, `[[damper]]`,
-//! `[[pendulum]]`, `[[torsional_damper]]`, `[[monitor]]`), and the commands
+//! `[[pendulum]]`, `[[torsional_damper]]`, `[[monitor]]`), `[wind]` (the
+//! spacers are not in the statics, which would swing each subconductor on
+//! its own), and the commands
 //! other than `gallop static` and `gallop modes` ([`super::Section`] refuses
 //! the model).
 
@@ -179,6 +181,15 @@ fn refused(case: &CaseFile, label: &str) -> Result<(), CaseError> {
             return Err(invalid(label, key, not_yet));
         }
     }
+    if case.wind.is_some() {
+        return Err(invalid(
+            label,
+            "wind",
+            "not yet with bundle model = \"subconductors\": each subconductor's statics would \
+             swing it under its own wind load, and the spacers, left out of the statics, would \
+             not hold them together; the equivalent model takes it",
+        ));
+    }
     if let Some(i) = (case.supports.iter()).position(|s| s.kind == SupportKindName::Suspension) {
         return Err(invalid(
             label,
@@ -251,7 +262,7 @@ pub fn line(case: CaseFile, text: &str, label: &str) -> Result<Line, CaseError> 
         title: whole.title.clone(),
         wires,
         ground: whole.ground.clone(),
-        clearance: whole.clearance.clone(),
+        clearance: whole.clearance,
         spacers: Vec::new(),
         multi: true,
         bundle: Some(SubconductorBundle {
