@@ -220,8 +220,7 @@ pub fn compute_line(line: &Line, count: usize) -> Result<LineComputed> {
         super::resources::check(&w.section, super::resources::Work::Setup)?;
     }
     let states = super::static_cmd::solve_line(line)?;
-    let wires: Vec<_> = line.wires.iter().map(|w| &w.section).zip(&states).collect();
-    let model = LinearModel::of_mesh(crate::mesh::Mesh::of_line(&wires, &line.spacers)?);
+    let model = LinearModel::of_mesh(crate::mesh::Mesh::of_line_case(line, &states)?);
     if count > model.dof_count() {
         return Err(Error::Usage(format!(
             "--count {count}: the line has only {} degrees of freedom (raise \
@@ -243,11 +242,15 @@ pub fn compute_line(line: &Line, count: usize) -> Result<LineComputed> {
                     .max_by(|&a, &b| shares[a].total_cmp(&shares[b]))
                     .expect("a wire");
                 let wire = mesh.line_of_span(m.span);
+                // A bundle as subconductors: its turn is its twist.
+                let turns = (line.bundle.as_ref()).is_some_and(|b| {
+                    crate::mesh::bundle_turn::turn_share(mesh, b.count, shape) > 0.5
+                });
                 ModeReport {
                     index: m.index,
                     omega: m.omega,
                     frequency: m.frequency,
-                    family: m.family,
+                    family: if turns { Family::Torsional } else { m.family },
                     symmetry: m.symmetry,
                     span: m.span - mesh.line(wire).spans.start + 1,
                     modal_mass: m.modal_mass,
@@ -281,18 +284,27 @@ fn run_line(line: &Line, count: usize, json: bool) -> Result<()> {
         return Ok(());
     }
     let names: Vec<&str> = line.wires.iter().map(|w| w.name.as_str()).collect();
+    let (joints, joined) = match &line.bundle {
+        Some(b) => (
+            format!("{} bundle spacers", b.spacers.len()),
+            "the bundle's spacers",
+        ),
+        None => (
+            format!("{} interphase spacers", line.spacers.len()),
+            "the interphase spacers",
+        ),
+    };
     println!(
-        "{} ({} wires, {} interphase spacers, {} DOFs)",
+        "{} ({} wires, {joints}, {} DOFs)",
         line.title,
         names.len(),
-        line.spacers.len(),
         model.dof_count()
     );
     print_table(&report, &names);
     println!("zeta: {}", damping_note(&line.wires[0].section, &damping));
     println!(
         "phase columns: each wire's share of the mode's kinetic energy; the wires are coupled \
-         by the interphase spacers only (the towers are rigid)"
+         by {joined} only (the towers are rigid)"
     );
     Ok(())
 }
