@@ -198,3 +198,47 @@ fn sweep_says_interrupted_with_cases_done_and_not_run() {
         )
     );
 }
+
+/// Goal: a nonlinear run (issue 22) stops at its next step on Ctrl-C with
+/// exit 130 and its files marked incomplete, none passing for a finished
+/// run: the result file says incomplete (holding the steps written), the
+/// CSV files carry the `.incomplete.csv` names. The run (the reference span
+/// of `tests/reference`, 100 elements, dt 0.01 s, an hour simulated) is far
+/// longer than the test waits: the signal comes once the result file is on
+/// disk.
+#[test]
+fn nonlinear_run_stops_and_marks_its_files_incomplete() {
+    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("cli_interrupt/nonlinear");
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("case.toml");
+    let text = include_str!("reference/span-300m.toml")
+        .replace("elements_per_span = 200", "elements_per_span = 100")
+        + "[solver]\ngeometry = \"nonlinear\"\ndt = 0.01\nduration = 3600.0\n\
+           [initial]\nkind = \"velocity\"\namplitude = 0.5\n";
+    std::fs::write(&path, text).unwrap();
+    let (h5, csv) = (dir.join("run.h5"), dir.join("csv"));
+    let running = Running::start(&["run", s(&path), "--out", s(&h5), "--csv", s(&csv)]);
+    running.wait_for_handler();
+    let deadline = Instant::now() + Duration::from_secs(120);
+    while !h5.exists() {
+        assert!(Instant::now() < deadline, "no result file");
+        std::thread::sleep(Duration::from_millis(20));
+    }
+    std::thread::sleep(Duration::from_millis(200));
+    let (code, lines) = running.interrupt();
+    assert_eq!(code, Some(130), "{lines:?}");
+    let m = message(&lines);
+    assert!(m.starts_with(&format!("{MESSAGE}; stopped at t = ")), "{m}");
+    assert!(m.ends_with("of 3600 s; results written so far are marked incomplete"));
+    let record = gallop::output::read_transient(&h5).unwrap();
+    assert!(!record.complete, "the file must say incomplete");
+    assert!(!record.time.is_empty() && record.last_time < 3600.0);
+    for name in ["monitors", "span_tension", "support_reactions"] {
+        assert!(
+            csv.join(format!("{name}.incomplete.csv")).is_file(),
+            "{name}"
+        );
+        assert!(!csv.join(format!("{name}.csv")).exists(), "{name}");
+    }
+}

@@ -119,6 +119,17 @@ fn result_files_read_back_as_the_json() {
         assert!(settled["max_magnitude"].as_f64().unwrap() <= largest);
     }
 
+    // The sidecar shows each element's tension at every step, a hyperslab
+    // of /transient/tension (issue 22 § Tension outputs).
+    let sidecar = std::fs::read_to_string(dir.join("run.xdmf")).unwrap();
+    assert_eq!(sidecar.matches(r#"Attribute Name="tension""#).count(), 3001);
+    let last = format!(
+        "run.h5:/transient/tension|{}:1:100:{}",
+        3000 * 100,
+        3001 * 100
+    );
+    assert!(sidecar.contains(&last), "no {last}");
+
     let file = hdf5_pure::File::open(&h5).unwrap();
     let summary = file.group("transient/summary").unwrap().attrs().unwrap();
     let text = summary.get("json").and_then(|a| a.as_str()).unwrap();
@@ -198,4 +209,68 @@ fn slack_reads_back_from_the_file() {
         .map(|r| r.split(',').nth(1).unwrap().parse::<f64>().unwrap())
         .fold(f64::INFINITY, f64::min);
     assert!(least < 0.0, "{least}");
+    // Its tension columns: per sample the span's largest and least element
+    // tension and slack elements, whose extremes and sum are the JSON's.
+    let mut lines = rows.lines();
+    let header = lines.next().unwrap();
+    assert_eq!(
+        header,
+        "t_s,span1_h_N,span1_max_tension_N,span1_min_tension_N,span1_slack_elements"
+    );
+    let columns: Vec<Vec<f64>> = lines
+        .map(|r| r.split(',').map(|x| x.parse().unwrap()).collect())
+        .collect();
+    assert_eq!(columns.len(), 4001);
+    let column = |k: usize| columns.iter().map(move |row| row[k]);
+    let largest = column(2).fold(f64::NEG_INFINITY, f64::max);
+    assert_eq!(largest, span["max_tension"].as_f64().unwrap());
+    assert_eq!(column(3).fold(f64::INFINITY, f64::min), 0.0);
+    let slack_sum: f64 = column(4).sum();
+    assert_eq!(slack_sum as usize, slack);
+    for (row, step) in columns.iter().zip(&tension) {
+        let (max, min) = step
+            .iter()
+            .fold((f64::NEG_INFINITY, f64::INFINITY), |(a, b), &t| {
+                (a.max(t), b.min(t))
+            });
+        assert_eq!((row[2], row[3]), (max, min));
+    }
+}
+
+/// Goal: a nonlinear run that fails (2 m up on the shipped 300 m Drake
+/// span: it falls slack and snaps taut, and Newton cannot follow at
+/// dt 0.01 s, as in `tests/nonlinear_run.rs`) exits 1 and leaves no file
+/// that passes for a finished run: the result file says incomplete with
+/// the steps before the failure, the CSV files carry the `.incomplete.csv`
+/// names.
+#[test]
+fn a_failed_run_marks_its_files_incomplete() {
+    let text = format!(
+        "{}[damping]\nratio = 0.0\n[solver]\ngeometry = \"nonlinear\"\ndt = 0.01\n\
+         duration = 2.0\n[initial]\nkind = \"perturbation\"\namplitude = 2.0\n",
+        include_str!("../meshes/single-span-300m.toml")
+    );
+    let (dir, path) = scratch("failed", &text);
+    let (h5, csv) = (dir.join("run.h5"), dir.join("csv"));
+    let (code, out, err) = gallop(&["run", s(&path), "--out", s(&h5), "--csv", s(&csv)]);
+    assert_eq!(code, 1, "{err}");
+    assert!(
+        err.contains("reduce dt") && !err.contains("panicked"),
+        "{err}"
+    );
+    assert!(!out.contains("NaN"), "{out}");
+    let record = read_transient(&h5).unwrap();
+    assert!(!record.complete, "the file must say incomplete");
+    assert!(
+        record.time.len() > 1 && record.last_time < 2.0,
+        "{}",
+        record.last_time
+    );
+    for name in ["monitors", "span_tension", "support_reactions"] {
+        assert!(
+            csv.join(format!("{name}.incomplete.csv")).is_file(),
+            "{name}"
+        );
+        assert!(!csv.join(format!("{name}.csv")).exists(), "{name}");
+    }
 }

@@ -341,3 +341,39 @@ fn average_acceleration_is_recognised_within_round_off() {
     );
     assert_eq!(Rule::of(Scheme::Rk4), None);
 }
+
+/// Goal: the linear path's load iteration keys (`solver.aero_load`,
+/// `solver.load_tolerance`) do nothing in the nonlinear geometry, whose
+/// Newton loop takes the wind in every iteration: they are refused, naming
+/// the key, under every implicit scheme, rather than silently ignored.
+#[test]
+fn load_iteration_keys_are_refused_in_the_nonlinear_geometry() {
+    for scheme in [
+        "scheme = \"newmark\"",
+        "scheme = \"hht\"",
+        "scheme = \"energy\"",
+    ] {
+        for (line, key) in [
+            ("aero_load = \"explicit\"", "solver.aero_load"),
+            ("aero_load = \"implicit\"", "solver.aero_load"),
+            ("load_tolerance = 1e-8", "solver.load_tolerance"),
+        ] {
+            let text = case(
+                100,
+                &format!("{scheme}\n{line}"),
+                (0.01, 1.0),
+                (1, 0.5, "in-plane"),
+                150.0,
+            );
+            match Section::from_toml(&text, "schemes") {
+                Err(CaseError::Invalid {
+                    key: named, reason, ..
+                }) => {
+                    assert_eq!(named, key, "{scheme}, {line}: {reason}");
+                    assert!(reason.contains("geometry = \"linear\""), "{reason}");
+                }
+                other => panic!("{scheme}, {line}: {other:?}"),
+            }
+        }
+    }
+}

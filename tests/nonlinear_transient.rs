@@ -112,3 +112,34 @@ fn energy_error_at_large_amplitude_falls_as_dt_squared() {
     let order = (coarse / fine).log2();
     assert!((order - 2.0).abs() < 0.25, "order {order}");
 }
+
+/// Goal: the modified Newton of the step (docs/nonlinear.md § Formulation)
+/// keeps its factorised matrix over most steps at 0.5 m/s and dt 0.01 s
+/// (fewer factorisations than a twentieth of the steps), and every step
+/// still ends in balance: M a₁ + f_int(u₁) = f_ext within 1e-5 of a node's
+/// weight (the kept matrix's error after the last increment is below a
+/// ninth of it, ~1e-6 of the weight; the tensions' round-off ~1e-8).
+#[test]
+fn modified_newton_keeps_its_matrix_and_the_balance() {
+    let (_, mut run) = started(0.5, 0.01);
+    let steps = 2000;
+    let weight = run.chain.node_load[2].abs();
+    let mut force = vec![0.0; run.u.len()];
+    let (mut worst, mut iterations) = (0.0_f64, 0);
+    for _ in 0..steps {
+        iterations += run.step().unwrap();
+        run.chain.internal(&run.u, &mut force, None);
+        for (i, f) in force.iter().enumerate() {
+            let r = run.chain.node_load[i % 3] - run.chain.node_mass * run.a[i] - f;
+            worst = worst.max(r.abs());
+        }
+    }
+    eprintln!(
+        "{steps} steps: {} factorisations, {iterations} iterations; largest imbalance {worst:.3e} N \
+         = {:.3e} of a node's weight",
+        run.factorisations,
+        worst / weight
+    );
+    assert!(run.factorisations < steps / 20, "{}", run.factorisations);
+    assert!(worst < 1e-5 * weight, "{worst}");
+}

@@ -8,7 +8,7 @@ use crate::integrate::newmark::LoadCoupling;
 use crate::model::solver::Geometry;
 use crate::model::Section;
 use crate::nonlinear::run::{Sample, SampleSink};
-use crate::output::csv::{column_prefix, CsvSink};
+use crate::output::csv::{column_prefix, CsvSink, TensionExtremes};
 use crate::output::model_data::{results_header, NodalMap};
 use crate::output::{self, MonitorInfo, ParamValue, ResultWriter, Step, TransientSetup};
 use crate::transient::{Outcome, ReactionSummary, Sink, SpanEnvelope, Transient, METRIC_CYCLES};
@@ -185,7 +185,10 @@ impl Files {
             .map(|(k, m)| column_prefix(&m.label, m.span, k < mesh.spans.len()))
             .collect();
         let csv = csv
-            .map(|dir| CsvSink::create(dir, mesh.spans.len(), &prefixes, map.has_twist()))
+            .map(|dir| {
+                let columns = (map.has_twist(), element_tension);
+                CsvSink::create(dir, mesh.spans.len(), &prefixes, columns)
+            })
             .transpose()?;
         let nodes = map.len();
         let twist_nodes = if map.has_twist() { nodes } else { 0 };
@@ -237,16 +240,23 @@ impl Files {
     }
 
     /// Writes the sample at `t` held in the nodal buffers (and
-    /// `reactions`), with the spans' added tension `h` (N) and, in a file
-    /// that records them, the elements' `tension` (N).
-    fn write(&mut self, t: f64, h: &[f64], tension: &[f64]) -> Result<()> {
+    /// `reactions`), with the spans' added tension `h` (N) and, in files
+    /// that record them, the elements' `tension` (N) and each span's
+    /// tension `extremes`.
+    fn write(
+        &mut self,
+        t: f64,
+        (h, extremes): (&[f64], &[TensionExtremes]),
+        tension: &[f64],
+    ) -> Result<()> {
         if let Some(csv) = &mut self.csv {
             let nodes = &self.monitor_nodes;
+            let spans = (h, extremes);
             csv.sample(
                 t,
                 &self.displacement,
                 &self.twist,
-                h,
+                spans,
                 &self.reactions,
                 nodes,
             )?;
@@ -283,7 +293,7 @@ impl Sink for Files {
         if self.h5.is_some() {
             self.map.nodal_into(v, &mut self.velocity);
         }
-        self.write(t, h, &[])
+        self.write(t, (h, &[]), &[])
     }
 
     fn reactions(&mut self, _t: f64, reactions: &[[f64; 3]]) -> Result<()> {
@@ -301,7 +311,7 @@ impl SampleSink for Files {
         self.velocity.copy_from_slice(s.velocity);
         self.reactions.copy_from_slice(s.reactions);
         let tension = if self.h5.is_some() { s.tension } else { &[] };
-        self.write(s.t, s.added_tension, tension)
+        self.write(s.t, (s.added_tension, s.extremes), tension)
     }
 }
 

@@ -13,7 +13,10 @@ use crate::transient::{Transient, METRIC_CYCLES};
 /// Runs `section` in the nonlinear geometry, writes the result files of
 /// `targets` and prints its summary (`json`: as JSON, no progress lines).
 pub(super) fn run(section: Section, targets: &Targets, json: bool) -> Result<()> {
-    let transient = Transient::prepare(section)?;
+    let mut transient = Transient::prepare(section)?;
+    // The monitors keep the latest cycles only, as the linear run's: the
+    // full histories go to the result files.
+    transient.bounded_monitors();
     let files = (targets.csv, targets.out.as_deref());
     let mut files = Files::open(&transient, targets.case, files, true)?;
     let stop = super::interrupt::stop_flag();

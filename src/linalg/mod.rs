@@ -5,6 +5,7 @@
 //! modal damping ([`RowBlock`]) and the solve with it ([`LowRankSolver`]).
 
 pub mod banded;
+pub mod block_tridiagonal;
 pub mod bordered;
 pub mod column_blocks;
 pub mod layout;

@@ -326,6 +326,23 @@ impl Solver {
                 Scheme::Energy
             }
         };
+        // The nonlinear geometry takes the wind inside each Newton iteration
+        // (RK4 at each stage): the linear path's load iteration keys would do
+        // nothing.
+        if s.geometry == Geometry::Nonlinear {
+            let keys = [
+                ("solver.aero_load", s.aero_load.is_some()),
+                ("solver.load_tolerance", s.load_tolerance.is_some()),
+            ];
+            if let Some((key, _)) = keys.iter().find(|(_, given)| *given) {
+                return Err(invalid(
+                    key,
+                    "applies only to geometry = \"linear\": the nonlinear geometry takes the \
+                     wind inside every Newton iteration, to the step's tolerance"
+                        .into(),
+                ));
+            }
+        }
         let divergence_limit = s
             .divergence_limit
             .map(|v| positive("solver.divergence_limit", v))

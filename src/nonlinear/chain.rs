@@ -13,7 +13,7 @@
 
 use super::aero::BarAero;
 use super::gradient;
-use crate::linalg::banded::BandCholesky;
+use crate::linalg::block_tridiagonal::BlockTridiagonalLdl;
 use crate::statics::SpanState;
 use crate::transient::initial::half_sines;
 use faer::sparse::SymbolicSparseColMat;
@@ -339,7 +339,7 @@ impl Chain {
     /// force whose work on u₁ − u₀ is exactly the change of strain energy,
     /// and, when given, adds into `tangent` its derivative in u₁, made
     /// symmetric (the bar vector d₁ replaced by the midpoint d_mid in the
-    /// stress's derivative, exact as d₁ → d₀) so the band Cholesky can take
+    /// stress's derivative, exact as d₁ → d₀) so the Cholesky factor can take
     /// it.
     pub fn discrete_gradient(
         &self,
@@ -440,11 +440,11 @@ impl Chain {
 
     /// Factorises the pattern values `a` into `factor` (allocated on the
     /// first call, reused after); false when `a` is not positive definite.
-    pub fn factorise(&self, a: &[f64], factor: &mut Option<BandCholesky>) -> bool {
+    pub fn factorise(&self, a: &[f64], factor: &mut Option<BlockTridiagonalLdl>) -> bool {
         match factor {
-            Some(f) => f.refactor(&self.pattern, a),
+            Some(f) => f.refactor(a),
             None => {
-                *factor = BandCholesky::new(&self.pattern, a);
+                *factor = BlockTridiagonalLdl::new(&self.pattern, a);
                 factor.is_some()
             }
         }

@@ -27,7 +27,7 @@ pub mod rk4;
 pub mod run;
 
 use crate::error::{CaseError, SolveError};
-use crate::linalg::banded::BandCholesky;
+use crate::linalg::block_tridiagonal::BlockTridiagonalLdl;
 use crate::model::{Section, SupportKind};
 pub use chain::Chain;
 
@@ -68,7 +68,7 @@ pub fn equilibrium(chain: &Chain) -> Result<Vec<f64>, SolveError> {
     let n = chain.dofs();
     let (mut u, mut force, mut residual) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
     let mut tangent = vec![0.0; chain.stored()];
-    let mut factor: Option<BandCholesky> = None;
+    let mut factor: Option<BlockTridiagonalLdl> = None;
     let (rest, mut load) = (vec![0.0; n], vec![0.0; n]);
     chain.external(&u, &rest, &mut load);
     let scale = load.iter().map(|f| f.abs()).fold(0.0, f64::max).max(1e-300);

@@ -30,18 +30,35 @@
 //! energy: the wind works). The aerodynamic terms stay out of J (module
 //! docs of [`super::aero`]).
 //!
-//! The iteration matrix is refactorised per iteration in place (band
-//! Cholesky, the pattern fixed). Damping is Rayleigh, C = α M + β K_t(u_s),
-//! with the tangent at the static state u_s.
+//! Newton is modified: the factorised iteration matrix is kept from
+//! iteration to iteration and from step to step while it still contracts
+//! the increments by [`CONTRACTION`] an iteration, and refactorised (in
+//! place: the block-tridiagonal LDLᵀ of
+//! `crate::linalg::block_tridiagonal`) at the present iterate when it
+//! does not. An increment of a kept matrix larger than the one before it
+//! is dropped, and the rest of that step is Newton proper (a fresh matrix
+//! every iteration): through slack the tangent changes too much for a kept
+//! one. At dt 0.01 s the inertia 4/dt² M and the bars' axial stiffness
+//! dominate J, and both change little over a step, so most steps converge
+//! on the kept matrix; the converged u₁ solves the same r(u₁) = 0 to the
+//! same increment tolerance (with a contraction ρ ≤ [`CONTRACTION`], the
+//! error left after the last increment δ is at most ρ/(1 − ρ) δ < δ/9).
+//! Damping is Rayleigh, C = α M + β K_t(u_s), with the tangent at the
+//! static state u_s.
 
 use super::{Chain, MAX_ITERATIONS};
 use crate::error::IntegrateError;
-use crate::linalg::banded::BandCholesky;
+use crate::linalg::block_tridiagonal::BlockTridiagonalLdl;
 use crate::model::solver::Scheme;
 
 /// Relative size of the last Newton increment (to the largest displacement,
 /// at least 1 mm) below which a step has converged.
 pub const TOLERANCE: f64 = 1e-10;
+
+/// The largest ratio of an increment to the one before it under a kept
+/// iteration matrix: a slower contraction refactorises it at the present
+/// iterate (module docs).
+pub const CONTRACTION: f64 = 0.1;
 
 /// How far `solver.gamma` and `solver.beta` may be from ½ and ¼ for the
 /// average-acceleration rule: a case's decimal 0.5 and 0.25 are exact, but
@@ -86,6 +103,13 @@ impl Rule {
     }
 }
 
+/// Which velocity C multiplies ([`Newmark::damp`]).
+#[derive(Debug, Clone, Copy)]
+enum Velocity {
+    End,
+    Mid,
+}
+
 /// HHT's second-order γ and β for `alpha` (the linear path's
 /// [`crate::integrate::newmark::NewmarkParams::hht`]).
 fn hht_gamma_beta(alpha: f64) -> (f64, f64) {
@@ -110,6 +134,8 @@ pub struct Newmark {
     pub a: Vec<f64>,
     /// N·s/m, C's pattern values.
     damping: Vec<f64>,
+    /// C = 0: C v is skipped.
+    undamped: bool,
     /// Work vectors: last step's state, the internal force, C v, residual;
     /// HHT's f_int(u₀) + C v₀ (empty for the other rules).
     u0: Vec<f64>,
@@ -121,7 +147,12 @@ pub struct Newmark {
     residual: Vec<f64>,
     start_force: Vec<f64>,
     tangent: Vec<f64>,
-    factor: Option<BandCholesky>,
+    /// The factorised iteration matrix, kept over iterations and steps
+    /// (module docs); `stale` asks for a new one at the next iteration.
+    factor: Option<BlockTridiagonalLdl>,
+    stale: bool,
+    /// Factorisations of the iteration matrix so far.
+    pub factorisations: usize,
 }
 
 impl Newmark {
@@ -142,6 +173,7 @@ impl Newmark {
         chain.internal(static_u, &mut force, Some(&mut damping));
         damping.iter_mut().for_each(|c| *c *= beta);
         chain.add_diagonal(&mut damping, alpha * chain.node_mass);
+        let undamped = damping.iter().all(|c| *c == 0.0);
         let mut s = Self {
             rule: Rule::Trapezoidal,
             dt,
@@ -156,9 +188,12 @@ impl Newmark {
             start_force: Vec::new(),
             tangent: vec![0.0; chain.stored()],
             factor: None,
+            stale: true,
+            factorisations: 0,
             u,
             v,
             damping,
+            undamped,
             force,
             chain,
         };
@@ -182,6 +217,7 @@ impl Newmark {
         Self {
             rule,
             start_force,
+            stale: true,
             ..self
         }
     }
@@ -211,33 +247,51 @@ impl Newmark {
         for i in 0..n {
             self.u[i] += dt * self.v0[i] + 0.5 * dt * dt * self.a0[i];
         }
-        let mut increment = f64::INFINITY;
+        let (mut increment, mut previous) = (f64::INFINITY, f64::INFINITY);
+        // Cleared for the rest of the step once the kept matrix has sent an
+        // iterate away: Newton proper from there.
+        let mut keep = true;
         for iteration in 1..=MAX_ITERATIONS {
             self.kinematics();
-            self.assemble();
-            if !self.chain.factorise(&self.tangent, &mut self.factor) {
-                break;
+            let refactorise = self.stale;
+            self.assemble(refactorise);
+            if refactorise {
+                if !self.chain.factorise(&self.tangent, &mut self.factor) {
+                    break;
+                }
+                self.stale = false;
+                self.factorisations += 1;
             }
             let factor = self.factor.as_ref().expect("factorised");
             factor.solve_in_place(&mut self.residual);
-            let mut largest = 1e-3_f64;
-            increment = 0.0;
-            for i in 0..n {
-                self.u[i] += self.residual[i];
-                increment = increment.max(self.residual[i].abs());
-                largest = largest.max(self.u[i].abs());
-            }
+            increment = self.residual.iter().fold(0.0, |m: f64, d| m.max(d.abs()));
             if !increment.is_finite() {
                 return Err(IntegrateError::Diverged {
                     t: self.time + dt,
                     cause: "the nonlinear Newton step gave a non-finite displacement".into(),
                 });
             }
+            if !refactorise && increment > previous {
+                // The kept matrix would send the iterate away (through
+                // slack, say): the increment is dropped, and the matrix
+                // refactorised at this iterate.
+                (self.stale, keep) = (true, false);
+                continue;
+            }
+            let mut largest = 1e-3_f64;
+            for i in 0..n {
+                self.u[i] += self.residual[i];
+                largest = largest.max(self.u[i].abs());
+            }
             if increment <= TOLERANCE * largest {
                 self.kinematics();
                 self.time += dt;
                 return Ok(iteration);
             }
+            // A matrix that does not contract the increments fast enough
+            // is replaced at this iterate.
+            self.stale = !keep || increment > CONTRACTION * previous;
+            previous = increment;
         }
         Err(IntegrateError::NoConvergence {
             scheme: match self.rule {
@@ -278,10 +332,11 @@ impl Newmark {
         }
     }
 
-    /// The residual r(u₁) and the iteration matrix of the rule at u₁.
-    fn assemble(&mut self) {
+    /// The residual r(u₁) and, if `with_matrix`, the iteration matrix of
+    /// the rule at u₁.
+    fn assemble(&mut self, with_matrix: bool) {
         if let Rule::Hht { alpha } = self.rule {
-            return self.assemble_hht(alpha);
+            return self.assemble_hht(alpha, with_matrix);
         }
         let (dt, m) = (self.dt, self.chain.node_mass);
         let trapezoidal = self.rule == Rule::Trapezoidal;
@@ -292,24 +347,21 @@ impl Newmark {
         } else {
             (2.0 / (dt * dt), 1.0 / dt)
         };
-        self.tangent.copy_from_slice(&self.damping);
-        self.tangent.iter_mut().for_each(|c| *c *= kv);
-        self.chain.add_diagonal(&mut self.tangent, ka * m);
-        let tangent = Some(&mut self.tangent[..]);
+        if with_matrix {
+            self.tangent.copy_from_slice(&self.damping);
+            self.tangent.iter_mut().for_each(|c| *c *= kv);
+            self.chain.add_diagonal(&mut self.tangent, ka * m);
+        }
+        let tangent = with_matrix.then_some(&mut self.tangent[..]);
         if trapezoidal {
             self.chain.internal(&self.u, &mut self.force, tangent);
-            self.chain
-                .multiply(&self.damping, &self.v, &mut self.damped);
+            self.damp(Velocity::End);
             self.chain.external(&self.u, &self.v, &mut self.external);
         } else {
             let ends = (&self.u0[..], &self.u[..]);
             self.chain.discrete_gradient(ends, &mut self.force, tangent);
-            // C v_mid, the midpoint velocity held in `residual` meanwhile.
-            for i in 0..self.chain.dofs() {
-                self.residual[i] = 0.5 * (self.v0[i] + self.v[i]);
-            }
-            self.chain
-                .multiply(&self.damping, &self.residual, &mut self.damped);
+            self.damp(Velocity::Mid);
+            let ends = (&self.u0[..], &self.u[..]);
             let states = (&self.v0[..], &self.v[..]);
             (self.chain).external_between(ends, states, &mut self.external);
         }
@@ -318,28 +370,50 @@ impl Newmark {
         }
     }
 
-    /// HHT's residual and iteration matrix at u₁ (module docs).
-    fn assemble_hht(&mut self, alpha: f64) {
+    /// HHT's residual and, if `with_matrix`, its iteration matrix at u₁
+    /// (module docs).
+    fn assemble_hht(&mut self, alpha: f64, with_matrix: bool) {
         let dt = self.dt;
         let (gamma, beta) = hht_gamma_beta(alpha);
         let m = self.chain.node_mass;
         let w = 1.0 - alpha;
         // (1 − α)(γ/(β dt) C + K_t) + M/(β dt²).
-        self.tangent.copy_from_slice(&self.damping);
-        let kv = gamma / (beta * dt);
-        self.tangent.iter_mut().for_each(|c| *c *= kv);
-        let tangent = Some(&mut self.tangent[..]);
+        if with_matrix {
+            self.tangent.copy_from_slice(&self.damping);
+            let kv = gamma / (beta * dt);
+            self.tangent.iter_mut().for_each(|c| *c *= kv);
+        }
+        let tangent = with_matrix.then_some(&mut self.tangent[..]);
         self.chain.internal(&self.u, &mut self.force, tangent);
-        self.tangent.iter_mut().for_each(|c| *c *= w);
-        self.chain
-            .add_diagonal(&mut self.tangent, m / (beta * dt * dt));
-        self.chain
-            .multiply(&self.damping, &self.v, &mut self.damped);
+        if with_matrix {
+            self.tangent.iter_mut().for_each(|c| *c *= w);
+            self.chain
+                .add_diagonal(&mut self.tangent, m / (beta * dt * dt));
+        }
+        self.damp(Velocity::End);
         self.chain.external(&self.u, &self.v, &mut self.external);
         for i in 0..self.chain.dofs() {
             let new_end = self.damped[i] + self.force[i] - self.external[i];
             self.residual[i] = -m * self.a[i] - w * new_end - alpha * self.start_force[i];
         }
+    }
+
+    /// C v into `damped` for the step's end velocity v₁ or the midpoint
+    /// (v₀ + v₁)/2 (held in `residual` meanwhile); nothing to do undamped.
+    fn damp(&mut self, velocity: Velocity) {
+        if self.undamped {
+            return;
+        }
+        let v = match velocity {
+            Velocity::End => &self.v,
+            Velocity::Mid => {
+                for i in 0..self.chain.dofs() {
+                    self.residual[i] = 0.5 * (self.v0[i] + self.v[i]);
+                }
+                &self.residual
+            }
+        };
+        self.chain.multiply(&self.damping, v, &mut self.damped);
     }
 
     /// J, kinetic + strain energy − the work of the (constant) dead load

@@ -16,6 +16,7 @@ use crate::mesh::Mesh;
 use crate::model::damping::DampingModel;
 use crate::model::solver::Scheme;
 use crate::orbit::OrbitMetrics;
+use crate::output::csv::TensionExtremes;
 use crate::statics::MAX_ELASTIC_STRAIN;
 use crate::transient::peaks::{ReactionRecord, ReactionSummary};
 use crate::transient::{Monitor, Transient, METRIC_CYCLES};
@@ -94,6 +95,8 @@ pub struct Sample<'a> {
     pub added_tension: &'a [f64],
     /// N, per mesh element (the mesh's cable order), its tension.
     pub tension: &'a [f64],
+    /// Per span, its elements' largest and least tension and slack count.
+    pub extremes: &'a [TensionExtremes],
     /// N, per support, the force on it (global x, y, z).
     pub reactions: &'a [Vec3],
 }
@@ -370,6 +373,13 @@ fn empty_extremes(m: &Monitor) -> MonitorExtremes {
     }
 }
 
+/// A span's [`TensionExtremes`] before any element.
+const NO_TENSION: TensionExtremes = TensionExtremes {
+    max: f64::NEG_INFINITY,
+    min: f64::INFINITY,
+    slack: 0,
+};
+
 /// The buffers of one output sample ([`Sample`]), allocated once, and where
 /// each chain's nodes and elements sit in the mesh.
 struct Samples {
@@ -379,6 +389,7 @@ struct Samples {
     /// N, per span, the chord component of its first bar's tension at rest.
     rest_tension: Vec<f64>,
     tension: Vec<f64>,
+    extremes: Vec<TensionExtremes>,
     /// Per mesh element, (span, chain element).
     elements: Vec<(usize, usize)>,
     reactions: Vec<Vec3>,
@@ -398,6 +409,7 @@ impl Samples {
             added_tension: vec![0.0; runs.len()],
             rest_tension,
             tension: vec![0.0; elements.len()],
+            extremes: vec![NO_TENSION; runs.len()],
             elements,
             reactions: vec![[0.0; 3]; runs.len() + 1],
         }
@@ -418,9 +430,13 @@ impl Samples {
             }
             self.added_tension[j] = first_bar_pull(run.chain(), u) - self.rest_tension[j];
         }
+        self.extremes.fill(NO_TENSION);
         for (t, &(j, e)) in self.tension.iter_mut().zip(&self.elements) {
             let (run, _) = &runs[j];
             *t = run.chain().tension(run.state().0, e).0;
+            let x = &mut self.extremes[j];
+            (x.max, x.min) = (x.max.max(*t), x.min.min(*t));
+            x.slack += usize::from(*t <= 0.0);
         }
     }
 
@@ -431,6 +447,7 @@ impl Samples {
             velocity: &self.velocity,
             added_tension: &self.added_tension,
             tension: &self.tension,
+            extremes: &self.extremes,
             reactions: &self.reactions,
         }
     }

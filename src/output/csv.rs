@@ -1,7 +1,9 @@
 //! The CSV time series of `gallop run --csv`: `monitors.csv` (m, per
 //! monitor its horizontal y and vertical z displacement; rad, its twist
 //! about +x in a case with torsion), `span_tension.csv`
-//! (N, per span the horizontal tension) and `support_reactions.csv` (N, per
+//! (N, per span the added horizontal tension; in the nonlinear geometry
+//! also per span the largest and least element tension, N, and the number
+//! of slack elements at the sample) and `support_reactions.csv` (N, per
 //! support the force on it along x, y, z), one row a sample, time in s.
 
 use crate::error::{Error, OutputError, Result};
@@ -17,6 +19,16 @@ pub struct CsvSink {
     reactions: std::io::BufWriter<std::fs::File>,
     /// Whether `monitors.csv` has a twist column per monitor.
     twist: bool,
+}
+
+/// One span's element tensions at one sample of a nonlinear run.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TensionExtremes {
+    /// N, the largest and least element tension.
+    pub max: f64,
+    pub min: f64,
+    /// Elements at zero tension (slack).
+    pub slack: usize,
 }
 
 const CSV_FILES: [&str; 3] = ["monitors.csv", "span_tension.csv", "support_reactions.csv"];
@@ -42,8 +54,15 @@ pub fn column_prefix(label: &str, span: usize, midspan: bool) -> String {
 
 impl CsvSink {
     /// `prefixes`: the column prefix of each monitor, in recording order;
-    /// `twist`: whether each monitor also gets its twist column.
-    pub fn create(dir: &Path, spans: usize, prefixes: &[String], twist: bool) -> Result<Self> {
+    /// `twist`: whether each monitor also gets its twist column;
+    /// `tension`: whether each span also gets its [`TensionExtremes`]
+    /// columns (a nonlinear run).
+    pub fn create(
+        dir: &Path,
+        spans: usize,
+        prefixes: &[String],
+        (twist, tension_columns): (bool, bool),
+    ) -> Result<Self> {
         let fail = |source| OutputError::Io {
             path: dir.to_path_buf(),
             action: "write",
@@ -78,6 +97,12 @@ impl CsvSink {
         for j in 1..=spans {
             header_t += &format!(",span{j}_h_N");
         }
+        if tension_columns {
+            for j in 1..=spans {
+                header_t +=
+                    &format!(",span{j}_max_tension_N,span{j}_min_tension_N,span{j}_slack_elements");
+            }
+        }
         for i in 1..=spans + 1 {
             header_r += &format!(",support{i}_Rx_N,support{i}_Ry_N,support{i}_Rz_N");
         }
@@ -96,13 +121,14 @@ impl CsvSink {
     /// Writes the sample at `t` (s): `displacement` (m, per mesh node,
     /// global x, y, z) and, in files with twist columns, `twist` (rad, per
     /// mesh node) at the monitored `nodes`, the spans' added tension `h` (N)
-    /// and the supports' `reactions` (N).
+    /// and, in files with tension columns, their `extremes`, and the
+    /// supports' `reactions` (N).
     pub fn sample(
         &mut self,
         t: f64,
         displacement: &[[f64; 3]],
         twist: &[f64],
-        h: &[f64],
+        (h, extremes): (&[f64], &[TensionExtremes]),
         reactions: &[[f64; 3]],
         nodes: &[usize],
     ) -> Result<()> {
@@ -125,6 +151,9 @@ impl CsvSink {
         write!(self.tension, "{t}").map_err(fail)?;
         for x in h {
             write!(self.tension, ",{x}").map_err(fail)?;
+        }
+        for e in extremes {
+            write!(self.tension, ",{},{},{}", e.max, e.min, e.slack).map_err(fail)?;
         }
         writeln!(self.tension).map_err(fail)?;
         write!(self.reactions, "{t}").map_err(fail)?;

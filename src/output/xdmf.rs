@@ -34,14 +34,19 @@ pub struct XdmfTransient<'a> {
     pub times: &'a [f64],
     /// The file has `/transient/twist` (a mesh with twist DOFs).
     pub twist: bool,
+    /// The file has `/transient/tension` (a nonlinear run).
+    pub tension: bool,
 }
 
 impl XdmfTransient<'_> {
-    /// The per-step arrays it shows: [`STEP_ARRAYS`], the twist's last only
-    /// with twist.
-    pub(crate) fn arrays(&self) -> &'static [StepArray] {
-        let all = STEP_ARRAYS.len();
-        &STEP_ARRAYS[..if self.twist { all } else { all - 1 }]
+    /// The per-step arrays it shows: those of [`STEP_ARRAYS`] whose dataset
+    /// the file has.
+    pub(crate) fn arrays(&self) -> impl Iterator<Item = &'static StepArray> + '_ {
+        STEP_ARRAYS.iter().filter(|a| match a.only {
+            Some(Optional::Twist) => self.twist,
+            Some(Optional::Tension) => self.tension,
+            None => true,
+        })
     }
 
     /// Values of one step of `array`.
@@ -167,11 +172,24 @@ const HEAD: &str = r#"<?xml version="1.0" encoding="utf-8"?>
 "#;
 const TAIL: &str = "    </Grid>\n  </Domain>\n</Xdmf>\n";
 
+/// A per-step array that only some results files have.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum Optional {
+    /// `/transient/twist`: a mesh with twist DOFs.
+    Twist,
+    /// `/transient/tension`: a nonlinear run's actual element tensions.
+    Tension,
+}
+
 /// A per-step array of a transient sidecar.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub(crate) struct StepArray {
     /// Its name, also the dataset's name in a meshio series.
     pub name: &'static str,
+    /// Its units.
+    pub units: &'static str,
+    /// `None` if every results file has it.
+    pub only: Option<Optional>,
     /// XDMF attribute type (`Vector`, `Scalar`).
     pub kind: &'static str,
     /// XDMF centre (`Node`, `Cell`).
@@ -180,30 +198,46 @@ pub(crate) struct StepArray {
     pub dataset: &'static str,
 }
 
-/// The per-step arrays of a transient sidecar, the twist (rad, a node
-/// scalar) last: only files with twist DOFs have it
-/// ([`XdmfTransient::arrays`]).
-pub(crate) const STEP_ARRAYS: [StepArray; 4] = [
+/// The per-step arrays of a transient sidecar; only files with twist DOFs
+/// have the twist (rad, a node scalar), only nonlinear runs the element
+/// tension (N, a cell scalar) ([`XdmfTransient::arrays`]).
+pub(crate) const STEP_ARRAYS: [StepArray; 5] = [
     StepArray {
         name: "displacement",
+        units: "m",
+        only: None,
         kind: "Vector",
         centre: "Node",
         dataset: "/transient/displacement",
     },
     StepArray {
         name: "velocity",
+        units: "m/s",
+        only: None,
         kind: "Vector",
         centre: "Node",
         dataset: "/transient/velocity",
     },
     StepArray {
         name: "added_tension",
+        units: "N",
+        only: None,
         kind: "Scalar",
         centre: "Cell",
         dataset: "/transient/element_added_tension",
     },
     StepArray {
+        name: "tension",
+        units: "N",
+        only: Some(Optional::Tension),
+        kind: "Scalar",
+        centre: "Cell",
+        dataset: "/transient/tension",
+    },
+    StepArray {
         name: "twist",
+        units: "rad",
+        only: Some(Optional::Twist),
         kind: "Scalar",
         centre: "Node",
         dataset: "/transient/twist",
@@ -252,6 +286,7 @@ fn write_series(
 /// Writes the sidecar of a transient: per step, displacement and velocity
 /// (node vectors, m and m/s, from the static state) and the added chord
 /// tension h* of each element's span (cell scalar `added_tension`, N),
+/// in a nonlinear run each element's tension (cell scalar `tension`, N),
 /// with twist DOFs the twist (node scalar `twist`, rad), as hyperslabs of
 /// the results file's datasets (the form ParaView reads).
 ///

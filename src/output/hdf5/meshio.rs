@@ -5,7 +5,7 @@
 //! is uncompressed, larger than the results file, so it is written on
 //! request only.
 
-use super::{describe, file_name, has, open, read_f64_in, read_i64_in, vstr, TWIST};
+use super::{describe, file_name, has, open, read_f64_in, read_i64_in, vstr, TENSION, TWIST};
 use crate::error::Result;
 use crate::output::xdmf::{self, StepArray, XdmfTransient};
 use crate::output::{output_error, temporary_path};
@@ -51,6 +51,7 @@ pub fn write_meshio_series(path: &Path) -> Result<(PathBuf, PathBuf)> {
         elements: e,
         times: &time,
         twist: has(&results, TWIST),
+        tension: has(&results, TENSION),
     };
     let tmp = temporary_path(&out);
     let fail = |reason: String| {
@@ -69,15 +70,14 @@ pub fn write_meshio_series(path: &Path) -> Result<(PathBuf, PathBuf)> {
     describe(ds, "1", "two-node elements, 0-based node indices");
     b.add_group(mesh.finish());
     let mut steps_group = b.create_group("steps");
-    let units = [
-        ("displacement", "m"),
-        ("velocity", "m/s"),
-        ("added_tension", "N"),
-        ("twist", "rad"),
-    ];
-    for (name, units) in &units[..series.arrays().len()] {
-        steps_group.set_attr(&format!("{name}_units"), vstr(units));
+    for array in series.arrays() {
+        steps_group.set_attr(&format!("{}_units", array.name), vstr(array.units));
     }
+    let tension = if series.tension {
+        ", tension [element] (N, the element's actual tension)"
+    } else {
+        ""
+    };
     let twist = if series.twist {
         ", twist [node] (rad, about +x)"
     } else {
@@ -87,7 +87,8 @@ pub fn write_meshio_series(path: &Path) -> Result<(PathBuf, PathBuf)> {
         "description",
         vstr(&format!(
             "one group per step written: displacement and velocity [node × (x, y, z)] from \
-             the static state, added_tension [element] (h*){twist}, copied from /transient",
+             the static state, added_tension [element] (h*){tension}{twist}, copied from \
+             /transient",
         )),
     );
     b.add_group(steps_group.finish());
@@ -121,9 +122,9 @@ fn copy_steps(
     steps: std::ops::Range<usize>,
     series: &XdmfTransient,
 ) -> std::result::Result<(), String> {
-    let arrays = series.arrays();
+    let arrays: Vec<&StepArray> = series.arrays().collect();
     let mut values = Vec::with_capacity(arrays.len());
-    for array in arrays {
+    for array in &arrays {
         let (row, dataset) = (series.row(array), array.dataset);
         let v = results
             .dataset(dataset)
@@ -140,7 +141,7 @@ fn copy_steps(
         for (array, values) in arrays.iter().zip(&values) {
             let row = series.row(array);
             let data = &values[k * row..(k + 1) * row];
-            let shape: Vec<u64> = match *array {
+            let shape: Vec<u64> = match **array {
                 StepArray { kind: "Vector", .. } => vec![(row / 3) as u64, 3],
                 _ => vec![row as u64],
             };

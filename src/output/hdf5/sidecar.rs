@@ -45,6 +45,7 @@ pub fn write_sidecar(path: &Path) -> Result<(Option<PathBuf>, usize)> {
                 elements,
                 times: &times,
                 twist: has(&file, super::TWIST),
+                tension: has(&file, super::TENSION),
             },
         )?;
         return Ok((Some(x), times.len()));
