@@ -104,8 +104,8 @@ fn measure(mut run: Newmark, rest: &[f64], steps: usize) -> Measured {
         if run.rule == Rule::EnergyMomentum {
             chain.discrete_gradient((&u0, &run.u), &mut force, None);
             for i in 0..force.len() {
-                let inertia = chain.node_mass * (run.v[i] - v0[i]) / run.dt;
-                let r = inertia + force[i] - chain.node_load[i % 3];
+                let inertia = chain.mass[i] * (run.v[i] - v0[i]) / run.dt;
+                let r = inertia + force[i] - chain.load[i];
                 m.imbalance = m.imbalance.max(r.abs());
             }
         }

@@ -73,9 +73,9 @@ fn a_large_release_goes_slack_and_keeps_momentum_balance() {
     for _ in 0..4000 {
         stepper.step().unwrap();
         stepper.chain.internal(&stepper.u, &mut force, None);
-        let load = stepper.chain.node_load;
+        let (mass, load) = (&stepper.chain.mass, &stepper.chain.load);
         for i in 0..force.len() {
-            let r = stepper.chain.node_mass * stepper.a[i] + force[i] - load[i % 3];
+            let r = mass[i] * stepper.a[i] + force[i] - load[i];
             worst = worst.max(r.abs());
         }
     }

@@ -51,20 +51,3 @@ fn statics_match_the_elastic_catenary_as_h_squared() {
         assert!((order - 2.0).abs() < 0.1, "order {order}");
     }
 }
-
-/// Goal: a section with a suspension support is refused naming the key.
-#[test]
-fn suspension_supports_are_refused_naming_the_key() {
-    let path = concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/meshes/three-span-section.toml"
-    );
-    let section = Section::from_file(std::path::Path::new(path)).unwrap();
-    let e = nonlinear::check_supported(&section)
-        .unwrap_err()
-        .to_string();
-    assert!(
-        e.contains("solver.geometry") && e.contains("suspension"),
-        "{e}"
-    );
-}

@@ -80,7 +80,7 @@ fn small_amplitude_frequency_is_the_linear_models() {
 fn energy_error(v0: f64, dt: f64, periods: f64) -> (f64, f64, f64) {
     let (omega, mut run) = started(v0, dt);
     let e0 = run.energy();
-    let kinetic = 0.5 * run.chain.node_mass * run.v.iter().map(|v| v * v).sum::<f64>();
+    let kinetic = run.chain.kinetic_energy(&run.v);
     let steps = (periods * 2.0 * PI / omega / dt).round() as usize;
     let mut worst = 0.0_f64;
     for _ in 0..steps {

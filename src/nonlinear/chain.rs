@@ -1,55 +1,78 @@
-//! One span as a chain of two-node, tension-only bars with three
-//! translations per node (global x, y, z), between two fixed ends.
+//! A chain of two-node, tension-only bars with three translations per node
+//! (global x, y, z) between two fixed dead-ends: one span, or several spans
+//! joined at the clamps of suspension strings ([`super::strings`]).
 //!
-//! Element e joins nodes e and e + 1 with unstretched length L₀ = l₀/n. From
-//! the current positions, d = x_b − x_a, l = |d|, e = d/l, the engineering
-//! strain ε = (l − L₀)/L₀ gives the tension T = EA·max(ε, 0). The internal
-//! force is −T e at node a and +T e at node b; its tangent block is
+//! Element e joins nodes e and e + 1 with unstretched length L₀ (its span's
+//! l₀/n). From the current positions, d = x_b − x_a, l = |d|, e = d/l, the
+//! engineering strain ε = (l − L₀)/L₀ gives the tension T = EA·max(ε, 0). The
+//! internal force is −T e at node a and +T e at node b; its tangent block is
 //! k = (EA/L₀)·[ε > 0]·e eᵀ + (T/l)(I − e eᵀ) (material + geometric), so a slack
-//! element adds nothing. Mass and load are lumped, L₀ times the per-length
-//! values at each interior node. For the energy-conserving step the chain
-//! also gives the discrete gradient of its strain energy between two
-//! displacements ([`Chain::discrete_gradient`], [`super::gradient`]).
+//! element adds nothing. A string is one more such bar, from its fixed hinge
+//! to its clamp node. Mass and load are lumped: each node carries half of
+//! each adjacent element's (a clamp also its string's share). For the
+//! energy-conserving step the chain also gives the discrete gradient of its
+//! strain energy between two displacements ([`Chain::discrete_gradient`],
+//! [`super::gradient`]).
 
 use super::aero::BarAero;
 use super::gradient;
+use super::strings::Hanger;
 use crate::linalg::banded::BandCholesky;
 use crate::statics::SpanState;
 use crate::transient::initial::half_sines;
 use faer::sparse::SymbolicSparseColMat;
+use std::ops::Range;
 
 type Vec3 = [f64; 3];
 
-/// A span's chain: reference geometry, lumped mass and load, and the CSC
-/// pattern of its tangent (3 × 3 blocks, node-major, both triangles).
+/// One span's stretch of a chain.
+#[derive(Debug, Clone)]
+pub struct SpanPart {
+    /// 0-based span of the section.
+    pub span: usize,
+    /// The span's elements in the chain.
+    pub elements: Range<usize>,
+    /// Unit vector along the span's chord, left to right.
+    pub along: Vec3,
+    /// N (x, y, z), the dead load of one of its elements: its weight, and
+    /// the mean wind force of the static state unless `aero` loads the bars
+    /// instead.
+    pub element_load: Vec3,
+    /// The aerodynamic load in each bar's current frame, if any.
+    pub aero: Option<BarAero>,
+}
+
+/// A chain: reference geometry, lumped mass and load, and the CSC pattern
+/// of its tangent (3 × 3 blocks, node-major, both triangles).
 #[derive(Debug, Clone)]
 pub struct Chain {
-    /// m, positions of the n + 1 nodes at the reference (the elastic
-    /// catenary of the static state) relative to the left support `left`
-    /// (global axes), dead-ends first and last. Relative, so that a bar
-    /// vector keeps the round-off of a span's size wherever the span lies: a
-    /// span 30 km from the origin would otherwise lose three digits to the
+    /// m, positions of the nodes at the reference (the elastic catenary of
+    /// the static state) relative to the left dead-end `left` (global
+    /// axes), dead-ends first and last. Relative, so that a bar vector
+    /// keeps the round-off of a span's size wherever the span lies: a span
+    /// 30 km from the origin would otherwise lose three digits to the
     /// coordinates and its Newton increment floor above the step's
     /// tolerance.
     pub reference: Vec<Vec3>,
     /// m, unstretched length of every element.
-    pub element_length: f64,
+    pub lengths: Vec<f64>,
     /// N.
     pub ea: f64,
-    /// kg, lumped mass of every interior node.
-    pub node_mass: f64,
-    /// N, lumped dead load (x, y, z) of every interior node: the weight,
-    /// and the mean wind force of the static state unless `aero` loads the
-    /// bars instead.
-    pub node_load: Vec3,
-    /// The aerodynamic load in each bar's current frame, if any
-    /// ([`Chain::with_aero`]).
-    pub aero: Option<BarAero>,
-    /// Unit vectors of the span's plane at the static state: in-plane normal
-    /// to the chord ("up") and out-of-plane (`up × along`).
+    /// kg, lumped mass of every free DOF (3 per interior node).
+    pub mass: Vec<f64>,
+    /// N, lumped dead load of every free DOF: the elements' (their
+    /// [`SpanPart::element_load`]) and the strings'.
+    pub load: Vec<f64>,
+    /// The spans, left to right.
+    pub parts: Vec<SpanPart>,
+    /// The suspension strings, each on a clamp node.
+    pub strings: Vec<Hanger>,
+    /// Unit vectors of the first span's plane at the static state: in-plane
+    /// normal to the chord ("up") and out-of-plane (`up × along`).
     pub up: Vec3,
     pub across: Vec3,
-    /// Unit vector along the chord, left to right, and the chord's start.
+    /// Unit vector along the first span's chord, left to right, and the
+    /// chain's left dead-end.
     pub along: Vec3,
     pub left: Vec3,
     pattern: SymbolicSparseColMat<usize>,
@@ -61,7 +84,7 @@ fn block(entry: impl Fn(usize, usize) -> f64) -> [[f64; 3]; 3] {
 }
 
 /// b − a.
-fn difference(b: Vec3, a: Vec3) -> Vec3 {
+pub(crate) fn difference(b: Vec3, a: Vec3) -> Vec3 {
     [b[0] - a[0], b[1] - a[1], b[2] - a[2]]
 }
 
@@ -70,9 +93,18 @@ fn norm(d: Vec3) -> f64 {
     (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt()
 }
 
-/// Tension (N) and strain of one element for the node positions a, b, and
+/// (a + b)/2.
+fn mean(a: Vec3, b: Vec3) -> Vec3 {
+    [
+        0.5 * (a[0] + b[0]),
+        0.5 * (a[1] + b[1]),
+        0.5 * (a[2] + b[2]),
+    ]
+}
+
+/// Tension (N) and strain of one bar for the node positions a, b, and
 /// its unit vector and current length.
-fn element_state(xa: Vec3, xb: Vec3, l0: f64, ea: f64) -> (f64, f64, Vec3, f64) {
+pub(crate) fn element_state(xa: Vec3, xb: Vec3, l0: f64, ea: f64) -> (f64, f64, Vec3, f64) {
     let d = difference(xb, xa);
     let l = norm(d);
     let strain = (l - l0) / l0;
@@ -80,21 +112,138 @@ fn element_state(xa: Vec3, xb: Vec3, l0: f64, ea: f64) -> (f64, f64, Vec3, f64) 
     (ea * strain.max(0.0), strain, e, l)
 }
 
+/// The internal force on a bar's right node and, when `tangent`, its 3 × 3
+/// tangent block (material + geometric), for the end positions a, b.
+fn bar_pull(xa: Vec3, xb: Vec3, l0: f64, ea: f64, tangent: bool) -> (Vec3, Option<[[f64; 3]; 3]>) {
+    let (t, strain, e, l) = element_state(xa, xb, l0, ea);
+    let pull = [t * e[0], t * e[1], t * e[2]];
+    let stiffness = tangent.then(|| {
+        let material = if strain > 0.0 { ea / l0 } else { 0.0 };
+        let geometric = t / l;
+        block(|r, c| {
+            let eye = if r == c { 1.0 } else { 0.0 };
+            material * e[r] * e[c] + geometric * (eye - e[r] * e[c])
+        })
+    });
+    (pull, stiffness)
+}
+
+/// The discrete-gradient force on a bar's right node between the bar
+/// vectors `d0` and `d1` and, when `tangent`, its symmetrised derivative in
+/// d₁ ([`Chain::discrete_gradient`]).
+fn bar_gradient(
+    d0: Vec3,
+    d1: Vec3,
+    l0: f64,
+    ea: f64,
+    tangent: bool,
+) -> (Vec3, Option<[[f64; 3]; 3]>) {
+    let length1 = norm(d1);
+    let (s, slope) = gradient::stress(norm(d0) / l0, length1 / l0, ea);
+    let mid = mean(d0, d1);
+    let pull = [s / l0 * mid[0], s / l0 * mid[1], s / l0 * mid[2]];
+    let stiffness = tangent.then(|| {
+        let (spring, stiffening) = (0.5 * s / l0, slope / (l0 * l0 * length1));
+        block(|r, c| {
+            let eye = if r == c { 1.0 } else { 0.0 };
+            spring * eye + stiffening * mid[r] * mid[c]
+        })
+    });
+    (pull, stiffness)
+}
+
+/// What [`Chain::of_spans`] takes of one span.
+#[derive(Debug, Clone)]
+pub struct SpanInput<'a> {
+    /// 0-based span of the section.
+    pub span: usize,
+    pub state: &'a SpanState,
+    /// The wind on its bars and the weight (N/m of unstretched length) that
+    /// is then its dead load; `None`: the static state's load is.
+    pub aero: Option<(BarAero, f64)>,
+}
+
 impl Chain {
     /// The chain of `elements` elements on a solved span (between dead-ends:
     /// the ends stay fixed).
     pub fn new(span: &SpanState, elements: usize, ea: f64) -> Self {
-        let l0 = span.catenary.unstretched_length;
-        let element_length = l0 / elements as f64;
-        // The catenary's own offsets from the left clamp, not global
-        // positions less `left` (that would keep the global round-off).
-        let reference = (0..=elements)
-            .map(|k| {
+        Self::of_spans(
+            &[SpanInput {
+                span: 0,
+                state: span,
+                aero: None,
+            }],
+            elements,
+            ea,
+        )
+    }
+
+    /// The chain of the consecutive solved spans `spans`, `elements`
+    /// elements each, between the first's left and the last's right
+    /// support (dead-ends); the spans' shared ends are free nodes (clamps:
+    /// their strings come with [`Self::with_strings`]).
+    pub fn of_spans(spans: &[SpanInput], elements: usize, ea: f64) -> Self {
+        let first = spans[0].state;
+        let origin = first.left;
+        let mut reference = Vec::with_capacity(spans.len() * elements + 1);
+        let (mut lengths, mut parts) = (Vec::new(), Vec::new());
+        let (mut element_mass, mut element_loads) = (Vec::new(), Vec::new());
+        for (p, input) in spans.iter().enumerate() {
+            let span = input.state;
+            let l0 = span.catenary.unstretched_length;
+            let element_length = l0 / elements as f64;
+            // The catenary's own offsets from its left clamp, shifted by the
+            // clamp's offset from the chain's left end (none for the first
+            // span): not global positions less `left`, which would keep the
+            // global round-off in every bar.
+            let shift = difference(span.left, origin);
+            for k in usize::from(p > 0)..=elements {
                 let (along, up) = span.catenary.position(l0 * k as f64 / elements as f64);
-                span.plane.to_global(along, up)
-            })
-            .collect::<Vec<_>>();
-        let free = elements - 1;
+                let q = span.plane.to_global(along, up);
+                reference.push(if p == 0 {
+                    q
+                } else {
+                    [q[0] + shift[0], q[1] + shift[1], q[2] + shift[2]]
+                });
+            }
+            let start = lengths.len();
+            lengths.extend(std::iter::repeat_n(element_length, elements));
+            let chord = difference(span.right, span.left);
+            let c = norm(chord);
+            let (element_load, aero) = match &input.aero {
+                Some((aero, weight)) => ([0.0, 0.0, -weight * element_length], Some(aero.clone())),
+                None => (
+                    [
+                        0.0,
+                        span.load[0] * element_length,
+                        span.load[1] * element_length,
+                    ],
+                    None,
+                ),
+            };
+            element_mass.extend(std::iter::repeat_n(
+                span.mass_per_length * element_length,
+                elements,
+            ));
+            element_loads.extend(std::iter::repeat_n(element_load, elements));
+            parts.push(SpanPart {
+                span: input.span,
+                elements: start..start + elements,
+                along: [chord[0] / c, chord[1] / c, chord[2] / c],
+                element_load,
+                aero,
+            });
+        }
+        // Each free node: half of each adjacent element's mass and load.
+        let free = lengths.len() - 1;
+        let (mut mass, mut load) = (vec![0.0; 3 * free], vec![0.0; 3 * free]);
+        for k in 0..free {
+            let m = 0.5 * (element_mass[k] + element_mass[k + 1]);
+            for i in 0..3 {
+                mass[3 * k + i] = m;
+                load[3 * k + i] = 0.5 * (element_loads[k][i] + element_loads[k + 1][i]);
+            }
+        }
         let (mut col_ptr, mut row_idx) = (vec![0], Vec::new());
         for node in 0..free {
             for _ in 0..3 {
@@ -106,36 +255,49 @@ impl Chain {
         }
         let n = 3 * free;
         let pattern = SymbolicSparseColMat::new_checked(n, n, col_ptr, None, row_idx);
-        let chord = difference(span.right, span.left);
-        let c = norm(chord);
         Self {
             reference,
-            element_length,
+            lengths,
             ea,
-            node_mass: span.mass_per_length * element_length,
-            node_load: [
-                0.0,
-                span.load[0] * element_length,
-                span.load[1] * element_length,
-            ],
-            up: span.plane.up,
-            across: span.plane.normal(),
-            along: [chord[0] / c, chord[1] / c, chord[2] / c],
-            left: span.left,
-            aero: None,
+            mass,
+            load,
+            up: first.plane.up,
+            across: first.plane.normal(),
+            along: parts[0].along,
+            left: origin,
+            parts,
+            strings: Vec::new(),
             pattern,
         }
     }
 
     /// The same chain loaded by `aero` in each bar's current frame instead
     /// of the static state's mean wind force as a dead load: the dead load
-    /// becomes the weight alone, `weight` N/m of unstretched length.
+    /// becomes the weight alone, `weight` N/m of unstretched length (a
+    /// chain of one span).
     pub fn with_aero(self, aero: BarAero, weight: f64) -> Self {
-        Self {
-            node_load: [0.0, 0.0, -weight * self.element_length],
-            aero: Some(aero),
-            ..self
+        let mut chain = self;
+        let load = [0.0, 0.0, -weight * chain.lengths[0]];
+        chain.parts[0].element_load = load;
+        chain.parts[0].aero = Some(aero);
+        for (i, f) in chain.load.iter_mut().enumerate() {
+            *f = load[i % 3];
         }
+        chain
+    }
+
+    /// The same chain hung from `strings`: each adds its share of mass and
+    /// dead load to its clamp node and its bar to the internal force.
+    pub fn with_strings(mut self, strings: Vec<Hanger>) -> Self {
+        for s in &strings {
+            for i in 0..3 {
+                let dof = 3 * (s.node - 1) + i;
+                self.mass[dof] += s.clamp_mass;
+                self.load[dof] += s.clamp_load[i];
+            }
+        }
+        self.strings = strings;
+        self
     }
 
     /// m/s, node k's velocity for the free-DOF velocity `v` (zero at the
@@ -162,16 +324,9 @@ impl Chain {
         (v0, v1): (&[f64], &[f64]),
         load: &mut [f64],
     ) {
-        let mid = |a: Vec3, b: Vec3| {
-            [
-                0.5 * (a[0] + b[0]),
-                0.5 * (a[1] + b[1]),
-                0.5 * (a[2] + b[2]),
-            ]
-        };
         self.external_with(
-            |k| mid(self.local(u0, k), self.local(u1, k)),
-            |k| mid(self.velocity(v0, k), self.velocity(v1, k)),
+            |k| mean(self.local(u0, k), self.local(u1, k)),
+            |k| mean(self.velocity(v0, k), self.velocity(v1, k)),
             load,
         );
     }
@@ -182,54 +337,47 @@ impl Chain {
         velocity: impl Fn(usize) -> Vec3,
         load: &mut [f64],
     ) {
-        for (i, f) in load.iter_mut().enumerate() {
-            *f = self.node_load[i % 3];
-        }
-        let Some(aero) = &self.aero else {
-            return;
-        };
+        load.copy_from_slice(&self.load);
         let n = self.elements();
-        let (mut xa, mut va) = (position(0), velocity(0));
-        for el in 0..n {
-            let (xb, vb) = (position(el + 1), velocity(el + 1));
-            let mean = [
-                0.5 * (va[0] + vb[0]),
-                0.5 * (va[1] + vb[1]),
-                0.5 * (va[2] + vb[2]),
-            ];
-            let f = aero.bar_force(difference(xb, xa), mean);
-            for (node, free) in [(el, el > 0), (el + 1, el + 1 < n)] {
-                if free {
-                    for i in 0..3 {
-                        load[3 * (node - 1) + i] += 0.5 * f[i];
+        for part in &self.parts {
+            let Some(aero) = &part.aero else {
+                continue;
+            };
+            let start = part.elements.start;
+            let (mut xa, mut va) = (position(start), velocity(start));
+            for el in part.elements.clone() {
+                let (xb, vb) = (position(el + 1), velocity(el + 1));
+                let f = aero.bar_force(difference(xb, xa), mean(va, vb));
+                for (node, free) in [(el, el > 0), (el + 1, el + 1 < n)] {
+                    if free {
+                        for i in 0..3 {
+                            load[3 * (node - 1) + i] += 0.5 * f[i];
+                        }
                     }
                 }
+                (xa, va) = (xb, vb);
             }
-            (xa, va) = (xb, vb);
         }
     }
 
     /// N (global), the external load the lumping leaves on the left
-    /// (`left`) or right support node at the displacement `u` and velocity
+    /// (`left`) or right dead-end at the displacement `u` and velocity
     /// `v` (`None`: at rest): half its end bar's dead load and aerodynamic
     /// force.
     pub fn support_load(&self, u: &[f64], v: Option<&[f64]>, left: bool) -> Vec3 {
         let n = self.elements();
         let (a, b) = if left { (0, 1) } else { (n - 1, n) };
-        let f = self.aero.as_ref().map_or([0.0; 3], |aero| {
+        let part = if left {
+            &self.parts[0]
+        } else {
+            &self.parts[self.parts.len() - 1]
+        };
+        let f = part.aero.as_ref().map_or([0.0; 3], |aero| {
             let velocity = |k| v.map_or([0.0; 3], |v| self.velocity(v, k));
-            let (va, vb) = (velocity(a), velocity(b));
             let d = difference(self.local(u, b), self.local(u, a));
-            aero.bar_force(
-                d,
-                [
-                    0.5 * (va[0] + vb[0]),
-                    0.5 * (va[1] + vb[1]),
-                    0.5 * (va[2] + vb[2]),
-                ],
-            )
+            aero.bar_force(d, mean(velocity(a), velocity(b)))
         });
-        std::array::from_fn(|i| 0.5 * (self.node_load[i] + f[i]))
+        std::array::from_fn(|i| 0.5 * (part.element_load[i] + f[i]))
     }
 
     /// Number of elements.
@@ -242,6 +390,11 @@ impl Chain {
         3 * (self.reference.len() - 2)
     }
 
+    /// m, the chain's whole unstretched length.
+    pub fn unstretched_length(&self) -> f64 {
+        self.lengths.iter().sum()
+    }
+
     /// The tangent's pattern.
     pub fn pattern(&self) -> &SymbolicSparseColMat<usize> {
         &self.pattern
@@ -252,17 +405,17 @@ impl Chain {
         self.pattern.row_idx().len()
     }
 
-    /// m, distance of node k's reference position along the chord from the
-    /// left support.
+    /// m, distance of node k's reference position along the first span's
+    /// chord from the left support.
     pub fn chord_coordinate(&self, k: usize) -> f64 {
         let p = self.reference[k];
         (0..3).map(|i| p[i] * self.along[i]).sum()
     }
 
     /// The field `amplitude` · sin(πx/l) along `direction` on the free DOFs
-    /// (m or m/s): x a node's reference position along the chord from the
-    /// left support, l the chord's length ([`half_sines`], the velocity
-    /// start's formula, with one half sine).
+    /// (m or m/s) of a one-span chain: x a node's reference position along
+    /// the chord from the left support, l the chord's length
+    /// ([`half_sines`], the velocity start's formula, with one half sine).
     pub fn half_sine(&self, amplitude: f64, direction: Vec3) -> Vec<f64> {
         let l = self.chord_coordinate(self.elements());
         let mut field = vec![0.0; self.dofs()];
@@ -287,7 +440,7 @@ impl Chain {
     }
 
     /// m, current position of node k for the free-DOF displacement `u`
-    /// relative to the left support.
+    /// relative to the left dead-end.
     pub fn local(&self, u: &[f64], k: usize) -> Vec3 {
         let p = self.reference[k];
         if k == 0 || k == self.elements() {
@@ -302,10 +455,34 @@ impl Chain {
         let (t, strain, _, _) = element_state(
             self.local(u, e),
             self.local(u, e + 1),
-            self.element_length,
+            self.lengths[e],
             self.ea,
         );
         (t, strain)
+    }
+
+    /// Tension (N), strain and unit vector (hinge to clamp) of string `s`
+    /// for the displacement `u`.
+    pub fn string_state(&self, u: &[f64], s: usize) -> (f64, f64, Vec3) {
+        let h = &self.strings[s];
+        let (t, strain, e, _) = element_state(h.hinge, self.local(u, h.node), h.length, h.ea);
+        (t, strain, e)
+    }
+
+    /// Moves each string's clamp in `u` along the string back to its length
+    /// at `rest`: a displacement start from the linear model moves a clamp
+    /// normal to its rigid string, which stretches the stiff one by the
+    /// second-order rise (N k a²/(2L) for a swing a).
+    pub fn hold_strings(&self, rest: &[f64], u: &mut [f64]) {
+        for s in &self.strings {
+            let at_rest = norm(difference(self.local(rest, s.node), s.hinge));
+            let d = difference(self.local(u, s.node), s.hinge);
+            let scale = at_rest / norm(d);
+            let p = self.reference[s.node];
+            for i in 0..3 {
+                u[3 * (s.node - 1) + i] = s.hinge[i] + scale * d[i] - p[i];
+            }
+        }
     }
 
     /// Slot of entry (row DOF r of free node a, column DOF c of free node b)
@@ -314,23 +491,26 @@ impl Chain {
         self.pattern.col_ptr()[3 * b + c] + 3 * (a - b.saturating_sub(1)) + r
     }
 
+    /// The free-node index of node k (`None` at a dead-end).
+    fn free(&self, k: usize) -> Option<usize> {
+        (k > 0 && k < self.elements()).then(|| k - 1)
+    }
+
     /// Writes the internal force f_int(u) into `force` and, when given, adds
     /// the tangent ∂f_int/∂u into `tangent` (pattern values).
     pub fn internal(&self, u: &[f64], force: &mut [f64], mut tangent: Option<&mut [f64]>) {
         force.fill(0.0);
-        let (l0, ea, n) = (self.element_length, self.ea, self.elements());
+        let (ea, n, wanted) = (self.ea, self.elements(), tangent.is_some());
         for el in 0..n {
-            let (t, strain, e, l) = element_state(self.local(u, el), self.local(u, el + 1), l0, ea);
-            let pull = [t * e[0], t * e[1], t * e[2]];
-            let stiffness = tangent.is_some().then(|| {
-                let material = if strain > 0.0 { ea / l0 } else { 0.0 };
-                let geometric = t / l;
-                block(|r, c| {
-                    let eye = if r == c { 1.0 } else { 0.0 };
-                    material * e[r] * e[c] + geometric * (eye - e[r] * e[c])
-                })
-            });
-            self.scatter(el, pull, force, tangent.as_deref_mut().zip(stiffness));
+            let (xa, xb) = (self.local(u, el), self.local(u, el + 1));
+            let (pull, k) = bar_pull(xa, xb, self.lengths[el], ea, wanted);
+            let ends = (self.free(el), self.free(el + 1));
+            self.scatter(ends, pull, force, tangent.as_deref_mut().zip(k));
+        }
+        for s in &self.strings {
+            let (pull, k) = bar_pull(s.hinge, self.local(u, s.node), s.length, s.ea, wanted);
+            let ends = (None, self.free(s.node));
+            self.scatter(ends, pull, force, tangent.as_deref_mut().zip(k));
         }
     }
 
@@ -348,44 +528,34 @@ impl Chain {
         mut tangent: Option<&mut [f64]>,
     ) {
         force.fill(0.0);
-        let (l0, ea, n) = (self.element_length, self.ea, self.elements());
+        let (ea, n, wanted) = (self.ea, self.elements(), tangent.is_some());
         for el in 0..n {
             let d0 = difference(self.local(u0, el + 1), self.local(u0, el));
             let d1 = difference(self.local(u1, el + 1), self.local(u1, el));
-            let length1 = norm(d1);
-            let (s, slope) = gradient::stress(norm(d0) / l0, length1 / l0, ea);
-            let mid = [
-                0.5 * (d0[0] + d1[0]),
-                0.5 * (d0[1] + d1[1]),
-                0.5 * (d0[2] + d1[2]),
-            ];
-            let pull = [s / l0 * mid[0], s / l0 * mid[1], s / l0 * mid[2]];
-            let stiffness = tangent.is_some().then(|| {
-                let (spring, stiffening) = (0.5 * s / l0, slope / (l0 * l0 * length1));
-                block(|r, c| {
-                    let eye = if r == c { 1.0 } else { 0.0 };
-                    spring * eye + stiffening * mid[r] * mid[c]
-                })
-            });
-            self.scatter(el, pull, force, tangent.as_deref_mut().zip(stiffness));
+            let (pull, k) = bar_gradient(d0, d1, self.lengths[el], ea, wanted);
+            let ends = (self.free(el), self.free(el + 1));
+            self.scatter(ends, pull, force, tangent.as_deref_mut().zip(k));
+        }
+        for s in &self.strings {
+            let d0 = difference(self.local(u0, s.node), s.hinge);
+            let d1 = difference(self.local(u1, s.node), s.hinge);
+            let (pull, k) = bar_gradient(d0, d1, s.length, s.ea, wanted);
+            let ends = (None, self.free(s.node));
+            self.scatter(ends, pull, force, tangent.as_deref_mut().zip(k));
         }
     }
 
-    /// Adds element `el`'s pull on its right node `pull` (−pull on its left
-    /// one) into `force`, and its 3 × 3 block k (k on both nodes' diagonal
-    /// blocks, −k off the diagonal) into the tangent's values; dead-end
-    /// nodes take nothing.
+    /// Adds a bar's pull on its right node `pull` (−pull on its left one)
+    /// into `force`, and its 3 × 3 block k (k on both nodes' diagonal
+    /// blocks, −k off the diagonal) into the tangent's values; `ends` are
+    /// the free-node indices of its ends (`None`: fixed, takes nothing).
     fn scatter(
         &self,
-        el: usize,
+        (a, b): (Option<usize>, Option<usize>),
         pull: Vec3,
         force: &mut [f64],
         tangent: Option<(&mut [f64], [[f64; 3]; 3])>,
     ) {
-        let n = self.elements();
-        // Free-node indices of the element's ends (None at a dead-end).
-        let a = (el > 0).then(|| el - 1);
-        let b = (el + 1 < n).then_some(el);
         for i in 0..3 {
             if let Some(a) = a {
                 force[3 * a + i] -= pull[i];
@@ -409,14 +579,36 @@ impl Chain {
         }
     }
 
-    /// J, strain energy Σ ½ EA L₀ max(ε, 0)² for the displacement `u`.
+    /// J, strain energy Σ ½ EA L₀ max(ε, 0)² of the bars and strings for
+    /// the displacement `u`.
     pub fn strain_energy(&self, u: &[f64]) -> f64 {
-        (0..self.elements())
+        let bars = (0..self.elements())
             .map(|e| {
                 let (_, strain) = self.tension(u, e);
-                0.5 * self.ea * self.element_length * strain.max(0.0).powi(2)
+                0.5 * self.ea * self.lengths[e] * strain.max(0.0).powi(2)
             })
-            .sum()
+            .sum::<f64>();
+        let strings = (0..self.strings.len())
+            .map(|s| {
+                let (_, strain, _) = self.string_state(u, s);
+                let h = &self.strings[s];
+                0.5 * h.ea * h.length * strain.max(0.0).powi(2)
+            })
+            .sum::<f64>();
+        bars + strings
+    }
+
+    /// J, the kinetic energy ½ vᵀ M v of the free-DOF velocity `v`.
+    pub fn kinetic_energy(&self, v: &[f64]) -> f64 {
+        0.5 * (self.mass.iter().zip(v))
+            .map(|(m, v)| m * v * v)
+            .sum::<f64>()
+    }
+
+    /// J, the work of the dead load on the displacement `u` from the
+    /// reference.
+    pub fn load_work(&self, u: &[f64]) -> f64 {
+        self.load.iter().zip(u).map(|(f, u)| f * u).sum()
     }
 
     /// Overwrites `out` with A x for the pattern values `a`.
@@ -430,11 +622,12 @@ impl Chain {
         }
     }
 
-    /// Adds `scale` to the diagonal of the pattern values `a`.
-    pub fn add_diagonal(&self, a: &mut [f64], scale: f64) {
-        for i in 0..self.dofs() {
+    /// Adds `scale(m)` of each free DOF's mass m to the diagonal of the
+    /// pattern values `a` (the mass matrix times a factor).
+    pub fn add_mass(&self, a: &mut [f64], scale: impl Fn(f64) -> f64) {
+        for (i, &m) in self.mass.iter().enumerate() {
             let node = i / 3;
-            a[self.slot(node, i % 3, node, i % 3)] += scale;
+            a[self.slot(node, i % 3, node, i % 3)] += scale(m);
         }
     }
 

@@ -13,11 +13,10 @@
 //!   discrete gradient of a bar's strain energy (`[solver] scheme = "energy"`),
 //!   or HHT-α;
 //! - [`rk4`]: the explicit step, its step bounded by the axial waves;
-//! - [`run`]: `gallop run` on the chains, its summary and output samples.
-//!
-//! This slice covers sections whose supports are all dead-ends (each span
-//! then moves on its own); suspension strings are refused by
-//! [`check_supported`].
+//! - [`run`]: `gallop run` on the chains, its summary and output samples;
+//! - [`strings`]: the suspension strings, stiff tension-only bars from the
+//!   crossarm to the clamp, which join the spans between two dead-ends
+//!   into one chain ([`strings::section_chains`]).
 
 pub mod aero;
 pub mod chain;
@@ -25,38 +24,18 @@ pub mod gradient;
 pub mod newmark;
 pub mod rk4;
 pub mod run;
+pub mod strings;
 
-use crate::error::{CaseError, SolveError};
+use crate::error::SolveError;
 use crate::linalg::banded::BandCholesky;
-use crate::model::{Section, SupportKind};
 pub use chain::Chain;
 
 /// Newton iterations at most, for the statics and for each time step.
 pub const MAX_ITERATIONS: usize = 30;
 
-/// Refuses what this slice of the nonlinear model does not cover.
-///
-/// # Errors
-/// [`CaseError::Invalid`] naming `solver.geometry`.
-pub fn check_supported(section: &Section) -> Result<(), CaseError> {
-    if let Some(i) = (section.supports.iter()).position(|s| !matches!(s.kind, SupportKind::DeadEnd))
-    {
-        return Err(CaseError::Invalid {
-            path: section.label.clone(),
-            key: "solver.geometry".into(),
-            reason: format!(
-                "\"nonlinear\" is available for sections of dead-end spans only so far; \
-                 support {} is a suspension (use geometry = \"linear\")",
-                i + 1
-            ),
-        });
-    }
-    Ok(())
-}
-
 /// The displacement (m, free DOFs, from the chain's reference) at which the
 /// chain is in equilibrium under its lumped load (the dead load, and with
-/// [`Chain::aero`] the bars' wind force at rest, which moves with them), by
+/// [`chain::SpanPart::aero`] the bars' wind force at rest, which moves with them), by
 /// Newton on K_t(u) Δu = f_ext(u) − f_int(u) from u = 0 (K_t structural), until the residual is 1e-10 of
 /// a node's load or the increment 1e-12 of the span's length.
 ///
@@ -102,7 +81,7 @@ pub fn equilibrium(chain: &Chain) -> Result<Vec<f64>, SolveError> {
         // Round-off in the tensions (EA ε from positions of hundreds of
         // metres) floors the residual near 1e-6 N; the increment still
         // tells convergence.
-        if increment <= 1e-12 * chain.element_length * chain.elements() as f64 {
+        if increment <= 1e-12 * chain.unstretched_length() {
             return Ok(u);
         }
     }

@@ -141,7 +141,7 @@ impl Newmark {
         let mut force = vec![0.0; n];
         chain.internal(static_u, &mut force, Some(&mut damping));
         damping.iter_mut().for_each(|c| *c *= beta);
-        chain.add_diagonal(&mut damping, alpha * chain.node_mass);
+        chain.add_mass(&mut damping, |m| alpha * m);
         let mut s = Self {
             rule: Rule::Trapezoidal,
             dt,
@@ -166,9 +166,8 @@ impl Newmark {
         s.chain.internal(&s.u, &mut s.force, None);
         s.chain.multiply(&s.damping, &s.v, &mut s.damped);
         s.chain.external(&s.u, &s.v, &mut s.external);
-        let m = s.chain.node_mass;
         for i in 0..n {
-            s.a[i] = (s.external[i] - s.force[i] - s.damped[i]) / m;
+            s.a[i] = (s.external[i] - s.force[i] - s.damped[i]) / s.chain.mass[i];
         }
         s
     }
@@ -283,7 +282,7 @@ impl Newmark {
         if let Rule::Hht { alpha } = self.rule {
             return self.assemble_hht(alpha);
         }
-        let (dt, m) = (self.dt, self.chain.node_mass);
+        let dt = self.dt;
         let trapezoidal = self.rule == Rule::Trapezoidal;
         // The rule's factors of M and C in the iteration matrix (else the
         // energy-momentum rule's).
@@ -294,7 +293,7 @@ impl Newmark {
         };
         self.tangent.copy_from_slice(&self.damping);
         self.tangent.iter_mut().for_each(|c| *c *= kv);
-        self.chain.add_diagonal(&mut self.tangent, ka * m);
+        self.chain.add_mass(&mut self.tangent, |m| ka * m);
         let tangent = Some(&mut self.tangent[..]);
         if trapezoidal {
             self.chain.internal(&self.u, &mut self.force, tangent);
@@ -314,7 +313,8 @@ impl Newmark {
             (self.chain).external_between(ends, states, &mut self.external);
         }
         for i in 0..self.chain.dofs() {
-            self.residual[i] = self.external[i] - m * self.a[i] - self.damped[i] - self.force[i];
+            let inertia = self.chain.mass[i] * self.a[i];
+            self.residual[i] = self.external[i] - inertia - self.damped[i] - self.force[i];
         }
     }
 
@@ -322,7 +322,6 @@ impl Newmark {
     fn assemble_hht(&mut self, alpha: f64) {
         let dt = self.dt;
         let (gamma, beta) = hht_gamma_beta(alpha);
-        let m = self.chain.node_mass;
         let w = 1.0 - alpha;
         // (1 − α)(γ/(β dt) C + K_t) + M/(β dt²).
         self.tangent.copy_from_slice(&self.damping);
@@ -332,24 +331,21 @@ impl Newmark {
         self.chain.internal(&self.u, &mut self.force, tangent);
         self.tangent.iter_mut().for_each(|c| *c *= w);
         self.chain
-            .add_diagonal(&mut self.tangent, m / (beta * dt * dt));
+            .add_mass(&mut self.tangent, |m| m / (beta * dt * dt));
         self.chain
             .multiply(&self.damping, &self.v, &mut self.damped);
         self.chain.external(&self.u, &self.v, &mut self.external);
         for i in 0..self.chain.dofs() {
             let new_end = self.damped[i] + self.force[i] - self.external[i];
-            self.residual[i] = -m * self.a[i] - w * new_end - alpha * self.start_force[i];
+            self.residual[i] =
+                -self.chain.mass[i] * self.a[i] - w * new_end - alpha * self.start_force[i];
         }
     }
 
     /// J, kinetic + strain energy − the work of the (constant) dead load
     /// from the reference: conserved without damping and wind.
     pub fn energy(&self) -> f64 {
-        let load = self.chain.node_load;
-        let kinetic: f64 = 0.5 * self.chain.node_mass * self.v.iter().map(|v| v * v).sum::<f64>();
-        let work: f64 = (self.u.iter().enumerate())
-            .map(|(i, u)| load[i % 3] * u)
-            .sum();
-        kinetic + self.chain.strain_energy(&self.u) - work
+        let chain = &self.chain;
+        chain.kinetic_energy(&self.v) + chain.strain_energy(&self.u) - chain.load_work(&self.u)
     }
 }

@@ -54,7 +54,7 @@ pub struct Rk4 {
 /// ω_max² ≤ max_i Σ_j |K_ij| / m and, for the damping, c_max ≤
 /// max_i Σ_j |C_ij| / m (an eigenvalue's modulus is at most max(ω, c)).
 fn stable_step(chain: &Chain, tangent: &[f64], damping: &[f64]) -> (f64, f64) {
-    let (n, m) = (chain.dofs(), chain.node_mass);
+    let n = chain.dofs();
     let (mut stiffness, mut viscous) = (vec![0.0; n], vec![0.0; n]);
     let (col_ptr, rows) = (chain.pattern().col_ptr(), chain.pattern().row_idx());
     for j in 0..n {
@@ -63,7 +63,8 @@ fn stable_step(chain: &Chain, tangent: &[f64], damping: &[f64]) -> (f64, f64) {
             viscous[rows[p]] += damping[p].abs();
         }
     }
-    let largest = |x: &[f64]| x.iter().copied().fold(0.0, f64::max) / m;
+    // Row sums over the row's mass (M diagonal): Gershgorin on M⁻¹K, M⁻¹C.
+    let largest = |x: &[f64]| (x.iter().zip(&chain.mass)).fold(0.0, |a, (x, m)| f64::max(a, x / m));
     let omega = largest(&stiffness).sqrt();
     (STABILITY_RADIUS / omega.max(largest(&viscous)), omega)
 }
@@ -90,10 +91,12 @@ impl Rk4 {
         let mut force = vec![0.0; n];
         chain.internal(static_u, &mut force, Some(&mut tangent));
         let mut damping: Vec<f64> = tangent.iter().map(|k| beta * k).collect();
-        chain.add_diagonal(&mut damping, alpha * chain.node_mass);
+        chain.add_mass(&mut damping, |m| alpha * m);
         let (limit, omega) = stable_step(&chain, &tangent, &damping);
         if dt > limit {
-            let wave = (chain.ea * chain.element_length / chain.node_mass).sqrt();
+            // The first span's: a chain's spans differ only by their ice.
+            let element = chain.lengths[0];
+            let wave = (chain.ea * element / chain.mass[0]).sqrt();
             return Err(CaseError::Invalid {
                 path: path.into(),
                 key: "solver.dt".into(),
@@ -102,7 +105,7 @@ impl Rk4 {
                      (its axial waves, √(EA/m) = {wave:.0} m/s over elements of {:.3} m: \
                      highest frequency at most {omega:.4e} rad/s); use dt <= {limit:.4e} s or \
                      an implicit scheme",
-                    chain.element_length
+                    element
                 ),
             });
         }
@@ -127,12 +130,11 @@ impl Rk4 {
 
     /// Writes into `force` the acceleration (m/s²) at (`stage_u`, `stage_v`).
     fn acceleration(&mut self) {
-        let m = self.chain.node_mass;
         self.chain.internal(&self.stage_u, &mut self.force, None);
         (self.chain).multiply(&self.damping, &self.stage_v, &mut self.damped);
         (self.chain).external(&self.stage_u, &self.stage_v, &mut self.external);
         for (i, f) in self.force.iter_mut().enumerate() {
-            *f = (self.external[i] - *f - self.damped[i]) / m;
+            *f = (self.external[i] - *f - self.damped[i]) / self.chain.mass[i];
         }
     }
 
@@ -167,12 +169,8 @@ impl Rk4 {
     /// J, kinetic + strain energy − the work of the (constant) load from the
     /// reference: conserved without damping, up to RK4's small dissipation.
     pub fn energy(&self) -> f64 {
-        let load = self.chain.node_load;
-        let kinetic: f64 = 0.5 * self.chain.node_mass * self.v.iter().map(|v| v * v).sum::<f64>();
-        let work: f64 = (self.u.iter().enumerate())
-            .map(|(i, u)| load[i % 3] * u)
-            .sum();
-        kinetic + self.chain.strain_energy(&self.u) - work
+        let chain = &self.chain;
+        chain.kinetic_energy(&self.v) + chain.strain_energy(&self.u) - chain.load_work(&self.u)
     }
 }
 

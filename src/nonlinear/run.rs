@@ -1,5 +1,6 @@
-//! A `gallop run` in the nonlinear geometry: every dead-end span's chain
-//! from its own equilibrium, started as the linear run starts
+//! A `gallop run` in the nonlinear geometry: every chain (the spans
+//! between two dead-ends, joined at their strings' clamps:
+//! [`super::strings::section_chains`]) from its own equilibrium, started as the linear run starts
 //! ([`Transient::initial_displacement`], [`Transient::initial_velocity`]),
 //! stepped by [`Newmark`] (an implicit [`Rule`]) or [`Rk4`], with the
 //! tensions, the monitored nodes (their orbit metrics as the linear run
@@ -7,14 +8,15 @@
 //! tracked at every output sample, each sample handed to a [`SampleSink`]
 //! (the result files).
 
-use super::aero::BarAero;
 use super::newmark::{Newmark, Rule};
 use super::rk4::Rk4;
-use super::{check_supported, equilibrium, Chain};
+use super::strings::section_chains;
+use super::{equilibrium, Chain};
 use crate::error::{CaseError, Error, IntegrateError};
-use crate::mesh::Mesh;
+use crate::mesh::{DofKind, Mesh};
 use crate::model::damping::DampingModel;
 use crate::model::solver::Scheme;
+use crate::model::SupportKind;
 use crate::orbit::OrbitMetrics;
 use crate::statics::MAX_ELASTIC_STRAIN;
 use crate::transient::peaks::{ReactionRecord, ReactionSummary};
@@ -84,7 +86,7 @@ pub struct Sample<'a> {
     /// s.
     pub t: f64,
     /// m, per mesh node, its displacement (global x, y, z) from its span's
-    /// equilibrium (0 at the supports).
+    /// equilibrium (0 at the dead-ends).
     pub displacement: &'a [Vec3],
     /// m/s, per mesh node.
     pub velocity: &'a [Vec3],
@@ -160,7 +162,6 @@ impl Stepper {
 /// Refuses what this slice does not model, naming the key.
 fn check(transient: &Transient) -> Result<(), CaseError> {
     let section = &transient.section;
-    check_supported(section)?;
     let invalid = |key: &str, reason: &str| CaseError::Invalid {
         path: section.label.clone(),
         key: key.into(),
@@ -207,15 +208,45 @@ fn check(transient: &Transient) -> Result<(), CaseError> {
     Ok(())
 }
 
-/// The free-DOF field of span `span`'s chain (x, y, z per interior node)
-/// that the mesh DOF vector `q` moves its nodes by: Σ q_d direction_d.
-fn on_chain(mesh: &Mesh, span: usize, q: &[f64]) -> Vec<f64> {
-    let nodes = &mesh.spans[span].nodes;
-    let mut field = vec![0.0; 3 * (nodes.end - nodes.start - 2)];
-    for (k, node) in (nodes.start + 1..nodes.end - 1).enumerate() {
+/// The mesh node of `chain`'s node 0 (its spans' nodes follow in order,
+/// the clamps shared as in the mesh).
+fn first_node(mesh: &Mesh, chain: &Chain) -> usize {
+    mesh.spans[chain.parts[0].span].nodes.start
+}
+
+/// The free-DOF field of `chain` (x, y, z per interior node) that the mesh
+/// DOF vector `q` moves its nodes by: Σ q_d direction_d, plus, since the
+/// linear model's span stretch is uniform and its interior nodes have no
+/// DOF along the line, each clamp's motion along the line spread linearly
+/// over its spans' interior nodes (else the bar next to a clamp would take
+/// it all as strain).
+fn on_chain(mesh: &Mesh, chain: &Chain, q: &[f64]) -> Vec<f64> {
+    let first = first_node(mesh, chain);
+    let mut field = vec![0.0; chain.dofs()];
+    for (k, node) in (first + 1..first + chain.elements()).enumerate() {
         for (d, direction) in mesh.dofs.with_directions(node) {
             for i in 0..3 {
                 field[3 * k + i] += q[d] * direction[i];
+            }
+        }
+    }
+    // A clamp's displacement along the line (None at a dead-end).
+    let along_line = |node: usize| {
+        let d = mesh.dofs.dof(node, DofKind::Longitudinal)?;
+        let (_, direction) = mesh.dofs.with_directions(node).find(|&(i, _)| i == d)?;
+        Some(direction.map(|c| q[d] * c))
+    };
+    for part in &chain.parts {
+        let (a, b) = (part.elements.start, part.elements.end);
+        let (left, right) = (along_line(first + a), along_line(first + b));
+        if left.is_none() && right.is_none() {
+            continue;
+        }
+        let (left, right) = (left.unwrap_or([0.0; 3]), right.unwrap_or([0.0; 3]));
+        for k in a + 1..b {
+            let s = (k - a) as f64 / (b - a) as f64;
+            for i in 0..3 {
+                field[3 * (k - 1) + i] += (1.0 - s) * left[i] + s * right[i];
             }
         }
     }
@@ -231,7 +262,7 @@ pub fn run(transient: &Transient, stop: &AtomicBool) -> Result<Outcome, Error> {
     run_into(transient, stop, &mut Discard)
 }
 
-/// The integrator of a span's `chain` from `u`, `v` about its equilibrium
+/// The integrator of a `chain` from `u`, `v` about its equilibrium
 /// `rest`, under the case's scheme.
 fn stepper(
     transient: &Transient,
@@ -256,8 +287,8 @@ fn stepper(
 
 /// Runs the transient of `transient` (prepared by the linear path: its
 /// statics, modes, start, step and Rayleigh coefficients) in the nonlinear
-/// geometry, by the [`Rule`] of its `solver.scheme` or by RK4. Each span
-/// starts at its chain's equilibrium plus the linear run's initial
+/// geometry, by the [`Rule`] of its `solver.scheme` or by RK4. Each chain
+/// starts at its equilibrium plus the linear run's initial
 /// displacement, with its initial velocity (any `initial.kind`); every
 /// output sample goes to `sink`; `stop` ends it early (the outcome then
 /// covers the steps taken, without the settled reaction window).
@@ -279,18 +310,15 @@ pub fn run_into(
         transient.initial_velocity(),
     );
     let mut runs = Vec::new();
-    for (j, span) in transient.state.spans.iter().enumerate() {
-        let mut chain = Chain::new(span, section.elements_per_span, section.conductor.ea);
-        if let Some(aero) = BarAero::of_span(section, j) {
-            chain = chain.with_aero(aero, section.weight_per_length(j, true));
-        }
+    for chain in section_chains(section, &transient.state) {
         let rest = equilibrium(&chain)?;
-        let mut u = on_chain(mesh, j, &q0);
+        let mut u = on_chain(mesh, &chain, &q0);
         u.iter_mut().zip(&rest).for_each(|(u, r)| *u += r);
-        let v = on_chain(mesh, j, &v0);
+        chain.hold_strings(&rest, &mut u);
+        let v = on_chain(mesh, &chain, &v0);
         runs.push((stepper(transient, chain, (u, v), &rest)?, rest));
     }
-    let mut spans = (1..=runs.len())
+    let mut spans = (1..=section.span_count())
         .map(|span| SpanSummary {
             span,
             max_tension: f64::NEG_INFINITY,
@@ -308,7 +336,12 @@ pub fn run_into(
     let mut extremes = monitors.iter().map(empty_extremes).collect::<Vec<_>>();
     let mut samples = Samples::new(mesh, &runs);
     support_forces(&runs, true, &mut samples.reactions);
-    let kinds = vec!["dead-end"; samples.reactions.len()];
+    let kinds = (section.supports.iter())
+        .map(|s| match s.kind {
+            SupportKind::DeadEnd => "dead-end",
+            SupportKind::Suspension { .. } => "suspension",
+        })
+        .collect::<Vec<_>>();
     let mut reactions = ReactionRecord::new(&kinds, &samples.reactions, window);
     let (steps, every) = (transient.steps(), transient.solver.output_every);
     let mut most_iterations = 0;
@@ -323,8 +356,8 @@ pub fn run_into(
         let stopping = stop.load(Ordering::Relaxed);
         if step % every == 0 || step == steps || stopping {
             let t = step as f64 * transient.dt;
-            for (j, (run, _)) in runs.iter().enumerate() {
-                track(run, &mut spans[j])?;
+            for (run, _) in &runs {
+                track(run, &mut spans)?;
             }
             samples.fill(mesh, &runs);
             for (m, e) in monitors.iter_mut().zip(extremes.iter_mut()) {
@@ -379,36 +412,49 @@ struct Samples {
     /// N, per span, the chord component of its first bar's tension at rest.
     rest_tension: Vec<f64>,
     tension: Vec<f64>,
-    /// Per mesh element, (span, chain element).
+    /// Per mesh element, (run, chain element).
     elements: Vec<(usize, usize)>,
     reactions: Vec<Vec3>,
 }
 
 impl Samples {
     fn new(mesh: &Mesh, runs: &[(Stepper, Vec<f64>)]) -> Self {
+        // The run of each span.
+        let mut of_span = vec![0; mesh.spans.len()];
+        for (r, (run, _)) in runs.iter().enumerate() {
+            for part in &run.chain().parts {
+                of_span[part.span] = r;
+            }
+        }
         let elements = (mesh.cables.iter())
-            .map(|c| (c.span, c.nodes[0] - mesh.spans[c.span].nodes.start))
+            .map(|c| {
+                let r = of_span[c.span];
+                (r, c.nodes[0] - first_node(mesh, runs[r].0.chain()))
+            })
             .collect::<Vec<_>>();
-        let rest_tension = (runs.iter())
-            .map(|(run, rest)| first_bar_pull(run.chain(), rest))
-            .collect();
+        let mut rest_tension = vec![0.0; mesh.spans.len()];
+        for (run, rest) in runs {
+            for part in &run.chain().parts {
+                rest_tension[part.span] = first_bar_pull(run.chain(), rest, part);
+            }
+        }
         Self {
             displacement: vec![[0.0; 3]; mesh.nodes.len()],
             velocity: vec![[0.0; 3]; mesh.nodes.len()],
-            added_tension: vec![0.0; runs.len()],
+            added_tension: vec![0.0; mesh.spans.len()],
             rest_tension,
             tension: vec![0.0; elements.len()],
             elements,
-            reactions: vec![[0.0; 3]; runs.len() + 1],
+            reactions: vec![[0.0; 3]; mesh.spans.len() + 1],
         }
     }
 
     /// The nodal fields, the added tensions and the element tensions of
     /// the chains' present state.
     fn fill(&mut self, mesh: &Mesh, runs: &[(Stepper, Vec<f64>)]) {
-        for (j, (run, rest)) in runs.iter().enumerate() {
+        for (run, rest) in runs {
             let (u, v) = run.state();
-            let first = mesh.spans[j].nodes.start + 1;
+            let first = first_node(mesh, run.chain()) + 1;
             for k in 0..u.len() / 3 {
                 for c in 0..3 {
                     let i = 3 * k + c;
@@ -416,7 +462,10 @@ impl Samples {
                     self.velocity[first + k][c] = v[i];
                 }
             }
-            self.added_tension[j] = first_bar_pull(run.chain(), u) - self.rest_tension[j];
+            for part in &run.chain().parts {
+                let pull = first_bar_pull(run.chain(), u, part);
+                self.added_tension[part.span] = pull - self.rest_tension[part.span];
+            }
         }
         for (t, &(j, e)) in self.tension.iter_mut().zip(&self.elements) {
             let (run, _) = &runs[j];
@@ -436,10 +485,11 @@ impl Samples {
     }
 }
 
-/// N, the chord component T e · along of the first bar of `chain` at `u`.
-fn first_bar_pull(chain: &Chain, u: &[f64]) -> f64 {
-    let (t, e) = bar_direction(chain, u, 0);
-    t * (0..3).map(|i| e[i] * chain.along[i]).sum::<f64>()
+/// N, the chord component T e · along of the first bar of the span `part`
+/// of `chain` at `u`.
+fn first_bar_pull(chain: &Chain, u: &[f64], part: &super::chain::SpanPart) -> f64 {
+    let (t, e) = bar_direction(chain, u, part.elements.start);
+    t * (0..3).map(|i| e[i] * part.along[i]).sum::<f64>()
 }
 
 /// The tension (N) and unit vector (left to right) of element `element`.
@@ -454,14 +504,17 @@ fn bar_direction(chain: &Chain, u: &[f64], element: usize) -> (f64, Vec3) {
 
 /// Writes into `forces` (N, global x, y, z, one per support: one more
 /// than the spans) the force on every support of the chains `runs`, at
-/// their equilibrium `at_rest` or at their present state: at span j's left
-/// support (support j) T e of its first bar, at its right one −T e of its
-/// last (e the bar's unit vector, left to right), each plus the half-bar
-/// share of the span's load (dead and aerodynamic) the lumping leaves at
-/// the support node.
+/// their equilibrium `at_rest` or at their present state: at a chain's left
+/// dead-end T e of its first bar, at its right one −T e of its last (e the
+/// bar's unit vector, left to right), each plus the half-bar share of the
+/// span's load (dead and aerodynamic) the lumping leaves at the support
+/// node; at a suspension the string's pull T_s e_s on its hinge (e_s from
+/// hinge to clamp) plus the half of the string's weight and drag that goes
+/// straight to the hinge ([`super::strings`]; the string's own inertia is
+/// left out).
 fn support_forces(runs: &[(Stepper, Vec<f64>)], at_rest: bool, forces: &mut [Vec3]) {
     forces.fill([0.0; 3]);
-    for (j, (run, rest)) in runs.iter().enumerate() {
+    for (run, rest) in runs {
         let chain = run.chain();
         let (u, v) = if at_rest {
             (&rest[..], None)
@@ -470,11 +523,21 @@ fn support_forces(runs: &[(Stepper, Vec<f64>)], at_rest: bool, forces: &mut [Vec
             (u, Some(v))
         };
         let n = chain.elements();
-        for (end, element, sign) in [(j, 0, 1.0), (j + 1, n - 1, -1.0)] {
+        let (left, right) = (
+            chain.parts[0].span,
+            chain.parts[chain.parts.len() - 1].span + 1,
+        );
+        for (end, element, sign) in [(left, 0, 1.0), (right, n - 1, -1.0)] {
             let (t, e) = bar_direction(chain, u, element);
             let share = chain.support_load(u, v, element == 0);
             for i in 0..3 {
                 forces[end][i] += sign * t * e[i] + share[i];
+            }
+        }
+        for (s, string) in chain.strings.iter().enumerate() {
+            let (t, _, e) = chain.string_state(u, s);
+            for i in 0..3 {
+                forces[string.support][i] += t * e[i] + string.clamp_load[i];
             }
         }
     }
@@ -490,15 +553,28 @@ fn add_displacement(d: Vec3, m: &mut MonitorExtremes) {
     m.vertical_min = m.vertical_min.min(z);
 }
 
-/// Adds the present tensions of `run` to its span's summary.
+/// Adds the present tensions of `run` to its spans' summaries.
 ///
 /// # Errors
 /// [`IntegrateError::Diverged`] when an element is strained beyond
 /// [`MAX_ELASTIC_STRAIN`]: no conductor survives that, so the step is
 /// unstable (or the case wrong), and its numbers must not be reported.
-fn track(run: &Stepper, summary: &mut SpanSummary) -> Result<(), IntegrateError> {
+fn track(run: &Stepper, spans: &mut [SpanSummary]) -> Result<(), IntegrateError> {
     let chain = run.chain();
-    for e in 0..chain.elements() {
+    for part in &chain.parts {
+        track_span(run, part, &mut spans[part.span])?;
+    }
+    Ok(())
+}
+
+/// [`track`] on one span.
+fn track_span(
+    run: &Stepper,
+    part: &super::chain::SpanPart,
+    summary: &mut SpanSummary,
+) -> Result<(), IntegrateError> {
+    let chain = run.chain();
+    for e in part.elements.clone() {
         let (t, strain) = chain.tension(run.state().0, e);
         if strain.is_nan() || strain > MAX_ELASTIC_STRAIN {
             return Err(IntegrateError::Diverged {
@@ -507,7 +583,7 @@ fn track(run: &Stepper, summary: &mut SpanSummary) -> Result<(), IntegrateError>
                     "span {}, element {}: strain {strain:.3e} beyond the {} a conductor survives \
                      (the step is unstable: reduce dt, or the motion snaps the cable)",
                     summary.span,
-                    e + 1,
+                    e - part.elements.start + 1,
                     MAX_ELASTIC_STRAIN
                 ),
             });
