@@ -89,7 +89,7 @@ pub(crate) fn difference(b: Vec3, a: Vec3) -> Vec3 {
 }
 
 /// Euclidean length.
-fn norm(d: Vec3) -> f64 {
+pub(crate) fn norm(d: Vec3) -> f64 {
     (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt()
 }
 

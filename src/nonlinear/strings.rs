@@ -28,7 +28,7 @@
 //!   instead of carrying compression.
 
 use super::aero::BarAero;
-use super::chain::{difference, SpanInput};
+use super::chain::{difference, norm, SpanInput};
 use super::Chain;
 use crate::model::{Section, SupportKind};
 use crate::statics::StaticState;
@@ -107,7 +107,7 @@ fn hanger(section: &Section, state: &StaticState, chain: &Chain, i: usize, node:
         (right.plane).to_global(right.catenary.horizontal, -right.catenary.vertical_left);
     let hinge = support.hinge();
     let down = difference(state.supports[i].clamp, hinge);
-    let l = (down[0] * down[0] + down[1] * down[1] + down[2] * down[2]).sqrt();
+    let l = norm(down);
     let axial: f64 = (0..3)
         .map(|c| (from_left[c] + from_right[c] + clamp_load[c]) * down[c] / l)
         .sum();
