@@ -136,16 +136,19 @@ const LINEAR: Pins = Pins {
     ],
 };
 
-/// `gallop run --json` in the nonlinear geometry (25 Dec 2026).
+/// `gallop run --json` in the nonlinear geometry (25 Dec 2026, re-pinned
+/// when the step's modified Newton and block LDLᵀ merged: the converged
+/// steps moved within Newton's tolerance, the frequency fit over the last
+/// cycles by 2.0e-6 and every other figure by less than 1e-8).
 const NONLINEAR: Pins = Pins {
-    peak_to_peak: 1.1937667175087097,
-    frequency: 0.40726764451714,
-    max_tension: [34461.48087101898, 35435.63679935377, 34640.27658323805],
-    min_tension: [22904.01765014178, 22464.794115718632, 23249.09456229203],
+    peak_to_peak: 1.1937667205250677,
+    frequency: 0.40726844418229735,
+    max_tension: [34461.48086492947, 35435.63676282712, 34640.27678616924],
+    min_tension: [22904.017722947112, 22464.794115718632, 23249.094641540094],
     reactions: [
-        34370.85558522823,
-        12436.765555420166,
-        10924.291118239144,
-        34577.35045096127,
+        34370.855574632114,
+        12436.765579563988,
+        10924.291055150812,
+        34577.350643289414,
     ],
 };

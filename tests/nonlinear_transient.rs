@@ -123,14 +123,14 @@ fn energy_error_at_large_amplitude_falls_as_dt_squared() {
 fn modified_newton_keeps_its_matrix_and_the_balance() {
     let (_, mut run) = started(0.5, 0.01);
     let steps = 2000;
-    let weight = run.chain.node_load[2].abs();
+    let weight = run.chain.load[2].abs();
     let mut force = vec![0.0; run.u.len()];
     let (mut worst, mut iterations) = (0.0_f64, 0);
     for _ in 0..steps {
         iterations += run.step().unwrap();
         run.chain.internal(&run.u, &mut force, None);
         for (i, f) in force.iter().enumerate() {
-            let r = run.chain.node_load[i % 3] - run.chain.node_mass * run.a[i] - f;
+            let r = run.chain.load[i] - run.chain.mass[i] * run.a[i] - f;
             worst = worst.max(r.abs());
         }
     }
