@@ -23,6 +23,7 @@ PARAMETERS: Dict[str, str] = {
     "ice_thickness": "ice_thickness_m",
     "pendulum_mass": "pendulum_mass_kg",
     "pendulum_position": "pendulum_position",
+    "pendulum_count": "pendulum_count",
 }
 
 
@@ -229,7 +230,8 @@ class Case:
         them: `wind_speed` (m/s), `ice_angle_deg`, `incidence_deg`,
         `damping_ratio` (1), `ice_thickness` (m, radial), `pendulum_mass`
         (kg) and `pendulum_position` (fraction of its span) of the first
-        `[[pendulum]]`."""
+        `[[pendulum]]`, and `pendulum_count` (n copies of the first
+        `[[pendulum]]` at k/(n + 1) of its span, replacing every one)."""
         native = self._native
         for name, value in parameters.items():
             if name not in PARAMETERS:

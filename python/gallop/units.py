@@ -138,5 +138,6 @@ UNITS: Dict[str, Dict[str, str]] = {
         "ice_thickness_m": "m",
         "pendulum_mass_kg": "kg",
         "pendulum_position": "1",
+        "pendulum_count": "1",
     },
 }

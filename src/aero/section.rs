@@ -55,6 +55,15 @@ impl SpanAero {
         }
     }
 
+    /// The span's aerodynamics with another coefficient table (a bundle's
+    /// subconductor, an airflow spoiler's stretch), read the same way.
+    pub fn with_coefficients(&self, coefficients: &Coefficients) -> Self {
+        Self {
+            coefficients: coefficients.clone(),
+            ..self.clone()
+        }
+    }
+
     /// The force model in the frame of a span plane swung by `swing` (rad)
     /// about +x: its axes are the plane's normal (y') and in-plane up (z').
     pub fn in_swung_plane(&self, wind: &Wind, swing: f64) -> QuasiSteady {

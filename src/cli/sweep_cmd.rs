@@ -42,6 +42,11 @@ pub struct SweepArgs {
     /// and 1) of the first [[pendulum]].
     #[arg(long, value_name = "START:STOP:STEP", allow_hyphen_values = true)]
     pendulum_position: Option<String>,
+    /// Pendulum counts START:STOP:STEP (whole numbers): n copies of the
+    /// first [[pendulum]] at k/(n + 1) of its span, replacing every
+    /// [[pendulum]].
+    #[arg(long, value_name = "START:STOP:STEP", allow_hyphen_values = true)]
+    pendulum_count: Option<String>,
     /// What every case computes: `run` (a transient, its mid-span orbit) or
     /// `stability` (onset speed over the --wind scan).
     #[arg(long, default_value = "run", value_parser = ["run", "stability"])]
@@ -100,6 +105,7 @@ fn grid(args: &SweepArgs, run: bool) -> Result<Grid> {
         (Axis::IceThickness, args.ice_thickness.as_deref()),
         (Axis::PendulumMass, args.pendulum_mass.as_deref()),
         (Axis::PendulumPosition, args.pendulum_position.as_deref()),
+        (Axis::PendulumCount, args.pendulum_count.as_deref()),
     ];
     for (axis, text) in options {
         if let Some(text) = text {
@@ -134,6 +140,7 @@ fn option(axis: Axis) -> &'static str {
         Axis::IceThickness => "--ice-thickness",
         Axis::PendulumMass => "--pendulum-mass",
         Axis::PendulumPosition => "--pendulum-position",
+        Axis::PendulumCount => "--pendulum-count",
     }
 }
 

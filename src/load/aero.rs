@@ -190,6 +190,9 @@ struct SpanKernel {
     model: QuasiSteady,
     /// N/m, mean force at rest in the span's frame (y', z').
     mean: [f64; 2],
+    /// Its airflow spoilers' stretches, in order along the span; empty
+    /// without (the span's one model then loads every node).
+    spoilers: Vec<Stretch>,
     /// Frame axes y' and z' (global unit vectors).
     axes: [Vec3; 2],
     /// The span's mesh nodes, both ends included.
@@ -203,7 +206,106 @@ struct SpanKernel {
     ends: [End; 2],
 }
 
+/// An airflow spoiler's stretch of a span (`[[spoiler]]`,
+/// docs/bundles.md § Airflow spoilers): its nodes read its own table. The
+/// densities are linear between nodes, so an edge node inside the span
+/// takes the mean of both tables' densities: the table then changes over
+/// the elements on either side of it, and the stretch's load integrates as
+/// if the change were at the edge node.
+#[derive(Debug, Clone)]
+struct Stretch {
+    model: QuasiSteady,
+    /// N/m, its mean force at rest in the span's frame (y', z').
+    mean: [f64; 2],
+    /// Its nodes, local to the segment, edges included.
+    nodes: Range<usize>,
+    /// The edge nodes that blend with the span's table: not a span end.
+    edges: [Option<usize>; 2],
+}
+
 impl SpanKernel {
+    /// The force densities (N/m, y', z', mean removed) of the segment's
+    /// nodes moving at `vel_y`, `vel_z` (m/s) into `fy`, `fz`: the span's
+    /// model between its spoilers' stretches, each stretch's own on it.
+    /// Without spoilers, one call over the segment.
+    #[inline(always)]
+    fn densities_into(&self, vel_y: &[f64], vel_z: &[f64], fy: &mut [f64], fz: &mut [f64]) {
+        let mut from = 0;
+        for s in &self.spoilers {
+            let (base, own) = (from..s.nodes.start, s.nodes.clone());
+            (self.model).densities_into(
+                &vel_y[base.clone()],
+                &vel_z[base.clone()],
+                self.mean,
+                &mut fy[base.clone()],
+                &mut fz[base],
+            );
+            (s.model).densities_into(
+                &vel_y[own.clone()],
+                &vel_z[own.clone()],
+                s.mean,
+                &mut fy[own.clone()],
+                &mut fz[own],
+            );
+            from = s.nodes.end;
+        }
+        let rest = from..fy.len();
+        (self.model).densities_into(
+            &vel_y[rest.clone()],
+            &vel_z[rest.clone()],
+            self.mean,
+            &mut fy[rest.clone()],
+            &mut fz[rest],
+        );
+        for i in self.spoilers.iter().flat_map(|s| s.edges.into_iter().flatten()) {
+            let [gy, gz] = self.model.force(vel_y[i], vel_z[i]);
+            fy[i] = 0.5 * (fy[i] + (gy - self.mean[0]));
+            fz[i] = 0.5 * (fz[i] + (gz - self.mean[1]));
+        }
+    }
+
+    /// The stretch holding local node `local`, and whether it is a
+    /// blending edge of it.
+    fn stretch_at(&self, local: usize) -> Option<(&Stretch, bool)> {
+        (self.spoilers.iter())
+            .find(|s| s.nodes.contains(&local))
+            .map(|s| (s, s.edges.contains(&Some(local))))
+    }
+
+    /// N/m, the force density (y', z', mean removed) of local node `local`
+    /// moving at (`vel_y`, `vel_z`) (m/s), as [`Self::densities_into`]
+    /// gives it.
+    fn density_at(&self, local: usize, vel_y: f64, vel_z: f64) -> [f64; 2] {
+        let own = |model: &QuasiSteady, mean: [f64; 2]| {
+            let [fy, fz] = model.force(vel_y, vel_z);
+            [fy - mean[0], fz - mean[1]]
+        };
+        let base = own(&self.model, self.mean);
+        match self.stretch_at(local) {
+            None => base,
+            Some((s, false)) => own(&s.model, s.mean),
+            Some((s, true)) => {
+                let spoiler = own(&s.model, s.mean);
+                [0, 1].map(|c| 0.5 * (spoiler[c] + base[c]))
+            }
+        }
+    }
+
+    /// ∂(f_y', f_z')/∂(ẏ, ż) at rest of local node `local`
+    /// ([`QuasiSteady::jacobian`]), blended as [`Self::densities_into`]
+    /// blends the densities.
+    fn jacobian_at(&self, local: usize) -> [[f64; 2]; 2] {
+        let base = self.model.jacobian(0.0, 0.0);
+        match self.stretch_at(local) {
+            None => base,
+            Some((s, false)) => s.model.jacobian(0.0, 0.0),
+            Some((s, true)) => {
+                let spoiler = s.model.jacobian(0.0, 0.0);
+                [0, 1].map(|r| [0, 1].map(|c| 0.5 * (spoiler[r][c] + base[r][c])))
+            }
+        }
+    }
+
     /// Positions of the segment.
     fn positions(&self) -> Range<usize> {
         self.start..self.start + self.nodes.len()
@@ -328,9 +430,11 @@ impl AeroLoad {
                     ((q.x - p.x).powi(2) + (q.y - p.y).powi(2) + (q.z - p.z).powi(2)).sqrt();
                 length / 6.0
             }));
+            let spoilers = stretches(section, j, a, (wind, state.spans[j].swing_angle()), mesh);
             spans.push(SpanKernel {
                 mean: model.mean_force(),
                 model,
+                spoilers,
                 axes,
                 nodes: span.nodes.clone(),
                 start,
@@ -397,8 +501,7 @@ impl AeroLoad {
                 }
             }
         }
-        let [fy, fz] = kernel.model.force(velocity[0], velocity[1]);
-        [fy - kernel.mean[0], fz - kernel.mean[1]]
+        kernel.density_at(k - kernel.nodes.start, velocity[0], velocity[1])
     }
 
     /// The exact linearisation of [`Forcing::force`] about zero velocity:
@@ -414,12 +517,14 @@ impl AeroLoad {
             return self.twist_jacobian(twist, Slopes::Velocity, entry);
         }
         for span in &self.spans {
-            let jac = span.model.jacobian(0.0, 0.0);
             // Per node of the segment, ∂g_k/∂v_(k, slot): the global force
             // density per unit velocity of each of its DOFs (N·s/m² per m/s).
             let first = span.nodes.start;
             let slope: Vec<[Vec3; 2]> = (span.nodes.clone())
-                .map(|k| frame_slopes(&jac, span.axes, &self.node_projection(k, span.axes)))
+                .map(|k| {
+                    let jac = span.jacobian_at(k - first);
+                    frame_slopes(&jac, span.axes, &self.node_projection(k, span.axes))
+                })
                 .collect();
             for e in 0..span.last() {
                 let (a, b, l6) = (first + e, first + e + 1, self.weights[span.start + e]);
@@ -479,6 +584,43 @@ impl AeroLoad {
         let next = if last { 0.0 } else { f[p + 1] };
         consistent(left, right, previous, f[p], next)
     }
+}
+
+/// The stretches of span `j`'s `[[spoiler]]`s on `mesh`, their models those
+/// of the span's aerodynamics `span` with the spoiler's table, in the frame
+/// of the span's plane swung by `swing` (rad) under `wind`. Each stretch's
+/// edges are its nodes nearest to `from` and `to` along x.
+fn stretches(
+    section: &Section,
+    j: usize,
+    span: &crate::aero::SpanAero,
+    (wind, swing): (&crate::aero::Wind, f64),
+    mesh: &Mesh,
+) -> Vec<Stretch> {
+    let nodes = &mesh.nodes[mesh.spans[j].nodes.clone()];
+    let (x0, x1) = (nodes[0].x, nodes[nodes.len() - 1].x);
+    let nearest = |fraction: f64| {
+        let x = x0 + fraction * (x1 - x0);
+        (0..nodes.len())
+            .min_by(|&a, &b| (nodes[a].x - x).abs().total_cmp(&(nodes[b].x - x).abs()))
+            .expect("a span has nodes")
+    };
+    let last = nodes.len() - 1;
+    let mut stretches: Vec<Stretch> = (section.spoilers.iter())
+        .filter(|s| s.span == j)
+        .map(|s| {
+            let (start, end) = (nearest(s.from), nearest(s.to));
+            let model = span.with_coefficients(&s.coefficients).in_swung_plane(wind, swing);
+            Stretch {
+                mean: model.mean_force(),
+                model,
+                nodes: start..end + 1,
+                edges: [(start > 0).then_some(start), (end < last).then_some(end)],
+            }
+        })
+        .collect();
+    stretches.sort_by_key(|s| s.nodes.start);
+    stretches
 }
 
 /// Components on `axes` (y', z') of the translation DOF directions of a
@@ -570,7 +712,7 @@ impl AeroLoad {
             let (vel_y, vel_z) = (&mut self.vel_y[..r.len()], &mut self.vel_z[..r.len()]);
             span_velocities(span, v, vel_y, vel_z);
             let (fy, fz) = (&mut self.force_y[r.clone()], &mut self.force_z[r.clone()]);
-            span.model.densities_into(vel_y, vel_z, span.mean, fy, fz);
+            span.densities_into(vel_y, vel_z, fy, fz);
             self.spread_force(span, f);
         }
     }

@@ -275,13 +275,7 @@ fn subconductor_models(
     swing: f64,
 ) -> Vec<QuasiSteady> {
     (bundle.tables.iter())
-        .map(|table| {
-            let own = SpanAero {
-                coefficients: table.clone(),
-                ..span.clone()
-            };
-            own.in_swung_plane(wind, swing)
-        })
+        .map(|table| span.with_coefficients(table).in_swung_plane(wind, swing))
         .collect()
 }
 

@@ -145,6 +145,10 @@ pub struct CaseFile {
     /// Rotational dashpots on the twist, to a fixed frame.
     #[serde(default, rename = "torsional_damper")]
     pub torsional_dampers: Vec<super::devices::TorsionalDamperTable>,
+    /// Airflow spoilers: stretches of a span with their own coefficients;
+    /// see [`super::spoiler`].
+    #[serde(default, rename = "spoiler")]
+    pub spoilers: Vec<super::spoiler::SpoilerTable>,
 }
 
 /// One `[[point_mass]]`: a concentrated mass fixed on a span.

@@ -233,6 +233,7 @@ fn shared_keys(case: &CaseFile, label: &str) -> Result<(), CaseError> {
         ("monitor", !case.monitors.is_empty()),
         ("pendulum", !case.pendulums.is_empty()),
         ("torsional_damper", !case.torsional_dampers.is_empty()),
+        ("spoiler", !case.spoilers.is_empty()),
     ] {
         if given {
             return Err(invalid(

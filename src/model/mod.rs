@@ -12,6 +12,7 @@ pub mod devices;
 pub mod interphase;
 pub mod line;
 pub mod solver;
+pub mod spoiler;
 pub mod torsion;
 
 use crate::aero::{Coefficients, Wind};
@@ -20,6 +21,7 @@ pub use bundle::Bundle;
 pub use case::MassKind;
 use case::{CaseFile, SupportKindName};
 pub use devices::{Damper, DetuningPendulum, PointMass, TorsionalDamper};
+pub use spoiler::Spoiler;
 use std::path::Path;
 pub use torsion::{Torsion, TwistHold};
 
@@ -172,6 +174,8 @@ pub struct Section {
     pub pendulums: Vec<DetuningPendulum>,
     /// Rotational dashpots on the twist (`[[torsional_damper]]`).
     pub torsional_dampers: Vec<TorsionalDamper>,
+    /// Airflow spoilers (`[[spoiler]]`), in case order.
+    pub spoilers: Vec<Spoiler>,
     /// The case file's text, kept for result files.
     pub source: String,
     /// Where the case came from (a file path), for messages.
@@ -339,6 +343,20 @@ impl Section {
                  conductor",
             ));
         }
+        let spoilers = spoiler::spoilers(
+            &case.spoilers,
+            spoiler::SpoilerContext {
+                span_count,
+                elements_per_span: elements as usize,
+                aero: aero.is_some(),
+                torsion: twist_on,
+                bundle: bundle.is_some(),
+                nonlinear: solver
+                    .as_ref()
+                    .is_some_and(|s| s.geometry == solver::Geometry::Nonlinear),
+            },
+            label,
+        )?;
         let (conductor, ice, tension, torsion, aero) = match (&bundle, torsion) {
             (Some(b), Some(t)) => {
                 let diameter = ice.as_ref().map_or(conductor.diameter, |i| i.diameter);
@@ -388,6 +406,7 @@ impl Section {
             bundle,
             pendulums,
             torsional_dampers,
+            spoilers,
             source: text.to_string(),
             label: label.to_string(),
         })

@@ -275,12 +275,38 @@ pub fn twisted_loads(section: &Section, twist: &[f64]) -> Vec<[f64; 2]> {
                         Some(nodes) => a[j].twisted(span_mean(nodes)).global(wind).mean_force(),
                         None => a[j].global(wind).mean_force(),
                     };
+                    let [fy, fz] = with_spoilers(section, j, &a[j], wind, [fy, fz]);
                     [fy, fz - weight]
                 }
                 _ => [0.0, -weight],
             }
         })
         .collect()
+}
+
+/// N/m, span `j`'s mean aerodynamic load at rest `load` (y, z) with its
+/// airflow spoilers (`[[spoiler]]`, issue 24): each stretch replaces the
+/// span's table `span` by its own over its share of the span, so the
+/// catenary takes the load averaged along the span (its non-uniform part
+/// is neglected, docs/bundles.md § Airflow spoilers). Unchanged without.
+fn with_spoilers(
+    section: &Section,
+    j: usize,
+    span: &crate::aero::SpanAero,
+    wind: &crate::aero::Wind,
+    load: [f64; 2],
+) -> [f64; 2] {
+    if !section.spoilers.iter().any(|s| s.span == j) {
+        return load;
+    }
+    let base = span.global(wind).mean_force();
+    (section.spoilers.iter())
+        .filter(|s| s.span == j)
+        .fold(load, |[fy, fz], s| {
+            let own = span.with_coefficients(&s.coefficients).global(wind).mean_force();
+            let share = s.to - s.from;
+            [fy + share * (own[0] - base[0]), fz + share * (own[1] - base[1])]
+        })
 }
 
 /// The mean over a span of the linear interpolant of its equally spaced

@@ -244,7 +244,7 @@ pub const STABILITY: [ColumnInfo; 7] = [
 ];
 
 /// The axis columns, in the units of the command line.
-const AXES: [ColumnInfo; 7] = [
+const AXES: [ColumnInfo; 8] = [
     info(
         "wind_speed_m_s",
         Kind::Num,
@@ -286,6 +286,12 @@ const AXES: [ColumnInfo; 7] = [
         Kind::Num,
         "1",
         "position of the first detuning pendulum, fraction of its span",
+    ),
+    info(
+        "pendulum_count",
+        Kind::Num,
+        "1",
+        "detuning pendulums like the first, evenly spaced along its span",
     ),
 ];
 

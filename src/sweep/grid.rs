@@ -23,11 +23,16 @@ pub enum Axis {
     /// Fraction of its span (0 < p < 1), the position of the first
     /// `[[pendulum]]`.
     PendulumPosition,
+    /// n ≥ 0 pendulums, copies of the first `[[pendulum]]` evenly spaced
+    /// at k/(n + 1), k = 1 … n, of its span, replacing every
+    /// `[[pendulum]]`. Last in the grid, so that a swept mass reaches
+    /// every copy.
+    PendulumCount,
 }
 
 impl Axis {
     /// The axes in the order of the grid (the last varies fastest).
-    pub const ALL: [Axis; 7] = [
+    pub const ALL: [Axis; 8] = [
         Axis::WindSpeed,
         Axis::IceAngle,
         Axis::Incidence,
@@ -35,6 +40,7 @@ impl Axis {
         Axis::IceThickness,
         Axis::PendulumMass,
         Axis::PendulumPosition,
+        Axis::PendulumCount,
     ];
 
     /// The column of the results table, with its unit.
@@ -47,6 +53,7 @@ impl Axis {
             Axis::IceThickness => "ice_thickness_m",
             Axis::PendulumMass => "pendulum_mass_kg",
             Axis::PendulumPosition => "pendulum_position",
+            Axis::PendulumCount => "pendulum_count",
         }
     }
 
@@ -65,6 +72,7 @@ impl Axis {
             Axis::IceThickness => "radial ice thickness t [m]",
             Axis::PendulumMass => "pendulum mass [kg]",
             Axis::PendulumPosition => "pendulum position [fraction of the span]",
+            Axis::PendulumCount => "pendulums on the span [1]",
         }
     }
 
@@ -87,7 +95,9 @@ impl Axis {
                 key: "conductor.bundle".into(),
                 reason: format!("{why} a single conductor: not yet applied to a bundle"),
             }),
-            Axis::PendulumMass | Axis::PendulumPosition if section.pendulums.is_empty() => {
+            Axis::PendulumMass | Axis::PendulumPosition | Axis::PendulumCount
+                if section.pendulums.is_empty() =>
+            {
                 Err(section.missing("pendulum", &format!("{why} a [[pendulum]] to vary")))
             }
             _ => Ok(()),
@@ -135,6 +145,20 @@ impl Axis {
                 "pendulum[1].position",
                 format!("{value}: the position must lie strictly between 0 and 1"),
             )),
+            Axis::PendulumCount
+                if !(value >= 0.0
+                    && value.fract() == 0.0
+                    && value < section.elements_per_span as f64) =>
+            {
+                Err(invalid(
+                    "pendulum",
+                    format!(
+                        "{value} pendulums: the count must be a whole number from 0 to {} (one \
+                         fewer than the span's elements)",
+                        section.elements_per_span - 1
+                    ),
+                ))
+            }
             Axis::WindSpeed => {
                 section.wind.as_mut().expect("checked").speed = value;
                 Ok(())
@@ -164,6 +188,16 @@ impl Axis {
             }
             Axis::PendulumPosition => {
                 section.pendulums[0].position = value;
+                Ok(())
+            }
+            Axis::PendulumCount => {
+                let (first, n) = (section.pendulums[0], value as usize);
+                section.pendulums = (1..=n)
+                    .map(|k| crate::model::DetuningPendulum {
+                        position: k as f64 / (n + 1) as f64,
+                        ..first
+                    })
+                    .collect();
                 Ok(())
             }
         }

@@ -90,6 +90,14 @@ impl Sweep {
         for (axis, _) in &grid.axes {
             axis.check(&base)?;
         }
+        let swept = |axis: Axis| grid.axes.iter().any(|(a, _)| *a == axis);
+        if swept(Axis::PendulumCount) && swept(Axis::PendulumPosition) {
+            return Err(Error::Usage(
+                "a sweep over pendulum_count spaces the pendulums evenly along the span; it \
+                 cannot also sweep pendulum_position"
+                    .into(),
+            ));
+        }
         match &analysis {
             Analysis::Run => {
                 base.solver.as_ref().ok_or_else(|| {

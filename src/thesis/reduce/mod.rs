@@ -227,6 +227,14 @@ fn prepare(section: &Section, span: usize) -> Result<Prepared> {
         }
         .into());
     }
+    if !section.spoilers.is_empty() {
+        return Err(CaseError::Invalid {
+            path: section.label.clone(),
+            key: "spoiler".into(),
+            reason: "the thesis reduction takes one table per span; leave out [[spoiler]]".into(),
+        }
+        .into());
+    }
     if section.wind.is_none() {
         return Err(missing("wind"));
     }
