@@ -43,7 +43,11 @@ fn sections() -> [(&'static str, Section); 2] {
         "table = \"aero/yqy-single-10ms-12mm.toml\"",
         1,
     );
-    [("single-3dof", single), ("quad-equivalent", QUAD.to_string())].map(|(name, text)| {
+    [
+        ("single-3dof", single),
+        ("quad-equivalent", QUAD.to_string()),
+    ]
+    .map(|(name, text)| {
         let mut section = Section::from_toml(&text, LABEL).expect("valid case");
         section.wind.as_mut().expect("[wind]").speed = WIND;
         // The chains alone: the case's 200 N m s/rad damper, sized for the

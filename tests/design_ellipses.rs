@@ -54,6 +54,7 @@ fn span_a_300_m_level_calm() {
         span: SpanData {
             sag: 6.0,
             diameter: 0.03,
+            bundle: false,
             length: 300.0,
             swing: 0.0,
         },
@@ -83,6 +84,7 @@ fn span_b_400_m_drake_blown_20_deg() {
         span: SpanData {
             sag: 12.0,
             diameter: 0.02814,
+            bundle: false,
             length: 400.0,
             swing: 20f64.to_radians(),
         },
@@ -110,6 +112,7 @@ fn span_c_150_m_blown_upwind() {
         span: SpanData {
             sag: 2.5,
             diameter: 0.035,
+            bundle: false,
             length: 150.0,
             swing: (-10f64).to_radians(),
         },

@@ -193,7 +193,10 @@ fn reactions_balance_weight_damper_and_momentum_with_devices() {
     let mut t = Transient::prepare(Section::from_toml(&text, "devices").unwrap()).unwrap();
     let damping = &t.model.structural_damping;
     assert_eq!(damping.rayleigh.alpha, 0.0);
-    assert!(damping.modal.as_ref().is_none_or(|m| m.coefficients.iter().all(|c| *c == 0.0)));
+    assert!(damping
+        .modal
+        .as_ref()
+        .is_none_or(|m| m.coefficients.iter().all(|c| *c == 0.0)));
     t.solver.initial_mode = (t.modes.modes.iter())
         .position(|m| m.family == Family::InPlane)
         .unwrap();

@@ -96,7 +96,10 @@ fn a_spoiler_over_the_whole_span_is_the_case_with_its_table() {
     });
     let scale = loads[1].iter().fold(0.0f64, |m, x| m.max(x.abs()));
     let error = (loads[0].iter().zip(&loads[1])).fold(0.0f64, |m, (a, b)| m.max((a - b).abs()));
-    assert!(scale > 0.1 && error < 1e-12 * scale, "{error:e} of {scale:e}");
+    assert!(
+        scale > 0.1 && error < 1e-12 * scale,
+        "{error:e} of {scale:e}"
+    );
 }
 
 /// w = ∫_stretches φ_z² ds / ∫ φ_z² ds of the first in-plane mode of the
@@ -111,9 +114,7 @@ fn modal_weight(stretches: &[(f64, f64)]) -> f64 {
         .position(|m| m.family == Family::InPlane)
         .unwrap();
     let mesh = &model.mesh;
-    let phi = |k: usize| {
-        (mesh.dofs.dof(k, DofKind::InPlane)).map_or(0.0, |d| modes.shapes[(d, i)])
-    };
+    let phi = |k: usize| (mesh.dofs.dof(k, DofKind::InPlane)).map_or(0.0, |d| modes.shapes[(d, i)]);
     let (x0, x1) = (mesh.nodes[0].x, mesh.nodes[mesh.nodes.len() - 1].x);
     let (mut inside, mut all) = (0.0, 0.0);
     for k in 0..mesh.nodes.len() - 1 {
@@ -124,7 +125,10 @@ fn modal_weight(stretches: &[(f64, f64)]) -> f64 {
             let value = ((1.0 - t) * phi(k) + t * phi(k + 1)).powi(2) * ds;
             let fraction = ((1.0 - t) * a.x + t * b.x - x0) / (x1 - x0);
             all += value;
-            if stretches.iter().any(|(f, to)| (*f..*to).contains(&fraction)) {
+            if stretches
+                .iter()
+                .any(|(f, to)| (*f..*to).contains(&fraction))
+            {
                 inside += value;
             }
         }
@@ -154,7 +158,10 @@ fn a_partial_spoiler_moves_the_onset_by_its_modal_weight() {
              m/s ({:+.2e}); bare {bare:.4}, whole span {whole:.4}",
             fe / expected - 1.0
         );
-        assert!(((fe - expected) / expected).abs() < 0.01, "{fe} vs {expected}");
+        assert!(
+            ((fe - expected) / expected).abs() < 0.01,
+            "{fe} vs {expected}"
+        );
         assert!(bare < fe && fe < whole, "{bare} < {fe} < {whole}");
         onsets.push(fe);
     }
@@ -186,11 +193,8 @@ fn bad_spoilers_name_their_key() {
     let two = one(0.2, 0.5, table)
         + "[[spoiler]]\nspan = 1\nfrom = 0.5\nto = 0.8\naero = { cd = 1.0, cl = 0.0 }\n";
     assert_eq!(key(&two), "spoiler[2].from");
-    let twisted = one(0.2, 0.5, table).replacen(
-        "ea = 3.28e7",
-        "ea = 3.28e7\ntorsional_stiffness = 100.0",
-        1,
-    );
+    let twisted =
+        one(0.2, 0.5, table).replacen("ea = 3.28e7", "ea = 3.28e7\ntorsional_stiffness = 100.0", 1);
     assert_eq!(key(&twisted), "spoiler[1]");
     let wrong_span = one(0.2, 0.5, table).replacen("span = 1\nfrom", "span = 2\nfrom", 1);
     assert_eq!(key(&wrong_span), "spoiler[1].span");

@@ -112,6 +112,7 @@ fn build(
             let data = ellipses::SpanData {
                 sag: span.sag(),
                 diameter: phase.section.conductor.diameter,
+                bundle: phase.section.bundle.is_some(),
                 length: span.length(),
                 swing: span.swing_angle(),
             };

@@ -71,8 +71,11 @@ impl Method {
 pub struct SpanData {
     /// m, the mid-span sag f of the static state (in the span's plane).
     pub sag: f64,
-    /// m, the bare conductor diameter D.
+    /// m, the bare conductor diameter D (one subconductor's on a bundle).
     pub diameter: f64,
+    /// Whether the wire is a bundle: the CIGRE and AESO amplitudes then
+    /// take the bundle fit ([`cigre_bundle_amplitude`]).
+    pub bundle: bool,
     /// m, the horizontal span length L.
     pub length: f64,
     /// rad, the swing of the span's plane from vertical under the mean
@@ -229,6 +232,13 @@ pub fn cigre_amplitude(sag: f64, diameter: f64) -> f64 {
     (80.0 * diameter * (8.0 * sag / (50.0 * diameter)).ln()).max(0.0)
 }
 
+/// m, the peak-to-peak amplitude of a bundle by Lilien & Havard (CIGRE
+/// TB 322; EPRI Orange Book 2nd ed., eq. 4.5-17), D one subconductor's
+/// diameter: A = D · 170 · ln(8f / (500 D)); 0 where the fit turns negative.
+pub fn cigre_bundle_amplitude(sag: f64, diameter: f64) -> f64 {
+    (170.0 * diameter * (8.0 * sag / (500.0 * diameter)).ln()).max(0.0)
+}
+
 /// m, the major axis of Toye's double loop: the sag of each of two loops
 /// hanging from the supports and the mid-span point with the span's
 /// stretched length, √((3a/8)(L + 8f²/(3L) − 2a)) with a = √((L/2)² + f²),
@@ -243,13 +253,18 @@ pub fn toye_major(sag: f64, length: f64) -> f64 {
 pub fn ellipse(method: Method, span: &SpanData) -> Ellipse {
     // 0 − x, not −x: a calm span's tilt is +0, never printed as −0.
     let half_swing = 0.0 - 0.5 * span.swing;
+    let amplitude = if span.bundle {
+        cigre_bundle_amplitude
+    } else {
+        cigre_amplitude
+    };
     let (major, minor, offset, tilt, mirrored) = match method {
         Method::Cigre => {
-            let a = cigre_amplitude(span.sag, span.diameter);
+            let a = amplitude(span.sag, span.diameter);
             (a, 0.4 * a, 0.3 * a, 0.0, false)
         }
         Method::Aeso => {
-            let a = cigre_amplitude(span.sag, span.diameter);
+            let a = amplitude(span.sag, span.diameter);
             (a, 0.2 * a, 0.25 * a, 5f64.to_radians(), true)
         }
         Method::Rea => {

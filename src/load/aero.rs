@@ -51,7 +51,7 @@ pub(super) fn dot(a: Vec3, b: Vec3) -> f64 {
 /// (`own`) and neighbouring positions, with `left` and `right` the l/6 of
 /// its elements (0 where it has none).
 #[inline(always)]
-fn consistent(left: f64, right: f64, previous: f64, own: f64, next: f64) -> f64 {
+pub(super) fn consistent(left: f64, right: f64, previous: f64, own: f64, next: f64) -> f64 {
     left * (previous + 2.0 * own) + right * (2.0 * own + next)
 }
 
@@ -257,7 +257,11 @@ impl SpanKernel {
             &mut fy[rest.clone()],
             &mut fz[rest],
         );
-        for i in self.spoilers.iter().flat_map(|s| s.edges.into_iter().flatten()) {
+        for i in self
+            .spoilers
+            .iter()
+            .flat_map(|s| s.edges.into_iter().flatten())
+        {
             let [gy, gz] = self.model.force(vel_y[i], vel_z[i]);
             fy[i] = 0.5 * (fy[i] + (gy - self.mean[0]));
             fz[i] = 0.5 * (fz[i] + (gz - self.mean[1]));
@@ -610,7 +614,9 @@ fn stretches(
         .filter(|s| s.span == j)
         .map(|s| {
             let (start, end) = (nearest(s.from), nearest(s.to));
-            let model = span.with_coefficients(&s.coefficients).in_swung_plane(wind, swing);
+            let model = span
+                .with_coefficients(&s.coefficients)
+                .in_swung_plane(wind, swing);
             Stretch {
                 mean: model.mean_force(),
                 model,

@@ -12,9 +12,15 @@
 //! state). Densities become consistent nodal loads l/6 (2, 1; 1, 2) per
 //! element, projected on the DOF directions, as the single conductor's
 //! ([`super::aero`]).
+//!
+//! [`Forcing::force`] runs span by span over flat arrays: the chain's
+//! motion and its twist's sin/cos once per node, then per subconductor its
+//! velocities and the twist path's block kernel
+//! ([`QuasiSteady::section_loads_into`]), summed into the densities.
 
-use super::aero::{dot, projection, NONE};
+use super::aero::{consistent, dot, projection, NONE};
 use super::Forcing;
+use crate::aero::forces::SectionMotion;
 use crate::aero::{span_aerodynamics, QuasiSteady, SpanAero};
 use crate::mesh::{DofKind, Mesh, NodeKind};
 use crate::model::{Bundle, Section};
@@ -69,6 +75,50 @@ pub struct BundleAero {
     /// Per position, the densities of the latest [`Forcing::force`], mean
     /// removed.
     densities: Vec<Vec3>,
+    /// The force's per-node arrays, sized for the longest span.
+    work: Work,
+}
+
+/// Per node of one span: the chain's motion, then one subconductor's.
+#[derive(Debug, Clone)]
+struct Work {
+    /// m/s, the chain's velocity on the span's axes (y', z').
+    vel_y: Vec<f64>,
+    vel_z: Vec<f64>,
+    /// rad, ϑ_s + ϑ; rad/s, ϑ̇; and sin, cos of the twist.
+    twist: Vec<f64>,
+    rate: Vec<f64>,
+    sin: Vec<f64>,
+    cos: Vec<f64>,
+    /// m, the subconductor's arm r_s (y', z').
+    arm_y: Vec<f64>,
+    arm_z: Vec<f64>,
+    /// m/s, the subconductor's velocity.
+    sub_y: Vec<f64>,
+    sub_z: Vec<f64>,
+    /// Its loads (N/m, N/m, N·m/m), and the zero load its kernel subtracts.
+    load: [Vec<f64>; 3],
+    zeros: Vec<Vec3>,
+}
+
+impl Work {
+    fn new(len: usize) -> Self {
+        let zeros = || vec![0.0; len];
+        Self {
+            vel_y: zeros(),
+            vel_z: zeros(),
+            twist: zeros(),
+            rate: zeros(),
+            sin: zeros(),
+            cos: zeros(),
+            arm_y: zeros(),
+            arm_z: zeros(),
+            sub_y: zeros(),
+            sub_z: zeros(),
+            load: [zeros(), zeros(), zeros()],
+            zeros: vec![[0.0; 3]; len],
+        }
+    }
 }
 
 impl BundleAero {
@@ -122,6 +172,7 @@ impl BundleAero {
                 positions: start..positions.len(),
             });
         }
+        let longest = spans.iter().map(|s| s.positions.len()).max().unwrap_or(0);
         let mut load = Self {
             densities: vec![[0.0; 3]; positions.len()],
             spans,
@@ -129,40 +180,20 @@ impl BundleAero {
             weights,
             radius: bundle.radius,
             rotation_radius: torsion.rotation_radius.unwrap_or(0.5 * diameter),
+            work: Work::new(longest),
         };
-        for j in 0..load.spans.len() {
-            for p in load.spans[j].positions.clone() {
-                let statics = load.positions[p].statics;
-                load.positions[p].mean = load.section_load(j, [0.0; 2], statics, 0.0);
-            }
+        // The load at rest, by the force's own kernel: at rest it is then
+        // exactly zero.
+        let (rest, n) = (vec![0.0; mesh.dof_count()], load.positions.len());
+        load.span_densities(&rest, &rest);
+        for p in 0..n {
+            load.positions[p].mean = load.densities[p];
         }
         Some(load)
     }
 
-    /// The densities (F_y', F_z' in N/m, M_x in N·m/m) on span `span`'s
-    /// section moving at `velocity` (y', z'; m/s), twisted by `twist`
-    /// (rad, static included) and turning at `rate` (rad/s).
-    #[inline]
-    fn section_load(&self, span: usize, velocity: [f64; 2], twist: f64, rate: f64) -> Vec3 {
-        let span = &self.spans[span];
-        let (sin, cos) = twist.sin_cos();
-        let mut total = [0.0; 3];
-        for (model, &[c0, s0]) in span.models.iter().zip(&span.directions) {
-            let (ry, rz) = (
-                self.radius * (c0 * cos - s0 * sin),
-                self.radius * (s0 * cos + c0 * sin),
-            );
-            let (vy, vz) = (velocity[0] - rate * rz, velocity[1] + rate * ry);
-            let [fy, fz, m] = model.section_load(vy, vz, twist, rate, self.rotation_radius);
-            total[0] += fy;
-            total[1] += fz;
-            total[2] += m + ry * fz - rz * fy;
-        }
-        total
-    }
-
-    /// The exact linearisation of [`Self::section_load`] about rest at the
-    /// static twist `twist`: `rates[row][col]` = ∂(F_y', F_z', M_x)/∂(ẏ, ż,
+    /// The exact linearisation of a node's densities (those of
+    /// [`Self::span_densities`]) about rest at the static twist `twist`: `rates[row][col]` = ∂(F_y', F_z', M_x)/∂(ẏ, ż,
     /// ϑ̇) and `stiffness[row]` = ∂(F_y', F_z', M_x)/∂ϑ, from each
     /// subconductor's [`QuasiSteady::section_jacobian`]: its velocity adds
     /// ϑ̇ (−r_s,z, r_s,y), and its arm turns with ϑ, ∂(r_s × F_s)/∂ϑ =
@@ -195,17 +226,15 @@ impl BundleAero {
     }
 
     /// The consistent nodal value at position `p` of span `span` of the
-    /// per-position values `value(q)`.
+    /// per-position values `value(q)` ([`consistent`], no element beyond
+    /// the span's ends).
     #[inline]
     fn consistent(&self, span: &Span, p: usize, value: impl Fn(usize) -> f64) -> f64 {
-        let mut total = 0.0;
-        if p > span.positions.start {
-            total += self.weights[p - 1] * (value(p - 1) + 2.0 * value(p));
-        }
-        if p + 1 < span.positions.end {
-            total += self.weights[p] * (2.0 * value(p) + value(p + 1));
-        }
-        total
+        let (first, last) = (p == span.positions.start, p + 1 == span.positions.end);
+        let left = if first { 0.0 } else { self.weights[p - 1] };
+        let previous = if first { 0.0 } else { value(p - 1) };
+        let next = if last { 0.0 } else { value(p + 1) };
+        consistent(left, self.weights[p], previous, value(p), next)
     }
 
     /// Calls `entry(row, col, ∂f_row/∂x_col)` for x the DOF velocities
@@ -279,20 +308,76 @@ fn subconductor_models(
         .collect()
 }
 
+impl BundleAero {
+    /// The densities at DOF displacements `q` and velocities `v` into
+    /// [`Self::densities`], less each position's `mean`: per node
+    /// ΣF_s and Σ(M_s + r_s × F_s), each subconductor's through the block
+    /// kernel.
+    fn span_densities(&mut self, q: &[f64], v: &[f64]) {
+        let Self {
+            spans,
+            positions,
+            densities,
+            work: w,
+            radius,
+            rotation_radius,
+            ..
+        } = self;
+        for span in spans.iter() {
+            let range = span.positions.clone();
+            let n = range.len();
+            for (i, position) in positions[range.clone()].iter().enumerate() {
+                let (d, proj) = (position.dofs, position.projection);
+                let at = |x: &[f64], slot: usize| if d[slot] == NONE { 0.0 } else { x[d[slot]] };
+                let (a, b) = (at(v, 0), at(v, 1));
+                w.vel_y[i] = proj[0][0] * a + proj[0][1] * b;
+                w.vel_z[i] = proj[1][0] * a + proj[1][1] * b;
+                w.twist[i] = position.statics + at(q, 2);
+                w.rate[i] = at(v, 2);
+                (w.sin[i], w.cos[i]) = w.twist[i].sin_cos();
+            }
+            let own = &mut densities[range.clone()];
+            own.fill([0.0; 3]);
+            for (model, &[c0, s0]) in span.models.iter().zip(&span.directions) {
+                for i in 0..n {
+                    let (sin, cos) = (w.sin[i], w.cos[i]);
+                    let (ry, rz) = (
+                        *radius * (c0 * cos - s0 * sin),
+                        *radius * (s0 * cos + c0 * sin),
+                    );
+                    (w.arm_y[i], w.arm_z[i]) = (ry, rz);
+                    w.sub_y[i] = w.vel_y[i] - w.rate[i] * rz;
+                    w.sub_z[i] = w.vel_z[i] + w.rate[i] * ry;
+                }
+                let motion = SectionMotion {
+                    vel_y: &w.sub_y[..n],
+                    vel_z: &w.sub_z[..n],
+                    twist: &w.twist[..n],
+                    twist_rate: &w.rate[..n],
+                };
+                let [fy, fz, m] = &mut w.load;
+                let out = [&mut fy[..n], &mut fz[..n], &mut m[..n]];
+                model.section_loads_into(*rotation_radius, motion, &w.zeros[..n], out);
+                for (i, d) in own.iter_mut().enumerate() {
+                    let (fy, fz) = (w.load[0][i], w.load[1][i]);
+                    d[0] += fy;
+                    d[1] += fz;
+                    d[2] += w.load[2][i] + w.arm_y[i] * fz - w.arm_z[i] * fy;
+                }
+            }
+            // The sum first, then its value at rest: zero at rest exactly.
+            for (d, position) in own.iter_mut().zip(&positions[range]) {
+                *d = std::array::from_fn(|c| d[c] - position.mean[c]);
+            }
+        }
+    }
+}
+
 impl Forcing for BundleAero {
     fn force(&mut self, _t: f64, q: &[f64], v: &[f64], f: &mut [f64]) {
         f.fill(0.0);
+        self.span_densities(q, v);
         for j in 0..self.spans.len() {
-            for p in self.spans[j].positions.clone() {
-                let position = &self.positions[p];
-                let (d, proj) = (position.dofs, position.projection);
-                let at = |x: &[f64], slot: usize| if d[slot] == NONE { 0.0 } else { x[d[slot]] };
-                let velocity =
-                    [0, 1].map(|axis| proj[axis][0] * at(v, 0) + proj[axis][1] * at(v, 1));
-                let load = self.section_load(j, velocity, position.statics + at(q, 2), at(v, 2));
-                let mean = position.mean;
-                self.densities[p] = std::array::from_fn(|c| load[c] - mean[c]);
-            }
             let span = &self.spans[j];
             for p in span.positions.clone() {
                 let nodal: Vec3 =

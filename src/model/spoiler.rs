@@ -80,7 +80,10 @@ pub fn spoilers(
         return Ok(Vec::new());
     }
     let refused = [
-        (!context.aero, "needs [aero]: the table of the rest of the span"),
+        (
+            !context.aero,
+            "needs [aero]: the table of the rest of the span",
+        ),
         (
             context.torsion,
             "not yet with the twist DOF (conductor.torsional_stiffness): the twist path of the \
@@ -149,7 +152,11 @@ pub fn spoilers(
 /// The coefficients of `spoiler[k].aero` (`key`), a file or inline.
 fn coefficients(aero: &SpoilerAero, key: &str, label: &str) -> Result<Coefficients, CaseError> {
     let rename = |e: CaseError| match e {
-        CaseError::Invalid { path, key: k, reason } if path == label => CaseError::Invalid {
+        CaseError::Invalid {
+            path,
+            key: k,
+            reason,
+        } if path == label => CaseError::Invalid {
             path,
             key: format!("{key}.{}", k.trim_start_matches("aero.")),
             reason,

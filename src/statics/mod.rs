@@ -303,9 +303,15 @@ fn with_spoilers(
     (section.spoilers.iter())
         .filter(|s| s.span == j)
         .fold(load, |[fy, fz], s| {
-            let own = span.with_coefficients(&s.coefficients).global(wind).mean_force();
+            let own = span
+                .with_coefficients(&s.coefficients)
+                .global(wind)
+                .mean_force();
             let share = s.to - s.from;
-            [fy + share * (own[0] - base[0]), fz + share * (own[1] - base[1])]
+            [
+                fy + share * (own[0] - base[0]),
+                fz + share * (own[1] - base[1]),
+            ]
         })
 }
 
