@@ -110,7 +110,8 @@ pub enum Command {
     /// independent transient (`--analysis run`) or stability scan
     /// (`--analysis stability`) on every core, into one table (CSV or HDF5)
     /// with a row per case; failed cases are rows with their reason.
-    Sweep(sweep_cmd::SweepArgs),
+    // Boxed: its axes make it the largest variant by far.
+    Sweep(Box<sweep_cmd::SweepArgs>),
     /// Joins the tables of the shards (`gallop sweep --shard K/N`) of one
     /// sweep into the table of the whole sweep.
     Merge(sweep_cmd::MergeArgs),
@@ -318,7 +319,7 @@ pub fn run(cli: Cli) -> std::process::ExitCode {
         } => plot(&file, &what, span, &out),
         Command::Run(args) => run_cmd::run(args),
         Command::Stability(args) => stability_cmd::run(args),
-        Command::Sweep(args) => sweep_cmd::run(args),
+        Command::Sweep(args) => sweep_cmd::run(*args),
         Command::Merge(args) => sweep_cmd::run_merge(args),
         Command::Ellipses(args) => ellipses_cmd::run(args),
         Command::Thesis(command) => thesis_cmd::run(command),
