@@ -151,6 +151,10 @@ pub struct CaseFile {
     /// Spacers at given places.
     #[serde(default, rename = "spacer")]
     pub spacer_list: Vec<super::subconductors::SpacerTable>,
+    /// Airflow spoilers: stretches of a span with their own coefficients;
+    /// see [`super::spoiler`].
+    #[serde(default, rename = "spoiler")]
+    pub spoilers: Vec<super::spoiler::SpoilerTable>,
 }
 
 /// One `[[point_mass]]`: a concentrated mass fixed on a span.
