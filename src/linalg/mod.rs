@@ -55,8 +55,8 @@ pub fn symmetric_mul(a: SparseColMatRef<'_, usize, f64>, x: &[f64], y: &mut [f64
     symmetric_mul_rows(pattern.col_ptr(), pattern.row_idx(), a.val(), x, 0, y);
 }
 
-/// Entries below which [`symmetric_mul`] stays on one thread (about 15 µs).
-const PARALLEL_ENTRIES: usize = 1 << 14;
+/// Entries below which [`symmetric_mul`] stays on one thread (about 30 µs).
+const PARALLEL_ENTRIES: usize = 1 << 15;
 
 /// Rows `first..first + y.len()` of [`symmetric_mul`], halved between
 /// rayon's threads while they hold many entries: each row's sum is the same

@@ -22,7 +22,6 @@ use faer::reborrow::*;
 use faer::sparse::SparseColMatRef;
 use faer::{Accum, Mat, MatMut, MatRef, Par};
 use std::ops::Range;
-use std::sync::atomic::{AtomicBool, Ordering};
 
 /// Tuning of the block Lanczos iteration.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -213,27 +212,24 @@ fn grow_columns(m: &mut Mat<f64>, len: usize) {
     }
 }
 
-/// The Ritz pairs of a snapshot of the projected matrix T = Qᵀ M Op Q
-/// (kept explicitly by [`largest`], cap rows, its columns added as the basis
-/// grows): the symmetrised T[0..end, 0..end] (columns added as the checks
-/// need them) and its last block row, so that a check can run while the
-/// basis grows on.
-struct RitzCheck {
+/// The projected matrix T = Qᵀ M Op Q (kept explicitly, cap rows, its
+/// columns added as the basis grows) and the workspace of its Ritz pairs
+/// (columns added as the checks need them).
+struct Projected {
+    t: Mat<f64>,
     sym: Mat<f64>,
-    /// T's block row below the checked part, b × b.
-    beta: Mat<f64>,
     vectors: Mat<f64>,
     values: faer::diag::Diag<f64>,
     evd_buffer: MemBuffer,
 }
 
-impl RitzCheck {
+impl Projected {
     /// # Errors
     /// As [`reserve_or_refuse`].
-    fn new(cap: usize, block: usize) -> Result<Self, SolveError> {
+    fn new(cap: usize) -> Result<Self, SolveError> {
         Ok(Self {
+            t: reserve_or_refuse(cap, cap)?,
             sym: reserve_or_refuse(cap, cap)?,
-            beta: Mat::zeros(block, block),
             vectors: reserve_or_refuse(cap, cap)?,
             values: faer::diag::Diag::zeros(cap),
             evd_buffer: MemBuffer::new(evd::self_adjoint_evd_scratch::<f64>(
@@ -245,27 +241,20 @@ impl RitzCheck {
         })
     }
 
-    /// Takes T[0..end, 0..end], symmetrised, and its block row below
-    /// (block `start..end`).
-    fn load(&mut self, t: &Mat<f64>, start: usize, end: usize) {
+    /// The Ritz pairs of the symmetrised T[0..end, 0..end], eigenvalues
+    /// ascending in `values`, eigenvectors in `vectors`.
+    fn ritz(&mut self, end: usize) -> Result<(), SolveError> {
         grow_columns(&mut self.sym, end);
         grow_columns(&mut self.vectors, end);
+        let t = &self.t;
         let mut s = self.sym.as_mut().submatrix_mut(0, 0, end, end);
         for i in 0..end {
             for j in 0..end {
                 s[(i, j)] = 0.5 * (t[(i, j)] + t[(j, i)]);
             }
         }
-        (self.beta.as_mut()).copy_from(t.as_ref().submatrix(end, start, end - start, end - start));
-    }
-
-    /// The largest relative residual ‖Op y − θ y‖_M / θ of the wanted
-    /// (last `count`) Ritz pairs of the loaded T[0..end, 0..end], from its
-    /// block row below; the Ritz pairs stay in `values` (ascending) and
-    /// `vectors`.
-    fn run(&mut self, end: usize, count: usize) -> Result<f64, SolveError> {
         evd::self_adjoint_evd(
-            self.sym.as_ref().submatrix(0, 0, end, end),
+            s.rb(),
             (self.values.as_mut().column_vector_mut())
                 .subrows_mut(0, end)
                 .as_diagonal_mut(),
@@ -277,9 +266,15 @@ impl RitzCheck {
         .map_err(|cause| SolveError::Eigensolver {
             problem: "projected eigenproblem",
             cause,
-        })?;
-        let b = self.beta.nrows();
-        let (start, beta) = (end - b, self.beta.as_ref());
+        })
+    }
+
+    /// The largest relative residual ‖Op y − θ y‖_M / θ of the wanted
+    /// (last `count`) Ritz pairs, from the last block row of T (block
+    /// `start..end`).
+    fn worst_residual(&self, start: usize, end: usize, count: usize) -> f64 {
+        let b = end - start;
+        let beta = self.t.as_ref().submatrix(end, start, b, b);
         let mut worst: f64 = 0.0;
         for i in (end - count.min(end)..end).rev() {
             let tail = self.vectors.as_ref().submatrix(start, i, b, 1);
@@ -290,7 +285,7 @@ impl RitzCheck {
             }
             worst = f64::max(worst, norm_sq.sqrt() / self.values[i].abs());
         }
-        Ok(worst)
+        worst
     }
 
     /// The `count` largest Ritz values (descending) and their vectors in
@@ -348,27 +343,6 @@ fn expand(
     );
 }
 
-/// What a Lanczos step changes: the operator (its solve buffers), the
-/// basis, the block workspace and T.
-type Growing<'s, 'm> = (
-    &'s mut ShiftInvert,
-    &'s mut Basis<'m>,
-    &'s mut Block,
-    &'s mut Mat<f64>,
-);
-
-/// Block steps `steps` (blocks of `b` columns), up to the first that finds
-/// `stop` set.
-fn expand_steps(state: &mut Growing<'_, '_>, b: usize, steps: Range<usize>, stop: &AtomicBool) {
-    let (op, basis, block, t) = state;
-    for step in steps {
-        if stop.load(Ordering::Relaxed) {
-            break;
-        }
-        expand(op, basis, block, t, step * b, (step + 1) * b);
-    }
-}
-
 /// The `count` largest eigenvalues θ of Op = (K − σM)⁻¹ M, descending, with
 /// M-orthonormal eigenvectors (n × count).
 ///
@@ -395,8 +369,7 @@ pub fn largest(
     );
     let cap = (max_blocks + 1) * b;
     let mut basis = Basis::new(mass, b, cap)?;
-    let mut t = reserve_or_refuse(cap, cap)?;
-    let mut check = RitzCheck::new(cap, b)?;
+    let mut projected = Projected::new(cap)?;
     let mut block = Block {
         w: Mat::zeros(n, b),
         w0: Mat::zeros(n, b),
@@ -406,47 +379,22 @@ pub fn largest(
         *x = basis.random.next();
     }
     basis.append(block.w.as_mut(), block.mw.as_mut(), 0);
-    // Ritz checks cost O(end³): only once the basis has grown by a tenth
-    // since the last one, `checked` columns (and on the last step).
-    let due = |step: usize, checked: usize| {
-        let end = (step + 1) * b;
-        step + 1 == max_blocks || (end >= count + b && 10 * end >= 11 * checked)
-    };
-    let never = AtomicBool::new(false);
-    let mut step = (0..max_blocks)
-        .find(|&s| due(s, 0))
-        .unwrap_or(max_blocks - 1);
-    let mut state = (op, &mut basis, &mut block, &mut t);
-    expand_steps(&mut state, b, 0..step + 1, &never);
-    // With a second thread, the steps to the next check are taken while
-    // this one runs (and given up if it converges): the checks, their
-    // order and the basis they accept are those of one thread.
-    let parallel = rayon::current_num_threads() > 1;
-    let mut worst;
-    loop {
+    let mut worst = f64::INFINITY;
+    let mut checked = 0;
+    for step in 0..max_blocks {
         let (start, end) = (step * b, (step + 1) * b);
-        check.load(state.3, start, end);
-        let converged = |worst: f64| end >= count && worst <= options.tolerance;
-        let next = (step + 1..max_blocks).find(|&s| due(s, end));
-        let found = AtomicBool::new(false);
-        let (result, grown) = match next {
-            Some(next) if parallel => {
-                let checking = || {
-                    let result = check.run(end, count);
-                    if matches!(result, Ok(w) if converged(w)) {
-                        found.store(true, Ordering::Relaxed);
-                    }
-                    result
-                };
-                let growing = || expand_steps(&mut state, b, step + 1..next + 1, &found);
-                let (result, ()) = rayon::join(checking, growing);
-                (result, true)
-            }
-            _ => (check.run(end, count), false),
-        };
-        worst = result?;
-        if converged(worst) {
-            let (theta, phi) = check.ritz_pairs(state.1.q.as_ref().subcols(0, end), count);
+        expand(op, &mut basis, &mut block, &mut projected.t, start, end);
+        // Ritz checks cost O(end³): only once the basis has grown by a
+        // tenth since the last one (and on the last step).
+        let last = step + 1 == max_blocks;
+        if !last && (end < count + b || 10 * end < 11 * checked) {
+            continue;
+        }
+        checked = end;
+        projected.ritz(end)?;
+        worst = projected.worst_residual(start, end, count);
+        if end >= count && worst <= options.tolerance {
+            let (theta, phi) = projected.ritz_pairs(basis.q.as_ref().subcols(0, end), count);
             let info = LanczosInfo {
                 steps: step + 1,
                 basis: end,
@@ -454,11 +402,6 @@ pub fn largest(
             };
             return Ok((theta, phi, info));
         }
-        let Some(next) = next else { break };
-        if !grown {
-            expand_steps(&mut state, b, step + 1..next + 1, &never);
-        }
-        step = next;
     }
     Err(SolveError::NoConvergence {
         what: format!(
