@@ -11,7 +11,6 @@ use crate::modal::{self, Symmetry};
 use crate::model::line::Line;
 use crate::model::Section;
 use crate::statics;
-use rayon::prelude::*;
 use serde::Serialize;
 use std::path::Path;
 
@@ -90,7 +89,10 @@ pub fn compute(section: &Section, count: usize) -> Result<Computed> {
     let (mut modes, damping) = modal::with_damping(&model, section, runs, count)?;
     modes.truncate(count);
     let report = ModesReport {
-        modes: (modes.modes.par_iter().enumerate())
+        modes: modes
+            .modes
+            .iter()
+            .enumerate()
             .map(|(k, m)| ModeReport {
                 index: m.index,
                 omega: m.omega,

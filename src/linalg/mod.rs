@@ -38,8 +38,7 @@ pub fn shared_pattern_mul<const K: usize>(
     terms: &[(&[f64], &[f64]); K],
     y: &mut [f64],
 ) {
-    assert_eq!(y.len(), pattern.ncols());
-    gather_mul(pattern.col_ptr(), pattern.row_idx(), terms, 0, y);
+    gather_mul(pattern.col_ptr(), pattern.row_idx(), terms, y);
 }
 
 /// y = A x for a symmetric `a` stored whole (both triangles), as
@@ -51,34 +50,7 @@ pub fn shared_pattern_mul<const K: usize>(
 pub fn symmetric_mul(a: SparseColMatRef<'_, usize, f64>, x: &[f64], y: &mut [f64]) {
     let pattern = a.symbolic();
     assert!(pattern.col_nnz().is_none(), "compressed columns expected");
-    assert_eq!(y.len(), a.ncols());
-    symmetric_mul_rows(pattern.col_ptr(), pattern.row_idx(), a.val(), x, 0, y);
-}
-
-/// Entries below which [`symmetric_mul`] stays on one thread (about 30 µs).
-const PARALLEL_ENTRIES: usize = 1 << 15;
-
-/// Rows `first..first + y.len()` of [`symmetric_mul`], halved between
-/// rayon's threads while they hold many entries: each row's sum is the same
-/// whoever computes it, so the split changes no bit.
-fn symmetric_mul_rows(
-    col_ptr: &[usize],
-    rows: &[usize],
-    values: &[f64],
-    x: &[f64],
-    first: usize,
-    y: &mut [f64],
-) {
-    let len = y.len();
-    if len >= 2 && col_ptr[first + len] - col_ptr[first] >= PARALLEL_ENTRIES {
-        let (y0, y1) = y.split_at_mut(len / 2);
-        rayon::join(
-            || symmetric_mul_rows(col_ptr, rows, values, x, first, y0),
-            || symmetric_mul_rows(col_ptr, rows, values, x, first + len / 2, y1),
-        );
-    } else {
-        gather_mul(col_ptr, rows, &[(values, x)], first, y);
-    }
+    gather_mul(pattern.col_ptr(), pattern.row_idx(), &[(a.val(), x)], y);
 }
 
 /// xᵀ A x for a symmetric `a` stored whole, without a product vector.
@@ -99,21 +71,19 @@ pub fn symmetric_quadratic(a: SparseColMatRef<'_, usize, f64>, x: &[f64]) -> f64
         .sum()
 }
 
-/// The gathering product of [`shared_pattern_mul`] on a pattern's arrays,
-/// for its rows (columns) `first..first + y.len()`.
+/// The gathering product of [`shared_pattern_mul`] on a pattern's arrays.
 fn gather_mul<const K: usize>(
     col_ptr: &[usize],
     rows: &[usize],
     terms: &[(&[f64], &[f64]); K],
-    first: usize,
     y: &mut [f64],
 ) {
     let n = col_ptr.len() - 1;
-    assert!(first + y.len() <= n);
+    assert_eq!(y.len(), n);
     for (values, x) in terms {
         assert!(values.len() == rows.len() && x.len() == n);
     }
-    for (j, yj) in (first..).zip(y.iter_mut()) {
+    for (j, yj) in y.iter_mut().enumerate() {
         let mut sum = 0.0;
         for p in col_ptr[j]..col_ptr[j + 1] {
             let r = rows[p];

@@ -17,13 +17,6 @@ const LANES: usize = 8;
 /// stays in the L1 cache while the columns of A stream past it.
 const ROW_BLOCK: usize = 256;
 
-/// Multiply-adds below which a product stays on one thread: about 30 µs of
-/// work, against a few µs to hand half of it to another of rayon's threads.
-/// Either product splits into parts that compute each entry exactly as the
-/// whole would (a column of Aᵀ W, or a block of rows of W), so the split
-/// changes no bit.
-const PARALLEL_WORK: usize = 1 << 17;
-
 /// The contiguous storage of a column.
 fn slice(col: ColRef<'_, f64>) -> &[f64] {
     col.try_as_col_major()
@@ -31,25 +24,12 @@ fn slice(col: ColRef<'_, f64>) -> &[f64] {
         .as_slice()
 }
 
-/// out = Aᵀ W (m × k), the columns of A split between rayon's threads when
-/// the product is large.
+/// out = Aᵀ W (m × k).
 ///
 /// # Panics
 /// If the shapes do not match.
-pub fn transpose_mul(a: MatRef<'_, f64>, w: MatRef<'_, f64>, out: MatMut<'_, f64>) {
+pub fn transpose_mul(a: MatRef<'_, f64>, w: MatRef<'_, f64>, mut out: MatMut<'_, f64>) {
     assert!(a.nrows() == w.nrows() && out.nrows() == a.ncols() && out.ncols() == w.ncols());
-    let m = a.ncols();
-    if m >= 2 && a.nrows() * m * w.ncols() >= PARALLEL_WORK {
-        let (a0, a1) = a.split_at_col(m / 2);
-        let (out0, out1) = out.split_at_row_mut(m / 2);
-        rayon::join(|| transpose_mul(a0, w, out0), || transpose_mul(a1, w, out1));
-    } else {
-        transpose_mul_serial(a, w, out);
-    }
-}
-
-/// [`transpose_mul`] on the calling thread.
-fn transpose_mul_serial(a: MatRef<'_, f64>, w: MatRef<'_, f64>, mut out: MatMut<'_, f64>) {
     let k = w.ncols();
     wide(
         #[inline(always)]
@@ -70,26 +50,12 @@ fn transpose_mul_serial(a: MatRef<'_, f64>, w: MatRef<'_, f64>, mut out: MatMut<
     );
 }
 
-/// W −= A C (A n × m, C m × k), the rows split between rayon's threads
-/// when the product is large.
+/// W −= A C (A n × m, C m × k).
 ///
 /// # Panics
 /// If the shapes do not match.
-pub fn sub_mul(w: MatMut<'_, f64>, a: MatRef<'_, f64>, c: MatRef<'_, f64>) {
+pub fn sub_mul(mut w: MatMut<'_, f64>, a: MatRef<'_, f64>, c: MatRef<'_, f64>) {
     assert!(a.nrows() == w.nrows() && c.nrows() == a.ncols() && c.ncols() == w.ncols());
-    let n = w.nrows();
-    if n >= 2 * ROW_BLOCK && n * a.ncols() * w.ncols() >= PARALLEL_WORK {
-        let mid = (n / 2).next_multiple_of(ROW_BLOCK);
-        let (w0, w1) = w.split_at_row_mut(mid);
-        let (a0, a1) = a.split_at_row(mid);
-        rayon::join(|| sub_mul(w0, a0, c), || sub_mul(w1, a1, c));
-    } else {
-        sub_mul_serial(w, a, c);
-    }
-}
-
-/// [`sub_mul`] on the calling thread.
-fn sub_mul_serial(mut w: MatMut<'_, f64>, a: MatRef<'_, f64>, c: MatRef<'_, f64>) {
     let (n, m) = (w.nrows(), a.ncols());
     wide(
         #[inline(always)]
@@ -187,29 +153,6 @@ fn sum_lanes(s: [f64; LANES]) -> f64 {
 mod tests {
     use super::{sub_mul, transpose_mul};
     use faer::Mat;
-
-    #[test]
-    fn split_products_compute_the_same_bits_as_one_pass() {
-        // Large enough to split (n · m · k above PARALLEL_WORK), on a pool of
-        // two threads, against the serial kernels on the whole.
-        let (n, m, k) = (5_003, 23, 2);
-        assert!(n * m * k >= super::PARALLEL_WORK);
-        let a = Mat::<f64>::from_fn(n, m, |i, j| ((i * 37 + j * 11) as f64 * 0.013).sin());
-        let w = Mat::<f64>::from_fn(n, k, |i, j| ((i * 5 + j * 3) as f64 * 0.021).cos());
-        let c = Mat::<f64>::from_fn(m, k, |i, j| (i as f64 + 0.5 * j as f64).sin());
-        let pool = rayon::ThreadPoolBuilder::new()
-            .num_threads(2)
-            .build()
-            .unwrap();
-        let (mut split, mut whole) = (Mat::<f64>::zeros(m, k), Mat::<f64>::zeros(m, k));
-        pool.install(|| transpose_mul(a.as_ref(), w.as_ref(), split.as_mut()));
-        super::transpose_mul_serial(a.as_ref(), w.as_ref(), whole.as_mut());
-        assert!(split == whole);
-        let (mut split, mut whole) = (w.clone(), w.clone());
-        pool.install(|| sub_mul(split.as_mut(), a.as_ref(), c.as_ref()));
-        super::sub_mul_serial(whole.as_mut(), a.as_ref(), c.as_ref());
-        assert!(split == whole);
-    }
 
     #[test]
     fn both_products_match_faers_general_product() {

@@ -25,7 +25,6 @@ use crate::mesh::Family;
 use crate::model::damping::DampingModel;
 use crate::model::Section;
 use faer::Mat;
-use rayon::prelude::*;
 use serde::Serialize;
 
 /// Models with at most this many DOFs are solved densely by [`Method::Auto`].
@@ -156,7 +155,9 @@ pub fn solve(model: &LinearModel, options: &ModalOptions) -> Result<Modes, Solve
         let (lambda, phi, info) = sparse_lowest(model, options)?;
         (lambda, phi, Some(info))
     };
-    let modes = (eigenvalues.par_iter().enumerate())
+    let modes = eigenvalues
+        .iter()
+        .enumerate()
         .map(|(i, &lambda)| classify::classify(&model.mesh, shapes.col(i), lambda, i + 1))
         .collect();
     Ok(Modes {
@@ -185,20 +186,13 @@ const SHIFT_GAP: f64 = 1e-2;
 /// As [`operator::count_below`].
 fn shift_below_lowest(
     model: &LinearModel,
-    counts: &mut ShiftCounts,
+    sturm: &mut operator::SturmCount,
     lower: f64,
 ) -> Result<f64, SolveError> {
-    // lo: no eigenvalue below it (σ ≤ 0 has none); hi: at least one. Each
-    // question names the shift asked next if its answer is "no".
+    // lo: no eigenvalue below it (σ ≤ 0 has none); hi: at least one.
+    let mut below = |sigma: f64| sturm.below(model, sigma).map(|c| c == 0);
     let (mut lo, mut hi) = (lower, 1.0);
-    let next_down = |lo: f64, hi: f64| {
-        if lo <= 0.0 {
-            hi / 4.0
-        } else {
-            (lo * hi).sqrt()
-        }
-    };
-    while counts.none_below(model, hi, next_down(lo, hi))? {
+    while below(hi)? {
         lo = hi;
         hi *= 4.0;
         if !hi.is_finite() {
@@ -207,7 +201,7 @@ fn shift_below_lowest(
     }
     if lo <= 0.0 {
         lo = hi / 4.0;
-        while !counts.none_below(model, lo, lo / 4.0)? {
+        while !below(lo)? {
             if lo < f64::MIN_POSITIVE {
                 return Ok(lower);
             }
@@ -217,7 +211,7 @@ fn shift_below_lowest(
     }
     while hi - lo > SHIFT_GAP * hi {
         let mid = (lo * hi).sqrt();
-        if counts.none_below(model, mid, (lo * mid).sqrt())? {
+        if below(mid)? {
             lo = mid;
         } else {
             hi = mid;
@@ -226,100 +220,18 @@ fn shift_below_lowest(
     Ok(lo)
 }
 
-/// The Sturm counts of the shift search, and what they proved: no
-/// eigenvalue below `clear` (a count of 0 there), one at least below
-/// `occupied`. On more than one thread a second count runs beside the one
-/// asked for, at the shift the search asks next if the answer is "no" (a
-/// guess, right about half the time, that then costs nothing). Counts grow
-/// with the shift, so an answer read off the bounds is the one a count at
-/// that shift gives (short of round-off at an eigenvalue itself): the
-/// search takes the same steps to the same shift as one count at a time.
-struct ShiftCounts {
-    asked: operator::SturmCount,
-    /// The second count's factor, when rayon has a second thread.
-    guessed: Option<operator::SturmCount>,
-    clear: f64,
-    occupied: f64,
-}
-
-impl ShiftCounts {
-    fn new(model: &LinearModel) -> Self {
-        let parallel = rayon::current_num_threads() > 1;
-        Self {
-            asked: operator::SturmCount::new(model),
-            guessed: parallel.then(|| operator::SturmCount::new(model)),
-            clear: f64::NEG_INFINITY,
-            occupied: f64::INFINITY,
-        }
-    }
-
-    /// Whether no eigenvalue of `model` lies below `sigma`, with a count at
-    /// `next` alongside where that is still open and a thread is free.
-    ///
-    /// # Errors
-    /// As [`operator::count_below`], for `sigma` only (a failed guess is
-    /// forgotten).
-    fn none_below(
-        &mut self,
-        model: &LinearModel,
-        sigma: f64,
-        next: f64,
-    ) -> Result<bool, SolveError> {
-        if sigma <= self.clear {
-            return Ok(true);
-        }
-        if sigma >= self.occupied {
-            return Ok(false);
-        }
-        let open = next > self.clear && next < self.occupied && next != sigma;
-        let count = match self.guessed.as_mut().filter(|_| open) {
-            Some(guessed) => {
-                let asked = &mut self.asked;
-                let (count, guess) =
-                    rayon::join(|| asked.below(model, sigma), || guessed.below(model, next));
-                if let Ok(c) = guess {
-                    self.record(next, c);
-                }
-                count?
-            }
-            None => self.asked.below(model, sigma)?,
-        };
-        self.record(sigma, count);
-        Ok(count == 0)
-    }
-
-    fn record(&mut self, sigma: f64, count: usize) {
-        if count == 0 {
-            self.clear = self.clear.max(sigma);
-        } else {
-            self.occupied = self.occupied.min(sigma);
-        }
-    }
-}
-
 /// Block Lanczos with a Sturm check: if more eigenvalues lie below the
 /// highest one found than were found (a multiplicity larger than the block),
-/// the block is doubled, up to `count` columns. Runs on one of rayon's
-/// threads, so that the iteration's large products split between threads
-/// without a hand-over from outside the pool each time.
+/// the block is doubled, up to `count` columns.
 fn sparse_lowest(
-    model: &LinearModel,
-    options: &ModalOptions,
-) -> Result<(Vec<f64>, Mat<f64>, LanczosInfo), SolveError> {
-    rayon::scope(|_| sparse_lowest_in_pool(model, options))
-}
-
-/// [`sparse_lowest`] on the calling thread.
-fn sparse_lowest_in_pool(
     model: &LinearModel,
     options: &ModalOptions,
 ) -> Result<(Vec<f64>, Mat<f64>, LanczosInfo), SolveError> {
     let count = options.count;
     let mut lanczos = options.lanczos;
     lanczos.block = lanczos.block.clamp(1, count);
-    let mut counts = ShiftCounts::new(model);
-    let shift = shift_below_lowest(model, &mut counts, options.shift)?;
-    let sturm = &mut counts.asked;
+    let mut sturm = operator::SturmCount::new(model);
+    let shift = shift_below_lowest(model, &mut sturm, options.shift)?;
     loop {
         let mut op = ShiftInvert::new(model, shift, lanczos.block)?;
         let (theta, phi, info) =
