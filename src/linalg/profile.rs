@@ -209,21 +209,19 @@ impl ProfileLdlt {
             let f = first[i];
             let (done, rest) = self.values.split_at_mut(offset[i]);
             let row = &mut rest[..=i - f];
-            // t_j = L[i][j] D[j], from the rows above.
+            // t_j = L[i][j] D[j], from the rows above: row j's entries from
+            // column max(f, first[j]) to j − 1 end just before its diagonal.
             for j in f..i {
-                let fj = first[j];
-                let m0 = f.max(fj);
-                let lj = &done[offset[j] + m0 - fj..offset[j + 1] - 1];
-                let sum: f64 = row[m0 - f..j - f].iter().zip(lj).map(|(t, l)| t * l).sum();
-                row[j - f] -= sum;
+                let end = offset[j + 1] - 1;
+                let overlap = j - f.max(first[j]);
+                row[j - f] -= ordered_dot(&row[j - f - overlap..j - f], &done[end - overlap..end]);
             }
             let diagonal = row[i - f];
             let mut d = diagonal;
-            for j in f..i {
-                let t = row[j - f];
-                let l = t / done[offset[j + 1] - 1];
-                d -= t * l;
-                row[j - f] = l;
+            for (j, t) in (f..i).zip(row.iter_mut()) {
+                let l = *t / done[offset[j + 1] - 1];
+                d -= *t * l;
+                *t = l;
             }
             if d == 0.0 || !d.is_finite() {
                 return None;
@@ -500,6 +498,19 @@ impl Part {
     fn columns(&self) -> std::ops::Range<usize> {
         self.lo as usize..(self.lo + self.len) as usize
     }
+}
+
+/// Σ a_k b_k in index order from −0.0, the sum `Iterator::sum` forms: the
+/// factorisation keeps the bits of that sum without its iterator's cost per
+/// call (most of its dot products have one or two terms).
+#[inline(always)]
+fn ordered_dot(a: &[f64], b: &[f64]) -> f64 {
+    let b = &b[..a.len()];
+    let mut sum = -0.0;
+    for k in 0..a.len() {
+        sum += a[k] * b[k];
+    }
+    sum
 }
 
 /// Σ aᵢ bᵢ over the common length, in four independent partial sums: a
