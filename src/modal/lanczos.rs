@@ -5,15 +5,12 @@
 //! largest eigenvalues θ = 1/(λ − σ) belong to the eigenvalues λ = ω² of
 //! K φ = λ M φ nearest above σ. A block Krylov space of b columns holds up to
 //! b independent vectors of every eigenspace, so eigenvalues repeated up to b
-//! times (identical spans) are all found; every new block takes the block
-//! three-term recurrence (its coefficients against the last two blocks),
-//! then is M-orthogonalised against the whole basis (classical block
-//! Gram–Schmidt, a second pass where the first removed most of a column),
-//! then column by column within itself, a column that vanishes being
-//! replaced by a fresh pseudo-random one. The projected matrix T = Qᵀ M Op Q
-//! is kept explicitly (block tridiagonal: the reorthogonalisation's
-//! round-off-sized coefficients are left out of it); Ritz pairs of T give
-//! the modes and its last block row bounds their residuals ‖Op y − θ y‖_M.
+//! times (identical spans) are all found; every new block is
+//! M-orthogonalised twice against the whole basis (classical block
+//! Gram–Schmidt), then column by column within itself, a column that
+//! vanishes being replaced by a fresh pseudo-random one. The projected matrix
+//! T = Qᵀ M Op Q is kept explicitly; Ritz pairs of T give the modes and the
+//! last block row of T bounds their residuals ‖Op y − θ y‖_M.
 
 use super::operator::ShiftInvert;
 use crate::error::SolveError;
@@ -308,19 +305,16 @@ impl Projected {
     }
 }
 
-/// The block workspace of a Lanczos step: W, Op Q_j, M W and the squared
-/// lengths of W's columns before its reorthogonalisation.
+/// The block workspace of a Lanczos step: W, Op Q_j and M W.
 struct Block {
     w: Mat<f64>,
     w0: Mat<f64>,
     mw: Mat<f64>,
-    lengths: Vec<f64>,
 }
 
 /// One block step: W = Op Q_j (block `start..end`), its coefficients
-/// against the last two blocks into T's block column, W M-orthogonalised
-/// against the whole basis and appended as the next block, and T's next
-/// block row (M Q_{j+1})ᵀ Op Q_j.
+/// against the basis into T's block column, W M-orthogonalised twice and
+/// appended as the next block, and T's next block row (M Q_{j+1})ᵀ Op Q_j.
 fn expand(
     op: &mut ShiftInvert,
     basis: &mut Basis<'_>,
@@ -329,33 +323,18 @@ fn expand(
     start: usize,
     end: usize,
 ) {
-    let Block { w, w0, mw, lengths } = block;
+    let Block { w, w0, mw } = block;
     let b = end - start;
     grow_columns(t, end);
     w.copy_from(basis.mq.as_ref().subcols(start, b));
     op.solve_in_place(w.as_mut());
     w0.copy_from(&*w);
-    // The block recurrence: W's coefficients against the last two blocks
-    // (in exact arithmetic, the only ones that are not zero) are T's.
-    let local = start.saturating_sub(b)..end;
-    basis.project(w.as_ref(), local.clone());
+    basis.project(w.as_ref(), 0..end);
     t.as_mut()
-        .submatrix_mut(local.start, start, local.len(), b)
-        .copy_from(basis.coeff.as_ref().submatrix(0, 0, local.len(), b));
-    basis.subtract(w.as_mut(), local);
-    // Full reorthogonalisation against the whole basis, once more where it
-    // took away more than a 1 − 1/√2 share of a column's length (Daniel,
-    // Gragg, Kaufman & Stewart 1976): orthogonality to round-off, at half
-    // the cost of two full passes.
-    let length_sq =
-        |w: &Mat<f64>, c: usize| tall::dot(column(w.as_ref(), c), column(w.as_ref(), c));
-    for (c, l) in lengths.iter_mut().enumerate() {
-        *l = length_sq(w, c);
-    }
+        .submatrix_mut(0, start, end, b)
+        .copy_from(basis.coeff.as_ref().submatrix(0, 0, end, b));
+    basis.subtract(w.as_mut(), 0..end);
     basis.orthogonalise(w.as_mut(), 0..end);
-    if (lengths.iter().enumerate()).any(|(c, &l)| 2.0 * length_sq(w, c) < l) {
-        basis.orthogonalise(w.as_mut(), 0..end);
-    }
     basis.append(w.as_mut(), mw.as_mut(), end);
     tall::transpose_mul(
         basis.mq.as_ref().subcols(end, b),
@@ -395,7 +374,6 @@ pub fn largest(
         w: Mat::zeros(n, b),
         w0: Mat::zeros(n, b),
         mw: Mat::zeros(n, b),
-        lengths: vec![0.0; b],
     };
     for x in block.w.as_mut().col_iter_mut().flat_map(|c| c.iter_mut()) {
         *x = basis.random.next();
