@@ -1,16 +1,22 @@
-//! The solvers' [`Layout`] of a mesh: every DOF of a suspension-clamp node
-//! is a separator, and the chain stride is the number of DOFs of an
-//! interior node.
+//! The solvers' [`Layout`] of a mesh: every translation of a suspension-clamp
+//! node is a separator, and the chain stride is the number of DOFs of an
+//! interior node. A clamp's twist is not: it mixes no families, and as a
+//! separator, eliminated after the span to its right, its row would fill
+//! along that span's whole twist chain (K_eff's twist chain is stiffness
+//! dominated, 2GJ/l against a few N·m of polar inertia at dt 0.02 s, so its
+//! fill decays by only about 0.7 per node): left in place it is one more
+//! link of the chain (`benches/README.md`, issue 21).
 
 use crate::linalg::Layout;
-use crate::mesh::{Mesh, NodeKind};
+use crate::mesh::{DofKind, Mesh, NodeKind};
 
 /// The layout of `mesh`'s DOF numbering. Interior nodes with different
 /// numbers of DOFs give no stride (the solvers' general paths).
 pub fn of_mesh(mesh: &Mesh) -> Layout {
     let dofs = &mesh.dofs;
     let kind = |i: usize| mesh.nodes[dofs.node(i)].kind;
-    let separators = (0..dofs.len()).filter(|&i| matches!(kind(i), NodeKind::Clamp { .. }));
+    let separators = (0..dofs.len())
+        .filter(|&i| matches!(kind(i), NodeKind::Clamp { .. }) && dofs.kind(i) != DofKind::Twist);
     // DOFs per interior node, counted node by node (numbering is node-major).
     let mut per_node: Vec<usize> = Vec::new();
     let mut last = None;
