@@ -10,9 +10,26 @@
 //! The stride of the stencil (the offset between a DOF and the same DOF of
 //! the next node inside a span: the DOFs per interior node, node-major
 //! numbering) is given by the caller's [`crate::linalg::Layout`].
+//!
+//! With the twist and eccentric ice (issue 21) the first moment couples the
+//! three DOFs of a node with each other and with the neighbouring nodes':
+//! a row inside a span has nine entries, no stencil. At the twist's stride
+//! those rows are *band rows* instead, stored by the [`BAND_WIDTH`]
+//! diagonals around the diagonal (zeros where the row has no entry), so
+//! that they too multiply in a loop without indices; their sums run in
+//! column order, as the indexed rows' do.
 
 use faer::sparse::SymbolicSparseColMat;
 use std::ops::Range;
+
+/// The stride at which rows are stored as band rows: three DOFs per node
+/// (the twist's). Two-DOF meshes keep their stencil and indexed rows.
+const BAND_STRIDE: usize = 3;
+/// Diagonals of a band row: every column of the neighbouring nodes' and
+/// its own node's DOFs lies within 2s − 1 of the row (s = [`BAND_STRIDE`]).
+const BAND_WIDTH: usize = 2 * (2 * BAND_STRIDE - 1) + 1;
+/// Diagonals on each side of a band row's diagonal.
+const BAND_HALF: usize = BAND_WIDTH / 2;
 
 /// The rows of K symmetric matrices with their common exact zeros dropped.
 /// A row whose entries are exactly its own DOF and the same DOF of the two
@@ -36,6 +53,10 @@ pub struct PackedProduct<const K: usize> {
     /// of row i is the one at +s of row i − s, so
     /// each is stored once (a third less matrix data to read per product).
     off_diagonal: [Vec<f64>; K],
+    /// Per matrix, the band rows' entries, run by run: a run of `len` rows
+    /// from `at` holds diagonal d (column i − [`BAND_HALF`] + d of row i)
+    /// at `at + d · len ..`, in row order.
+    band: [Vec<f64>; K],
     /// Other row i in `columns[row_start[i]..row_start[i + 1]]`, in row
     /// order.
     row_start: Vec<u32>,
@@ -48,9 +69,20 @@ pub struct PackedProduct<const K: usize> {
 #[derive(Debug, Clone)]
 struct Run {
     rows: Range<usize>,
-    stencil: bool,
+    storage: Storage,
     at: usize,
     off_at: usize,
+}
+
+/// How a run's rows are stored.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Storage {
+    /// By the stencil's three diagonals.
+    Stencil,
+    /// By the [`BAND_WIDTH`] diagonals around the diagonal.
+    Band,
+    /// By columns and values.
+    Indexed,
 }
 
 impl<const K: usize> PackedProduct<K> {
@@ -77,6 +109,7 @@ impl<const K: usize> PackedProduct<K> {
             runs: Vec::new(),
             diagonal: std::array::from_fn(|_| Vec::new()),
             off_diagonal: std::array::from_fn(|_| Vec::new()),
+            band: std::array::from_fn(|_| Vec::new()),
             row_start: vec![0],
             columns: Vec::new(),
             values: Vec::new(),
@@ -98,19 +131,32 @@ impl<const K: usize> PackedProduct<K> {
                         .zip(&row)
                         .all(|(&c, &(r, _))| c == r)
             });
-            packed.push_row(j, stencil, &row);
+            let n = pattern.ncols();
+            let band = stride == Some(BAND_STRIDE)
+                && !stencil
+                && j >= BAND_HALF
+                && j + BAND_HALF < n
+                && row.iter().all(|&(c, _)| c.abs_diff(j) <= BAND_HALF);
+            let storage = match (stencil, band) {
+                (true, _) => Storage::Stencil,
+                (false, true) => Storage::Band,
+                (false, false) => Storage::Indexed,
+            };
+            packed.push_row(j, storage, &row);
         }
+        packed.band_by_diagonals();
         packed
     }
 
-    fn push_row(&mut self, j: usize, stencil: bool, row: &[(usize, [f64; K])]) {
+    fn push_row(&mut self, j: usize, storage: Storage, row: &[(usize, [f64; K])]) {
         let off_len = self.off_diagonal[0].len();
         let stride = self.stride.unwrap_or(0);
+        let stencil = storage == Storage::Stencil;
         // A stencil row continues a stencil run if its entry at −s is the
         // one stored at +s of row j − s (symmetry, to the bit).
         let continues = |run: &Run| {
             let local = j - run.rows.start;
-            run.stencil == stencil
+            run.storage == storage
                 && (!stencil
                     || local < stride
                     || (0..K).all(|k| self.off_diagonal[k][run.off_at + local] == row[0].1[k]))
@@ -119,17 +165,26 @@ impl<const K: usize> PackedProduct<K> {
             Some(run) if continues(run) => run.rows.end = j + 1,
             _ => self.runs.push(Run {
                 rows: j..j + 1,
-                stencil,
-                at: if stencil {
-                    self.diagonal[0].len()
-                } else {
-                    self.row_start.len() - 1
+                storage,
+                at: match storage {
+                    Storage::Stencil => self.diagonal[0].len(),
+                    Storage::Band => self.band[0].len(),
+                    Storage::Indexed => self.row_start.len() - 1,
                 },
                 off_at: off_len,
             }),
         }
         let run = self.runs.last().expect("pushed above");
-        if stencil {
+        if storage == Storage::Band {
+            // Row by row here; [`Self::band_by_diagonals`] reorders each run.
+            let mut entries = [[0.0; K]; BAND_WIDTH];
+            for &(c, entry) in row {
+                entries[c + BAND_HALF - j] = entry;
+            }
+            for k in 0..K {
+                self.band[k].extend(entries.iter().map(|e| e[k]));
+            }
+        } else if stencil {
             let local = j - run.rows.start;
             for k in 0..K {
                 if local < stride {
@@ -149,6 +204,21 @@ impl<const K: usize> PackedProduct<K> {
         }
     }
 
+    /// Reorders each band run's entries, pushed row by row, by diagonals.
+    fn band_by_diagonals(&mut self) {
+        for run in self.runs.iter().filter(|r| r.storage == Storage::Band) {
+            let len = run.rows.len();
+            for band in &mut self.band {
+                let rows = band[run.at..run.at + len * BAND_WIDTH].to_vec();
+                for (i, row) in rows.chunks_exact(BAND_WIDTH).enumerate() {
+                    for (d, &a) in row.iter().enumerate() {
+                        band[run.at + d * len + i] = a;
+                    }
+                }
+            }
+        }
+    }
+
     /// Number of rows.
     pub fn len(&self) -> usize {
         self.n
@@ -159,9 +229,9 @@ impl<const K: usize> PackedProduct<K> {
         self.len() == 0
     }
 
-    /// Stored entries.
+    /// Stored entries (a band row's zeros included).
     pub fn entries(&self) -> usize {
-        self.columns.len() + 3 * self.stencil_rows()
+        self.columns.len() + 3 * self.stencil_rows() + self.band[0].len()
     }
 
     /// Rows stored as stencil rows.
@@ -197,10 +267,10 @@ impl<const K: usize> PackedProduct<K> {
         }
         for run in &self.runs {
             let y = &mut y[run.rows.clone()];
-            if run.stencil {
-                self.mul_stencil(run, x, y, store);
-            } else {
-                self.mul_sparse(run, x, y, store);
+            match run.storage {
+                Storage::Stencil => self.mul_stencil(run, x, y, store),
+                Storage::Band => self.mul_band(run, x, y, store),
+                Storage::Indexed => self.mul_sparse(run, x, y, store),
             }
         }
     }
@@ -229,6 +299,33 @@ impl<const K: usize> PackedProduct<K> {
             for (d, coefficients) in [below, diagonal, above].iter().enumerate() {
                 for k in 0..K {
                     sum += coefficients[k][i] * neighbours[k][d][i];
+                }
+            }
+            store(yi, sum);
+        }
+    }
+
+    /// The band rows of `run`: per row the [`BAND_WIDTH`] diagonals in
+    /// column order, the rows side by side in the loop.
+    #[inline(always)]
+    fn mul_band(&self, run: &Run, x: [&[f64]; K], y: &mut [f64], store: impl Fn(&mut f64, f64)) {
+        let (rows, len) = (run.rows.clone(), run.rows.len());
+        assert_eq!(y.len(), len);
+        let band = self
+            .band
+            .each_ref()
+            .map(|b| &b[run.at..run.at + BAND_WIDTH * len]);
+        let diagonals: [[&[f64]; BAND_WIDTH]; K] =
+            band.map(|b| std::array::from_fn(|d| &b[d * len..(d + 1) * len]));
+        let columns: [[&[f64]; BAND_WIDTH]; K] = x.map(|x| {
+            let x = &x[rows.start - BAND_HALF..rows.end + BAND_HALF];
+            std::array::from_fn(|d| &x[d..d + len])
+        });
+        for (i, yi) in y.iter_mut().enumerate() {
+            let mut sum = 0.0;
+            for d in 0..BAND_WIDTH {
+                for k in 0..K {
+                    sum += diagonals[k][d][i] * columns[k][d][i];
                 }
             }
             store(yi, sum);
@@ -345,7 +442,9 @@ mod tests {
             // rows 10, 11 end the chains.
             assert_eq!(packed.stencil_rows(), 8);
             assert_eq!(packed.entries(), rows.len());
-            let stencil_runs = packed.runs.iter().filter(|r| r.stencil).count();
+            let stencil_runs = (packed.runs.iter())
+                .filter(|r| r.storage == super::Storage::Stencil)
+                .count();
             assert_eq!(stencil_runs, 1 + usize::from(asymmetric));
             let mut expected = vec![0.0; n];
             shared_pattern_mul(&pattern, &[(&a, &x), (&b, &z)], &mut expected);
@@ -381,7 +480,9 @@ mod tests {
             .collect();
         let x: Vec<f64> = (0..n).map(|i| (i as f64 * 0.7).sin()).collect();
         let packed = PackedProduct::new(&pattern, Some(3), [&a]);
-        assert!(packed.runs.iter().any(|r| r.stencil && r.rows.len() < 3));
+        assert!(
+            (packed.runs.iter()).any(|r| r.storage == super::Storage::Stencil && r.rows.len() < 3)
+        );
         let mut expected = vec![0.0; n];
         shared_pattern_mul(&pattern, &[(&a, &x)], &mut expected);
         let mut y = vec![0.0; n];
@@ -392,5 +493,42 @@ mod tests {
                 "{y:?} {expected:?}"
             );
         }
+    }
+
+    #[test]
+    fn coupled_node_blocks_become_band_rows_and_multiply_to_the_bit() {
+        // Three DOFs per node, each coupled with every DOF of its own and
+        // the neighbouring nodes (the first moment of eccentric ice), 12
+        // nodes: the rows from BAND_HALF on, save the last BAND_HALF, are
+        // band rows, and the product sums in column order as the pattern
+        // product does.
+        let n = 36;
+        let coupled = |i: usize, j: usize| (i / 3).abs_diff(j / 3) <= 1;
+        let (pattern, col_ptr, rows) = pattern_of(n, coupled);
+        let values = |scale: f64| -> Vec<f64> {
+            (0..n)
+                .flat_map(|j| {
+                    let r = &rows[col_ptr[j]..col_ptr[j + 1]];
+                    r.iter()
+                        .map(move |&i| scale / (1.0 + (i + j) as f64) + (i * j % 5) as f64)
+                })
+                .collect()
+        };
+        let (a, b) = (values(1.0), values(-2.5));
+        let packed = PackedProduct::new(&pattern, Some(super::BAND_STRIDE), [&a, &b]);
+        let band_rows: usize = (packed.runs.iter())
+            .filter(|r| r.storage == super::Storage::Band)
+            .map(|r| r.rows.len())
+            .sum();
+        assert_eq!(band_rows, n - 2 * super::BAND_HALF);
+        let x: Vec<f64> = (0..n).map(|i| (i as f64 * 0.7).sin()).collect();
+        let z: Vec<f64> = (0..n).map(|i| (i as f64 * 1.3).cos()).collect();
+        let mut expected = vec![0.0; n];
+        shared_pattern_mul(&pattern, &[(&a, &x), (&b, &z)], &mut expected);
+        let mut y = vec![0.0; n];
+        packed.mul([&x, &z], &mut y);
+        assert_eq!(y, expected);
+        packed.sub_mul([&x, &z], &mut y);
+        assert!(y.iter().all(|&r| r == 0.0));
     }
 }

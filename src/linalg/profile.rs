@@ -78,6 +78,9 @@ pub struct ProfileLdlt {
     runs: Vec<Run>,
     /// The one entry l_i of every chain row, in row order.
     chain: Vec<f64>,
+    /// The entries of every band row in columns i − [`BAND`] .. i, in row
+    /// order (zeros where the row has none).
+    band: Vec<[f64; BAND]>,
     /// Per chain row, the factor by which the chain's value before the row's
     /// block of [`chain_block`] rows enters the row in the forward
     /// substitution: −l_i in the block's first s rows (s the chain stride),
@@ -99,12 +102,33 @@ pub struct ProfileLdlt {
 /// a row record. The strides the solve is compiled for.
 const CHAIN_STRIDES: [usize; 2] = [2, 3];
 
-/// Consecutive rows, either all chain rows (their entries at `chain[at..]`)
-/// or rows solved through their [`SolveRow`]s.
+/// With three DOFs per node all coupled (the twist with eccentric ice,
+/// issue 21), a row inside a span reaches the previous node's DOFs and its
+/// own node's earlier ones: at most `BAND` = 2s − 1 columns before the
+/// diagonal at the stride s = 3. Such *band rows* are solved from a
+/// fixed-width copy of their entries, without a row record or a loop over
+/// parts; the term of the row just before is taken last, so that each row
+/// waits on one multiply and subtract.
+const BAND: usize = 5;
+/// The chain stride at which rows are solved as band rows.
+const BAND_STRIDE: usize = 3;
+
+/// Consecutive rows of one kind.
 #[derive(Debug, Clone)]
 struct Run {
     rows: std::ops::Range<usize>,
-    chain: Option<usize>,
+    kind: RunKind,
+}
+
+/// How a run's rows are solved.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum RunKind {
+    /// Chain rows, their entries at `chain[at..]`.
+    Chain(usize),
+    /// Band rows, their entries at `band[at..]`.
+    Band(usize),
+    /// Rows solved through their [`SolveRow`]s.
+    Rows,
 }
 
 /// Below this, relative to √|a_ii|, an entry's share |l_ij| √|d_j| of row
@@ -156,6 +180,7 @@ impl ProfileLdlt {
             solve_rows: vec![SolveRow::default(); n],
             runs: Vec::new(),
             chain: Vec::new(),
+            band: Vec::new(),
             forward_carry: Vec::new(),
             backward_carry: Vec::new(),
             solvable: false,
@@ -259,28 +284,51 @@ impl ProfileLdlt {
     fn find_chains(&mut self) {
         self.runs.clear();
         self.chain.clear();
+        self.band.clear();
         for (i, row) in self.solve_rows.iter().enumerate() {
             let [part, rest] = row.parts;
             let is_chain = self.chain_stride > 0
                 && rest.len == 0
                 && part.len == 1
                 && part.lo as usize + self.chain_stride == i;
+            let is_band = !is_chain
+                && self.chain_stride == BAND_STRIDE
+                && i >= BAND
+                && rest.len == 0
+                && (part.len == 0 || part.lo as usize + BAND >= i);
+            let kind = match (is_chain, is_band) {
+                (true, _) => RunKind::Chain(self.chain.len()),
+                (false, true) => RunKind::Band(self.band.len()),
+                (false, false) => RunKind::Rows,
+            };
+            let same =
+                |a: RunKind, b: RunKind| std::mem::discriminant(&a) == std::mem::discriminant(&b);
             match self.runs.last_mut() {
-                Some(run) if run.chain.is_some() == is_chain => run.rows.end = i + 1,
+                Some(run) if same(run.kind, kind) => run.rows.end = i + 1,
                 _ => self.runs.push(Run {
                     rows: i..i + 1,
-                    chain: is_chain.then_some(self.chain.len()),
+                    kind,
                 }),
             }
             if is_chain {
                 self.chain.push(self.values[part.start as usize]);
+            }
+            if is_band {
+                let mut entries = [0.0; BAND];
+                let columns = part.lo as usize..(part.lo + part.len) as usize;
+                for (c, &l) in columns.zip(&self.values[part.start as usize..]) {
+                    entries[c + BAND - i] = l;
+                }
+                self.band.push(entries);
             }
         }
         let (stride, block) = (self.chain_stride, chain_block(self.chain_stride));
         self.forward_carry.resize(self.chain.len(), 0.0);
         self.backward_carry.resize(self.chain.len(), 0.0);
         for run in &self.runs {
-            let Some(at) = run.chain else { continue };
+            let RunKind::Chain(at) = run.kind else {
+                continue;
+            };
             let len = run.rows.len();
             let l = &self.chain[at..at + len];
             let forward = &mut self.forward_carry[at..at + len];
@@ -308,9 +356,10 @@ impl ProfileLdlt {
         assert_eq!(x.len(), self.len());
         assert!(self.solvable, "solve with a factor of the inertia alone");
         for run in &self.runs {
-            match run.chain {
-                Some(at) => self.forward_chain(at, run.rows.clone(), x),
-                None => {
+            match run.kind {
+                RunKind::Chain(at) => self.forward_chain(at, run.rows.clone(), x),
+                RunKind::Band(at) => self.forward_band(at, run.rows.clone(), x),
+                RunKind::Rows => {
                     for i in run.rows.clone() {
                         let (head, tail) = x.split_at_mut(i);
                         for part in &self.solve_rows[i].parts {
@@ -324,9 +373,10 @@ impl ProfileLdlt {
             *x *= inverse;
         }
         for run in self.runs.iter().rev() {
-            match run.chain {
-                Some(at) => self.backward_chain(at, run.rows.clone(), x),
-                None => {
+            match run.kind {
+                RunKind::Chain(at) => self.backward_chain(at, run.rows.clone(), x),
+                RunKind::Band(at) => self.backward_band(at, run.rows.clone(), x),
+                RunKind::Rows => {
                     for i in run.rows.clone().rev() {
                         let (head, tail) = x.split_at_mut(i);
                         let xi = tail[0];
@@ -376,6 +426,34 @@ impl ProfileLdlt {
         match self.chain_stride {
             2 => backward_chain::<2, { 4 * 2 }>(l, carry, x),
             _ => backward_chain::<3, { 4 * 3 }>(l, carry, x),
+        }
+    }
+
+    /// x_i −= Σ_d l_id x_(i−d) over the band rows `rows`, first row first.
+    #[inline(always)]
+    fn forward_band(&self, at: usize, rows: std::ops::Range<usize>, x: &mut [f64]) {
+        let band = &self.band[at..at + rows.len()];
+        for (i, l) in rows.zip(band) {
+            let before: &[f64; BAND] = x[i - BAND..i].try_into().expect("BAND values");
+            // The row just before last: the others do not wait on it.
+            let older: f64 = (0..BAND - 1).map(|d| l[d] * before[d]).sum();
+            x[i] = (x[i] - older) - l[BAND - 1] * before[BAND - 1];
+        }
+    }
+
+    /// x_(i−d) −= l_id x_i over the band rows `rows`, last row first.
+    #[inline(always)]
+    fn backward_band(&self, at: usize, rows: std::ops::Range<usize>, x: &mut [f64]) {
+        let band = &self.band[at..at + rows.len()];
+        for (i, l) in rows.zip(band).rev() {
+            let (head, tail) = x.split_at_mut(i);
+            let xi = tail[0];
+            let before: &mut [f64; BAND] = (&mut head[i - BAND..]).try_into().expect("BAND values");
+            // The row just before first: the next row waits on it.
+            before[BAND - 1] -= l[BAND - 1] * xi;
+            for d in 0..BAND - 1 {
+                before[d] -= l[d] * xi;
+            }
         }
     }
 
@@ -523,7 +601,7 @@ fn dot(a: &[f64], b: &[f64]) -> f64 {
 
 #[cfg(test)]
 mod tests {
-    use super::{ProfileLdlt, ProfileShape, CHAIN_STRIDES};
+    use super::{ProfileLdlt, ProfileShape, RunKind, BAND, BAND_STRIDE, CHAIN_STRIDES};
     use nalgebra::{DMatrix, DVector};
     use std::sync::Arc;
 
@@ -659,6 +737,44 @@ mod tests {
             let b: Vec<f64> = (0..n).map(|i| (0.3 + i as f64).cos()).collect();
             let r = residual(&p, &dense, &b);
             assert!(r < 1e-14, "off {off}: residual {r}");
+        }
+    }
+
+    #[test]
+    fn coupled_node_blocks_solve_as_band_runs() {
+        // Three DOFs per node, each coupled with every DOF of its own and
+        // the neighbouring nodes (the twist's first moment with eccentric
+        // ice), diagonally dominant, and a last row over every column: the
+        // rows from BAND on are band rows, the last its row record.
+        for nodes in [3, 4, 9, 40] {
+            let n = 3 * nodes + 1;
+            let arrow = n - 1;
+            let dense = DMatrix::from_fn(n, n, |i, j| match (i.min(j), i.max(j)) {
+                (a, b) if a == b && b == arrow => 60.0,
+                (_, b) if b == arrow => 0.2 + 0.05 * ((i + j) % 3) as f64,
+                (a, b) if a == b => 9.0 + 0.1 * (a % 4) as f64,
+                (a, b) if (a / 3).abs_diff(b / 3) <= 1 => -0.6 - 0.07 * ((a * b) % 5) as f64,
+                _ => 0.0,
+            });
+            let first: Vec<usize> = (0..n)
+                .map(|i| {
+                    if i == arrow {
+                        0
+                    } else {
+                        (i / 3).saturating_sub(1) * 3
+                    }
+                })
+                .collect();
+            let mut p = profile_of(&dense, first, BAND_STRIDE);
+            assert_eq!(p.factorize(), Some(0));
+            let band_rows: usize = (p.runs.iter())
+                .filter(|r| matches!(r.kind, RunKind::Band(_)))
+                .map(|r| r.rows.len())
+                .sum();
+            assert_eq!(band_rows, arrow - BAND, "{nodes} nodes");
+            let b: Vec<f64> = (0..n).map(|i| (0.4 + i as f64).sin()).collect();
+            let r = residual(&p, &dense, &b);
+            assert!(r < 1e-14, "{nodes} nodes: residual {r}");
         }
     }
 }
