@@ -163,53 +163,89 @@ fn bench_step_parts(c: &mut Criterion) {
     let mut group = c.benchmark_group("step-part");
     group.sample_size(10);
     for spans in [10, 1000] {
-        let section = common::line_section(spans);
-        let state = statics::solve(&section).expect("statics");
-        let mut model = LinearModel::new(&section, &state);
-        model.set_damping(Damping::rayleigh(Rayleigh::matched(0.005, 0.835, 4.27)));
-        let mut load = AeroLoad::new(&section, &state, &model.mesh).expect("aero");
-        group.throughput(Throughput::Elements(model.mesh.nodes.len() as u64));
-        let structure = model.structure();
-        let n = structure.len();
-        let q = half_sine(&model.mesh, 0.05);
-        let v: Vec<f64> = q.iter().map(|x| 3.0 * x).collect();
-        let mut out = vec![0.0; n];
-        group.bench_function(BenchmarkId::new("aero-load", spans), |b| {
-            b.iter(|| load.force(0.0, black_box(&q), &v, &mut out))
-        });
-        let mut scratch = vec![0.0; structure.scratch_len()];
-        group.bench_function(BenchmarkId::new("internal-force", spans), |b| {
-            b.iter(|| structure.internal_force(black_box(&q), &v, &mut scratch, &mut out))
-        });
-        let mut mass = structure.mass_solver().expect("M");
-        group.bench_function(BenchmarkId::new("mass-solve", spans), |b| {
+        step_parts(&mut group, "", spans, &common::line_section(spans));
+    }
+    group.finish();
+}
+
+/// The parts of [`bench_step_parts`] with the twist DOF against the same
+/// section without it, at 10 and 100 spans, by thread CPU time as
+/// [`bench_torsion_steps`]: where the 3-DOF step spends its time
+/// (`benches/README.md`, issue 21).
+fn bench_torsion_step_parts(c: &mut Criterion<ThreadCpuTime>) {
+    let mut group = c.benchmark_group("step-part-torsion");
+    group.sample_size(10);
+    for spans in [10, 100] {
+        for (dofs, section) in [
+            ("2dof-", common::line_section(spans)),
+            ("3dof-", common::torsion_line_section(spans, 0.0)),
+            ("3dof-eccentric-", common::torsion_line_section(spans, 0.01)),
+        ] {
+            step_parts(&mut group, dofs, spans, &section);
+        }
+    }
+    group.finish();
+}
+
+/// The parts of a step of `section` (`spans` spans), each benchmark's name
+/// prefixed by `prefix`.
+fn step_parts<M: criterion::measurement::Measurement>(
+    group: &mut criterion::BenchmarkGroup<'_, M>,
+    prefix: &str,
+    spans: usize,
+    section: &gallop::model::Section,
+) {
+    let state = statics::solve(section).expect("statics");
+    let mut model = LinearModel::new(section, &state);
+    model.set_damping(Damping::rayleigh(Rayleigh::matched(0.005, 0.835, 4.27)));
+    let mut load = AeroLoad::new(section, &state, &model.mesh).expect("aero");
+    group.throughput(Throughput::Elements(model.mesh.nodes.len() as u64));
+    let structure = model.structure();
+    let n = structure.len();
+    let q = half_sine(&model.mesh, 0.05);
+    let v: Vec<f64> = q.iter().map(|x| 3.0 * x).collect();
+    let mut out = vec![0.0; n];
+    group.bench_function(BenchmarkId::new(format!("{prefix}aero-load"), spans), |b| {
+        b.iter(|| load.force(0.0, black_box(&q), &v, &mut out))
+    });
+    let mut scratch = vec![0.0; structure.scratch_len()];
+    group.bench_function(
+        BenchmarkId::new(format!("{prefix}internal-force"), spans),
+        |b| b.iter(|| structure.internal_force(black_box(&q), &v, &mut scratch, &mut out)),
+    );
+    let mut mass = structure.mass_solver().expect("M");
+    group.bench_function(
+        BenchmarkId::new(format!("{prefix}mass-solve"), spans),
+        |b| {
             b.iter(|| {
                 out.copy_from_slice(&q);
                 mass.solve_vec(black_box(&mut out))
             })
-        });
-        let dt = 0.02;
-        let effective: Vec<f64> = (structure.stiffness().iter())
-            .zip(structure.mass())
-            .zip(structure.damping())
-            .map(|((k, m), c)| k + 4.0 / (dt * dt) * m + 2.0 / dt * c)
-            .collect();
-        let mut solver = SpdSolver::new(
-            structure.symbolic(),
-            &effective,
-            structure.lowrank(),
-            1,
-            "K_eff",
-        )
-        .expect("K_eff");
-        group.bench_function(BenchmarkId::new("effective-solve", spans), |b| {
+        },
+    );
+    let dt = 0.02;
+    let effective: Vec<f64> = (structure.stiffness().iter())
+        .zip(structure.mass())
+        .zip(structure.damping())
+        .map(|((k, m), c)| k + 4.0 / (dt * dt) * m + 2.0 / dt * c)
+        .collect();
+    let mut solver = SpdSolver::new(
+        structure.symbolic(),
+        &effective,
+        structure.lowrank(),
+        1,
+        "K_eff",
+    )
+    .expect("K_eff");
+    group.bench_function(
+        BenchmarkId::new(format!("{prefix}effective-solve"), spans),
+        |b| {
             b.iter(|| {
                 out.copy_from_slice(&q);
                 solver.solve_vec(black_box(&mut out))
             })
-        });
-    }
-    group.finish();
+        },
+    );
 }
 
 /// The machine's streaming bandwidth, the floor of a step that runs out of
@@ -244,6 +280,6 @@ criterion_group! {
 criterion_group! {
     name = torsion;
     config = Criterion::default().without_plots().with_measurement(ThreadCpuTime);
-    targets = bench_torsion_steps
+    targets = bench_torsion_steps, bench_torsion_step_parts
 }
 criterion_main!(benches, torsion);
