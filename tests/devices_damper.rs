@@ -281,3 +281,66 @@ fn a_dashpot_damps_the_free_decay_of_every_scheme() {
         );
     }
 }
+
+/// The scan's damping ratio of the first out-of-plane branch of the span
+/// with a dashpot of ratio `eta`, in a wind with C_D = C_L = 0 (no
+/// aerodynamic damping), on a basis of `basis` undamped modes, at 5 and
+/// 10 m/s; and the exact string's.
+fn scanned_ratio(eta: f64, basis: usize) -> (Vec<f64>, f64) {
+    use gallop::stability::{Stability, StabilityOptions};
+    let text = format!(
+        "{}[aero]\n{}\n[wind]\nspeed = 5.0\n",
+        damped_case(eta, true),
+        stability_support::sine_lift(0.0, 0.0)
+    );
+    let section = gallop::model::Section::from_toml(&text, "dashpot-scan.toml").unwrap();
+    let (_, state, _) = build(&damped_case(eta, true));
+    let options = StabilityOptions {
+        modes: 4,
+        basis,
+        ..StabilityOptions::default()
+    };
+    let analysis = Stability::prepare(section, 5.0, options).unwrap();
+    let scan = analysis.scan(&[5.0, 10.0]).unwrap();
+    let branch = (scan.branches.iter())
+        .find(|b| b.mode.family == Family::OutOfPlane)
+        .expect("an out-of-plane mode");
+    (
+        branch.damping_ratio.clone(),
+        ratio(exact(string(&state), eta)),
+    )
+}
+
+/// The dashpot in a stability scan: its damping is not classical, so the
+/// scan carries it beside the aerodynamic damping (it once dropped it and
+/// reported only the aerodynamic ζ, 0 here). Against the exact string's
+/// damping ratio: the scan projects on undamped modes, so its error is the
+/// truncation of a point dashpot's coupling of the modes, which shrinks as
+/// the basis grows. Measured: at κ = 0.3 (below the optimum, the usual
+/// case) +0.97 % on the default basis of 60 and +0.43 % on 120; at the
+/// optimum κ = 1 +6.9 % and +2.8 %. Asserted: within 1.5 % at κ = 0.3 on 60
+/// and the error at least 40 % smaller on 120, at both κ.
+#[test]
+fn the_stability_scan_carries_the_dashpot() {
+    for kappa in [0.3, 1.0] {
+        let eta = kappa / (PI * POSITION);
+        let error = |basis| {
+            let (zetas, want) = scanned_ratio(eta, basis);
+            eprintln!("κ = {kappa}, basis {basis}: scan ζ {zetas:?}, exact {want}");
+            (zetas.iter())
+                .map(|z| (z / want - 1.0).abs())
+                .fold(0.0, f64::max)
+        };
+        let (coarse, fine) = (error(60), error(120));
+        if kappa < 0.5 {
+            assert!(
+                coarse < 0.015,
+                "κ = {kappa}: {coarse:.2e} off on a basis of 60"
+            );
+        }
+        assert!(
+            fine < 0.6 * coarse,
+            "κ = {kappa}: {coarse:.2e} on 60 modes, {fine:.2e} on 120"
+        );
+    }
+}

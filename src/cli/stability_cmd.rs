@@ -446,6 +446,18 @@ pub fn run(args: StabilityArgs) -> Result<()> {
         )));
     }
     let line = Line::from_file(&args.case)?;
+    if line.bundle.is_some() {
+        // Its wires are one bundle's subconductors: their statics do not
+        // take the spacers yet (docs/bundles.md, The two formulations).
+        return Err(crate::error::CaseError::Invalid {
+            path: args.case.display().to_string(),
+            key: "conductor.bundle.model".into(),
+            reason: "\"subconductors\": `gallop stability` takes the equivalent bundle only \
+                     for now (model = \"equivalent\")"
+                .into(),
+        }
+        .into());
+    }
     if line.multi {
         return run_line(&args, &line, &speeds, thetas.as_deref());
     }

@@ -12,8 +12,8 @@ pub mod devices;
 pub mod interphase;
 pub mod line;
 pub mod solver;
-pub mod subconductors;
 pub mod spoiler;
+pub mod subconductors;
 pub mod torsion;
 
 use crate::aero::{Coefficients, Wind};

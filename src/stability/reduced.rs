@@ -51,7 +51,8 @@ pub struct Reduced {
     pub mass: Mat<f64>,
     /// N/m: K_r, the span terms included.
     pub stiffness: Mat<f64>,
-    /// N·s/m: Φᵀ C_a Φ.
+    /// N·s/m: Φᵀ (C_a + C_e) Φ, the damping that is not classical: the
+    /// aerodynamic one and the elements' own dashpots (devices).
     pub aero: Mat<f64>,
     /// N/m: Φᵀ K_a Φ, `None` without aerodynamic stiffness.
     pub aero_stiffness: Option<Mat<f64>>,
@@ -75,10 +76,17 @@ impl Reduced {
             1.0,
             Par::Seq,
         );
+        let mut aero = project_sparse(aero, basis);
+        // The elements' own dashpots (dampers, torsional dampers, spacer
+        // dampers) are not classical either: they join the aerodynamic term.
+        if model.element_damping.iter().any(|&c| c != 0.0) {
+            let dashpots = SparseColMatRef::new(model.damping.symbolic(), &model.element_damping);
+            aero += project_sparse(dashpots, basis);
+        }
         Self {
             mass: project_sparse(model.mass.as_ref(), basis),
             stiffness,
-            aero: project_sparse(aero, basis),
+            aero,
             aero_stiffness: None,
         }
     }
