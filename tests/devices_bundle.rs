@@ -19,6 +19,7 @@ use gallop::model::Section;
 use gallop::stability::{Stability, StabilityOptions};
 use gallop::sweep::Axis;
 use gallop::transient::{Sink, Transient};
+use stability_support::slope;
 
 const QUAD: &str = include_str!("../meshes/quad-bundle-300m.toml");
 /// Resolves the case's `aero/…` tables.
@@ -52,15 +53,6 @@ impl Sink for Energy {
         }
         Ok(())
     }
-}
-
-/// Least-squares slope of y against x.
-fn slope(x: &[f64], y: &[f64]) -> f64 {
-    let n = x.len() as f64;
-    let (mx, my) = (x.iter().sum::<f64>() / n, y.iter().sum::<f64>() / n);
-    let sxy: f64 = x.iter().zip(y).map(|(a, b)| (a - mx) * (b - my)).sum();
-    let sxx: f64 = x.iter().map(|a| (a - mx).powi(2)).sum();
-    sxy / sxx
 }
 
 /// The eigenvalues λ (1/s) of the whole linear model of `t` about its

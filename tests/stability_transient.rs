@@ -21,7 +21,7 @@ use gallop::model::solver::InitialKind;
 use gallop::model::Section;
 use gallop::stability::{Stability, StabilityOptions};
 use gallop::transient::{Sink, Transient};
-use stability_support::{level_span, sine_lift};
+use stability_support::{level_span, sine_lift, slope};
 
 /// Records t and ln E of one mode.
 struct ModalEnergy {
@@ -40,15 +40,6 @@ impl Sink for ModalEnergy {
             .push((rate * rate + self.omega * self.omega * eta * eta).ln());
         Ok(())
     }
-}
-
-/// Least-squares slope of y against x.
-fn slope(x: &[f64], y: &[f64]) -> f64 {
-    let n = x.len() as f64;
-    let (mx, my) = (x.iter().sum::<f64>() / n, y.iter().sum::<f64>() / n);
-    let sxy: f64 = x.iter().zip(y).map(|(a, b)| (a - mx) * (b - my)).sum();
-    let sxx: f64 = x.iter().map(|a| (a - mx).powi(2)).sum();
-    sxy / sxx
 }
 
 /// (measured, predicted) growth rate (1/s) of the first in-plane mode at

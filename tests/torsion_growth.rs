@@ -15,6 +15,7 @@
 //! 20 s … 100 s. Newmark's own error on σ is −(ω dt)²/4 ≈ −0.12 % at
 //! dt = 4 ms (the step check asks for ten steps per period of the 20th mode).
 
+mod stability_support;
 mod torsion_support;
 
 use gallop::error::Error;
@@ -22,6 +23,7 @@ use gallop::mesh::{DofKind, Family};
 use gallop::model::solver::InitialKind;
 use gallop::model::Section;
 use gallop::transient::{Sink, Transient};
+use stability_support::slope;
 use torsion_support::section::{eigenvalues, onset_speed};
 use torsion_support::span::{case, section_model};
 
@@ -43,15 +45,6 @@ impl Sink for TwistEnergy {
         }
         Ok(())
     }
-}
-
-/// Least-squares slope of y against x.
-fn slope(x: &[f64], y: &[f64]) -> f64 {
-    let n = x.len() as f64;
-    let (mx, my) = (x.iter().sum::<f64>() / n, y.iter().sum::<f64>() / n);
-    let sxy: f64 = x.iter().zip(y).map(|(a, b)| (a - mx) * (b - my)).sum();
-    let sxx: f64 = x.iter().map(|a| (a - mx).powi(2)).sum();
-    sxy / sxx
 }
 
 /// (measured, predicted) growth rate (1/s) at `wind` (m/s).
