@@ -11,7 +11,11 @@ import pytest
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 MESHES = ROOT / "meshes"
 THREE_SPAN = MESHES / "three-span-section.toml"
-SHIPPED = sorted(p for p in MESHES.glob("*.toml"))
+# A bundle modelled as its subconductors is a line of wires, which `Case`
+# (one section) does not read yet; `gallop static` and `gallop modes` do.
+# test_cli_agreement.py checks the refusal names the key.
+SUBCONDUCTORS = MESHES / "quad-bundle-300m-subconductors.toml"
+SHIPPED = sorted(p for p in MESHES.glob("*.toml") if p != SUBCONDUCTORS)
 
 
 def gallop_binary() -> pathlib.Path:

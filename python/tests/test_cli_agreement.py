@@ -8,7 +8,13 @@ import numpy as np
 import pytest
 
 import gallop
-from conftest import SHIPPED, THREE_SPAN, cli_json
+from conftest import SHIPPED, SUBCONDUCTORS, THREE_SPAN, cli_json
+
+
+def test_the_subconductor_model_is_refused_naming_its_key():
+    assert SUBCONDUCTORS.exists()
+    with pytest.raises(gallop.CaseError, match="conductor.bundle.model"):
+        gallop.Case.from_toml(SUBCONDUCTORS)
 
 
 @pytest.mark.parametrize("path", SHIPPED, ids=lambda p: p.name)
