@@ -157,6 +157,22 @@ pub struct CaseFile {
     pub spoilers: Vec<super::spoiler::SpoilerTable>,
 }
 
+impl CaseFile {
+    /// Each device table's key and whether the case gives one: what a model
+    /// that cannot place devices yet (a line of phases, a bundle as its
+    /// subconductors) refuses.
+    pub fn device_keys(&self) -> [(&'static str, bool); 6] {
+        [
+            ("point_mass", !self.point_masses.is_empty()),
+            ("damper", !self.dampers.is_empty()),
+            ("monitor", !self.monitors.is_empty()),
+            ("pendulum", !self.pendulums.is_empty()),
+            ("torsional_damper", !self.torsional_dampers.is_empty()),
+            ("spoiler", !self.spoilers.is_empty()),
+        ]
+    }
+}
+
 /// One `[[point_mass]]`: a concentrated mass fixed on a span.
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]

@@ -236,14 +236,7 @@ fn shared_keys(case: &CaseFile, label: &str) -> Result<(), CaseError> {
             }
         }
     }
-    for (key, given) in [
-        ("point_mass", !case.point_masses.is_empty()),
-        ("damper", !case.dampers.is_empty()),
-        ("monitor", !case.monitors.is_empty()),
-        ("pendulum", !case.pendulums.is_empty()),
-        ("torsional_damper", !case.torsional_dampers.is_empty()),
-        ("spoiler", !case.spoilers.is_empty()),
-    ] {
+    for (key, given) in case.device_keys() {
         if given {
             return Err(invalid(
                 label,

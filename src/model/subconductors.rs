@@ -170,13 +170,7 @@ pub fn spacers(
 fn refused(case: &CaseFile, label: &str) -> Result<(), CaseError> {
     let not_yet = "not yet with bundle model = \"subconductors\" (it would have to name its \
                    subconductor); the equivalent model takes it";
-    for (key, given) in [
-        ("point_mass", !case.point_masses.is_empty()),
-        ("damper", !case.dampers.is_empty()),
-        ("monitor", !case.monitors.is_empty()),
-        ("pendulum", !case.pendulums.is_empty()),
-        ("torsional_damper", !case.torsional_dampers.is_empty()),
-    ] {
+    for (key, given) in case.device_keys() {
         if given {
             return Err(invalid(label, key, not_yet));
         }
