@@ -35,6 +35,24 @@ def _plain(value: Any) -> Any:
     raise TypeError(f"{type(value).__name__} is not a case value (numbers, strings, booleans, lists, tables)")
 
 
+def _scan_arguments(
+    speeds: Sequence[float], ice_angles_deg: Optional[Sequence[float]], modes: int, basis: int
+) -> tuple:
+    """A stability scan's arguments, checked as `gallop stability` checks
+    its options."""
+    speeds = [float(u) for u in speeds]
+    if not speeds:
+        raise ValueError("speeds: give at least one wind speed")
+    if any(u < 0 for u in speeds):
+        raise ValueError("speeds: wind speeds must not be negative")
+    if any(b <= a for a, b in zip(speeds, speeds[1:])):
+        raise ValueError("speeds: wind speeds must be ascending")
+    if basis < modes:
+        raise ValueError(f"basis {basis} is smaller than modes {modes}")
+    thetas = None if ice_angles_deg is None else [float(t) for t in ice_angles_deg]
+    return speeds, thetas, int(modes), int(basis)
+
+
 class Static:
     """The static state, as `gallop static --json` reports it.
 
@@ -122,9 +140,10 @@ class Stability:
         self.damping_ratio: np.ndarray = raw["damping_ratio"]
         self.growth_rate: np.ndarray = raw["growth_rate"]
         self.damped_omega: np.ndarray = raw["damped_omega"]
-        chart = Table(r["den_hartog"], {})
-        self.den_hartog_angle_deg: np.ndarray = chart["angle_deg"]
-        self.den_hartog_coefficient: np.ndarray = chart["coefficient"]
+        # A line's report gives the unstable ranges only, not the chart.
+        chart = Table(r.get("den_hartog", []), {})
+        self.den_hartog_angle_deg: np.ndarray = chart.get("angle_deg", np.empty(0))
+        self.den_hartog_coefficient: np.ndarray = chart.get("coefficient", np.empty(0))
         self.unstable_ranges_deg = np.array(r["unstable_ranges_deg"], dtype=np.float64).reshape(-1, 2)
         self.validity: Dict[str, Any] = r["validity"]
         self.map_theta_deg: Optional[np.ndarray] = None
@@ -267,17 +286,7 @@ class Case:
         in `speeds` (m/s, ascending, not negative), statics re-solved at
         each (`gallop stability`); with `ice_angles_deg`, the onset map over
         those ice angles too (`--theta`)."""
-        speeds = [float(u) for u in speeds]
-        if not speeds:
-            raise ValueError("speeds: give at least one wind speed")
-        if any(u < 0 for u in speeds):
-            raise ValueError("speeds: wind speeds must not be negative")
-        if any(b <= a for a, b in zip(speeds, speeds[1:])):
-            raise ValueError("speeds: wind speeds must be ascending")
-        if basis < modes:
-            raise ValueError(f"basis {basis} is smaller than modes {modes}")
-        thetas = None if ice_angles_deg is None else [float(t) for t in ice_angles_deg]
-        return Stability(self._native.stability(speeds, thetas, int(modes), int(basis)))
+        return Stability(self._native.stability(*_scan_arguments(speeds, ice_angles_deg, modes, basis)))
 
     def run(
         self,

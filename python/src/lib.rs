@@ -10,15 +10,17 @@
 
 mod errors;
 mod history;
+mod line;
+mod results;
 mod work;
 
 use errors::to_py;
 use gallop::cli::{modes_cmd, run_cmd, stability_cmd, static_cmd};
 use gallop::model::Section;
 use gallop::sweep::{Analysis, Axis, Cell, Grid, Shard, Sweep};
-use numpy::{PyArray1, PyArray2, PyArrayMethods};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
+use results::{json_text, ModesOut, StabilityOut};
 use std::path::{Path, PathBuf};
 
 /// A validated case: what a case file describes, in SI units.
@@ -26,10 +28,6 @@ use std::path::{Path, PathBuf};
 #[derive(Clone)]
 struct PyCase {
     section: Section,
-}
-
-fn json_text<T: serde::Serialize>(value: &T) -> gallop::Result<String> {
-    serde_json::to_string_pretty(value).map_err(|e| gallop::error::OutputError::from(e).into())
 }
 
 #[pymethods]
@@ -106,25 +104,11 @@ impl PyCase {
     /// and the DOF map: each DOF's node, kind and direction.
     fn modes<'py>(&self, py: Python<'py>, count: usize) -> PyResult<Bound<'py, PyDict>> {
         let section = &self.section;
-        let (json, shapes, dofs) = work::interruptible(py, || {
+        let computed = work::interruptible(py, || {
             let c = modes_cmd::compute(section, count)?;
-            let shapes = c.modes.shapes.clone();
-            Ok((
-                json_text(&c.report)?,
-                shapes,
-                history::DofTable::of(&c.model.mesh),
-            ))
+            ModesOut::of(&c.report, &c.modes.shapes, &c.model.mesh)
         })?;
-        let out = PyDict::new(py);
-        out.set_item("json", json)?;
-        let (n, k) = (shapes.nrows(), shapes.ncols());
-        let flat: Vec<f64> = (0..n)
-            .flat_map(|i| (0..k).map(move |j| (i, j)))
-            .map(|(i, j)| shapes[(i, j)])
-            .collect();
-        out.set_item("shapes", PyArray1::from_vec(py, flat).reshape([n, k])?)?;
-        dofs.into_dict(&out)?;
-        Ok(out)
+        computed.into_dict(py)
     }
 
     /// `gallop stability --wind … [--theta …] --modes M --basis B --json`
@@ -140,29 +124,11 @@ impl PyCase {
         basis: usize,
     ) -> PyResult<Bound<'py, PyDict>> {
         let section = &self.section;
-        let (json, curves) = work::interruptible(py, || {
+        let computed = work::interruptible(py, || {
             let c = stability_cmd::compute(section, &speeds, thetas_deg.as_deref(), modes, basis)?;
-            let curves: Vec<[Vec<f64>; 3]> = (c.scan.branches.iter())
-                .map(|b| {
-                    [
-                        b.damping_ratio.clone(),
-                        b.growth_rate.clone(),
-                        b.damped_omega.clone(),
-                    ]
-                })
-                .collect();
-            Ok((json_text(&c.report)?, curves))
+            StabilityOut::of(&c.report, &c.scan)
         })?;
-        let out = PyDict::new(py);
-        out.set_item("json", json)?;
-        for (k, name) in ["damping_ratio", "growth_rate", "damped_omega"]
-            .iter()
-            .enumerate()
-        {
-            let rows: Vec<Vec<f64>> = curves.iter().map(|c| c[k].clone()).collect();
-            out.set_item(*name, PyArray2::from_vec2(py, &rows)?)?;
-        }
-        Ok(out)
+        computed.into_dict(py)
     }
 
     /// `gallop run --json [--out OUT] [--csv CSV] [--starts K]` and the
@@ -305,6 +271,7 @@ fn sweep<'py>(
 #[pymodule]
 fn _gallop(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<PyCase>()?;
+    m.add_class::<line::PyLine>()?;
     m.add_function(wrap_pyfunction!(sweep, m)?)?;
     errors::register(m)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;

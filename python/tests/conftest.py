@@ -11,11 +11,12 @@ import pytest
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 MESHES = ROOT / "meshes"
 THREE_SPAN = MESHES / "three-span-section.toml"
-# A bundle modelled as its subconductors is a line of wires, which `Case`
-# (one section) does not read yet; `gallop static` and `gallop modes` do.
-# test_cli_agreement.py checks the refusal names the key.
+# A bundle modelled as its subconductors is a line of wires: `Case` (one
+# section) refuses it, naming the key (test_cli_agreement.py), and
+# `gallop.Line` reads it (test_line.py), as it reads the lines of phases.
 SUBCONDUCTORS = MESHES / "quad-bundle-300m-subconductors.toml"
 SHIPPED = sorted(p for p in MESHES.glob("*.toml") if p != SUBCONDUCTORS)
+LINES = sorted((MESHES / "lines").glob("*.toml"))
 
 
 def gallop_binary() -> pathlib.Path:

@@ -446,18 +446,6 @@ pub fn run(args: StabilityArgs) -> Result<()> {
         )));
     }
     let line = Line::from_file(&args.case)?;
-    if line.bundle.is_some() {
-        // Its wires are one bundle's subconductors: their statics do not
-        // take the spacers yet (docs/bundles.md, The two formulations).
-        return Err(crate::error::CaseError::Invalid {
-            path: args.case.display().to_string(),
-            key: "conductor.bundle.model".into(),
-            reason: "\"subconductors\": `gallop stability` takes the equivalent bundle only \
-                     for now (model = \"equivalent\")"
-                .into(),
-        }
-        .into());
-    }
     if line.multi {
         return run_line(&args, &line, &speeds, thetas.as_deref());
     }
@@ -560,6 +548,18 @@ pub fn compute_line(
     modes: usize,
     basis: usize,
 ) -> Result<LineComputed> {
+    if line.bundle.is_some() {
+        // Its wires are one bundle's subconductors: their statics do not
+        // take the spacers yet (docs/bundles.md, The two formulations).
+        return Err(crate::error::CaseError::Invalid {
+            path: line.wires[0].section.label.clone(),
+            key: "conductor.bundle.model".into(),
+            reason: "\"subconductors\": `gallop stability` takes the equivalent bundle only \
+                     for now (model = \"equivalent\")"
+                .into(),
+        }
+        .into());
+    }
     for w in &line.wires {
         super::resources::check(&w.section, super::resources::Work::Setup)?;
     }

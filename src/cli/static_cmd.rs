@@ -338,21 +338,21 @@ pub fn solve_line(line: &Line) -> Result<Vec<StaticState>> {
 
 /// One wire of a multi-wire line's report.
 #[derive(Debug, Serialize)]
-struct WireReport {
-    name: String,
-    kind: WireKind,
+pub struct WireReport {
+    pub name: String,
+    pub kind: WireKind,
     #[serde(flatten)]
-    statics: StaticReport,
+    pub statics: StaticReport,
 }
 
 /// What `gallop static --json` prints for a case with `[[phase]]` tables.
 #[derive(Debug, Serialize)]
-struct LineReport {
-    title: String,
-    phases: Vec<WireReport>,
+pub struct LineReport {
+    pub title: String,
+    pub phases: Vec<WireReport>,
     /// Every span's least clearance between phases, phase to shield wire
     /// and phase to ground (docs/phases.md).
-    clearances: Vec<LineClearance>,
+    pub clearances: Vec<LineClearance>,
 }
 
 fn warn_strength(section: &Section, r: &StaticReport, wire: &str) {
@@ -410,22 +410,11 @@ pub fn run(case: &Path, json: bool) -> Result<()> {
 /// clearances.
 fn run_line(line: &Line, json: bool) -> Result<()> {
     let states = solve_line(line)?;
-    let phases = crate::design::phases(line, &states);
-    let clearances =
-        crate::design::line::static_clearances(&phases, line.ground.as_ref(), &line.clearance);
-    let wires = phases
-        .iter()
-        .map(|p| {
-            let statics = report(p.section, p.state);
-            warn_strength(p.section, &statics, &format!("wire `{}`: ", p.name));
-            WireReport {
-                name: p.name.to_string(),
-                kind: p.kind,
-                statics,
-            }
-        })
-        .collect();
-    for c in clearances.iter().filter(|c| c.pass == Some(false)) {
+    let r = report_line(line, &states);
+    for (w, wire) in r.phases.iter().zip(&line.wires) {
+        warn_strength(&wire.section, &w.statics, &format!("wire `{}`: ", w.name));
+    }
+    for c in r.clearances.iter().filter(|c| c.pass == Some(false)) {
         eprintln!(
             "gallop: warning: span {}: the static clearance {} to {} is {:.3} m at x = {:.3} m, \
              below the required {:.3} m ([clearance] {})",
@@ -438,11 +427,6 @@ fn run_line(line: &Line, json: bool) -> Result<()> {
             c.check.name()
         );
     }
-    let r = LineReport {
-        title: line.title.clone(),
-        phases: wires,
-        clearances,
-    };
     if json {
         let text = serde_json::to_string_pretty(&r).map_err(OutputError::from)?;
         println!("{text}");
@@ -450,6 +434,27 @@ fn run_line(line: &Line, json: bool) -> Result<()> {
         print_line(&r);
     }
     Ok(())
+}
+
+/// The report of a line of several wires at its static `states` (one per
+/// wire, in order, as [`solve_line`] gives them): each wire's report and
+/// the clearances.
+pub fn report_line(line: &Line, states: &[StaticState]) -> LineReport {
+    let phases = crate::design::phases(line, states);
+    let clearances =
+        crate::design::line::static_clearances(&phases, line.ground.as_ref(), &line.clearance);
+    let wires = (phases.iter())
+        .map(|p| WireReport {
+            name: p.name.to_string(),
+            kind: p.kind,
+            statics: report(p.section, p.state),
+        })
+        .collect();
+    LineReport {
+        title: line.title.clone(),
+        phases: wires,
+        clearances,
+    }
 }
 
 fn print_line(r: &LineReport) {
