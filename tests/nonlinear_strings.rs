@@ -11,7 +11,8 @@
 //!   linear model's (Irvine & Caughey 1974 for the spans; the linear model's
 //!   string is the rigid pendulum of `element::pendulum`), so a mode start of
 //!   1 cm vibrates at the linear mode's frequency (validation 1 of issue 22
-//!   with strings, asserted to its 0.3 %).
+//!   with strings, asserted to its 0.3 %), in-plane up to the shallow-cable
+//!   approximation of the linear model, of order (sag/span)².
 //! - Energy: without wind and damping the energy-momentum step keeps the
 //!   chain's energy, strings included, to round-off (Gonzalez 1996).
 
@@ -100,16 +101,19 @@ fn statics_with_strings_match_gallop_static_as_h_squared() {
 /// unequal so that no two modes are degenerate), windless, stepped by
 /// Newmark in the nonlinear geometry with the `[initial]` keys `initial`;
 /// undamped, or with `damped` the Rayleigh damping of [`AXIAL_DAMPING`].
-fn two_spans(initial: &str, duration: f64, damped: bool) -> String {
+/// `shallower` = a scales H by a and EA by a³: Irvine's λ² (and so the
+/// linear model's mode shapes and ω/ω₀) stay, sag/span falls as 1/a.
+fn two_spans(initial: &str, duration: f64, damped: bool, shallower: f64) -> String {
     let damping = if damped { AXIAL_DAMPING } else { "ratio = 0.0" };
+    let (ea, horizontal) = (1.0e8 * shallower.powi(3), 25000.0 * shallower);
     format!(
         "title = \"two spans and a string\"\n\
-         [conductor]\ndiameter = 0.03556\nmass_per_length = 2.375\nea = 1.0e8\n\
+         [conductor]\ndiameter = 0.03556\nmass_per_length = 2.375\nea = {ea}\n\
          [[support]]\nx = 0.0\nz = 30.0\nkind = \"dead-end\"\n\
          [[support]]\nx = 280.0\nz = 36.0\nkind = \"suspension\"\ninsulator_length = 3.0\n\
          insulator_mass = 80.0\n\
          [[support]]\nx = 630.0\nz = 32.0\nkind = \"dead-end\"\n\
-         [tension]\nhorizontal = 25000.0\n[mesh]\nelements_per_span = 100\n\
+         [tension]\nhorizontal = {horizontal}\n[mesh]\nelements_per_span = 100\n\
          [damping]\n{damping}\n\
          [solver]\nscheme = \"newmark\"\ngeometry = \"nonlinear\"\ndt = 0.01\nduration = {duration}\n\
          [initial]\n{initial}\n"
@@ -146,9 +150,11 @@ impl SampleSink for History {
 /// rad/s, the frequency of the nonlinear run started along the linear
 /// model's first mode of `family` (1 cm), from ten periods of upward zero
 /// crossings at the node the mode moves most; and the linear frequency.
-fn frequencies(family: Family) -> (f64, f64) {
-    let probe =
-        Transient::prepare(Section::from_toml(&two_spans("", 1.0, false), "two").unwrap()).unwrap();
+fn frequencies(family: Family, shallower: f64) -> (f64, f64) {
+    let probe = Transient::prepare(
+        Section::from_toml(&two_spans("", 1.0, false, shallower), "two").unwrap(),
+    )
+    .unwrap();
     let (index, mode) = (probe.modes.modes.iter().enumerate())
         .find(|(_, m)| m.family == family)
         .unwrap();
@@ -156,7 +162,7 @@ fn frequencies(family: Family) -> (f64, f64) {
     let periods = 10.5;
     let initial = format!("kind = \"mode\"\nmode = {}\namplitude = 0.01", index + 1);
     let duration = (periods * 2.0 * PI / omega * 100.0).ceil() / 100.0;
-    let case = two_spans(&initial, duration, true);
+    let case = two_spans(&initial, duration, true, shallower);
     let transient = Transient::prepare(Section::from_toml(&case, "two").unwrap()).unwrap();
     let axis = if family == Family::InPlane { 2 } else { 1 };
     let mut history = History {
@@ -189,24 +195,37 @@ fn frequencies(family: Family) -> (f64, f64) {
 /// start damped: [`AXIAL_DAMPING`]). Measured: 6.5e-5.
 #[test]
 fn small_amplitude_out_of_plane_frequency_with_a_string_is_the_linear_models() {
-    let (nonlinear, linear) = frequencies(Family::OutOfPlane);
+    let (nonlinear, linear) = frequencies(Family::OutOfPlane, 1.0);
     let difference = nonlinear / linear - 1.0;
     eprintln!("linear {linear:.6} rad/s, nonlinear {nonlinear:.6} rad/s: {difference:.3e}");
     assert!(difference.abs() < 3e-3, "{difference}");
 }
 
-/// Goal: the same for the first in-plane mode. **Not met**: 6.0e-3 (1.10466
-/// against 1.09805 rad/s), and 6.0e-3 again with level supports; with a
-/// dead-end in place of the string the first in-plane mode is 5.7e-3 off
-/// too, so the strings are not the cause (docs/nonlinear.md § Suspension
-/// strings, open question).
+/// Goal: the same for the first in-plane mode, on a span shallow enough.
+/// The linear model is Irvine's shallow cable: in-plane it drops terms of
+/// relative order (sag/span)² that the chain keeps (the interior nodes'
+/// chord-wise motion and its inertia, the geometric stiffness of a bar
+/// turning at fixed length; `tests/nonlinear_small_amplitude.rs` matches
+/// that gap on a single span with an independent estimate). So the gap must
+/// fall by 4 when sag/span halves at the same λ² (order 2 within 0.3), and
+/// be within the issue's 0.3 % at half the shipped sag/span (H 50 kN,
+/// EA 8e8 N: sag/span 0.020 on the 350 m span). Measured: 6.02e-3
+/// (1.104660 against 1.098051 rad/s) at H 25 kN, where the 0.3 % is not
+/// met; 1.62e-3 (1.499231 against 1.496811 rad/s) at H 50 kN; order 1.90.
 #[test]
-#[ignore = "fails: the in-plane frequency is 6.0e-3 off, with or without a string"]
 fn small_amplitude_in_plane_frequency_with_a_string_is_the_linear_models() {
-    let (nonlinear, linear) = frequencies(Family::InPlane);
-    let difference = nonlinear / linear - 1.0;
-    eprintln!("linear {linear:.6} rad/s, nonlinear {nonlinear:.6} rad/s: {difference:.3e}");
-    assert!(difference.abs() < 3e-3, "{difference}");
+    let mut gaps = Vec::new();
+    for shallower in [1.0, 2.0] {
+        let (nonlinear, linear) = frequencies(Family::InPlane, shallower);
+        let difference = nonlinear / linear - 1.0;
+        eprintln!(
+            "H × {shallower}: linear {linear:.6} rad/s, nonlinear {nonlinear:.6} rad/s: {difference:.3e}"
+        );
+        gaps.push(difference);
+    }
+    let order = (gaps[0] / gaps[1]).log2();
+    assert!((order - 2.0).abs() < 0.3, "order {order} ({gaps:?})");
+    assert!(gaps[1].abs() < 3e-3, "{}", gaps[1]);
 }
 
 /// Goal: without wind or damping, the energy-momentum step keeps the
@@ -216,7 +235,7 @@ fn small_amplitude_in_plane_frequency_with_a_string_is_the_linear_models() {
 /// string stays taut.
 #[test]
 fn the_energy_step_keeps_the_energy_with_a_string() {
-    let section = Section::from_toml(&two_spans("", 1.0, false), "two").unwrap();
+    let section = Section::from_toml(&two_spans("", 1.0, false, 1.0), "two").unwrap();
     let state = statics::solve(&section).unwrap();
     let chain = strings::section_chains(&section, &state).remove(0);
     let rest = nonlinear::equilibrium(&chain).unwrap();
