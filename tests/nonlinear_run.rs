@@ -86,7 +86,8 @@ fn a_large_release_goes_slack_and_keeps_momentum_balance() {
 /// Goal: `--json` gives the per-span summary; an unknown geometry exits 2
 /// naming `solver.geometry`; what the slice does not model (torsion,
 /// devices, another Newmark γ and β, RK4 above its stable step, a divergence
-/// limit) exits 2 naming the key; `--starts` is refused.
+/// limit) exits 2 naming the key; a bad `--starts` is refused as in the
+/// linear geometry (`--starts` runs: tests/nonlinear_starts.rs).
 #[test]
 fn cli_reports_and_refuses() {
     let path = write_case("ok", &case(0.1, 0.01, 2.0));
@@ -136,7 +137,7 @@ fn cli_reports_and_refuses() {
     }
 
     let path = write_case("starts", &case(0.1, 0.01, 2.0));
-    let (code, _, err) = gallop(&["run", path.to_str().unwrap(), "--starts", "2"]);
+    let (code, _, err) = gallop(&["run", path.to_str().unwrap(), "--starts", "0"]);
     assert_eq!(code, 2, "{err}");
     assert!(err.contains("--starts"), "{err}");
 }

@@ -910,14 +910,10 @@ pub fn run(args: RunArgs) -> Result<()> {
     let section = Section::from_file(&args.case)?;
     super::resources::check(&section, super::resources::Work::Run)?;
     let nonlinear = section.solver.as_ref().map(|s| s.geometry) == Some(Geometry::Nonlinear);
-    if nonlinear && args.starts.is_some() {
-        return Err(Error::Usage(
-            "--starts is not available with [solver] geometry = \"nonlinear\" yet".into(),
-        ));
-    }
     let targets = Targets::of(&args, &section)?;
     if nonlinear {
-        return super::run_nonlinear::run(section, &targets, args.quiet || args.json);
+        let quiet = args.quiet || args.json;
+        return super::run_nonlinear::run(section, &targets, (args.json, quiet), args.starts);
     }
     let Simulated {
         transient,

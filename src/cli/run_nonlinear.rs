@@ -8,12 +8,22 @@ use crate::model::solver::Scheme;
 use crate::model::Section;
 use crate::nonlinear::newmark::Rule;
 use crate::nonlinear::run::Outcome;
-use crate::transient::{Transient, METRIC_CYCLES};
+use crate::transient::{StartsReport, Transient, METRIC_CYCLES};
 
 /// Runs `section` in the nonlinear geometry, writes the result files of
-/// `targets` and prints its summary (`json`: as JSON, no progress lines).
-pub(super) fn run(section: Section, targets: &Targets, json: bool) -> Result<()> {
+/// `targets` and prints its summary (`json`: as JSON; `quiet`: no progress
+/// bar). With `starts` = K, first the K starts side by side
+/// (`cli::starts`); the run with its files and summary is then the worst
+/// start's, and the table or JSON adds the starts' comparison, as in the
+/// linear geometry.
+pub(super) fn run(
+    section: Section,
+    targets: &Targets,
+    (json, quiet): (bool, bool),
+    starts: Option<u32>,
+) -> Result<()> {
     let mut transient = Transient::prepare(section)?;
+    let starts = (starts.map(|k| super::starts::run_nonlinear(&mut transient, k, quiet))).transpose()?;
     // The monitors keep the latest cycles only, as the linear run's: the
     // full histories go to the result files.
     transient.bounded_monitors();
@@ -38,12 +48,19 @@ pub(super) fn run(section: Section, targets: &Targets, json: bool) -> Result<()>
         }
     };
     if json {
+        let summary = Summary {
+            outcome: &outcome,
+            starts: starts.as_ref(),
+        };
         println!(
             "{}",
-            serde_json::to_string_pretty(&outcome).map_err(crate::error::OutputError::from)?
+            serde_json::to_string_pretty(&summary).map_err(crate::error::OutputError::from)?
         );
     } else {
         print_table(&transient, &outcome);
+        if let Some(report) = &starts {
+            super::starts::print(report);
+        }
     }
     targets.plot(!interrupted)?;
     if interrupted {
@@ -58,7 +75,21 @@ pub(super) fn run(section: Section, targets: &Targets, json: bool) -> Result<()>
             }
         )));
     }
-    Ok(())
+    match starts.as_ref().and_then(super::starts::failure) {
+        Some(reason) => Err(Error::RunFailed(reason)),
+        None => Ok(()),
+    }
+}
+
+/// The `--json` of a nonlinear run: its outcome and, with `--starts`, the
+/// starts' comparison (`starts`, `worst_start`, `sensitive`,
+/// `sensitivity`), as the linear run's.
+#[derive(serde::Serialize)]
+struct Summary<'a> {
+    #[serde(flatten)]
+    outcome: &'a Outcome,
+    #[serde(flatten)]
+    starts: Option<&'a StartsReport>,
 }
 
 /// The result file's `(steps, max_tension N, time s)` of `o`.

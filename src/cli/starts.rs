@@ -27,18 +27,43 @@ pub(super) fn choose(transient: &Transient, k: u32) -> Result<Vec<Start>> {
 /// # Errors
 /// As [`choose`] and [`Transient::run_starts`].
 pub(super) fn run(transient: &mut Transient, k: u32, quiet: bool) -> Result<StartsReport> {
+    compare(transient, k, quiet, |transient, starts, done| {
+        let outcomes = transient.run_starts(starts, true, done)?;
+        Ok((starts.iter().zip(&outcomes).enumerate())
+            .map(|(i, (&start, outcome))| StartSummary::new(transient, i, start, outcome))
+            .collect())
+    })
+}
+
+/// [`run`] in the nonlinear geometry (`crate::nonlinear::starts`).
+///
+/// # Errors
+/// As [`choose`] and [`crate::nonlinear::starts::run_starts`].
+pub(super) fn run_nonlinear(transient: &mut Transient, k: u32, quiet: bool) -> Result<StartsReport> {
+    let stop = super::interrupt::stop_flag();
+    compare(transient, k, quiet, |transient, starts, done| {
+        crate::nonlinear::starts::run_starts(transient, starts, stop, done)
+    })
+}
+
+/// The first `k` starts of `transient`, summarised by `summaries` (which
+/// calls its last argument after each start), compared; `transient` is
+/// then the worst start's run.
+fn compare(
+    transient: &mut Transient,
+    k: u32,
+    quiet: bool,
+    summaries: impl FnOnce(&Transient, &[Start], &(dyn Fn() + Sync)) -> Result<Vec<StartSummary>>,
+) -> Result<StartsReport> {
     let starts = choose(transient, k)?;
     // Each start on one thread, faer's kernels too: the starts then give the
     // same bits in parallel as one by one, and the worst start's run with
     // its result files repeats its start exactly.
     faer::set_global_parallelism(faer::Par::Seq);
     let progress = Progress::new(starts.len() as u64, "gallop run --starts", quiet);
-    let outcomes = transient.run_starts(&starts, true, || progress.inc(1));
+    let summaries = summaries(transient, &starts, &|| progress.inc(1));
     progress.finish();
-    let summaries = (starts.iter().zip(&outcomes?).enumerate())
-        .map(|(i, (&start, outcome))| StartSummary::new(transient, i, start, outcome))
-        .collect();
-    let report = StartsReport::new(summaries);
+    let report = StartsReport::new(summaries?);
     *transient = transient.from_start(starts[report.worst_start - 1]);
     Ok(report)
 }

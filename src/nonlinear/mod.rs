@@ -14,6 +14,7 @@
 //!   or HHT-α;
 //! - [`rk4`]: the explicit step, its step bounded by the axial waves;
 //! - [`run`]: `gallop run` on the chains, its summary and output samples;
+//! - [`starts`]: `--starts K`, the linear path's starts run on the chains;
 //! - [`strings`]: the suspension strings, stiff tension-only bars from the
 //!   crossarm to the clamp, which join the spans between two dead-ends
 //!   into one chain ([`strings::section_chains`]).
@@ -24,6 +25,7 @@ pub mod gradient;
 pub mod newmark;
 pub mod rk4;
 pub mod run;
+pub mod starts;
 pub mod strings;
 
 use crate::error::SolveError;

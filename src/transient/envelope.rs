@@ -172,6 +172,23 @@ impl Envelope {
         }
     }
 
+    /// Records each node's displacement (m, global x, y, z) at time `t`
+    /// (s): the nonlinear run's nodes carry their motion directly, not
+    /// through DOF directions.
+    ///
+    /// # Panics
+    /// If `displacement` is shorter than the mesh's nodes.
+    pub fn record_nodes(&mut self, t: f64, displacement: &[[f64; 3]]) {
+        let in_window = t >= self.window_start;
+        self.window_samples += usize::from(in_window);
+        for (k, d) in displacement[..self.whole.len()].iter().enumerate() {
+            self.whole[k].add([d[1], d[2]]);
+            if in_window {
+                self.last[k].add([d[1], d[2]]);
+            }
+        }
+    }
+
     /// Per span, its envelope.
     pub fn spans(&self) -> Vec<SpanEnvelope> {
         (0..self.spans.len()).map(|j| self.span(j)).collect()

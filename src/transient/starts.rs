@@ -12,7 +12,7 @@
 //! spans or their loops differ, or when some starts fail and others do not.
 
 use super::envelope::STILL_PEAK_TO_PEAK;
-use super::{Discard, MonitorSummary, Outcome, Transient};
+use super::{Discard, MonitorSummary, Outcome, SpanEnvelope, Transient};
 use crate::error::Error;
 use crate::mesh::Family;
 use crate::model::solver::InitialKind;
@@ -135,15 +135,39 @@ pub struct StartSummary {
     pub max_tension: f64,
 }
 
+/// What a start's run left for its summary: the same for either geometry.
+#[derive(Debug, Clone)]
+pub struct StartRun {
+    /// Why the start stopped early.
+    pub failure: Option<String>,
+    /// Per span, the envelope of its nodes' motion.
+    pub envelopes: Vec<SpanEnvelope>,
+    /// The mid-span monitors (span order), then the `[[monitor]]`s.
+    pub monitors: Vec<MonitorSummary>,
+    /// N, the largest tension reached in any span.
+    pub max_tension: f64,
+}
+
 impl StartSummary {
     /// The summary of `outcome`, the run from `start`, the `index`-th (0-based).
     pub fn new(transient: &Transient, index: usize, start: Start, outcome: &Outcome) -> Self {
+        let run = StartRun {
+            failure: outcome.failure.as_ref().map(|e| e.to_string()),
+            envelopes: outcome.envelope.spans(),
+            monitors: outcome.summaries(),
+            max_tension: outcome.max_tension(),
+        };
+        Self::of(transient, index, start, run)
+    }
+
+    /// The summary of `run`, the run from `start`, the `index`-th (0-based).
+    pub fn of(transient: &Transient, index: usize, start: Start, run: StartRun) -> Self {
         let spans = transient.model.mesh.spans.len();
-        let widest = (outcome.envelope.spans().into_iter())
+        let widest = (run.envelopes.iter())
             .filter_map(|e| e.last.map(|w| (e.span, w)))
             .max_by(|a, b| (a.1.vertical_peak_to_peak).total_cmp(&b.1.vertical_peak_to_peak));
         let amplitude = |m: &MonitorSummary| m.metrics.map_or(-1.0, |o| o.vertical_peak_to_peak);
-        let orbit = (outcome.summaries().into_iter().take(spans))
+        let orbit = (run.monitors.into_iter().take(spans))
             .filter(|m| m.metrics.is_some())
             .max_by(|a, b| amplitude(a).total_cmp(&amplitude(b)));
         Self {
@@ -153,12 +177,12 @@ impl StartSummary {
                 Start::HalfSine => None,
                 Start::Mode(i) => Some(i + 1),
             },
-            failure: outcome.failure.as_ref().map(|e| e.to_string()),
+            failure: run.failure,
             span: widest.map(|w| w.0),
             vertical_peak_to_peak: widest.map(|w| w.1.vertical_peak_to_peak),
             loops: widest.map(|w| w.1.loops),
             orbit,
-            max_tension: outcome.max_tension(),
+            max_tension: run.max_tension,
         }
     }
 }
