@@ -56,9 +56,12 @@ fn chain_modes(section: &Section) -> Vec<(f64, f64)> {
     let pattern = chain.pattern();
     let mut k = DMatrix::<f64>::zeros(n, n);
     for j in 0..n {
-        for p in pattern.col_ptr()[j]..pattern.col_ptr()[j + 1] {
-            let i = pattern.row_idx()[p];
-            k[(i, j)] += tangent[p] / (chain.mass[i] * chain.mass[j]).sqrt();
+        let stored = pattern.col_ptr()[j]..pattern.col_ptr()[j + 1];
+        for (&i, &t) in pattern.row_idx()[stored.clone()]
+            .iter()
+            .zip(&tangent[stored])
+        {
+            k[(i, j)] += t / (chain.mass[i] * chain.mass[j]).sqrt();
         }
     }
     let eigen = SymmetricEigen::new(k);

@@ -98,13 +98,20 @@ fn gallop_run_starts_in_the_nonlinear_geometry() {
     let monitor = (v["monitors"].as_array().unwrap().iter())
         .find(|m| m["label"] == orbit["label"])
         .unwrap();
-    assert_eq!(monitor["vertical_peak_to_peak"], orbit["vertical_peak_to_peak"]);
+    assert_eq!(
+        monitor["vertical_peak_to_peak"],
+        orbit["vertical_peak_to_peak"]
+    );
     assert_eq!(monitor["frequency"], orbit["frequency"]);
     assert!(v["spans"].as_array().unwrap().len() == 3);
 
     let (code, stdout, stderr) = gallop(&["run", case, "--starts", "2"]);
     assert_eq!(code, 0, "{stderr}");
-    for needle in ["nonlinear geometry", "2 starts (the table above is start", "half sine"] {
+    for needle in [
+        "nonlinear geometry",
+        "2 starts (the table above is start",
+        "half sine",
+    ] {
         assert!(stdout.contains(needle), "{needle}: {stdout}");
     }
 }

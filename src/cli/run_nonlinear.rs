@@ -23,7 +23,8 @@ pub(super) fn run(
     starts: Option<u32>,
 ) -> Result<()> {
     let mut transient = Transient::prepare(section)?;
-    let starts = (starts.map(|k| super::starts::run_nonlinear(&mut transient, k, quiet))).transpose()?;
+    let starts =
+        (starts.map(|k| super::starts::run_nonlinear(&mut transient, k, quiet))).transpose()?;
     // The monitors keep the latest cycles only, as the linear run's: the
     // full histories go to the result files.
     transient.bounded_monitors();

@@ -39,7 +39,11 @@ pub(super) fn run(transient: &mut Transient, k: u32, quiet: bool) -> Result<Star
 ///
 /// # Errors
 /// As [`choose`] and [`crate::nonlinear::starts::run_starts`].
-pub(super) fn run_nonlinear(transient: &mut Transient, k: u32, quiet: bool) -> Result<StartsReport> {
+pub(super) fn run_nonlinear(
+    transient: &mut Transient,
+    k: u32,
+    quiet: bool,
+) -> Result<StartsReport> {
     let stop = super::interrupt::stop_flag();
     compare(transient, k, quiet, |transient, starts, done| {
         crate::nonlinear::starts::run_starts(transient, starts, stop, done)
