@@ -23,11 +23,12 @@ pub(super) fn run(
     starts: Option<u32>,
 ) -> Result<()> {
     let mut transient = Transient::prepare(section)?;
+    // The monitors keep the latest cycles only, as the linear run's: the
+    // full histories go to the result files. Before the starts, so that
+    // the worst start's run repeats its start.
+    transient.bounded_monitors();
     let starts =
         (starts.map(|k| super::starts::run_nonlinear(&mut transient, k, quiet))).transpose()?;
-    // The monitors keep the latest cycles only, as the linear run's: the
-    // full histories go to the result files.
-    transient.bounded_monitors();
     let files = (targets.csv, targets.out.as_deref());
     let mut files = Files::open(&transient, targets.case, files, true)?;
     let stop = super::interrupt::stop_flag();
