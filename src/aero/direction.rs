@@ -169,41 +169,53 @@ fn hermite_cells<const V: usize>(
     cells
 }
 
-/// C_M of one section at a fixed ice angle against the pseudo-angle of the
-/// relative wind, on the cells of [`DirectionTable`] (the same
-/// [`DirectionTable::locate`] finds both): the twist path reads its moment
-/// without the angle of attack, hence without atan2. Resampled as C_D and
-/// C_L are, to the same error.
+/// C_D, C_L and C_M of one section at a fixed ice angle against the
+/// pseudo-angle of the relative wind, on the cells of [`DirectionTable`]
+/// (the same [`DirectionTable::locate`] finds them): the twist path reads
+/// its force and moment at one cell, without the angle of attack, hence
+/// without atan2. C_D and C_L are the [`DirectionTable`]'s cubics (the same
+/// coefficients, so the same values bit for bit), C_M is resampled as they
+/// are, to the same error.
 #[derive(Debug, Clone, PartialEq)]
-pub struct MomentTable {
-    cells: Box<[MomentCell; CELLS]>,
+pub struct TwistTable {
+    cells: Box<[TwistCell; CELLS]>,
 }
 
-/// The cubic coefficients c0..c3 of C_M over one cell: two cells per
-/// cache line.
+/// The cubic coefficients c0..c3 of (C_D, C_L, C_M, 0) over one cell: the
+/// evaluation runs on the three at once in one four-lane register, and two
+/// cache lines hold the cell.
 #[derive(Debug, Clone, Copy, PartialEq)]
-#[repr(align(32))]
-struct MomentCell([f64; 4]);
+#[repr(align(64))]
+struct TwistCell([[f64; 4]; 4]);
 
-impl MomentTable {
-    /// Tabulates the moment coefficient of `coefficients` at α =
-    /// `ice_angle` + φ for every relative-wind direction φ.
+impl TwistTable {
+    /// Tabulates the coefficients of `coefficients` at α = `ice_angle` + φ
+    /// for every relative-wind direction φ.
     pub fn new(coefficients: &Coefficients, ice_angle: f64) -> Self {
         let moment = coefficients.moment();
-        let cells: Vec<MomentCell> = hermite_cells(ice_angle, |alpha| [moment.eval(alpha)])
-            .into_iter()
-            .map(|[c]| MomentCell(c))
+        let cells = hermite_cells(ice_angle, |alpha| {
+            let s = coefficients.exact(alpha);
+            [(s.cd, s.cd_slope), (s.cl, s.cl_slope), moment.eval(alpha)]
+        });
+        let cells: Vec<TwistCell> = (cells.into_iter())
+            .map(|[d, l, m]| {
+                TwistCell(std::array::from_fn(|power| {
+                    [d[power], l[power], m[power], 0.0]
+                }))
+            })
             .collect();
         let cells = cells.into_boxed_slice().try_into().expect("CELLS cells");
         Self { cells }
     }
 
-    /// C_M at offset `t` ∈ [0, 1] of cell `cell` (from
+    /// (C_D, C_L, C_M) at offset `t` ∈ [0, 1] of cell `cell` (from
     /// [`DirectionTable::locate`]).
     #[inline(always)]
-    pub fn moment_in(&self, cell: usize, t: f64) -> f64 {
+    pub fn coefficients_in(&self, cell: usize, t: f64) -> [f64; 3] {
         let [c0, c1, c2, c3] = self.cells[cell & (CELLS - 1)].0;
-        ((c3 * t + c2) * t + c1) * t + c0
+        let horner: [f64; 4] =
+            std::array::from_fn(|lane| ((c3[lane] * t + c2[lane]) * t + c1[lane]) * t + c0[lane]);
+        [horner[0], horner[1], horner[2]]
     }
 }
 

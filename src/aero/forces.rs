@@ -37,7 +37,7 @@
 //! Den Hartog's criterion for instability is `dC_L/dα + C_D < 0`.
 
 use super::coefficients::{Coefficients, Sample};
-use super::direction::{pseudo_angle, DirectionTable, MomentTable};
+use super::direction::{pseudo_angle, DirectionTable, TwistTable};
 use super::turn;
 use super::wind::Wind;
 use std::sync::OnceLock;
@@ -55,10 +55,10 @@ pub struct QuasiSteady {
     coefficients: Coefficients,
     /// C_D, C_L against the relative-wind direction at this ice angle.
     table: DirectionTable,
-    /// C_M on the same cells, built on the twist path's first use (the
-    /// 2-DOF path never reads it, and a section of many spans would carry
-    /// one per span).
-    moments: OnceLock<MomentTable>,
+    /// C_D, C_L and C_M on the same cells, built on the twist path's first
+    /// use (the 2-DOF path never reads it, and a section of many spans
+    /// would carry one per span).
+    twist_table: OnceLock<TwistTable>,
     /// m/s, mean wind components (y, z).
     wind_y: f64,
     wind_z: f64,
@@ -100,7 +100,7 @@ impl QuasiSteady {
         let [wind_y, wind_z] = wind.velocity();
         Self {
             table: DirectionTable::new(&coefficients, ice_angle),
-            moments: OnceLock::new(),
+            twist_table: OnceLock::new(),
             coefficients,
             wind_y,
             wind_z,
@@ -145,6 +145,13 @@ impl QuasiSteady {
     #[inline(always)]
     fn force_at(&self, ry: f64, rz: f64, speed: f64, cell: usize, t: f64) -> [f64; 2] {
         let (cd, cl) = self.table.drag_lift_in(cell, t);
+        self.force_of(cd, cl, ry, rz, speed)
+    }
+
+    /// The drag C_D and lift C_L of relative wind (ry, rz) of magnitude
+    /// `speed` as a force (N/m, y and z).
+    #[inline(always)]
+    fn force_of(&self, cd: f64, cl: f64, ry: f64, rz: f64, speed: f64) -> [f64; 2] {
         let k = self.half_rho_d * speed;
         [k * (cd * ry - cl * rz), k * (cd * rz + cl * ry)]
     }
@@ -235,7 +242,7 @@ impl QuasiSteady {
 
     /// Moment per unit length about +x (N·m/m) on a conductor moving at
     /// (ẏ, ż), untwisted: `−½ρD²|U_r|² C_M(α)`, C_M from its direction
-    /// table ([`MomentTable`]), as [`Self::section_load`] reads it.
+    /// table ([`TwistTable`]), as [`Self::section_load`] reads it.
     pub fn moment(&self, vel_y: f64, vel_z: f64) -> f64 {
         self.section_load(vel_y, vel_z, 0.0, 0.0, 0.0)[2]
     }
@@ -261,24 +268,25 @@ impl QuasiSteady {
         DirectionTable::locate(DirectionTable::position(pseudo_angle(turned_y, turned_z)))
     }
 
-    /// The C_M table, built on first use.
+    /// The C_D, C_L, C_M table, built on first use.
     #[inline(always)]
-    fn moment_table(&self) -> &MomentTable {
-        (self.moments).get_or_init(|| MomentTable::new(&self.coefficients, self.ice_angle))
+    fn twist_table(&self) -> &TwistTable {
+        (self.twist_table).get_or_init(|| TwistTable::new(&self.coefficients, self.ice_angle))
     }
 
     /// The force and moment for relative wind (ry, rz) of magnitude `speed`
-    /// at offset `t` of table cell `cell`, C_M from `moments`.
+    /// at offset `t` of table cell `cell` of `table`: the force as
+    /// [`Self::force`] computes it.
     #[inline(always)]
     fn section_load_at(
         &self,
         [ry, rz]: [f64; 2],
         speed: f64,
         (cell, t): (usize, f64),
-        moments: &MomentTable,
+        table: &TwistTable,
     ) -> [f64; 3] {
-        let [f_y, f_z] = self.force_at(ry, rz, speed, cell, t);
-        let cm = moments.moment_in(cell, t);
+        let [cd, cl, cm] = table.coefficients_in(cell, t);
+        let [f_y, f_z] = self.force_of(cd, cl, ry, rz, speed);
         [
             f_y,
             f_z,
@@ -307,7 +315,7 @@ impl QuasiSteady {
         let r = self.relative_wind_at(vel_y, vel_z, twist_rate, radius);
         let speed = (r[0] * r[0] + r[1] * r[1]).sqrt();
         let cell = Self::twisted_cell(r[0], r[1], twist);
-        self.section_load_at(r, speed, cell, self.moment_table())
+        self.section_load_at(r, speed, cell, self.twist_table())
     }
 
     /// The twist path's loads over flat arrays, less a load per node:
@@ -341,7 +349,7 @@ impl QuasiSteady {
                 && out.iter().all(|o| o.len() == n),
             "section loads: all slices must have the same length"
         );
-        let moments = self.moment_table();
+        let table = self.twist_table();
         let [out_y, out_z, out_m] = out;
         let (mut cell, mut offset, mut speed) = ([0usize; BLOCK], [0.0; BLOCK], [0.0; BLOCK]);
         let inputs = (vel_y.chunks(BLOCK).zip(vel_z.chunks(BLOCK)))
@@ -358,7 +366,7 @@ impl QuasiSteady {
             }
             for i in 0..vy.len() {
                 let r = self.relative_wind_at(vy[i], vz[i], tr[i], radius);
-                let load = self.section_load_at(r, speed[i], (cell[i], offset[i]), moments);
+                let load = self.section_load_at(r, speed[i], (cell[i], offset[i]), table);
                 let m = minus[i];
                 (oy[i], oz[i], om[i]) = (load[0] - m[0], load[1] - m[1], load[2] - m[2]);
             }

@@ -173,14 +173,45 @@ fn scatter(w: &[f64], fy: &[f64], fz: &[f64], layout: [usize; 3], block: &mut [f
     }
 }
 
-/// N·m, the interior nodes' consistent twist loads from the segment's
-/// moment densities `m` (N·m/m) and element weights `w` (m) into the twist
-/// slot of their DOFs' `block` laid out as `[stride, slot]`.
+/// N and N·m, the interior nodes' consistent loads from the segment's
+/// force densities (`fy`, `fz`, N/m), moment densities `m` (N·m/m) and
+/// element weights `w` (m) into their DOFs' `block` laid out as `[stride,
+/// along, across, twist]`, in one pass; a node's other DOFs (none with
+/// three per node) take no load.
 #[inline(always)]
-fn scatter_moment(w: &[f64], m: &[f64], [stride, slot]: [usize; 2], block: &mut [f64]) {
-    let stencils = m.windows(3).zip(w.windows(2));
-    for ((m, w), node) in stencils.zip(block.chunks_exact_mut(stride)) {
-        node[slot] = consistent(w[0], w[1], m[0], m[1], m[2]);
+fn scatter_twist(w: &[f64], [fy, fz, m]: [&[f64]; 3], layout: [usize; 4], block: &mut [f64]) {
+    let [stride, along, across, twist] = layout;
+    let densities = fz.windows(3).zip(fy.windows(3)).zip(m.windows(3));
+    for (((z, y), m), (w, node)) in densities.zip(w.windows(2).zip(block.chunks_exact_mut(stride)))
+    {
+        if stride > 3 {
+            node.fill(0.0);
+        }
+        node[along] = consistent(w[0], w[1], z[0], z[1], z[2]);
+        node[across] = consistent(w[0], w[1], y[0], y[1], y[2]);
+        node[twist] = consistent(w[0], w[1], m[0], m[1], m[2]);
+    }
+}
+
+/// The interior nodes' velocities on the span's axes (`vel_y`, `vel_z`,
+/// m/s), twists ϑ_s + ϑ (`angle`, rad, `statics` their static ϑ_s) and
+/// twist rates (`rate`, rad/s) from their DOFs' displacement and velocity
+/// blocks `[q, v]` laid out as `[stride, along, across, twist]`, in one
+/// pass.
+#[inline(always)]
+fn gather_twist(
+    [q, v]: [&[f64]; 2],
+    layout: [usize; 4],
+    statics: &[f64],
+    [vel_y, vel_z, angle, rate]: [&mut [f64]; 4],
+) {
+    let [stride, along, across, twist] = layout;
+    let nodes = q.chunks_exact(stride).zip(v.chunks_exact(stride));
+    let velocities = vel_y.iter_mut().zip(vel_z.iter_mut());
+    let twists = angle.iter_mut().zip(rate.iter_mut()).zip(statics);
+    for (((y, z), ((angle, rate), statics)), (q, v)) in velocities.zip(twists).zip(nodes) {
+        (*z, *y) = (v[along], v[across]);
+        (*angle, *rate) = (statics + q[twist], v[twist]);
     }
 }
 
@@ -755,6 +786,13 @@ impl AeroLoad {
             [3, 0, 1] => scatter(w, fy, fz, [3, 0, 1], block),
             layout => scatter(w, fy, fz, layout, block),
         }
+        self.spread_end_forces(span, f);
+    }
+
+    /// The consistent loads of span `span`'s force densities added on its
+    /// end nodes' DOFs, projected on their directions.
+    #[inline(always)]
+    fn spread_end_forces(&self, span: &SpanKernel, f: &mut [f64]) {
         for (end, local) in span.ends.iter().zip([0, span.last()]) {
             let [gy, gz] = self.frame_load(span, local);
             for (slot, &d) in end.dofs.iter().enumerate() {
@@ -768,7 +806,9 @@ impl AeroLoad {
     /// The twist path of [`Forcing::force`]: per node the section's force
     /// and moment at its twist and twist rate
     /// ([`QuasiSteady::section_loads_into`]), less the load at rest, spread
-    /// like the 2-DOF force; the moment goes onto the twist DOFs.
+    /// like the 2-DOF force; the moment goes onto the twist DOFs. The
+    /// interior nodes' motion is read, and their loads written, in one pass
+    /// over their DOF blocks each.
     #[inline(always)]
     fn load_twist_into(&mut self, q: &[f64], v: &[f64], f: &mut [f64]) {
         let Some(twist) = &self.twist else {
@@ -782,9 +822,25 @@ impl AeroLoad {
             let r = span.positions();
             let len = r.len();
             let (vel_y, vel_z) = (&mut self.vel_y[..len], &mut self.vel_z[..len]);
-            span_velocities(span, v, vel_y, vel_z);
+            end_velocities(span, v, vel_y, vel_z);
             let (angle, rate) = (&mut self.twist_angle[..len], &mut self.twist_rate[..len]);
-            twist.motion_into(span, twist.slot[j], [q, v], angle, rate);
+            twist.end_motion_into(span, [q, v], angle, rate);
+            let [stride, along, across] = span.interior.layout();
+            let layout = [stride, along, across, twist.slot[j]];
+            let dofs = span.interior.range();
+            let blocks = [&q[dofs.clone()], &v[dofs.clone()]];
+            let statics = &twist.statics[r.start + 1..r.end];
+            let own = [
+                &mut vel_y[1..],
+                &mut vel_z[1..],
+                &mut angle[1..],
+                &mut rate[1..],
+            ];
+            // The mesh's [v, w, ϑ] as constants, as in `span_velocities`.
+            match layout {
+                [3, 0, 1, 2] => gather_twist(blocks, [3, 0, 1, 2], statics, own),
+                layout => gather_twist(blocks, layout, statics, own),
+            }
             let motion = SectionMotion {
                 vel_y,
                 vel_z,
@@ -798,17 +854,16 @@ impl AeroLoad {
                 &twist.mean[r.clone()],
                 out.map(|o| &mut o[r.clone()]),
             );
-            self.spread_force(span, f);
-            // The interior twist DOFs were zeroed by the spread and take
-            // their moment here; a clamp's were zeroed by `clear_shared`,
-            // and both of its spans add.
-            let interior = &span.interior;
-            let (w, moment) = (&self.weights[r.clone()], &self.moment[r.clone()]);
-            let block = &mut f[interior.range()];
-            match (interior.stride, twist.slot[j]) {
-                (3, 2) => scatter_moment(w, moment, [3, 2], block),
-                layout => scatter_moment(w, moment, layout.into(), block),
+            let w = &self.weights[r.clone()];
+            let densities = [&self.force_y, &self.force_z, &self.moment].map(|d| &d[r.clone()]);
+            let block = &mut f[dofs];
+            match layout {
+                [3, 0, 1, 2] => scatter_twist(w, densities, [3, 0, 1, 2], block),
+                layout => scatter_twist(w, densities, layout, block),
             }
+            self.spread_end_forces(span, f);
+            // A clamp's twist DOF was zeroed by `clear_shared`, and both of
+            // its spans add.
             for local in [0, span.last()] {
                 let d = twist.dofs[span.start + local];
                 if d != NONE {
@@ -943,35 +998,26 @@ impl TwistLoad {
         }
     }
 
-    /// The twist ϑ_s + ϑ (rad) and rate ϑ̇ (rad/s) of span `span`'s
-    /// segment at the DOF displacements and velocities `[q, v]` into
-    /// `angle`, `rate`; its interior nodes' twist at offset `slot` of their
-    /// DOF blocks, a held end's at its static twist and at rest.
+    /// The twist ϑ_s + ϑ (rad) and rate ϑ̇ (rad/s) of span `span`'s end
+    /// nodes at the DOF displacements and velocities `[q, v]` into the
+    /// first and last entries of `angle`, `rate`; a held end's at its
+    /// static twist and at rest.
     #[inline(always)]
-    fn motion_into(
+    fn end_motion_into(
         &self,
         span: &SpanKernel,
-        slot: usize,
         [q, v]: [&[f64]; 2],
         angle: &mut [f64],
         rate: &mut [f64],
     ) {
-        let statics = &self.statics[span.positions()];
         for local in [0, span.last()] {
-            let d = self.dofs[span.start + local];
+            let p = span.start + local;
+            let d = self.dofs[p];
             (angle[local], rate[local]) = if d == NONE {
-                (statics[local], 0.0)
+                (self.statics[p], 0.0)
             } else {
-                (statics[local] + q[d], v[d])
+                (self.statics[p] + q[d], v[d])
             };
-        }
-        let (range, stride) = (span.interior.range(), span.interior.stride);
-        let nodes = q[range.clone()]
-            .chunks_exact(stride)
-            .zip(v[range].chunks_exact(stride));
-        let own = angle[1..].iter_mut().zip(&mut rate[1..]).zip(&statics[1..]);
-        for (((angle, rate), statics), (q, v)) in own.zip(nodes) {
-            (*angle, *rate) = (statics + q[slot], v[slot]);
         }
     }
 }
@@ -980,9 +1026,7 @@ impl TwistLoad {
 /// positions, from the DOF velocities `v`, into `vel_y`, `vel_z`.
 #[inline(always)]
 fn span_velocities(span: &SpanKernel, v: &[f64], vel_y: &mut [f64], vel_z: &mut [f64]) {
-    for (end, p) in span.ends.iter().zip([0, span.last()]) {
-        (vel_y[p], vel_z[p]) = end.velocity(v);
-    }
+    end_velocities(span, v, vel_y, vel_z);
     let interior = &span.interior;
     let block = &v[interior.range()];
     let (vy, vz) = (&mut vel_y[1..], &mut vel_z[1..]);
@@ -993,5 +1037,15 @@ fn span_velocities(span: &SpanKernel, v: &[f64], vel_y: &mut [f64], vel_z: &mut 
         [2, 0, 1] => gather(block, [2, 0, 1], vy, vz),
         [3, 0, 1] => gather(block, [3, 0, 1], vy, vz),
         layout => gather(block, layout, vy, vz),
+    }
+}
+
+/// m/s, the velocities on span `span`'s axes (y', z') of its end nodes,
+/// from the DOF velocities `v`, into the first and last entries of
+/// `vel_y`, `vel_z`.
+#[inline(always)]
+fn end_velocities(span: &SpanKernel, v: &[f64], vel_y: &mut [f64], vel_z: &mut [f64]) {
+    for (end, p) in span.ends.iter().zip([0, span.last()]) {
+        (vel_y[p], vel_z[p]) = end.velocity(v);
     }
 }
