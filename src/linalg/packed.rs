@@ -85,6 +85,28 @@ enum Storage {
     Indexed,
 }
 
+/// Band runs shorter than this are stored as indexed rows: each band run
+/// sets up [`BAND_WIDTH`] diagonals per matrix, which the few band rows at
+/// a span's ends (the rows next to a support's DOFs, with the ice on the
+/// axis) would pay for every product. Both storages sum in column order,
+/// so the products are the same bits.
+const MIN_BAND_RUN: usize = 16;
+
+/// Marks the rows of band runs shorter than [`MIN_BAND_RUN`] indexed.
+fn demote_short_band_runs(storages: &mut [Storage]) {
+    let mut start = 0;
+    while start < storages.len() {
+        let len = storages[start..]
+            .iter()
+            .take_while(|&&s| s == storages[start])
+            .count();
+        if storages[start] == Storage::Band && len < MIN_BAND_RUN {
+            storages[start..start + len].fill(Storage::Indexed);
+        }
+        start += len;
+    }
+}
+
 impl<const K: usize> PackedProduct<K> {
     /// Packs `matrices` (values in the CSC order of `pattern`, both
     /// triangles stored), with stencil rows of `stride` (`None`: every row
@@ -114,8 +136,8 @@ impl<const K: usize> PackedProduct<K> {
             columns: Vec::new(),
             values: Vec::new(),
         };
-        let mut row = Vec::new();
-        for j in 0..pattern.ncols() {
+        // Row j's nonzero entries (column, values), in column order.
+        let row_of = |j: usize, row: &mut Vec<(usize, [f64; K])>| {
             row.clear();
             for p in col_ptr[j]..col_ptr[j + 1] {
                 let entry: [f64; K] = std::array::from_fn(|k| matrices[k][p]);
@@ -123,25 +145,35 @@ impl<const K: usize> PackedProduct<K> {
                     row.push((rows[p], entry));
                 }
             }
-            let stencil = stride.is_some_and(|s| {
-                j >= s
-                    && row.len() == 3
-                    && [j - s, j, j + s]
-                        .iter()
-                        .zip(&row)
-                        .all(|(&c, &(r, _))| c == r)
-            });
-            let n = pattern.ncols();
-            let band = stride == Some(BAND_STRIDE)
-                && !stencil
-                && j >= BAND_HALF
-                && j + BAND_HALF < n
-                && row.iter().all(|&(c, _)| c.abs_diff(j) <= BAND_HALF);
-            let storage = match (stencil, band) {
-                (true, _) => Storage::Stencil,
-                (false, true) => Storage::Band,
-                (false, false) => Storage::Indexed,
-            };
+        };
+        let n = pattern.ncols();
+        let mut row = Vec::new();
+        let mut storages: Vec<Storage> = (0..n)
+            .map(|j| {
+                row_of(j, &mut row);
+                let stencil = stride.is_some_and(|s| {
+                    j >= s
+                        && row.len() == 3
+                        && [j - s, j, j + s]
+                            .iter()
+                            .zip(&row)
+                            .all(|(&c, &(r, _))| c == r)
+                });
+                let band = stride == Some(BAND_STRIDE)
+                    && !stencil
+                    && j >= BAND_HALF
+                    && j + BAND_HALF < n
+                    && row.iter().all(|&(c, _)| c.abs_diff(j) <= BAND_HALF);
+                match (stencil, band) {
+                    (true, _) => Storage::Stencil,
+                    (false, true) => Storage::Band,
+                    (false, false) => Storage::Indexed,
+                }
+            })
+            .collect();
+        demote_short_band_runs(&mut storages);
+        for (j, &storage) in storages.iter().enumerate() {
+            row_of(j, &mut row);
             packed.push_row(j, storage, &row);
         }
         packed.band_by_diagonals();
@@ -530,5 +562,21 @@ mod tests {
         assert_eq!(y, expected);
         packed.sub_mul([&x, &z], &mut y);
         assert!(y.iter().all(|&r| r == 0.0));
+    }
+
+    #[test]
+    fn band_runs_shorter_than_the_minimum_become_indexed_rows() {
+        use super::Storage::{Band, Indexed, Stencil};
+        let short = [Stencil, Band, Band, Stencil];
+        let long = [Band; super::MIN_BAND_RUN];
+        let mut storages: Vec<_> = short.iter().chain(&long).chain(&short).copied().collect();
+        super::demote_short_band_runs(&mut storages);
+        let expected: Vec<_> = [Stencil, Indexed, Indexed, Stencil]
+            .iter()
+            .chain(&long)
+            .chain(&[Stencil, Indexed, Indexed, Stencil])
+            .copied()
+            .collect();
+        assert_eq!(storages, expected);
     }
 }
