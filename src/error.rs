@@ -187,14 +187,21 @@ impl SolveError {
 #[derive(Debug, Error)]
 pub enum IntegrateError {
     #[error(
-        "time step dt = {dt} s is above the stability limit {limit:.4e} s of {scheme} for this model \
-         (highest frequency {omega_max:.4e} rad/s); use dt <= {limit:.4e} s or an implicit scheme"
+        "time step dt = {dt} s (solver.dt) is above the stability limit {limit:.4e} s of {scheme} \
+         for this model (highest frequency {omega_max:.4e} rad/s; damping rate {damping:.4e} 1/s \
+         of the mode that sets the limit); use dt <= {limit:.4e} s or an implicit scheme"
     )]
     TimeStepTooLarge {
         scheme: &'static str,
         dt: f64,
+        /// s.
         limit: f64,
+        /// rad/s, the model's highest natural frequency.
         omega_max: f64,
+        /// 1/s, the damping rate γ of the mode that sets `limit`
+        /// (s² + γ s + ω² = 0): the fastest mode's, or the most damped
+        /// one's when the elements' dashpots make it the tighter.
+        damping: f64,
     },
     #[error(
         "time step dt = {dt} s (solver.dt) gives fewer than {steps} steps per period of mode \

@@ -186,5 +186,6 @@ impl LinearModel {
             self.lowrank.clone(),
         )
         .with_damping_terms(damping.rayleigh.beta, modal)
+        .with_element_dashpots(self.element_damping.iter().any(|c| *c != 0.0))
     }
 }

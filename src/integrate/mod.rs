@@ -57,6 +57,9 @@ pub struct Structure {
     span_damping: f64,
     /// n × N, W of the damping's modal term W Wᵀ (N = 0: none).
     modal: RowBlock,
+    /// Whether C holds the elements' own dashpots (RK4's limit then also
+    /// looks for the most damped mode: [`stability`]).
+    element_dashpots: bool,
     /// K_sparse and C packed for the product.
     stiffness_damping: PackedProduct<2>,
 }
@@ -98,6 +101,7 @@ impl Structure {
             lowrank,
             span_damping: 0.0,
             modal: RowBlock::empty(n),
+            element_dashpots: false,
             stiffness_damping,
         }
     }
@@ -112,6 +116,18 @@ impl Structure {
         self.span_damping = span_damping;
         self.modal = modal;
         self
+    }
+
+    /// The same, marked as holding the elements' own dashpots in C
+    /// (`present`), which RK4's stability limit must see.
+    pub fn with_element_dashpots(mut self, present: bool) -> Self {
+        self.element_dashpots = present;
+        self
+    }
+
+    /// Whether C holds the elements' own dashpots.
+    pub fn has_element_dashpots(&self) -> bool {
+        self.element_dashpots
     }
 
     /// s, β of the damping's span term β U Uᵀ.

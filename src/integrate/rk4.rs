@@ -59,6 +59,7 @@ impl<R: InternalForce> Rk4<R> {
                 dt,
                 limit: limit.dt,
                 omega_max: limit.omega_max,
+                damping: limit.limiting_damping(),
             });
         }
         let zeros = || vec![0.0; n];

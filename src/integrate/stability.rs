@@ -1,13 +1,21 @@
 //! Stability limit of explicit RK4 for the discretised model.
 //!
-//! The fastest mode decides it. A short Lanczos run on the pencil (K, M)
-//! gives the highest eigenvalue ω²_max and its Ritz vector x; the damping that
-//! mode sees is c = xᵀ C x / xᵀ M x, so its eigenvalues are the roots of
-//! s² + c s + ω²_max = 0 (with Rayleigh damping the fastest modes are often
-//! overdamped, and then the real root limits the step, not ω). The limit is
-//! the largest dt with |R(s dt)| ≤ 1 for both roots, R(z) = 1 + z + z²/2 +
-//! z³/6 + z⁴/24, found by bisection, then reduced by [`SAFETY`] because the
-//! Ritz value approaches ω²_max from below.
+//! Every eigenvalue s of the damped model (s² M + s C + K) x = 0 is a root of
+//! the scalar s² + γ s + k = 0 with γ = x*Cx / x*Mx and k = x*Kx / x*Mx, so
+//! two modes bound the step. The fastest mode: a short Lanczos run on the
+//! pencil (K, M) gives the highest eigenvalue ω²_max and its Ritz vector x,
+//! whose damping is c = xᵀ C x / xᵀ M x (with Rayleigh damping the fastest
+//! modes are often overdamped, and then the real root limits the step, not
+//! ω). The most damped mode, looked for when C holds the elements' own
+//! dashpots ([`Structure::has_element_dashpots`]): Lanczos on (C, M) gives
+//! the largest rate γ_max and its Ritz vector y, with k = yᵀ K y / yᵀ M y; a
+//! dashpot on a light DOF (a torsional damper on one conductor's polar
+//! inertia) makes γ_max far larger than ω_max, and its real root −γ_max
+//! must stay within RK4's reach on the negative real axis (−2.785). For
+//! each mode the limit is the largest dt with |R(s dt)| ≤ 1 for both roots,
+//! R(z) = 1 + z + z²/2 + z³/6 + z⁴/24, found by bisection; the smaller one
+//! is reduced by [`SAFETY`] because Ritz values approach the extremes from
+//! below. Without dashpots only the fastest mode is used, as before them.
 
 use super::{dot, Structure};
 use crate::error::SolveError;
@@ -27,6 +35,35 @@ pub struct Rk4Limit {
     pub omega_max: f64,
     /// 1/s, damping c of that mode (s² + c s + ω² = 0).
     pub damping: f64,
+    /// The most damped mode, for a model with the elements' dashpots.
+    pub most_damped: Option<DampedMode>,
+}
+
+/// The most damped mode of a model: s² + γ s + ω² = 0 with γ the largest
+/// xᵀ C x / xᵀ M x (estimate) and ω² = xᵀ K x / xᵀ M x of its Ritz vector.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct DampedMode {
+    /// 1/s, γ.
+    pub damping: f64,
+    /// rad/s, ω.
+    pub omega: f64,
+    /// s, RK4's limit on its roots, [`SAFETY`] included.
+    pub dt: f64,
+}
+
+impl Rk4Limit {
+    /// Whether the most damped mode, not the fastest, sets [`Self::dt`].
+    pub fn limited_by_damping(&self) -> bool {
+        self.most_damped.is_some_and(|m| m.dt == self.dt)
+    }
+
+    /// 1/s, the damping rate of the mode that sets [`Self::dt`].
+    pub fn limiting_damping(&self) -> f64 {
+        match self.most_damped {
+            Some(m) if self.limited_by_damping() => m.damping,
+            _ => self.damping,
+        }
+    }
 }
 
 /// |R(z)| for RK4's stability polynomial at complex z = (re, im).
@@ -85,33 +122,82 @@ pub fn rk4_step_limit(omega: f64, c: f64) -> f64 {
 /// [`SolveError`] if the Lanczos recurrence breaks down on a model with no
 /// stiffness.
 pub fn rk4_limit(structure: &Structure, mass: &mut SpdSolver) -> Result<Rk4Limit, SolveError> {
-    let (omega_sq, x) = highest_eigenpair(structure, mass)?;
-    let n = structure.len();
-    let (mut cx, mut mx) = (vec![0.0; n], vec![0.0; n]);
-    structure.damping_force(&x, &mut cx);
-    shared_pattern_mul(&structure.pattern, &[(&structure.mass, &x)], &mut mx);
-    let c = dot(&x, &cx) / dot(&x, &mx);
+    let mut scratch = vec![0.0; structure.lowrank.ncols()];
+    let stiffness = |x: &[f64], y: &mut [f64]| stiffness_mul(structure, x, &mut scratch, y);
+    let (omega_sq, x) =
+        highest_eigenpair(structure, mass, stiffness)?.ok_or(SolveError::NoStiffness)?;
+    let (c, _) = quotients(structure, &x);
     let omega = omega_sq.sqrt();
+    let fastest = SAFETY * rk4_step_limit(omega, c);
+    let most_damped = if structure.has_element_dashpots() {
+        most_damped_mode(structure, mass)?
+    } else {
+        None
+    };
     Ok(Rk4Limit {
-        dt: SAFETY * rk4_step_limit(omega, c),
+        dt: most_damped.map_or(fastest, |m| m.dt.min(fastest)),
         omega_max: omega,
         damping: c,
+        most_damped,
     })
 }
 
-/// Highest eigenvalue of K x = λ M x and its Ritz vector, by Lanczos on
-/// M⁻¹ K in the M inner product with full reorthogonalisation.
+/// The most damped mode, by Lanczos on (C, M); `None` if C is zero.
+fn most_damped_mode(
+    structure: &Structure,
+    mass: &mut SpdSolver,
+) -> Result<Option<DampedMode>, SolveError> {
+    let mut scratch = vec![0.0; structure.scratch_len()];
+    let damping = |x: &[f64], y: &mut [f64]| {
+        shared_pattern_mul(&structure.pattern, &[(&structure.damping, x)], y);
+        structure.add_low_rank_damping(x, &mut scratch, y);
+    };
+    Ok(
+        highest_eigenpair(structure, mass, damping)?.map(|(gamma, y)| {
+            let omega = quotients(structure, &y).1.max(0.0).sqrt();
+            DampedMode {
+                damping: gamma,
+                omega,
+                dt: SAFETY * rk4_step_limit(omega, gamma),
+            }
+        }),
+    )
+}
+
+/// y = K x; `scratch` has one entry per span factor column.
+fn stiffness_mul(structure: &Structure, x: &[f64], scratch: &mut [f64], y: &mut [f64]) {
+    shared_pattern_mul(&structure.pattern, &[(&structure.stiffness, x)], y);
+    structure.lowrank.add_outer_mul(x, scratch, y);
+}
+
+/// (xᵀ C x, xᵀ K x) / xᵀ M x.
+fn quotients(structure: &Structure, x: &[f64]) -> (f64, f64) {
+    let n = structure.len();
+    let (mut cx, mut kx, mut mx) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
+    structure.damping_force(x, &mut cx);
+    stiffness_mul(
+        structure,
+        x,
+        &mut vec![0.0; structure.lowrank.ncols()],
+        &mut kx,
+    );
+    shared_pattern_mul(&structure.pattern, &[(&structure.mass, x)], &mut mx);
+    let m = dot(x, &mx);
+    (dot(x, &cx) / m, dot(x, &kx) / m)
+}
+
+/// Highest eigenvalue of A x = λ M x and its Ritz vector, by Lanczos on
+/// M⁻¹ A in the M inner product with full reorthogonalisation; `operator`
+/// writes y = A x (A symmetric, positive semidefinite: K or C). `None` if A
+/// is zero on the Krylov space; an error if the tridiagonal eigenproblem
+/// fails.
 fn highest_eigenpair(
     structure: &Structure,
     mass: &mut SpdSolver,
-) -> Result<(f64, Vec<f64>), SolveError> {
+    mut operator: impl FnMut(&[f64], &mut [f64]),
+) -> Result<Option<(f64, Vec<f64>)>, SolveError> {
     let n = structure.len();
     let steps = LANCZOS_STEPS.min(n);
-    let mut scratch = vec![0.0; structure.lowrank.ncols()];
-    let stiffness = |x: &[f64], y: &mut [f64], scratch: &mut [f64]| {
-        shared_pattern_mul(&structure.pattern, &[(&structure.stiffness, x)], y);
-        structure.lowrank.add_outer_mul(x, scratch, y);
-    };
     let mass_mul = |x: &[f64], y: &mut [f64]| {
         shared_pattern_mul(&structure.pattern, &[(&structure.mass, x)], y);
     };
@@ -129,7 +215,7 @@ fn highest_eigenpair(
     let mut w = vec![0.0; n];
     for _ in 0..steps {
         mass_mul(&v, &mut mv);
-        stiffness(&v, &mut w, &mut scratch);
+        operator(&v, &mut w);
         let a = dot(&v, &w);
         mass.solve_vec(&mut w); // w = M⁻¹ K v
         basis.push(v.clone());
@@ -150,7 +236,7 @@ fn highest_eigenpair(
     }
     let m = alpha.len();
     if m == 0 || alpha.iter().all(|a| *a <= 0.0) {
-        return Err(SolveError::NoStiffness);
+        return Ok(None);
     }
     let tri = faer::Mat::<f64>::from_fn(m, m, |i, j| {
         if i == j {
@@ -179,5 +265,5 @@ fn highest_eigenpair(
         let c = vectors[(k, top)];
         x.iter_mut().zip(b).for_each(|(xi, bi)| *xi += c * bi);
     }
-    Ok((lambda, x))
+    Ok(Some((lambda, x)))
 }
