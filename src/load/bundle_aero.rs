@@ -21,7 +21,7 @@
 use super::aero::{consistent, dot, projection, NONE};
 use super::Forcing;
 use crate::aero::forces::SectionMotion;
-use crate::aero::{span_aerodynamics, QuasiSteady, SpanAero};
+use crate::aero::{span_aerodynamics, turn, QuasiSteady, SpanAero};
 use crate::mesh::{DofKind, Mesh, NodeKind};
 use crate::model::{Bundle, Section};
 use crate::statics::StaticState;
@@ -334,7 +334,9 @@ impl BundleAero {
                 w.vel_z[i] = proj[1][0] * a + proj[1][1] * b;
                 w.twist[i] = position.statics + at(q, 2);
                 w.rate[i] = at(v, 2);
-                (w.sin[i], w.cos[i]) = w.twist[i].sin_cos();
+                // The twist path's vectorisable sin/cos: the library's
+                // scalar call was 17 % of this load's time (perf, benches/bundle).
+                (w.sin[i], w.cos[i]) = turn::sin_cos(w.twist[i]);
             }
             let own = &mut densities[range.clone()];
             own.fill([0.0; 3]);
@@ -377,13 +379,31 @@ impl Forcing for BundleAero {
     fn force(&mut self, _t: f64, q: &[f64], v: &[f64], f: &mut [f64]) {
         f.fill(0.0);
         self.span_densities(q, v);
-        for j in 0..self.spans.len() {
-            let span = &self.spans[j];
-            for p in span.positions.clone() {
-                let nodal: Vec3 =
-                    std::array::from_fn(|c| self.consistent(span, p, |q| self.densities[q][c]));
-                for (row, on) in rows(&self.positions[p]) {
-                    f[row] += dot(on, nodal);
+        let (positions, densities, weights) = (&self.positions, &self.densities, &self.weights);
+        for span in &self.spans {
+            let range = span.positions.clone();
+            for p in range.clone() {
+                // The three densities' consistent values at once, as
+                // [`Self::consistent`] gives each.
+                let (first, last) = (p == range.start, p + 1 == range.end);
+                let left = if first { 0.0 } else { weights[p - 1] };
+                let previous = if first { [0.0; 3] } else { densities[p - 1] };
+                let next = if last { [0.0; 3] } else { densities[p + 1] };
+                let own = densities[p];
+                let nodal: Vec3 = std::array::from_fn(|c| {
+                    consistent(left, weights[p], previous[c], own[c], next[c])
+                });
+                let Position {
+                    dofs, projection, ..
+                } = &positions[p];
+                for slot in 0..2 {
+                    if dofs[slot] != NONE {
+                        f[dofs[slot]] +=
+                            projection[0][slot] * nodal[0] + projection[1][slot] * nodal[1];
+                    }
+                }
+                if dofs[2] != NONE {
+                    f[dofs[2]] += nodal[2];
                 }
             }
         }
