@@ -23,8 +23,9 @@
 //! the scalar β on U Uᵀ, the dense n × N block W): never an n × n matrix.
 
 use super::LinearModel;
-use crate::linalg::{symmetric_mul, symmetric_quadratic};
-use faer::{ColRef, Mat, MatRef};
+use crate::linalg::{shared_pattern_quadratics, symmetric_mul};
+use faer::linalg::matmul::matmul;
+use faer::{Accum, ColRef, Mat, MatRef, Par};
 
 /// The Rayleigh part C = α M + β K (K = K_sparse + U Uᵀ).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -166,13 +167,26 @@ impl Damping {
             .try_as_col_major()
             .expect("a mode shape is a contiguous column")
             .as_slice();
-        let quadratic =
-            |a: &faer::sparse::SparseColMat<usize, f64>| symmetric_quadratic(a.as_ref(), x);
-        let mass = quadratic(&model.mass);
-        let stiffness = quadratic(&model.stiffness)
-            + model.lowrank.tr_mul_dense(phi.as_mat()).squared_norm_l2();
+        // M and K are stored on the model's pattern: one pass for both.
+        let pattern = model.pattern.symbolic();
+        let values = [model.mass.val(), model.stiffness.val()];
+        let [mass, stiffness] =
+            shared_pattern_quadratics(pattern.col_ptr(), pattern.row_idx(), values, x);
+        let stiffness = stiffness + model.lowrank.tr_mul_dense(phi.as_mat()).squared_norm_l2();
         let modal = self.modal.as_ref().map_or(0.0, |m| {
-            (m.factor.transpose() * phi.as_mat()).squared_norm_l2()
+            // One thread: faer's default would start a thread pool for
+            // this small product (each entry is the same dot product).
+            let mut product = Mat::<f64>::zeros(m.factor.ncols(), 1);
+            let factor = m.factor.transpose();
+            matmul(
+                product.as_mut(),
+                Accum::Replace,
+                factor,
+                phi.as_mat(),
+                1.0,
+                Par::Seq,
+            );
+            product.squared_norm_l2()
         });
         let Rayleigh { alpha, beta } = self.rayleigh;
         (alpha * mass + beta * stiffness + modal) / (2.0 * omega * mass)

@@ -61,15 +61,39 @@ pub fn symmetric_mul(a: SparseColMatRef<'_, usize, f64>, x: &[f64], y: &mut [f64
 pub fn symmetric_quadratic(a: SparseColMatRef<'_, usize, f64>, x: &[f64]) -> f64 {
     let pattern = a.symbolic();
     assert!(pattern.col_nnz().is_none() && x.len() == a.ncols());
-    let (col_ptr, rows, values) = (pattern.col_ptr(), pattern.row_idx(), a.val());
-    (0..a.ncols())
-        .map(|j| {
-            let column: f64 = (col_ptr[j]..col_ptr[j + 1])
-                .map(|p| values[p] * x[rows[p]])
-                .sum();
-            x[j] * column
-        })
-        .sum()
+    let [q] = shared_pattern_quadratics(pattern.col_ptr(), pattern.row_idx(), [a.val()], x);
+    q
+}
+
+/// xᵀ A_k x for K symmetric matrices stored whole on one pattern (its
+/// `col_ptr` and `rows`), in one pass: each sum in the order of
+/// [`symmetric_quadratic`] (the same bits), the K sums side by side.
+///
+/// # Panics
+/// If the sizes differ.
+pub fn shared_pattern_quadratics<const K: usize>(
+    col_ptr: &[usize],
+    rows: &[usize],
+    values: [&[f64]; K],
+    x: &[f64],
+) -> [f64; K] {
+    let n = col_ptr.len() - 1;
+    assert!(x.len() == n && values.iter().all(|v| v.len() == rows.len()));
+    // −0.0 is the start of `Iterator::sum` for floats: the same bits.
+    let mut total = [-0.0; K];
+    for (j, xj) in x.iter().enumerate() {
+        let mut column = [-0.0; K];
+        for p in col_ptr[j]..col_ptr[j + 1] {
+            let xr = x[rows[p]];
+            for k in 0..K {
+                column[k] += values[k][p] * xr;
+            }
+        }
+        for k in 0..K {
+            total[k] += xj * column[k];
+        }
+    }
+    total
 }
 
 /// The gathering product of [`shared_pattern_mul`] on a pattern's arrays.

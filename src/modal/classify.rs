@@ -90,7 +90,11 @@ fn component(mesh: &Mesh, phi: ColRef<'_, f64>, span: usize, node: usize, family
 pub fn mirror_correlation(mesh: &Mesh, phi: ColRef<'_, f64>, span: usize, family: Family) -> f64 {
     let nodes = mesh.spans[span].nodes.clone();
     let x = |k: usize| mesh.nodes[k].x;
-    let f = |k: usize| component(mesh, phi, span, k, family);
+    // Each node's value once: the mirror images below read two of them.
+    let values: Vec<f64> = (nodes.clone())
+        .map(|k| component(mesh, phi, span, k, family))
+        .collect();
+    let f = |k: usize| values[k - nodes.start];
     let (xa, xb) = (x(nodes.start), x(nodes.end - 1));
     let at = |xm: f64| -> f64 {
         // Nodes increase in x: bisect for the element holding xm.
