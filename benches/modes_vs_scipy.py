@@ -15,6 +15,7 @@ Run: python3 benches/modes_vs_scipy.py [CASE] [--repeat N] [--gallop PATH]
 
 import argparse
 import os
+import resource
 import subprocess
 import sys
 import tempfile
@@ -30,17 +31,30 @@ ROOT = os.path.dirname(HERE)
 COUNT = 20
 
 
+def cpu_seconds():
+    """CPU time (s, user + system) of this process's threads and of its
+    finished child processes so far."""
+    own = resource.getrusage(resource.RUSAGE_SELF)
+    children = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return own.ru_utime + own.ru_stime + children.ru_utime + children.ru_stime
+
+
 def best_of_alternated(repeat, runs):
-    """The shortest wall time (s) of each of `runs` over `repeat` rounds, the
-    runs alternated within each round (on a shared machine both then see
-    the same load), and each one's last result."""
-    best, results = [float("inf")] * len(runs), [None] * len(runs)
+    """The shortest wall time and the shortest CPU time (s) of each of `runs`
+    over `repeat` rounds, the runs alternated within each round (on a shared
+    machine both then see the same load), and each one's last result. The
+    CPU time (all threads, a child process's included) moves less with the
+    load than the wall time: another session's work is not counted in it."""
+    best = [float("inf")] * len(runs)
+    best_cpu = [float("inf")] * len(runs)
+    results = [None] * len(runs)
     for _ in range(repeat):
         for k, run in enumerate(runs):
-            start = time.perf_counter()
+            start, start_cpu = time.perf_counter(), cpu_seconds()
             results[k] = run()
             best[k] = min(best[k], time.perf_counter() - start)
-    return best, results
+            best_cpu[k] = min(best_cpu[k], cpu_seconds() - start_cpu)
+    return best, best_cpu, results
 
 
 def gallop_omegas(table):
@@ -71,7 +85,9 @@ def main():
     command = [args.gallop, "modes", args.case, "--count", str(COUNT)]
     run_gallop = lambda: subprocess.run(command, check=True, capture_output=True, text=True).stdout
     run_scipy = lambda: eigsh(k, k=COUNT, M=m, sigma=0.0, which="LM")[0]
-    (t_gallop, t_scipy), (table, lam) = best_of_alternated(args.repeat, [run_gallop, run_scipy])
+    (t_gallop, t_scipy), (c_gallop, c_scipy), (table, lam) = best_of_alternated(
+        args.repeat, [run_gallop, run_scipy]
+    )
 
     omega_scipy = np.sqrt(np.sort(lam))
     omega_gallop = gallop_omegas(table)
@@ -81,6 +97,10 @@ def main():
     print(f"gallop modes (whole process): {1e3 * t_gallop:.1f} ms")
     print(f"scipy eigsh shift-invert alone: {1e3 * t_scipy:.1f} ms")
     print(f"ratio: {t_scipy / t_gallop:.2f}x (best of {args.repeat} each)")
+    print(
+        f"CPU time (user + system, all threads): gallop {1e3 * c_gallop:.1f} ms, "
+        f"scipy {1e3 * c_scipy:.1f} ms, ratio {c_scipy / c_gallop:.2f}x (best of {args.repeat} each)"
+    )
     return 0 if agree else 1
 
 

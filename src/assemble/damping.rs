@@ -134,7 +134,10 @@ impl Damping {
             };
         }
         let n = shapes.nrows();
-        let phi = Mat::<f64>::from_fn(n, kept.len(), |i, k| shapes[(i, kept[k])]);
+        let mut phi = Mat::<f64>::zeros(n, kept.len());
+        for (k, &j) in kept.iter().enumerate() {
+            phi.col_mut(k).copy_from(shapes.col(j));
+        }
         let coefficients: Vec<f64> = kept.iter().map(|&j| correction(j)).collect();
         let mut factor = Mat::<f64>::zeros(n, kept.len());
         for (k, c) in coefficients.iter().enumerate() {

@@ -53,6 +53,46 @@ fn declared(e: &dyn Element) -> impl Iterator<Item = (usize, usize, usize)> + '_
     })
 }
 
+/// The n × n CSC pattern of `pairs` (repeats merged, rows ascending in
+/// each column), as faer's `try_new_from_indices` builds it, by a counting
+/// sort on the columns: a few entries per column need no general sort.
+///
+/// # Panics
+/// If an index is not below `n`.
+fn compressed(n: usize, pairs: &[Pair<usize, usize>]) -> SymbolicSparseColMat<usize> {
+    let mut col_ptr = vec![0; n + 1];
+    for p in pairs {
+        assert!(p.row < n && p.col < n, "DOF indices are in range");
+        col_ptr[p.col + 1] += 1;
+    }
+    for j in 0..n {
+        col_ptr[j + 1] += col_ptr[j];
+    }
+    let mut next = col_ptr.clone();
+    let mut rows = vec![0; pairs.len()];
+    for p in pairs {
+        rows[next[p.col]] = p.row;
+        next[p.col] += 1;
+    }
+    // Sort and merge each column in place, packing the columns down.
+    let mut end = 0;
+    for j in 0..n {
+        let (from, to) = (col_ptr[j], col_ptr[j + 1]);
+        let column = &mut rows[from..to];
+        column.sort_unstable();
+        col_ptr[j] = end;
+        for k in from..to {
+            if k == from || rows[k] != rows[end - 1] {
+                rows[end] = rows[k];
+                end += 1;
+            }
+        }
+    }
+    col_ptr[n] = end;
+    rows.truncate(end);
+    SymbolicSparseColMat::new_checked(n, n, col_ptr, None, rows)
+}
+
 impl Pattern {
     /// Builds the pattern of `mesh` from its elements' declarations.
     ///
@@ -66,8 +106,7 @@ impl Pattern {
             assert!(e.dofs().len() <= MAX_DOFS, "element with too many DOFs");
             pairs.extend(declared(e).map(|(_, row, col)| Pair { row, col }));
         }
-        let (symbolic, _) = SymbolicSparseColMat::try_new_from_indices(n, n, &pairs)
-            .expect("DOF indices are in range");
+        let symbolic = compressed(n, &pairs);
         let position = |i: usize, j: usize| -> usize {
             let rows = symbolic.row_idx_of_col_raw(j);
             symbolic.col_ptr()[j] + rows.binary_search(&i).expect("entry is in the pattern")
@@ -199,4 +238,35 @@ pub struct Values<'a> {
     pub stiffness: &'a mut [f64],
     /// N·s/m, the elements' own dashpots.
     pub damping: &'a mut [f64],
+}
+
+#[cfg(test)]
+mod tests {
+    use super::compressed;
+    use faer::sparse::{Pair, SymbolicSparseColMat};
+
+    #[test]
+    fn the_counting_sort_builds_faers_pattern() {
+        // Pairs in a scrambled order, with repeats and empty columns.
+        let n = 37;
+        let mut state = 12345_u64;
+        let mut next = || {
+            state = state
+                .wrapping_mul(6_364_136_223_846_793_005)
+                .wrapping_add(1);
+            (state >> 33) as usize
+        };
+        let pairs: Vec<Pair<usize, usize>> = (0..500)
+            .map(|_| {
+                let col = next() % n;
+                let row = (col + next() % 5).min(n - 1);
+                Pair { row, col }
+            })
+            .collect();
+        let (faer, _) = SymbolicSparseColMat::try_new_from_indices(n, n, &pairs).unwrap();
+        let ours = compressed(n, &pairs);
+        assert_eq!(ours.col_ptr(), faer.col_ptr());
+        assert_eq!(ours.row_idx(), faer.row_idx());
+        assert!(ours.col_nnz().is_none());
+    }
 }
