@@ -29,7 +29,7 @@ const HUGE_HEAP: usize = 64 << 20;
 /// (2 MB) and keeps blocks up to 32 MB on that heap. Every page a process
 /// touches first costs a fault, about 2 µs on a virtual machine: `gallop
 /// modes` of a 4,000-DOF section touched about 12 MB in 3,000 faults, a
-/// fifth of its run (docs/performance.md § Modes). Memory is still taken
+/// fifth of its run (benches/README.md, "`gallop modes`: huge pages"). Memory is still taken
 /// only as it is touched, 2 MB at a time; where the kernel gives no huge
 /// pages (`transparent_hugepage` set to `never`) nothing changes.
 fn huge_page_heap() {
@@ -60,7 +60,10 @@ fn huge_page_heap() {
         // The heap below the first huge page is held by a block never
         // touched (nor freed), so that what the solver allocates next
         // starts on huge pages.
-        libc::malloc(start - block as usize - 64);
+        let below = start - block as usize;
+        if below > 64 {
+            libc::malloc(below - 64);
+        }
     }
 }
 
