@@ -5,7 +5,7 @@ same load; the CPU time, user + system from getrusage, moves far less with
 the load than the wall time).
 
 Run: python3 benches/modes_cpu_time.py ROUNDS BINARY [BINARY ...] [--case CASE]
-(figures in benches/README.md § "`gallop modes`: huge pages and no thread pool").
+(figures in benches/README.md § "`gallop modes`: no thread pool, one-pass quadratics").
 """
 
 import argparse
