@@ -2,8 +2,19 @@
 //! (`meshes/three-span-section.toml`: two suspension strings, ice on span 2,
 //! 15 m/s across the line) in both geometries, through `gallop run --json`,
 //! with the same Rayleigh damping (ratio 0.005 at 0.14 and 0.70 Hz: the
-//! nonlinear geometry takes no modal damping) and the case's own start,
-//! step and duration (300 s).
+//! nonlinear geometry takes no modal damping).
+//!
+//! - The limit cycle: the shipped `meshes/three-span-limit-cycle.toml` and
+//!   `-nonlinear.toml` (that section, a 0.05 m/s two-half-wave velocity
+//!   start, 600 s, monitors at span 2's quarter points) settle on span 2's
+//!   two-loop galloping in both geometries. "Settled" is the monitors' flag
+//!   (|Δ| ≤ 1 % and |σ|/f ≤ 1e-3 over the last 30 cycles, `src/orbit.rs`)
+//!   and, stricter, |Δ| ≤ 1e-3 and |σ|/f ≤ 1e-5 per cycle. An ignored
+//!   longer test checks that other starts end on the same cycle.
+//! - The section's own start, step and 300 s, where neither run has
+//!   reached its limit cycle (still growing on span 2's three-loop motion,
+//!   which the two-loop one overtakes later; docs/nonlinear.md § Limit
+//!   cycle).
 //!
 //! The figures pinned here are **regression pins**: both runs are
 //! deterministic (serial time loops, the same arithmetic on every run), so
@@ -11,15 +22,15 @@
 //! check. They are not an independent validation: that is the statics with
 //! strings against `gallop static` and the small-amplitude frequencies
 //! against the linear modes (`tests/nonlinear_strings.rs`), and the chain
-//! against OpenSees (`tests/reference_opensees.rs`). At 300 s neither run
-//! has reached its limit cycle (docs/nonlinear.md § Limit cycle).
+//! against OpenSees (`tests/reference_opensees.rs`).
 
 mod cli_common;
 
-use cli_common::{gallop, three_span_case};
+use cli_common::{gallop, three_span_case, write_case};
 use serde_json::Value;
+use std::path::{Path, PathBuf};
 
-/// The figures compared: span 2's mid-span vertical peak-to-peak (m) and
+/// The figures compared: one monitor's vertical peak-to-peak (m) and
 /// frequency (Hz) over the last cycles, each span's largest and least
 /// tension (N), each support's largest |R| (N).
 #[derive(Debug)]
@@ -31,8 +42,17 @@ struct Figures {
     reactions: Vec<f64>,
 }
 
+/// Over which samples the supports' largest |R| is taken.
+#[derive(Clone, Copy)]
+enum Window {
+    /// The whole run, start-up included.
+    Run,
+    /// The settled orbit's last cycles (the limit cycle's tower loads).
+    Settled,
+}
+
 /// The shipped case with Rayleigh damping in `geometry`, run to its end.
-fn figures(geometry: &str) -> Figures {
+fn section_run(geometry: &str) -> Value {
     let (_, path) = three_span_case("nonlinear_limit_cycle", geometry, |text| {
         text.replace(
             "[damping]\n",
@@ -43,12 +63,30 @@ fn figures(geometry: &str) -> Figures {
             &format!("[solver]\ngeometry = \"{geometry}\"\n"),
         )
     });
-    let (code, out, err) = gallop(&["run", path.to_str().unwrap(), "--json"]);
+    run(&path)
+}
+
+/// `gallop run CASE --json`, parsed.
+fn run(case: &Path) -> Value {
+    let (code, out, err) = gallop(&["run", case.to_str().unwrap(), "--json"]);
     assert_eq!(code, 0, "{err}");
-    let json: Value = serde_json::from_str(&out).unwrap();
-    let number = |v: &Value| v.as_f64().unwrap();
-    let span2 = &json["monitors"][1];
-    assert_eq!(span2["label"], "span 2 mid-span");
+    serde_json::from_str(&out).unwrap()
+}
+
+/// The summary of the monitor labelled `label`.
+fn monitor<'a>(json: &'a Value, label: &str) -> &'a Value {
+    (json["monitors"].as_array().unwrap().iter())
+        .find(|m| m["label"] == label)
+        .unwrap_or_else(|| panic!("no monitor {label}"))
+}
+
+fn number(v: &Value) -> f64 {
+    v.as_f64().unwrap()
+}
+
+/// The [`Figures`] of a run's `--json` in `geometry`, the orbit of the
+/// monitor `label`, the reactions over `window`.
+fn figures(json: &Value, geometry: &str, label: &str, window: Window) -> Figures {
     let (max_tension, min_tension) = if geometry == "linear" {
         let list = |key: &str| json[key].as_array().unwrap().iter().map(number).collect();
         (list("max_tension_per_span"), list("min_tension_per_span"))
@@ -57,13 +95,17 @@ fn figures(geometry: &str) -> Figures {
         let list = |key: &str| spans.iter().map(|s| number(&s[key])).collect();
         (list("max_tension"), list("min_tension"))
     };
+    let orbit = monitor(json, label);
     Figures {
-        peak_to_peak: number(&span2["vertical_peak_to_peak"]),
-        frequency: number(&span2["frequency"]),
+        peak_to_peak: number(&orbit["vertical_peak_to_peak"]),
+        frequency: number(&orbit["frequency"]),
         max_tension,
         min_tension,
         reactions: (json["supports"].as_array().unwrap().iter())
-            .map(|s| number(&s["max_magnitude"]))
+            .map(|s| match window {
+                Window::Run => number(&s["max_magnitude"]),
+                Window::Settled => number(&s["settled"]["max_magnitude"]),
+            })
             .collect(),
     }
 }
@@ -114,12 +156,143 @@ fn check(label: &str, f: &Figures, pins: &Pins) {
 /// side by side.
 #[test]
 fn the_three_span_section_gallops_in_both_geometries() {
-    let linear = figures("linear");
-    let nonlinear = figures("nonlinear");
+    let at_300_s = |geometry| {
+        let json = section_run(geometry);
+        figures(&json, geometry, "span 2 mid-span", Window::Run)
+    };
+    let linear = at_300_s("linear");
+    let nonlinear = at_300_s("nonlinear");
     eprintln!("linear    {linear:?}");
     eprintln!("nonlinear {nonlinear:?}");
     check("linear", &linear, &LINEAR);
     check("nonlinear", &nonlinear, &NONLINEAR);
+}
+
+/// The shipped limit-cycle case in `geometry`: `meshes/three-span-limit-cycle.toml`
+/// or its `-nonlinear` twin.
+fn limit_cycle_case(geometry: &str) -> PathBuf {
+    let name = match geometry {
+        "linear" => "three-span-limit-cycle.toml",
+        _ => "three-span-limit-cycle-nonlinear.toml",
+    };
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("meshes")
+        .join(name)
+}
+
+/// Span 2's quarter points, the antinodes of its two-loop galloping.
+const QUARTERS: [&str; 2] = ["span 2 at 1/4", "span 2 at 3/4"];
+
+/// Asserts the orbit of monitor `label` has settled: the monitors' own
+/// flag, and an amplitude change over its 30 cycles below 1e-3 and a
+/// growth below 1e-5 per cycle (both far below the flag's bounds).
+fn assert_settled(what: &str, json: &Value, label: &str) {
+    let orbit = monitor(json, label);
+    assert_eq!(orbit["state"], "settled", "{what} {label}: {orbit}");
+    let change = number(&orbit["amplitude_change"]);
+    let per_cycle = number(&orbit["growth_rate"]) / number(&orbit["frequency"]);
+    assert!(
+        change.abs() < 1e-3 && per_cycle.abs() < 1e-5,
+        "{what} {label}: amplitude change {change:.2e}, growth {per_cycle:.2e} per cycle"
+    );
+}
+
+/// Goal: the shipped limit-cycle cases reach span 2's two-loop galloping
+/// limit cycle in both geometries within their 600 s, settled by the
+/// criterion of [`assert_settled`] at both quarter points, with span 2's
+/// mid-span a node (its peak-to-peak under 5 % of the quarter points':
+/// measured 0.4 % linear, 2.1 % nonlinear); the limit cycle's figures (the
+/// quarter point's orbit, the run's tensions, the supports' largest |R|
+/// over the settled cycles) are regression pins (module docs).
+#[test]
+fn the_limit_cycle_cases_settle_in_both_geometries() {
+    let [linear, nonlinear] = ["linear", "nonlinear"]
+        .map(|geometry| std::thread::spawn(move || run(&limit_cycle_case(geometry))));
+    for (geometry, json, pins) in [
+        ("linear", linear.join().unwrap(), &LINEAR_CYCLE),
+        ("nonlinear", nonlinear.join().unwrap(), &NONLINEAR_CYCLE),
+    ] {
+        for label in QUARTERS {
+            assert_settled(geometry, &json, label);
+        }
+        let quarter = number(&monitor(&json, QUARTERS[0])["vertical_peak_to_peak"]);
+        let middle = number(&monitor(&json, "span 2 mid-span")["vertical_peak_to_peak"]);
+        assert!(
+            middle < 0.05 * quarter,
+            "{geometry}: span 2 mid-span {middle} m against {quarter} m at its quarter"
+        );
+        let f = figures(&json, geometry, QUARTERS[0], Window::Settled);
+        eprintln!("{geometry} {f:?}");
+        check(geometry, &f, pins);
+    }
+}
+
+/// The limit-cycle case in `geometry` with its `[initial]` table replaced
+/// by `initial` and its duration by `duration` (s), run to its end in the
+/// scratch folder `name`.
+fn started(geometry: &str, name: &str, initial: &str, duration: f64) -> Value {
+    let text = std::fs::read_to_string(limit_cycle_case(geometry)).unwrap();
+    let from = text.find("[initial]").unwrap();
+    let to = from + text[from..].find("\n\n").unwrap();
+    let text = format!("{}{initial}{}", &text[..from], &text[to..])
+        .replace("duration = 600.0", &format!("duration = {duration:.1}"));
+    let path = write_case(
+        &Path::new(env!("CARGO_TARGET_TMPDIR"))
+            .join("nonlinear_limit_cycle")
+            .join(format!("{geometry}-{name}")),
+        &text,
+    );
+    run(&path)
+}
+
+/// Goal: the limit cycle is the motion's, not the start's: the shipped
+/// section's own start (a 5 cm half-sine perturbation, on which span 2
+/// first grows in three loops) over 1500 s and a 20 times faster velocity
+/// start over 600 s end, in each geometry, on the shipped limit-cycle
+/// case's orbit: settled, span 2's quarter-point peak-to-peak within 1e-3
+/// and its frequency within 1e-4. Ignored: about a minute of the
+/// nonlinear geometry's steps (`cargo test --release --test
+/// nonlinear_limit_cycle -- --ignored`).
+#[test]
+#[ignore = "long: 2700 s of the nonlinear geometry, about 70 s of CPU"]
+fn other_starts_end_on_the_same_limit_cycle() {
+    for geometry in ["linear", "nonlinear"] {
+        let reference = run(&limit_cycle_case(geometry));
+        let orbit = |json: &Value| {
+            let m = monitor(json, QUARTERS[0]);
+            (number(&m["vertical_peak_to_peak"]), number(&m["frequency"]))
+        };
+        let (height, frequency) = orbit(&reference);
+        for (start, json) in [
+            (
+                "perturbation",
+                started(
+                    geometry,
+                    "perturbation",
+                    "[initial]\nkind = \"perturbation\"\namplitude = 0.05",
+                    1500.0,
+                ),
+            ),
+            (
+                "velocity 1 m/s",
+                started(
+                    geometry,
+                    "fast",
+                    "[initial]\nkind = \"velocity\"\namplitude = 1.0\nhalf_waves = 2",
+                    600.0,
+                ),
+            ),
+        ] {
+            let what = format!("{geometry}, {start} start");
+            assert_settled(&what, &json, QUARTERS[0]);
+            let (h, f) = orbit(&json);
+            eprintln!("{what}: {h} m at {f} Hz against {height} m at {frequency} Hz");
+            assert!(
+                ((h - height) / height).abs() < 1e-3 && ((f - frequency) / frequency).abs() < 1e-4,
+                "{what}: {h} m at {f} Hz against {height} m at {frequency} Hz"
+            );
+        }
+    }
 }
 
 /// `gallop run --json` in the linear geometry (25 Dec 2026).
@@ -150,5 +323,35 @@ const NONLINEAR: Pins = Pins {
         12436.765579563988,
         10924.291055150812,
         34577.350643289414,
+    ],
+};
+
+/// `gallop run meshes/three-span-limit-cycle.toml --json` (25 Dec 2026):
+/// the reactions over the settled cycles.
+const LINEAR_CYCLE: Pins = Pins {
+    peak_to_peak: 13.40425685356153,
+    frequency: 0.288541908945119,
+    max_tension: [30076.237749715885, 30930.436992858304, 30262.930527013334],
+    min_tension: [28640.120226938427, 29320.7587500691, 28870.831926456693],
+    reactions: [
+        29953.9734207626,
+        13770.102648176531,
+        12353.751814443754,
+        30193.153000771294,
+    ],
+};
+
+/// `gallop run meshes/three-span-limit-cycle-nonlinear.toml --json` (25 Dec
+/// 2026): the reactions over the settled cycles.
+const NONLINEAR_CYCLE: Pins = Pins {
+    peak_to_peak: 5.342011511173634,
+    frequency: 0.2672945843845498,
+    max_tension: [42544.51734862417, 43885.88616061483, 42693.43302649497],
+    min_tension: [22961.901113290707, 23461.266698652373, 22926.18731048732],
+    reactions: [
+        41559.677834918606,
+        12929.090006526803,
+        10891.027383470737,
+        41790.341155910486,
     ],
 };
