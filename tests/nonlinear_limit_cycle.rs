@@ -22,7 +22,11 @@
 //! check. They are not an independent validation: that is the statics with
 //! strings against `gallop static` and the small-amplitude frequencies
 //! against the linear modes (`tests/nonlinear_strings.rs`), and the chain
-//! against OpenSees (`tests/reference_opensees.rs`).
+//! against OpenSees (`tests/reference_opensees.rs`). The nonlinear
+//! section's limit cycle is not mesh-converged: its span 2 orbit is 3 %
+//! larger at 200 elements a span, its strings' peak loads far off at 400
+//! (docs/nonlinear.md § Limit cycle, Discretisation); the pins are of the
+//! shipped discretisation.
 
 mod cli_common;
 
