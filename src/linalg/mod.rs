@@ -54,20 +54,10 @@ pub fn symmetric_mul(a: SparseColMatRef<'_, usize, f64>, x: &[f64], y: &mut [f64
     gather_mul(pattern.col_ptr(), pattern.row_idx(), &[(a.val(), x)], y);
 }
 
-/// xᵀ A x for a symmetric `a` stored whole, without a product vector.
-///
-/// # Panics
-/// As [`symmetric_mul`].
-pub fn symmetric_quadratic(a: SparseColMatRef<'_, usize, f64>, x: &[f64]) -> f64 {
-    let pattern = a.symbolic();
-    assert!(pattern.col_nnz().is_none() && x.len() == a.ncols());
-    let [q] = shared_pattern_quadratics(pattern.col_ptr(), pattern.row_idx(), [a.val()], x);
-    q
-}
-
 /// xᵀ A_k x for K symmetric matrices stored whole on one pattern (its
-/// `col_ptr` and `rows`), in one pass: each sum in the order of
-/// [`symmetric_quadratic`] (the same bits), the K sums side by side.
+/// `col_ptr` and `rows`), in one pass: each column's sum in stored order,
+/// then over the columns (the order `Iterator::sum` would give), the K sums
+/// side by side.
 ///
 /// # Panics
 /// If the sizes differ.
