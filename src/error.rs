@@ -169,6 +169,17 @@ pub enum SolveError {
         iterations: usize,
         residual: f64,
     },
+    /// The static state of a bundle as subconductors (issue 24) has no
+    /// equilibrium: the continuation of the subconductors' own wind loads,
+    /// held by the spacers, ends at load factor `reached` (`residual`, N,
+    /// the largest nodal force left there).
+    #[error(
+        "the bundle's statics as subconductors: the subconductors' own mean wind loads, held by \
+         the spacers, have no equilibrium past {:.1} % of the load (the bundle's twist loses \
+         its stiffness there: static torsional divergence; largest nodal residual {residual:.3e} N)",
+        100.0 * reached
+    )]
+    BundleDivergence { reached: f64, residual: f64 },
 }
 
 impl SolveError {
@@ -176,7 +187,7 @@ impl SolveError {
     /// equilibrium.
     pub fn is_twist_divergence(&self) -> bool {
         match self {
-            SolveError::TwistDivergence { .. } => true,
+            SolveError::TwistDivergence { .. } | SolveError::BundleDivergence { .. } => true,
             SolveError::AtSpeed { source, .. } => source.is_twist_divergence(),
             _ => false,
         }

@@ -446,17 +446,13 @@ pub fn run(args: StabilityArgs) -> Result<()> {
         )));
     }
     let line = Line::from_file(&args.case)?;
-    if line.bundle.is_some() {
-        // Its wires are one bundle's subconductors: their statics do not
-        // take the spacers yet (docs/bundles.md, The two formulations).
-        return Err(crate::error::CaseError::Invalid {
-            path: args.case.display().to_string(),
-            key: "conductor.bundle.model".into(),
-            reason: "\"subconductors\": `gallop stability` takes the equivalent bundle only \
-                     for now (model = \"equivalent\")"
+    if line.bundle.is_some() && thetas.is_some() {
+        // The map re-solves each ice angle wire by wire.
+        return Err(Error::Usage(
+            "--theta: not yet for a bundle as subconductors (conductor.bundle.model = \
+             \"subconductors\"); the scan at the case's ice angle takes it"
                 .into(),
-        }
-        .into());
+        ));
     }
     if line.multi {
         return run_line(&args, &line, &speeds, thetas.as_deref());
@@ -576,7 +572,13 @@ pub fn compute_line(
             stability::stability_map_line(&sections, &line.spacers, speeds, &angles, options)
         })
         .transpose()?;
-    let analysis = Stability::prepare_line(&sections, &line.spacers, speeds[0], options)?;
+    let analysis = Stability::prepare_joined(
+        &sections,
+        &line.spacers,
+        line.bundle.as_ref(),
+        speeds[0],
+        options,
+    )?;
     let wires = analysis.line.as_ref().expect("a line's analysis");
     for (section, state) in wires.sections.iter().zip(&wires.states) {
         super::warn_implausible(section, Some(state));
@@ -671,11 +673,20 @@ fn run_line(
         return Ok(());
     }
     let names: Vec<&str> = report.phases.iter().map(String::as_str).collect();
+    let (joints, joined) = match &line.bundle {
+        Some(b) => (
+            format!("{} bundle spacers", b.spacers.len()),
+            "the bundle's spacers",
+        ),
+        None => (
+            format!("{} interphase spacers", line.spacers.len()),
+            "the interphase spacers",
+        ),
+    };
     println!(
-        "{} ({} wires, {} interphase spacers, {} DOFs)",
+        "{} ({} wires, {joints}, {} DOFs)",
         report.title,
         names.len(),
-        line.spacers.len(),
         analysis.model.dof_count()
     );
     println!(
@@ -697,7 +708,7 @@ fn run_line(
     }
     println!(
         "phase columns: each wire's share of the reference mode's kinetic energy; the wires \
-         are coupled by the interphase spacers only (the towers are rigid)"
+         are coupled by {joined} only (the towers are rigid)"
     );
     Ok(())
 }

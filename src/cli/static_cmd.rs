@@ -3,6 +3,7 @@
 use crate::design::line::LineClearance;
 use crate::error::OutputError;
 use crate::error::Result;
+use crate::load::bundle_statics::{self, SpacerLoad};
 use crate::model::line::{Line, WireKind};
 use crate::model::{Section, SupportKind};
 use crate::statics::{self, SpanEnd, StaticState};
@@ -322,7 +323,25 @@ pub fn solve(section: &Section) -> Result<StaticState> {
 /// # Errors
 /// The first wire's solve that fails, hinted.
 pub fn solve_line(line: &Line) -> Result<Vec<StaticState>> {
-    line.wires
+    solve_joined(line).map(|(states, _)| states)
+}
+
+/// [`solve_line`] with, for a bundle as subconductors, its spacers' loads
+/// (solved with the wires joined: [`crate::load::bundle_statics`]).
+///
+/// # Errors
+/// As [`solve_line`].
+fn solve_joined(line: &Line) -> Result<(Vec<StaticState>, Option<Vec<SpacerLoad>>)> {
+    if line.bundle.is_some() {
+        let solved = bundle_statics::solve(line)
+            .map_err(|e| crate::validity::plausibility::hint(e, &line.wires[0].section))?;
+        for (w, state) in line.wires.iter().zip(&solved.states) {
+            super::warn_implausible(&w.section, Some(state));
+        }
+        return Ok((solved.states, Some(solved.spacers)));
+    }
+    let states = line
+        .wires
         .iter()
         .map(|w| {
             let state = solve(&w.section);
@@ -333,7 +352,8 @@ pub fn solve_line(line: &Line) -> Result<Vec<StaticState>> {
             super::warn_implausible(&w.section, Some(&state));
             Ok(state)
         })
-        .collect()
+        .collect::<Result<Vec<_>>>()?;
+    Ok((states, None))
 }
 
 /// One wire of a multi-wire line's report.
@@ -353,6 +373,10 @@ struct LineReport {
     /// Every span's least clearance between phases, phase to shield wire
     /// and phase to ground (docs/phases.md).
     clearances: Vec<LineClearance>,
+    /// A bundle as subconductors: the load in every spacer link
+    /// (docs/bundles.md § Spacer loads); absent for a line of phases.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    spacers: Option<Vec<SpacerLoad>>,
 }
 
 fn warn_strength(section: &Section, r: &StaticReport, wire: &str) {
@@ -409,7 +433,7 @@ pub fn run(case: &Path, json: bool) -> Result<()> {
 /// `gallop static` of a line of several wires: each wire's table, then the
 /// clearances.
 fn run_line(line: &Line, json: bool) -> Result<()> {
-    let states = solve_line(line)?;
+    let (states, spacers) = solve_joined(line)?;
     let phases = crate::design::phases(line, &states);
     let clearances =
         crate::design::line::static_clearances(&phases, line.ground.as_ref(), &line.clearance);
@@ -442,6 +466,7 @@ fn run_line(line: &Line, json: bool) -> Result<()> {
         title: line.title.clone(),
         phases: wires,
         clearances,
+        spacers,
     };
     if json {
         let text = serde_json::to_string_pretty(&r).map_err(OutputError::from)?;
@@ -500,5 +525,34 @@ fn print_line(r: &LineReport) {
     println!(
         "(least 3-D distance between the two wires' static profiles in the span, not only at \
          equal x; x, y, z: the first wire's closest point; to the ground: in the (x, z) plane)"
+    );
+    if let Some(spacers) = &r.spacers {
+        print_spacers(spacers);
+    }
+}
+
+fn print_spacers(spacers: &[SpacerLoad]) {
+    println!();
+    println!("spacer loads (each link's pull on its first subconductor's clamp)");
+    println!(
+        "{:>6} {:>4} {:>9} {:>7} {:>14} {:>18} {:>14}",
+        "spacer", "span", "x [m]", "link", "in-plane [N]", "out-of-plane [N]", "moment [N m]"
+    );
+    for s in spacers {
+        println!(
+            "{:>6} {:>4} {:>9.3} {:>7} {:>14.3} {:>18.3} {:>14.4}",
+            s.spacer,
+            s.span,
+            s.x,
+            format!("{}-{}", s.between[0], s.between[1]),
+            s.in_plane,
+            s.out_of_plane,
+            s.moment
+        );
+    }
+    println!(
+        "(in-plane: along the span plane's normal to the chord, up; out-of-plane: along the \
+         plane's normal, downwind without swing; the second subconductor takes the opposite \
+         force; moment about +x on the second subconductor's twist)"
     );
 }

@@ -46,6 +46,8 @@ pub struct SpacerLink {
     pub stiffness: f64,
     /// The in-plane and out-of-plane unit directions d of the rows e_1, e_2.
     directions: [Vec3; 2],
+    /// m, ℓ: the twist row's length (the bundle's radius).
+    arm: f64,
     nodes: Vec<usize>,
     dofs: Vec<Option<usize>>,
     /// g_k, per row, on the local DOFs.
@@ -95,6 +97,7 @@ impl SpacerLink {
             ends,
             stiffness: RIGID_FACTOR * k[0].max(k[1]),
             directions,
+            arm: radius,
             nodes,
             dofs,
             rows,
@@ -109,6 +112,20 @@ impl SpacerLink {
                 .filter_map(|(g, d)| d.map(|d| g * x[d]))
                 .sum()
         })
+    }
+
+    /// What the link exerts on clamp a (subconductor a) for the global
+    /// field `x`: the force k e_1 along the span's in-plane direction e_n
+    /// and k e_2 along its out-of-plane e_y (N; clamp b takes the
+    /// opposite), and the moment k ℓ e_3 about +x on b's twist (N·m; a
+    /// takes the opposite).
+    pub fn loads(&self, x: &[f64]) -> [f64; ROWS] {
+        let e = self.violation(x);
+        [
+            self.stiffness * e[0],
+            self.stiffness * e[1],
+            self.stiffness * self.arm * e[2],
+        ]
     }
 }
 
@@ -153,44 +170,73 @@ impl Element for SpacerLink {
     }
 }
 
-/// The links and clamp masses of one spacer.
-fn spacer(mesh: &Mesh, bundle: &SubconductorBundle, s: &BundleSpacer) -> Vec<Arc<dyn Element>> {
-    let n = bundle.count;
-    let spans: Vec<usize> = (0..n).map(|w| mesh.line_span(w, s.span)).collect();
-    let clamps: Vec<Attachment> = (spans.iter())
-        .map(|&j| Attachment::locate(mesh, j, s.position))
-        .collect();
-    let pairs = if n == 2 { 1 } else { n };
-    let mut elements: Vec<Arc<dyn Element>> = (0..pairs)
-        .map(|a| {
-            let b = (a + 1) % n;
-            let ends = [clamps[a].clone(), clamps[b].clone()];
-            Arc::new(SpacerLink::new(
-                mesh,
-                [spans[a], spans[b]],
-                ends,
-                bundle.radius,
-            )) as Arc<dyn Element>
+/// One link of a bundle's spacer and where it sits.
+#[derive(Debug, Clone)]
+pub struct PlacedLink {
+    /// 0-based, the spacer in the bundle's order ([`SubconductorBundle::spacers`]).
+    pub spacer: usize,
+    /// 0-based, the subconductors a and b it joins.
+    pub pair: [usize; 2],
+    pub link: SpacerLink,
+}
+
+/// The clamps of spacer `s`, one per subconductor.
+fn clamps(mesh: &Mesh, bundle: &SubconductorBundle, s: &BundleSpacer) -> Vec<(usize, Attachment)> {
+    (0..bundle.count)
+        .map(|w| {
+            let j = mesh.line_span(w, s.span);
+            (j, Attachment::locate(mesh, j, s.position))
         })
-        .collect();
-    if s.mass > 0.0 {
-        let m = s.mass / n as f64;
-        let tensor = [[m, 0.0, 0.0], [0.0, m, 0.0], [0.0, 0.0, m]];
-        elements.extend(clamps.into_iter().map(|at| {
-            Arc::new(Device {
-                at,
-                tensor,
-                matrix: Matrix::Mass,
-            }) as Arc<dyn Element>
-        }));
-    }
-    elements
+        .collect()
+}
+
+/// The subconductor pairs (0-based) a spacer of an n-bundle links: 1–2 for
+/// a twin, the ring 1–2, 2–3, …, n–1 for n ≥ 3.
+pub fn ring(n: usize) -> Vec<[usize; 2]> {
+    let pairs = if n == 2 { 1 } else { n };
+    (0..pairs).map(|a| [a, (a + 1) % n]).collect()
+}
+
+/// The links of every spacer of a bundle's mesh, spacer by spacer, each
+/// spacer's in the order of [`ring`].
+pub fn links(mesh: &Mesh, bundle: &SubconductorBundle) -> Vec<PlacedLink> {
+    (bundle.spacers.iter().enumerate())
+        .flat_map(|(spacer, s)| {
+            let clamps = clamps(mesh, bundle, s);
+            ring(bundle.count)
+                .into_iter()
+                .map(|[a, b]| {
+                    let ends = [clamps[a].1.clone(), clamps[b].1.clone()];
+                    let spans = [clamps[a].0, clamps[b].0];
+                    PlacedLink {
+                        spacer,
+                        pair: [a, b],
+                        link: SpacerLink::new(mesh, spans, ends, bundle.radius),
+                    }
+                })
+                .collect::<Vec<_>>()
+        })
+        .collect()
 }
 
 /// The spacers of a bundle's mesh (its subconductors joined as a line), in
-/// the bundle's order.
+/// the bundle's order: their links, then their clamp masses.
 pub fn build(mesh: &Mesh, bundle: &SubconductorBundle) -> Vec<Arc<dyn Element>> {
-    (bundle.spacers.iter())
-        .flat_map(|s| spacer(mesh, bundle, s))
-        .collect()
+    let links = links(mesh, bundle)
+        .into_iter()
+        .map(|p| Arc::new(p.link) as Arc<dyn Element>);
+    let masses = (bundle.spacers.iter())
+        .filter(|s| s.mass > 0.0)
+        .flat_map(|s| {
+            let m = s.mass / bundle.count as f64;
+            let tensor = [[m, 0.0, 0.0], [0.0, m, 0.0], [0.0, 0.0, m]];
+            clamps(mesh, bundle, s).into_iter().map(move |(_, at)| {
+                Arc::new(Device {
+                    at,
+                    tensor,
+                    matrix: Matrix::Mass,
+                }) as Arc<dyn Element>
+            })
+        });
+    links.chain(masses).collect()
 }

@@ -8,6 +8,7 @@
 
 pub mod aero;
 pub mod bundle_aero;
+pub mod bundle_statics;
 pub mod line;
 
 pub use aero::AeroLoad;

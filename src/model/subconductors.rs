@@ -9,18 +9,20 @@
 //! Subconductor s (0-based) hangs at r (cos c_s, sin c_s) in (y, z) from the
 //! bundle's attachment point, c_s = orientation + 2π s / n, as in the
 //! equivalent model ([`super::Bundle::direction`]). With `[aero]
-//! subconductor_tables` it reads its own table. The spacers carry no static
-//! load (identical catenaries, offset; their weight is left out of the
-//! statics, as an interphase spacer's).
+//! subconductor_tables` it reads its own table. Without wind the spacers
+//! carry no static load (identical catenaries, offset; their weight is left
+//! out of the statics, as an interphase spacer's).
+//!
+//! In wind the subconductors' own loads differ and the spacers hold them
+//! together: their statics are solved on the joined line
+//! (`crate::load::bundle_statics`), not wire by wire.
 //!
 //! Refused for now, naming the key: suspension towers (the bundle's yoke
 //! and string are not modelled: every support a dead-end), the devices
 //! placed on "the" conductor (`[[point_mass]]`, `[[damper]]`,
-//! `[[pendulum]]`, `[[torsional_damper]]`, `[[monitor]]`), `[wind]` (the
-//! spacers are not in the statics, which would swing each subconductor on
-//! its own), and the commands
-//! other than `gallop static` and `gallop modes` ([`super::Section`] refuses
-//! the model).
+//! `[[pendulum]]`, `[[torsional_damper]]`, `[[monitor]]`, `[[spoiler]]`),
+//! and the commands other than `gallop static`, `gallop modes` and `gallop
+//! stability` ([`super::Section`] refuses the model).
 
 use super::bundle::BundleModel;
 use super::case::{CaseFile, SupportKindName};
@@ -175,15 +177,6 @@ fn refused(case: &CaseFile, label: &str) -> Result<(), CaseError> {
             return Err(invalid(label, key, not_yet));
         }
     }
-    if case.wind.is_some() {
-        return Err(invalid(
-            label,
-            "wind",
-            "not yet with bundle model = \"subconductors\": each subconductor's statics would \
-             swing it under its own wind load, and the spacers, left out of the statics, would \
-             not hold them together; the equivalent model takes it",
-        ));
-    }
     if let Some(i) = (case.supports.iter()).position(|s| s.kind == SupportKindName::Suspension) {
         return Err(invalid(
             label,
@@ -300,8 +293,8 @@ pub fn check_section(
         Some(BundleModel::Subconductors) => Err(invalid(
             label,
             "conductor.bundle.model",
-            "\"subconductors\": `gallop static` and `gallop modes` read it; this command takes \
-             the equivalent bundle only for now (model = \"equivalent\")",
+            "\"subconductors\": `gallop static`, `gallop modes` and `gallop stability` read it; \
+             this command takes the equivalent bundle only for now (model = \"equivalent\")",
         )),
         Some(BundleModel::Equivalent) => {
             spacers(case, lengths, label)?;

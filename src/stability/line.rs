@@ -16,6 +16,7 @@ use crate::assemble::LinearModel;
 use crate::error::Error;
 use crate::mesh::Mesh;
 use crate::model::interphase::InterphaseSpacer;
+use crate::model::subconductors::SubconductorBundle;
 use crate::model::Section;
 use crate::statics::{self, StaticState};
 
@@ -28,6 +29,10 @@ pub struct LineWires {
     /// Each wire's static state at the reference speed.
     pub states: Vec<StaticState>,
     pub spacers: Vec<InterphaseSpacer>,
+    /// A bundle as subconductors (issue 24): the wires are its
+    /// subconductors, joined by its spacers, and their statics are solved
+    /// together ([`crate::load::bundle_statics`]).
+    pub bundle: Option<SubconductorBundle>,
     /// m, each wire's unstretched span lengths, kept over the scan.
     lengths: Vec<Vec<f64>>,
 }
@@ -38,12 +43,36 @@ fn meshes(
     sections: &[Section],
     states: &[StaticState],
     spacers: &[InterphaseSpacer],
+    bundle: Option<&SubconductorBundle>,
 ) -> Result<(Mesh, Vec<Mesh>), Error> {
     let parts: Vec<Mesh> = (sections.iter().zip(states))
         .map(|(s, st)| Mesh::new(s, st))
         .collect();
-    let line = Mesh::joined(parts.clone(), spacers, |w| sections[w].label.clone())?;
+    let mut line = Mesh::joined(parts.clone(), spacers, |w| sections[w].label.clone())?;
+    if let Some(bundle) = bundle {
+        let built = crate::element::bundle_spacer::build(&line, bundle);
+        line.attachments.extend(built);
+    }
     Ok((line, parts))
+}
+
+/// Every wire's static state at the wind of `sections` (m/s) for its
+/// unstretched `lengths`: wire by wire, or for a bundle as subconductors
+/// with its spacers.
+fn states(
+    sections: &[Section],
+    lengths: &[Vec<f64>],
+    bundle: Option<&SubconductorBundle>,
+    speed: f64,
+) -> Result<Vec<StaticState>, Error> {
+    if let Some(bundle) = bundle {
+        return crate::load::bundle_statics::solve_at(sections, lengths, bundle)
+            .map(|b| b.states)
+            .map_err(|e| at_speed(e, speed));
+    }
+    (sections.iter().zip(lengths))
+        .map(|(s, l)| statics::solve_at(s, l).map_err(|e| at_speed(e, speed)))
+        .collect()
 }
 
 impl LineWires {
@@ -58,22 +87,35 @@ impl LineWires {
         spacers: &[InterphaseSpacer],
         speed: f64,
     ) -> Result<(Self, Mesh), Error> {
+        Self::prepare_with(sections, spacers, None, speed)
+    }
+
+    /// As [`Self::prepare`], the wires also joined by a bundle's spacers
+    /// when `bundle` is given (the wires are then its subconductors).
+    ///
+    /// # Errors
+    /// As [`Self::prepare`].
+    pub fn prepare_with(
+        sections: &[Section],
+        spacers: &[InterphaseSpacer],
+        bundle: Option<&SubconductorBundle>,
+        speed: f64,
+    ) -> Result<(Self, Mesh), Error> {
         let mut wires = Self {
             sections: Vec::with_capacity(sections.len()),
-            states: Vec::with_capacity(sections.len()),
+            states: Vec::new(),
             spacers: spacers.to_vec(),
+            bundle: bundle.cloned(),
             lengths: Vec::with_capacity(sections.len()),
         };
         for section in sections {
             section.require_aerodynamics("a stability scan")?;
             let section = with_speed(section, speed);
-            let lengths = statics::reference_lengths(&section)?;
-            let state = statics::solve_at(&section, &lengths).map_err(|e| at_speed(e, speed))?;
+            wires.lengths.push(statics::reference_lengths(&section)?);
             wires.sections.push(section);
-            wires.states.push(state);
-            wires.lengths.push(lengths);
         }
-        let (mesh, _) = meshes(&wires.sections, &wires.states, spacers)?;
+        wires.states = states(&wires.sections, &wires.lengths, bundle, speed)?;
+        let (mesh, _) = meshes(&wires.sections, &wires.states, spacers, bundle)?;
         Ok((wires, mesh))
     }
 
@@ -87,10 +129,9 @@ impl LineWires {
         let sections: Vec<Section> = (self.sections.iter())
             .map(|s| with_speed(s, speed))
             .collect();
-        let states = (sections.iter().zip(&self.lengths))
-            .map(|(s, l)| statics::solve_at(s, l).map_err(|e| at_speed(e, speed)))
-            .collect::<Result<Vec<_>, _>>()?;
-        let (mesh, parts) = meshes(&sections, &states, &self.spacers)?;
+        let bundle = self.bundle.as_ref();
+        let states = states(&sections, &self.lengths, bundle, speed)?;
+        let (mesh, parts) = meshes(&sections, &states, &self.spacers, bundle)?;
         let wires: Vec<_> = sections.iter().zip(&states).collect();
         let load = crate::load::aerodynamic_line(&wires, &parts, &mesh.lines)
             .expect("aero and wind checked");

@@ -304,8 +304,27 @@ impl Stability {
         reference_speed: f64,
         options: StabilityOptions,
     ) -> Result<Self, Error> {
+        Self::prepare_joined(wires, spacers, None, reference_speed, options)
+    }
+
+    /// As [`Self::prepare_line`], the wires also joined by the spacers of
+    /// `bundle` when given (the wires are then its subconductors, their
+    /// statics solved together: [`crate::load::bundle_statics`]).
+    ///
+    /// # Errors
+    /// As [`Self::prepare_line`].
+    ///
+    /// # Panics
+    /// As [`Self::prepare_line`].
+    pub fn prepare_joined(
+        wires: &[Section],
+        spacers: &[InterphaseSpacer],
+        bundle: Option<&crate::model::subconductors::SubconductorBundle>,
+        reference_speed: f64,
+        options: StabilityOptions,
+    ) -> Result<Self, Error> {
         check_entry(reference_speed, options);
-        let (line, mesh) = LineWires::prepare(wires, spacers, reference_speed)?;
+        let (line, mesh) = LineWires::prepare_with(wires, spacers, bundle, reference_speed)?;
         let reference = Reference {
             section: line.sections[0].clone(),
             speed: reference_speed,

@@ -345,6 +345,26 @@ pub fn solve_with(
     equilibrium(section, lengths, loads, twist)
 }
 
+/// The section's equilibrium for unstretched `lengths` (m) and span `loads`
+/// (as [`solve_with`]) with a static twist solved elsewhere, `twist` (rad
+/// per mesh node, as [`StaticState::twist`]): a bundle modelled as its
+/// subconductors, whose twist its spacers hold (`load::bundle_statics`).
+///
+/// # Errors
+/// As [`solve_with`], but for the twist.
+pub fn hung(
+    section: &Section,
+    lengths: &[f64],
+    loads: &[[f64; 2]],
+    twist: Vec<f64>,
+) -> Result<StaticState, Error> {
+    let twist = twist::StaticTwist {
+        nodes: twist,
+        branch_end: None,
+    };
+    equilibrium(section, lengths, loads, twist)
+}
+
 /// [`solve_with`] with the static twist already solved.
 fn equilibrium(
     section: &Section,
