@@ -343,8 +343,10 @@ fn bad_subconductor_keys_are_named() {
     let pendulum =
         "[[pendulum]]\nspan = 1\nposition = 0.5\nmass = 2.0\narm = 0.2\nangle_deg = -90.0\n";
     assert_eq!(key(&sub(&(spaced(50.0) + pendulum))), "pendulum");
+    // Wind is read since the statics hold the subconductors by the
+    // spacers (§ Statics in wind).
     let wind = "[wind]\nspeed = 10.0\n";
-    assert_eq!(key(&sub(&(spaced(50.0) + wind))), "wind");
+    assert!(Line::from_toml(&sub(&(spaced(50.0) + wind)), "bundle case").is_ok());
     // The single-section commands refuse the subconductor model.
     match Section::from_toml(&sub(&spaced(50.0)), "bundle case") {
         Err(CaseError::Invalid { key, .. }) => assert_eq!(key, "conductor.bundle.model"),
@@ -375,8 +377,8 @@ fn bad_subconductor_keys_are_named() {
 /// `gallop modes --json` on a quad as subconductors: a wire per
 /// subconductor with its share of each mode (a bundle's sway moves the
 /// four alike: ¼ each, to 1e-6), the bundle's turn labelled torsional
-/// (`mesh::bundle_turn`), and the single-section commands refuse
-/// the case naming the key, with exit 2.
+/// (`mesh::bundle_turn`), `gallop stability` reads it, and the
+/// single-section commands refuse the case naming the key, with exit 2.
 #[test]
 fn gallop_modes_reads_the_subconductor_model() {
     let dir = std::env::temp_dir().join(format!("gallop-bundle-full-{}", std::process::id()));
@@ -423,7 +425,16 @@ fn gallop_modes_reads_the_subconductor_model() {
         "{families:?}"
     );
     assert_eq!(families[1], "torsional", "{families:?}");
-    for args in [&["stability", "--wind", "1:2:1"][..], &["ellipses"]] {
+    // `gallop stability` reads the model (here it asks for the missing
+    // aerodynamics); `ellipses` refuses it.
+    let out = gallop(&["stability", "--wind", "1:2:1"]);
+    assert_eq!(out.status.code(), Some(2));
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        stderr.contains("aero") && !stderr.contains("conductor.bundle.model"),
+        "{stderr}"
+    );
+    for args in [&["ellipses"][..]] {
         let out = gallop(args);
         assert_eq!(out.status.code(), Some(2), "{args:?}");
         let stderr = String::from_utf8_lossy(&out.stderr);
@@ -433,4 +444,174 @@ fn gallop_modes_reads_the_subconductor_model() {
         );
     }
     std::fs::remove_dir_all(&dir).ok();
+}
+
+/// A vertical twin of the shipped quad's subconductor (LGJ-400/50: 27.6 mm,
+/// 1.511 kg/m, GJ_s = 101 N·m², 25 kN) on one level 300 m span between
+/// dead-ends, spacers every 50 m, in the `model` formulation, with the
+/// `[aero]` keys `aero` and the wind `speed` (m/s).
+fn twin_in_wind(model: &str, aero: &str, speed: f64, elements: usize) -> String {
+    let spacers = if model == "subconductors" {
+        "[spacers]\nevery = 50.0\n"
+    } else {
+        ""
+    };
+    format!(
+        "title = \"vertical twin in wind\"\n[conductor]\ndiameter = 0.0276\n\
+         mass_per_length = 1.511\nea = 3.16085e7\ntorsional_stiffness = 101.0\n\
+         bundle = {{ count = 2, spacing = 0.45, orientation_deg = 90.0, model = \"{model}\" }}\n\
+         [tension]\nhorizontal = 25000.0\n[mesh]\nelements_per_span = {elements}\n\
+         [damping]\nratio = 0.005\n\
+         [[support]]\nx = 0.0\nz = 30.0\nkind = \"dead-end\"\n\
+         [[support]]\nx = 300.0\nz = 30.0\nkind = \"dead-end\"\n\
+         [aero]\n{aero}\n[wind]\nspeed = {speed}\nair_density = 1.25\n{spacers}"
+    )
+}
+
+/// The static state of a bundle as subconductors in wind.
+fn bundle_statics(text: &str) -> (Line, gallop::load::bundle_statics::BundleStatics) {
+    let line = Line::from_toml(text, "subconductors in wind").expect("valid case");
+    let solved = gallop::load::bundle_statics::solve(&line).expect("statics");
+    (line, solved)
+}
+
+/// Reference: the twin's subconductors each carry their own uniform moment
+/// M = −½ρU²D² C_M (constant coefficients: equal drags and lifts, so the
+/// spacers carry no force from them); the bundle's twist between dead-ends
+/// obeys the torsional string k ϑ″ = −2M, k = 2 (GJ_s + T_s r²) (Nigol &
+/// Buchan 1981), ϑ(L/2) = −2M L²/(8k) (as in tests/bundle_aero.rs for the
+/// equivalent model). The subconductor model carries the moments through
+/// its spacers: at the mid-span spacer its twist must match within the
+/// share GJ_s / (GJ_s + T_s r²) = 7.4 % of the stiffness the spacers'
+/// spacing can cost (the subconductors' own GJ_s acts fully only where the
+/// spacers clamp it; measured below); its bundle swings and sags as the
+/// equivalent model's, to round-off (the same mean load on each
+/// subconductor as the equivalent chain's n-th).
+#[test]
+fn statics_in_wind_twist_the_twin_as_the_torsional_string() {
+    let (cm, u, rho, d, gj, h, r) = (0.1, 8.0, 1.25, 0.0276, 101.0, 25000.0, 0.225);
+    let aero = format!("cd = 1.0\ncl = 0.0\ncm = {cm}");
+    let (line, solved) = bundle_statics(&twin_in_wind("subconductors", &aero, u, 120));
+    let state = &solved.states[0];
+    let length = state.spans[0].catenary.unstretched_length;
+    let k = 2.0 * (gj + h * r * r);
+    let reference = -0.5 * rho * u * u * d * d * 2.0 * cm * length * length / (8.0 * k);
+    let mid = state.twist[60];
+    assert_eq!(mid, solved.states[1].twist[60], "the spacer clamps both twists");
+    let bound = gj / (gj + h * r * r);
+    eprintln!(
+        "mid-span twist {mid:e} rad, string {reference:e} rad ({:+.3e}; bound {bound:.3e})",
+        mid / reference - 1.0
+    );
+    assert!((mid / reference - 1.0).abs() < bound);
+
+    let text = twin_in_wind("equivalent", &aero, u, 120);
+    let section = Section::from_toml(&text, "equivalent").unwrap();
+    let equivalent = statics::solve(&section).expect("statics");
+    eprintln!(
+        "equivalent model's mid-span twist {:e} rad ({:+.3e} against the subconductors')",
+        equivalent.twist[60],
+        equivalent.twist[60] / mid - 1.0
+    );
+    assert!((equivalent.twist[60] / mid - 1.0).abs() < bound);
+    // The bundle's axis at mid-span: the mean of its subconductors, each at
+    // its catenary plus the spacers' correction.
+    let axis: Vec<f64> = (0..3)
+        .map(|c| {
+            let mean = (solved.states.iter())
+                .map(|s| {
+                    let p = s.spans[0].point(0.5 * length);
+                    [p.x, p.y, p.z][c]
+                })
+                .sum::<f64>()
+                / 2.0;
+            mean + solved.axis_shift[60][c]
+        })
+        .collect();
+    let p = equivalent.spans[0].point(0.5 * equivalent.spans[0].catenary.unstretched_length);
+    let sag = equivalent.spans[0].sag();
+    eprintln!(
+        "axis at mid-span ({:.6}, {:.6}, {:.6}) m, equivalent ({:.6}, {:.6}, {:.6}) m",
+        axis[0], axis[1], axis[2], p.x, p.y, p.z
+    );
+    for (a, e) in axis.iter().zip([p.x, p.y, p.z]) {
+        assert!((a - e).abs() < 1e-9 * sag, "{a} against {e}");
+    }
+    assert_eq!(line.wires.len(), 2);
+}
+
+/// The spacer loads of the twin above: each spacer's link carries the
+/// couple that moves the subconductors' own moments into the bundle's
+/// turn. Reference (the same torsional string, its two parts): a fraction
+/// T_s r² / (GJ_s + T_s r²) of the moments 2M per unit length is carried by
+/// the subconductors' tension (their translation r Θ), the rest by their
+/// own GJ_s; the couple the spacers pass on, Σ (out-of-plane force × 2r),
+/// is what the tension part carries to the towers, less what the two end
+/// subspans' own GJ_s takes there. Asserted: the couple lies between the
+/// tension share of the moments on the four interior subspans and on the
+/// whole span (measured below); without wind every link carries nothing.
+#[test]
+fn the_spacers_pass_the_subconductors_moments_to_the_bundles_turn() {
+    let (cm, u, rho, d, gj, h, r) = (0.1, 8.0, 1.25, 0.0276, 101.0, 25000.0, 0.225);
+    let aero = format!("cd = 1.0\ncl = 0.0\ncm = {cm}");
+    let (_, solved) = bundle_statics(&twin_in_wind("subconductors", &aero, u, 120));
+    assert_eq!(solved.spacers.len(), 5, "five spacers, one link each");
+    let couple: f64 = solved.spacers.iter().map(|s| s.out_of_plane * 2.0 * r).sum();
+    let moments = 2.0 * 0.5 * rho * u * u * d * d * cm;
+    let share = h * r * r / (gj + h * r * r);
+    let (inner, whole) = (share * moments * 200.0, share * moments * 300.0);
+    eprintln!(
+        "spacers' couple {couple:.6} N m, tension share of the moments {inner:.6} (inner \
+         subspans) to {whole:.6} N m (whole span); links: {:?}",
+        solved.spacers
+    );
+    assert!(couple.abs() > inner && couple.abs() < whole);
+    let (_, still) = bundle_statics(&twin_in_wind("subconductors", &aero, u, 120).replace(
+        &format!("[wind]\nspeed = {u}\nair_density = 1.25\n"),
+        "",
+    ));
+    assert!(still.spacers.iter().all(|s| s.in_plane == 0.0
+        && s.out_of_plane == 0.0
+        && s.moment == 0.0));
+}
+
+/// The onset comparison of issue 24 on a twin: the vertical twin above with
+/// the illustrative galloping table (docs/aerodynamics.md; C_M = 0, the
+/// same table for both subconductors), 60 elements: the lowest onsets of
+/// the two formulations within 3 % (measured: the same to 1e-3 and better,
+/// printed). The twin's twists move its subconductors across their spans'
+/// planes (p = 0 of [`twist_estimate`]): the formulations' modes agree, and
+/// so do their onsets.
+#[test]
+fn a_twins_onsets_match_the_equivalent_bundle() {
+    use gallop::stability::{Stability, StabilityOptions};
+    let aero = "table = \"aero/illustrative-galloping.toml\"";
+    let speeds: Vec<f64> = (0..=16).map(|k| 2.5 + 0.25 * k as f64).collect();
+    let options = StabilityOptions {
+        modes: 8,
+        basis: 16,
+        tolerance: 1e-4,
+        ..StabilityOptions::default()
+    };
+    let label = concat!(env!("CARGO_MANIFEST_DIR"), "/meshes/twin-test.toml");
+    let onsets = |scan: &gallop::stability::Scan| -> Vec<f64> {
+        let mut o: Vec<f64> = scan.branches.iter().filter_map(|b| b.onset_speed).collect();
+        o.sort_by(f64::total_cmp);
+        o
+    };
+    let section =
+        Section::from_toml(&twin_in_wind("equivalent", aero, speeds[0], 60), label).unwrap();
+    let equivalent = Stability::prepare(section, speeds[0], options)
+        .and_then(|a| a.scan(&speeds))
+        .expect("the equivalent scan");
+    let line = Line::from_toml(&twin_in_wind("subconductors", aero, speeds[0], 60), label)
+        .expect("valid case");
+    let sections: Vec<Section> = line.wires.iter().map(|w| w.section.clone()).collect();
+    let full = Stability::prepare_joined(&sections, &[], line.bundle.as_ref(), speeds[0], options)
+        .and_then(|a| a.scan(&speeds))
+        .expect("the subconductors' scan");
+    let (e, s) = (onsets(&equivalent), onsets(&full));
+    eprintln!("onsets (m/s): equivalent {e:?}, subconductors {s:?}");
+    assert!(!e.is_empty() && !s.is_empty());
+    assert!((s[0] / e[0] - 1.0).abs() < 0.03, "{} against {}", s[0], e[0]);
 }
