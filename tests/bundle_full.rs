@@ -434,15 +434,10 @@ fn gallop_modes_reads_the_subconductor_model() {
         stderr.contains("aero") && !stderr.contains("conductor.bundle.model"),
         "{stderr}"
     );
-    for args in [&["ellipses"][..]] {
-        let out = gallop(args);
-        assert_eq!(out.status.code(), Some(2), "{args:?}");
-        let stderr = String::from_utf8_lossy(&out.stderr);
-        assert!(
-            stderr.contains("conductor.bundle.model"),
-            "{args:?}: {stderr}"
-        );
-    }
+    let out = gallop(&["ellipses"]);
+    assert_eq!(out.status.code(), Some(2));
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(stderr.contains("conductor.bundle.model"), "{stderr}");
     std::fs::remove_dir_all(&dir).ok();
 }
 
@@ -497,7 +492,10 @@ fn statics_in_wind_twist_the_twin_as_the_torsional_string() {
     let k = 2.0 * (gj + h * r * r);
     let reference = -0.5 * rho * u * u * d * d * 2.0 * cm * length * length / (8.0 * k);
     let mid = state.twist[60];
-    assert_eq!(mid, solved.states[1].twist[60], "the spacer clamps both twists");
+    assert_eq!(
+        mid, solved.states[1].twist[60],
+        "the spacer clamps both twists"
+    );
     let bound = gj / (gj + h * r * r);
     eprintln!(
         "mid-span twist {mid:e} rad, string {reference:e} rad ({:+.3e}; bound {bound:.3e})",
@@ -556,7 +554,11 @@ fn the_spacers_pass_the_subconductors_moments_to_the_bundles_turn() {
     let aero = format!("cd = 1.0\ncl = 0.0\ncm = {cm}");
     let (_, solved) = bundle_statics(&twin_in_wind("subconductors", &aero, u, 120));
     assert_eq!(solved.spacers.len(), 5, "five spacers, one link each");
-    let couple: f64 = solved.spacers.iter().map(|s| s.out_of_plane * 2.0 * r).sum();
+    let couple: f64 = solved
+        .spacers
+        .iter()
+        .map(|s| s.out_of_plane * 2.0 * r)
+        .sum();
     let moments = 2.0 * 0.5 * rho * u * u * d * d * cm;
     let share = h * r * r / (gj + h * r * r);
     let (inner, whole) = (share * moments * 200.0, share * moments * 300.0);
@@ -566,13 +568,14 @@ fn the_spacers_pass_the_subconductors_moments_to_the_bundles_turn() {
         solved.spacers
     );
     assert!(couple.abs() > inner && couple.abs() < whole);
-    let (_, still) = bundle_statics(&twin_in_wind("subconductors", &aero, u, 120).replace(
-        &format!("[wind]\nspeed = {u}\nair_density = 1.25\n"),
-        "",
-    ));
-    assert!(still.spacers.iter().all(|s| s.in_plane == 0.0
-        && s.out_of_plane == 0.0
-        && s.moment == 0.0));
+    let (_, still) = bundle_statics(
+        &twin_in_wind("subconductors", &aero, u, 120)
+            .replace(&format!("[wind]\nspeed = {u}\nair_density = 1.25\n"), ""),
+    );
+    assert!(still
+        .spacers
+        .iter()
+        .all(|s| s.in_plane == 0.0 && s.out_of_plane == 0.0 && s.moment == 0.0));
 }
 
 /// The onset comparison of issue 24 on a twin: the vertical twin above with
@@ -613,5 +616,10 @@ fn a_twins_onsets_match_the_equivalent_bundle() {
     let (e, s) = (onsets(&equivalent), onsets(&full));
     eprintln!("onsets (m/s): equivalent {e:?}, subconductors {s:?}");
     assert!(!e.is_empty() && !s.is_empty());
-    assert!((s[0] / e[0] - 1.0).abs() < 0.03, "{} against {}", s[0], e[0]);
+    assert!(
+        (s[0] / e[0] - 1.0).abs() < 0.03,
+        "{} against {}",
+        s[0],
+        e[0]
+    );
 }
