@@ -426,12 +426,12 @@ fn gallop_modes_reads_the_subconductor_model() {
     );
     assert_eq!(families[1], "torsional", "{families:?}");
     // `gallop stability` reads the model (here it asks for the missing
-    // aerodynamics); `ellipses` refuses it.
+    // wind and tables); `ellipses` refuses it.
     let out = gallop(&["stability", "--wind", "1:2:1"]);
     assert_eq!(out.status.code(), Some(2));
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert!(
-        stderr.contains("aero") && !stderr.contains("conductor.bundle.model"),
+        stderr.contains("a stability scan needs") && !stderr.contains("conductor.bundle.model"),
         "{stderr}"
     );
     let out = gallop(&["ellipses"]);

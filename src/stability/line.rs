@@ -4,9 +4,11 @@
 //!
 //! At every wind speed each wire's statics are re-solved with its own
 //! unstretched lengths (the wires are independent at rest: the rods carry no
-//! static load), the line's mesh is rebuilt from the wires' meshes on the
-//! same numbering and the model refilled on its pattern
-//! ([`LinearModel::refill_with`]); the aerodynamic damping and stiffness
+//! static load; a bundle modelled as its subconductors is solved with its
+//! spacers instead, which carry the differences of the subconductors'
+//! loads: [`crate::load::bundle_statics`]), the line's mesh is rebuilt from
+//! the wires' meshes on the same numbering and the model refilled on its
+//! pattern ([`LinearModel::refill_with`]); the aerodynamic damping and stiffness
 //! are those of the line's load, each wire's own load on its DOFs
 //! ([`crate::load::LineLoad`]). The projection, the mode tracking and the
 //! onset refinement are the section's.
