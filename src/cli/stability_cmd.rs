@@ -513,6 +513,9 @@ pub struct LineReport {
     /// Mean angle of attack θ + β of its iced spans, degrees.
     mean_angle_deg: f64,
     wind_speeds: Vec<f64>,
+    /// m/s, the first speed whose statics have no equilibrium (static
+    /// torsional divergence); the scan ends at the speed before it.
+    twist_divergence_speed: Option<f64>,
     modes: Vec<ModeReport>,
     /// Ranges of α (degrees) where dC_L/dα + C_D < 0, of the first wire's
     /// table (the line shares `[aero]`).
@@ -614,6 +617,7 @@ pub fn compute_line(
         theta_deg: scan.ice_angle.to_degrees(),
         mean_angle_deg: (scan.ice_angle + incidence).to_degrees(),
         wind_speeds: speeds.to_vec(),
+        twist_divergence_speed: scan.twist_divergence_speed,
         modes: reports,
         unstable_ranges_deg: (chart.unstable.iter())
             .map(|r| [r.start.to_degrees(), r.end.to_degrees()])
@@ -697,6 +701,13 @@ fn run_line(
         report.theta_deg,
         report.mean_angle_deg
     );
+    if let Some(u) = report.twist_divergence_speed {
+        println!(
+            "static torsional divergence at {u} m/s: the statics have no equilibrium there \
+             (docs/torsion.md, Which equilibrium; docs/bundles.md, Onsets of the two \
+             formulations), so the scan ends at the speed before it"
+        );
+    }
     print_modes(&report.modes, &names);
     print_den_hartog(&report.unstable_ranges_deg);
     for v in &report.validity {
