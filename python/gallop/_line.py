@@ -40,8 +40,8 @@ class Line:
     take the line's shape (one entry in `phases`). The analyses are the
     command line's on a line, to the last bit: `static()`, `modes(count)`
     (with each mode's `phase` and its share per wire, `participation`,
-    modes x wires) and `stability(speeds, ...)`. A bundle as subconductors
-    is refused by `stability` for now, naming `conductor.bundle.model`."""
+    modes x wires) and `stability(speeds, ...)` (for a bundle as
+    subconductors, at the case's ice angle only)."""
 
     def __init__(self, native: "_gallop.Line"):
         self._native = native

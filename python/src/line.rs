@@ -57,8 +57,8 @@ impl PyLine {
     fn static_json(&self, py: Python<'_>) -> PyResult<String> {
         let line = &self.line;
         work::interruptible(py, || {
-            let states = static_cmd::solve_line(line)?;
-            json_text(&static_cmd::report_line(line, &states))
+            let (states, spacers) = static_cmd::solve_joined(line)?;
+            json_text(&static_cmd::report_line(line, &states, spacers))
         })
     }
 

@@ -39,11 +39,15 @@ def test_stability_of_a_line_equals_cli():
     np.testing.assert_array_equal(s.damping_ratio.min(axis=1), s.modes.min_damping_ratio)
 
 
-def test_stability_of_the_subconductor_bundle_is_refused_naming_its_key():
+def test_the_subconductor_bundle_scan_names_what_it_misses():
+    """The shipped subconductor case has no wind: its scan is refused naming
+    the table, as the CLI refuses it; the ice-angle map is not built for it."""
     line = gallop.Line.from_toml(SUBCONDUCTORS)
     assert line.is_bundle
-    with pytest.raises(gallop.CaseError, match="conductor.bundle.model"):
+    with pytest.raises(gallop.CaseError, match="wind"):
         line.stability([0, 5])
+    with pytest.raises(ValueError, match="--theta"):
+        line.stability([0, 5], ice_angles_deg=[0, 10])
 
 
 def test_a_single_conductor_case_is_a_line_of_one_wire():

@@ -505,6 +505,9 @@ pub struct LineReport {
     /// Mean angle of attack θ + β of its iced spans, degrees.
     mean_angle_deg: f64,
     wind_speeds: Vec<f64>,
+    /// m/s, the first speed whose statics have no equilibrium (static
+    /// torsional divergence); the scan ends at the speed before it.
+    twist_divergence_speed: Option<f64>,
     modes: Vec<ModeReport>,
     /// Ranges of α (degrees) where dC_L/dα + C_D < 0, of the first wire's
     /// table (the line shares `[aero]`).
@@ -548,17 +551,13 @@ pub fn compute_line(
     modes: usize,
     basis: usize,
 ) -> Result<LineComputed> {
-    if line.bundle.is_some() {
-        // Its wires are one bundle's subconductors: their statics do not
-        // take the spacers yet (docs/bundles.md, The two formulations).
-        return Err(crate::error::CaseError::Invalid {
-            path: line.wires[0].section.label.clone(),
-            key: "conductor.bundle.model".into(),
-            reason: "\"subconductors\": `gallop stability` takes the equivalent bundle only \
-                     for now (model = \"equivalent\")"
+    if line.bundle.is_some() && thetas_deg.is_some() {
+        // The map re-solves each ice angle wire by wire.
+        return Err(Error::Usage(
+            "--theta: not yet for a bundle as subconductors (conductor.bundle.model = \
+             \"subconductors\"); the scan at the case's ice angle takes it"
                 .into(),
-        }
-        .into());
+        ));
     }
     for w in &line.wires {
         super::resources::check(&w.section, super::resources::Work::Setup)?;
@@ -576,7 +575,13 @@ pub fn compute_line(
             stability::stability_map_line(&sections, &line.spacers, speeds, &angles, options)
         })
         .transpose()?;
-    let analysis = Stability::prepare_line(&sections, &line.spacers, speeds[0], options)?;
+    let analysis = Stability::prepare_joined(
+        &sections,
+        &line.spacers,
+        line.bundle.as_ref(),
+        speeds[0],
+        options,
+    )?;
     let wires = analysis.line.as_ref().expect("a line's analysis");
     for (section, state) in wires.sections.iter().zip(&wires.states) {
         super::warn_implausible(section, Some(state));
@@ -612,6 +617,7 @@ pub fn compute_line(
         theta_deg: scan.ice_angle.to_degrees(),
         mean_angle_deg: (scan.ice_angle + incidence).to_degrees(),
         wind_speeds: speeds.to_vec(),
+        twist_divergence_speed: scan.twist_divergence_speed,
         modes: reports,
         unstable_ranges_deg: (chart.unstable.iter())
             .map(|r| [r.start.to_degrees(), r.end.to_degrees()])
@@ -671,11 +677,20 @@ fn run_line(
         return Ok(());
     }
     let names: Vec<&str> = report.phases.iter().map(String::as_str).collect();
+    let (joints, joined) = match &line.bundle {
+        Some(b) => (
+            format!("{} bundle spacers", b.spacers.len()),
+            "the bundle's spacers",
+        ),
+        None => (
+            format!("{} interphase spacers", line.spacers.len()),
+            "the interphase spacers",
+        ),
+    };
     println!(
-        "{} ({} wires, {} interphase spacers, {} DOFs)",
+        "{} ({} wires, {joints}, {} DOFs)",
         report.title,
         names.len(),
-        line.spacers.len(),
         analysis.model.dof_count()
     );
     println!(
@@ -686,6 +701,13 @@ fn run_line(
         report.theta_deg,
         report.mean_angle_deg
     );
+    if let Some(u) = report.twist_divergence_speed {
+        println!(
+            "static torsional divergence at {u} m/s: the statics have no equilibrium there \
+             (docs/torsion.md, Which equilibrium; docs/bundles.md, Onsets of the two \
+             formulations), so the scan ends at the speed before it"
+        );
+    }
     print_modes(&report.modes, &names);
     print_den_hartog(&report.unstable_ranges_deg);
     for v in &report.validity {
@@ -697,7 +719,7 @@ fn run_line(
     }
     println!(
         "phase columns: each wire's share of the reference mode's kinetic energy; the wires \
-         are coupled by the interphase spacers only (the towers are rigid)"
+         are coupled by {joined} only (the towers are rigid)"
     );
     Ok(())
 }
