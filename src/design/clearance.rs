@@ -94,7 +94,7 @@ pub struct GroundClearance {
 }
 
 /// m, the distance from (x, z) to the segment a–b of the (x, z) plane.
-fn segment_distance(x: f64, z: f64, [a, b]: [[f64; 2]; 2]) -> f64 {
+pub fn segment_distance(x: f64, z: f64, [a, b]: [[f64; 2]; 2]) -> f64 {
     let (dx, dz) = (b[0] - a[0], b[1] - a[1]);
     let t = (((x - a[0]) * dx + (z - a[1]) * dz) / (dx * dx + dz * dz)).clamp(0.0, 1.0);
     (x - a[0] - t * dx).hypot(z - a[1] - t * dz)

@@ -13,6 +13,7 @@
 //! aerodynamic load ([`Transient::loads`] is empty), structural damping
 //! only; nothing aerodynamic is evaluated per step.
 
+pub mod clearance;
 pub mod envelope;
 pub mod initial;
 pub mod monitor;
@@ -21,6 +22,7 @@ pub mod reaction;
 pub mod starts;
 pub mod time_step;
 
+pub use clearance::{ClearanceTracker, RunClearance};
 pub use envelope::{Envelope, SpanEnvelope, TwistEnvelope, WindowEnvelope};
 pub use monitor::{Monitor, TwistMetrics};
 pub use peaks::{ReactionPeaks, ReactionRecord, ReactionSummary, SettledPeaks};
@@ -37,6 +39,8 @@ use crate::load::{Forcing, Loads};
 use crate::mesh::{DofKind, Mesh};
 use crate::modal::{self, Modes};
 use crate::model::solver::{InitialKind, Scheme, Solver};
+use crate::model::clearance::{Clearance, Ground};
+use crate::model::line::{Line, WireKind};
 use crate::model::Section;
 use crate::orbit::OrbitMetrics;
 use crate::statics::{self, StaticState};
@@ -96,11 +100,33 @@ impl Sink for Discard {
     }
 }
 
+/// One wire of a line's run (issue 23): its section and static state.
+#[derive(Debug, Clone)]
+pub struct RunWire {
+    pub name: String,
+    pub kind: WireKind,
+    pub section: Section,
+    pub state: StaticState,
+}
+
+/// The wires of a line's run beside its joined model, and what its
+/// clearances are measured against.
+#[derive(Debug, Clone)]
+pub struct LineRun {
+    /// In the line's order (the mesh's lines).
+    pub wires: Vec<RunWire>,
+    pub ground: Option<Ground>,
+    pub clearance: Clearance,
+}
+
 /// Everything a run needs, prepared.
 #[derive(Debug, Clone)]
 pub struct Transient {
+    /// The section; of a line ([`Self::line`]), its first wire's, which
+    /// gives the shared solver, damping and output keys.
     pub section: Section,
     pub solver: Solver,
+    /// The static state; of a line, its first wire's.
     pub state: StaticState,
     pub model: LinearModel,
     pub modes: Modes,
@@ -113,6 +139,9 @@ pub struct Transient {
     pub step_choice: Option<StepChoice>,
     /// s, history the monitors keep; `None` (the default): all of it.
     pub monitor_window: Option<f64>,
+    /// A line of several wires ([`Transient::prepare_line`]); `None` for
+    /// a section.
+    pub line: Option<LineRun>,
 }
 
 /// Per monitor, the summary of `gallop run`.
@@ -154,6 +183,10 @@ pub struct Outcome {
     pub failure: Option<IntegrateError>,
     /// Where the run left the range of the linear model.
     pub validity: Validity,
+    /// Of a line: the least clearance over the run of every pair of wires
+    /// and of every phase to the ground, per span ([`clearance`]); empty
+    /// for a section.
+    pub clearances: Vec<RunClearance>,
 }
 
 impl Outcome {
@@ -338,13 +371,91 @@ impl Transient {
         }
         let state = statics::solve(&section)?;
         check_initial_amplitude(&section, &solver, &state)?;
-        let mut model = LinearModel::new(&section, &state);
+        let model = LinearModel::new(&section, &state);
+        let aero = crate::load::aerodynamic(&section, &state, &model.mesh);
+        Self::about(section, solver, state, model, aero, None)
+    }
+
+    /// [`Self::prepare`] for a line of several wires (issue 23) about the
+    /// wires' static `states` (in its order): the line's mesh
+    /// ([`Mesh::joined`], the interphase spacers included), each wire's own
+    /// load on its DOFs ([`crate::load::LineLoad`]); the modes, damping
+    /// ratios, step and solver are the line's, the shared keys read from
+    /// the first wire. The towers are rigid: the wires meet only through
+    /// the spacers.
+    ///
+    /// # Errors
+    /// As [`Self::prepare`]; [`CaseError`] naming `solver.geometry` for the
+    /// nonlinear geometry (not yet on a line).
+    pub fn prepare_line(line: &Line, states: Vec<StaticState>) -> Result<Self, Error> {
+        let first = &line.wires[0].section;
+        let solver = first.solver.clone().ok_or_else(|| {
+            first.missing(
+                "solver",
+                "a transient run needs a [solver] table (duration, and dt or not)",
+            )
+        })?;
+        if solver.geometry == crate::model::solver::Geometry::Nonlinear {
+            return Err(CaseError::Invalid {
+                path: first.label.clone(),
+                key: "solver.geometry".into(),
+                reason: "\"nonlinear\" is not yet available on a line of several wires \
+                         ([[phase]] tables): use \"linear\""
+                    .into(),
+            }
+            .into());
+        }
+        if first.wind.is_some() || first.aero.is_some() {
+            for w in &line.wires {
+                w.section.require_aerodynamics(
+                    "a transient run with an aerodynamic load (leave out both [wind] and \
+                     [aero] for free vibration)",
+                )?;
+            }
+        }
+        check_initial_amplitude(first, &solver, &states[0])?;
+        let parts: Vec<Mesh> = (line.wires.iter().zip(&states))
+            .map(|(w, st)| Mesh::new(&w.section, st))
+            .collect();
+        let label = |w: usize| line.wires[w].section.label.clone();
+        let mesh = Mesh::joined(parts.clone(), &line.spacers, label)?;
+        let wires: Vec<_> = (line.wires.iter().map(|w| &w.section)).zip(&states).collect();
+        let aero = crate::load::aerodynamic_line(&wires, &parts, &mesh.lines)
+            .map(|l| Box::new(l) as Box<dyn crate::load::Part>);
+        let model = LinearModel::of_mesh(mesh);
+        let run = LineRun {
+            wires: (line.wires.iter().zip(states))
+                .map(|(w, state)| RunWire {
+                    name: w.name.clone(),
+                    kind: w.kind,
+                    section: w.section.clone(),
+                    state,
+                })
+                .collect(),
+            ground: line.ground.clone(),
+            clearance: line.clearance,
+        };
+        let (section, state) = (first.clone(), run.wires[0].state.clone());
+        Self::about(section, solver, state, model, aero, Some(run))
+    }
+
+    /// The run of `model` (of `section` about `state`, or of `line`'s
+    /// wires) under `aero` (none: free vibration): its modes and damping,
+    /// the step, the start's checks.
+    fn about(
+        section: Section,
+        solver: Solver,
+        state: StaticState,
+        mut model: LinearModel,
+        aero: Option<Box<dyn crate::load::Part>>,
+        line: Option<LineRun>,
+    ) -> Result<Self, Error> {
         let count = MODES.min(model.dof_count());
         let (modes, damping) = modal::with_damping(&model, &section, count, count)
             .map_err(|e| crate::validity::explain_uplift(&section, &state, e))?;
         model.set_damping(damping);
         let mut loads = Loads::new(model.dof_count());
-        if let Some(aero) = crate::load::aerodynamic(&section, &state, &model.mesh) {
+        if let Some(aero) = aero {
             loads.push_boxed(aero);
         }
         let (dt, step_choice) = match solver.dt {
@@ -389,7 +500,17 @@ impl Transient {
             dt,
             step_choice,
             monitor_window: None,
+            line,
         })
+    }
+
+    /// The section and static state of every wire, in the mesh's order:
+    /// the section's own for a section.
+    pub fn wires(&self) -> Vec<(&Section, &StaticState)> {
+        match &self.line {
+            Some(line) => (line.wires.iter()).map(|w| (&w.section, &w.state)).collect(),
+            None => vec![(&self.section, &self.state)],
+        }
     }
 
     /// Number of steps to cover the duration (a whole number of them, checked
@@ -420,8 +541,17 @@ impl Transient {
     /// case's `[[monitor]]` points.
     pub fn monitors(&self) -> Vec<Monitor> {
         let mesh = &self.model.mesh;
+        let label = |j: usize| {
+            let line = self.line.as_ref()?;
+            let w = mesh.line_of_span(j);
+            let local = j - mesh.line(w).spans.start;
+            Some(format!("{} span {} mid-span", line.wires[w].name, local + 1))
+        };
         (0..mesh.spans.len())
-            .map(|j| Monitor::midspan(mesh, j))
+            .map(|j| match label(j) {
+                Some(l) => Monitor::midspan(mesh, j).with_label(l),
+                None => Monitor::midspan(mesh, j),
+            })
             .chain(self.section.monitors.iter().map(|p| {
                 Monitor::at_position(mesh, p.span, p.position).with_label(p.label.clone())
             }))
@@ -563,7 +693,7 @@ impl Transient {
         mut progress: impl FnMut(f64),
     ) -> Result<Outcome, Error> {
         let mut sampler = Sampler::new(self, stepper)?;
-        let mut tensions = SpanTensions::new(&self.model, &self.state);
+        let mut tensions = SpanTensions::new(&self.model, &self.wires());
         let mut state = State::at_rest(self.model.dof_count());
         state.q = self.initial_displacement();
         state.v = self.initial_velocity();
@@ -628,14 +758,16 @@ struct SpanTensions<'a> {
 }
 
 impl<'a> SpanTensions<'a> {
-    fn new(model: &'a LinearModel, state: &StaticState) -> Self {
+    /// Of `model`, meshed from `wires`' sections about their states.
+    fn new(model: &'a LinearModel, wires: &[(&Section, &StaticState)]) -> Self {
         let scale = (model.mesh.spans.iter())
             .map(|s| (s.ea / s.effective_length).sqrt())
             .collect();
-        let end_ratio = (state.spans.iter())
+        let spans = || wires.iter().flat_map(|(_, state)| state.spans.iter());
+        let end_ratio = spans()
             .map(|s| s.max_tension().0 / s.catenary.horizontal)
             .collect();
-        let static_max: Vec<f64> = state.spans.iter().map(|s| s.max_tension().0).collect();
+        let static_max: Vec<f64> = spans().map(|s| s.max_tension().0).collect();
         Self {
             lowrank: &model.lowrank,
             scale,
@@ -671,6 +803,8 @@ struct Sampler {
     support_reactions: Vec<[f64; 3]>,
     peaks: ReactionRecord,
     guards: RunTracker,
+    /// Of a line; `None` for a section.
+    clearances: Option<ClearanceTracker>,
 }
 
 impl Sampler {
@@ -685,8 +819,10 @@ impl Sampler {
             })
             .collect();
         let mesh = &run.model.mesh;
-        let reactions = SupportReactions::new(&run.section, &run.state, &run.model);
-        let left_supports = run.section.supports[..mesh.spans.len()].iter();
+        let wires = run.wires();
+        let reactions = SupportReactions::of_wires(&wires, &run.model);
+        let left_supports = (wires.iter())
+            .flat_map(|(section, state)| section.supports[..state.spans.len()].iter());
         let envelope = Envelope::new(
             mesh,
             left_supports.map(|s| s.x).collect(),
@@ -700,7 +836,8 @@ impl Sampler {
             support_loads: vec![[0.0; 3]; reactions.len()],
             support_reactions: vec![[0.0; 3]; reactions.len()],
             peaks: ReactionRecord::new(&reactions.kinds, &reactions.statics, window),
-            guards: RunTracker::new(&run.section, &run.state, mesh),
+            guards: RunTracker::of_wires(&wires, mesh),
+            clearances: run.line.as_ref().map(|l| ClearanceTracker::new(mesh, l)),
             reactions,
         })
     }
@@ -729,6 +866,9 @@ impl Sampler {
         self.reactions.add_static(reactions);
         self.peaks.record(state.t, reactions);
         self.guards.record(state.t, &state.q, h, reactions);
+        if let Some(c) = &mut self.clearances {
+            c.record(state.t, &state.q);
+        }
         sink.reactions(state.t, reactions)?;
         sink.sample(state.t, &state.q, &state.v, h)
     }
@@ -747,10 +887,9 @@ impl Sampler {
             self.peaks.settle(&self.monitors, METRIC_CYCLES);
         }
         let validity = self.guards.finish(
-            &run.section,
+            &run.wires(),
             &run.solver,
             run.dt,
-            &run.state,
             &self.envelope,
             &self.monitors,
         );
@@ -763,6 +902,7 @@ impl Sampler {
             load_passes: stepper.load_passes().filter(|_| !run.loads.is_empty()),
             failure,
             validity,
+            clearances: self.clearances.map_or(Vec::new(), ClearanceTracker::finish),
         }
     }
 }

@@ -119,12 +119,21 @@ impl SupportReactions {
     /// # Panics
     /// If the model does not belong to the section and state.
     pub fn new(section: &Section, state: &StaticState, model: &LinearModel) -> Self {
+        Self::of_wires(&[(section, state)], model)
+    }
+
+    /// The reaction terms of `model`, the mesh of a line whose wires (in
+    /// its order) are meshed from `wires`' sections about their states
+    /// (issue 23): every wire's supports in turn, wire after wire.
+    ///
+    /// # Panics
+    /// If the model does not belong to the wires.
+    pub fn of_wires(wires: &[(&Section, &StaticState)], model: &LinearModel) -> Self {
         let mesh = &model.mesh;
-        let spans = mesh.spans.len();
-        assert!(section.supports.len() == spans + 1 && state.spans.len() == spans);
-        let mut supports = Vec::with_capacity(spans + 1);
-        let mut statics = Vec::with_capacity(spans + 1);
-        let mut kinds = Vec::with_capacity(spans + 1);
+        let count: usize = wires.iter().map(|(s, _)| s.supports.len()).sum();
+        let mut supports = Vec::with_capacity(count);
+        let mut statics = Vec::with_capacity(count);
+        let mut kinds = Vec::with_capacity(count);
         let attached = |node: usize| -> Vec<Arc<dyn Element>> {
             // The cables and spans touching the node, copied into shared
             // elements (only those: a section has many cables).
@@ -141,15 +150,23 @@ impl SupportReactions {
                 .chain(attachments.cloned())
                 .collect()
         };
-        for (i, support) in section.supports.iter().enumerate() {
-            let node = mesh.support_node(i);
-            let mut stretch = Vec::new();
-            let mut pull = [0.0; 3];
-            // The span to the left ends here, the span to the right starts here.
-            for (j, end) in [(i.wrapping_sub(1), 1), (i, 0)] {
-                let Some(span) = mesh.spans.get(j) else {
-                    continue;
+        for (w, (section, state)) in wires.iter().enumerate() {
+            let first = mesh.line(w).spans.start;
+            let spans = state.spans.len();
+            assert!(section.supports.len() == spans + 1 && mesh.line(w).spans.len() == spans);
+            for (i, support) in section.supports.iter().enumerate() {
+                let node = match i < spans {
+                    true => mesh.spans[first + i].nodes.start,
+                    false => mesh.spans[first + i - 1].nodes.end - 1,
                 };
+                let mut stretch = Vec::new();
+                let mut pull = [0.0; 3];
+                // The span to the left ends here, the span to the right starts here.
+                for (j, end) in [(i.wrapping_sub(1), 1), (i, 0)] {
+                    if j >= spans {
+                        continue;
+                    }
+                    let span = &mesh.spans[first + j];
                 let e = if end == 1 {
                     span.elements.end - 1
                 } else {
@@ -160,7 +177,7 @@ impl SupportReactions {
                 let sign = if end == 0 { 1.0 } else { -1.0 };
                 let s = element.cable.slope;
                 stretch.push((
-                    j,
+                    first + j,
                     [0, 1, 2].map(|c| sign * (span.chord[c] + s * span.in_plane[c])),
                 ));
                 let st = &state.spans[j];
@@ -191,6 +208,7 @@ impl SupportReactions {
             });
             statics.push(pull);
             kinds.push(kind);
+            }
         }
         let damping = &model.structural_damping;
         let modal = match &damping.modal {

@@ -69,6 +69,15 @@ fn sub(a: Vec3, b: Vec3) -> Vec3 {
     [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
 }
 
+/// An extreme not reached yet, at `value`.
+fn empty(value: f64) -> Extreme {
+    Extreme {
+        value,
+        time: 0.0,
+        at: 0.0,
+    }
+}
+
 /// Keeps `value` at `(time, at)` in `worst` when `better` says it beats it.
 fn keep(worst: &mut Extreme, value: f64, time: f64, at: f64, better: fn(f64, f64) -> bool) {
     if better(value, worst.value) {
@@ -80,14 +89,40 @@ impl RunTracker {
     /// The guards of `mesh`, meshed from `section` about `state`, before
     /// any sample.
     pub fn new(section: &Section, state: &StaticState, mesh: &Mesh) -> Self {
-        let empty = |value: f64| Extreme {
-            value,
-            time: 0.0,
-            at: 0.0,
-        };
+        Self::of_wires(&[(section, state)], mesh)
+    }
+
+    /// The guards of `mesh`, the mesh of a line whose wires (in its order)
+    /// are meshed from `wires`' sections about their states (issue 23):
+    /// every wire's spans and strings in turn, the strings numbered by the
+    /// line's supports, wire after wire.
+    pub fn of_wires(wires: &[(&Section, &StaticState)], mesh: &Mesh) -> Self {
+        let left: Vec<f64> = (wires.iter())
+            .flat_map(|(section, state)| section.supports[..state.spans.len()].iter().map(|s| s.x))
+            .collect();
+        let mut tracker = Self::spans_of(mesh, &left);
+        let mut offset = 0;
+        for (section, state) in wires {
+            let strings = string_axial_forces(section, state).into_iter();
+            tracker.strings.extend(strings.map(|mut state| {
+                state.support += offset;
+                StringTracker {
+                    state,
+                    min_axial: empty(f64::INFINITY),
+                    compression_from: None,
+                }
+            }));
+            offset += section.supports.len();
+        }
+        tracker
+    }
+
+    /// The span guards of `mesh`, whose span j's left support is at x =
+    /// `left[j]` (m); no strings.
+    fn spans_of(mesh: &Mesh, left: &[f64]) -> Self {
         let spans = (mesh.spans.iter().enumerate())
             .map(|(j, span)| {
-                let left = section.supports[j].x;
+                let left = left[j];
                 let position = |k: usize| {
                     let n = &mesh.nodes[k];
                     [n.x, n.y, n.z]
@@ -128,15 +163,10 @@ impl RunTracker {
                 }
             })
             .collect();
-        let strings = string_axial_forces(section, state)
-            .into_iter()
-            .map(|state| StringTracker {
-                state,
-                min_axial: empty(f64::INFINITY),
-                compression_from: None,
-            })
-            .collect();
-        Self { spans, strings }
+        Self {
+            spans,
+            strings: Vec::new(),
+        }
     }
 
     /// Takes the sample at `t` (s) into account: DOF displacements `q` (m),
@@ -176,13 +206,16 @@ impl RunTracker {
     /// the step `dt` (s) and `solver`'s output interval.
     pub fn finish(
         self,
-        section: &Section,
+        wires: &[(&Section, &StaticState)],
         solver: &Solver,
         dt: f64,
-        state: &StaticState,
         envelope: &Envelope,
         monitors: &[Monitor],
     ) -> Validity {
+        let sags: Vec<f64> = (wires.iter())
+            .flat_map(|(_, state)| state.spans.iter().map(|s| s.sag()))
+            .collect();
+        let elements_per_span = wires[0].0.elements_per_span;
         let frequencies: Vec<(usize, f64)> = monitors
             .iter()
             .filter_map(|m| m.metrics(METRIC_CYCLES).map(|o| (m.span, o.frequency)))
@@ -190,7 +223,7 @@ impl RunTracker {
         let envelopes = envelope.spans();
         let spans = (self.spans.into_iter().zip(envelopes).enumerate())
             .map(|(j, (s, e))| {
-                let sag = state.spans[j].sag();
+                let sag = sags[j];
                 // A still span (no loops) has no orbit to resolve.
                 let moving = e.last.filter(|w| w.loops > 0);
                 let fastest = (frequencies.iter())
@@ -209,7 +242,7 @@ impl RunTracker {
                     above_chord: s.above_chord,
                     chord_from: s.chord_from,
                     elements_per_loop: moving
-                        .map(|w| section.elements_per_span as f64 / w.loops as f64),
+                        .map(|w| elements_per_span as f64 / w.loops as f64),
                     steps_per_period: steps,
                     samples_per_period: steps.map(|n| n / solver.output_every as f64),
                 }
