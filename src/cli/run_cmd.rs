@@ -7,8 +7,8 @@
 use super::run_files::Both;
 pub(super) use super::run_files::Files;
 pub(super) use super::run_report::print_reactions;
-use super::run_report::{report, summarise};
 pub use super::run_report::RunSummary;
+use super::run_report::{report, summarise};
 use crate::error::{Error, Result};
 use crate::model::solver::Geometry;
 use crate::model::Section;

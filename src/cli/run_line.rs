@@ -227,7 +227,15 @@ fn report(s: &LineRunSummary, json: bool) -> Result<()> {
 /// per wire and span.
 fn print_orbits(s: &LineRunSummary) {
     let header = [
-        "wire", "span", "vert p-p", "horiz p-p", "f", "state", "env p-p", "max T", "min T",
+        "wire",
+        "span",
+        "vert p-p",
+        "horiz p-p",
+        "f",
+        "state",
+        "env p-p",
+        "max T",
+        "min T",
     ];
     let units = ["", "", "[m]", "[m]", "[Hz]", "", "[m]", "[N]", "[N]"];
     for row in [header, units] {
@@ -272,7 +280,16 @@ fn print_clearances(rows: &[RunClearance]) {
     println!("clearances over the run (least distance at the output samples, on the mesh's nodes)");
     println!(
         "{:>15} {:>8} {:>8} {:>4} {:>13} {:>9} {:>9} {:>9} {:>9} {:>9} {:>6}",
-        "check", "from", "to", "span", "distance [m]", "t [s]", "x [m]", "y [m]", "z [m]", "need [m]",
+        "check",
+        "from",
+        "to",
+        "span",
+        "distance [m]",
+        "t [s]",
+        "x [m]",
+        "y [m]",
+        "z [m]",
+        "need [m]",
         "check"
     );
     for r in rows {

@@ -67,7 +67,6 @@ pub struct RunSummary {
     starts: Option<crate::transient::StartsReport>,
 }
 
-
 impl RunSummary {
     /// `(steps, max_tension N, time s)`, the result file's attributes of
     /// `/transient`.
@@ -447,7 +446,6 @@ pub(super) fn summarise(
         starts: starts.clone(),
     }
 }
-
 
 /// The suffix of monitor row `k` of a table whose first `spans` rows are
 /// the mid-spans, one per span: empty for those, the `[[monitor]]`'s label

@@ -38,9 +38,9 @@ use crate::integrate::{stability, State, Structure};
 use crate::load::{Forcing, Loads};
 use crate::mesh::{DofKind, Mesh};
 use crate::modal::{self, Modes};
-use crate::model::solver::{InitialKind, Scheme, Solver};
 use crate::model::clearance::{Clearance, Ground};
 use crate::model::line::{Line, WireKind};
+use crate::model::solver::{InitialKind, Scheme, Solver};
 use crate::model::Section;
 use crate::orbit::OrbitMetrics;
 use crate::statics::{self, StaticState};
@@ -419,7 +419,9 @@ impl Transient {
             .collect();
         let label = |w: usize| line.wires[w].section.label.clone();
         let mesh = Mesh::joined(parts.clone(), &line.spacers, label)?;
-        let wires: Vec<_> = (line.wires.iter().map(|w| &w.section)).zip(&states).collect();
+        let wires: Vec<_> = (line.wires.iter().map(|w| &w.section))
+            .zip(&states)
+            .collect();
         let aero = crate::load::aerodynamic_line(&wires, &parts, &mesh.lines)
             .map(|l| Box::new(l) as Box<dyn crate::load::Part>);
         let model = LinearModel::of_mesh(mesh);
@@ -508,7 +510,9 @@ impl Transient {
     /// the section's own for a section.
     pub fn wires(&self) -> Vec<(&Section, &StaticState)> {
         match &self.line {
-            Some(line) => (line.wires.iter()).map(|w| (&w.section, &w.state)).collect(),
+            Some(line) => (line.wires.iter())
+                .map(|w| (&w.section, &w.state))
+                .collect(),
             None => vec![(&self.section, &self.state)],
         }
     }
@@ -545,7 +549,11 @@ impl Transient {
             let line = self.line.as_ref()?;
             let w = mesh.line_of_span(j);
             let local = j - mesh.line(w).spans.start;
-            Some(format!("{} span {} mid-span", line.wires[w].name, local + 1))
+            Some(format!(
+                "{} span {} mid-span",
+                line.wires[w].name,
+                local + 1
+            ))
         };
         (0..mesh.spans.len())
             .map(|j| match label(j) {

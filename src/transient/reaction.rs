@@ -167,47 +167,47 @@ impl SupportReactions {
                         continue;
                     }
                     let span = &mesh.spans[first + j];
-                let e = if end == 1 {
-                    span.elements.end - 1
-                } else {
-                    span.elements.start
+                    let e = if end == 1 {
+                        span.elements.end - 1
+                    } else {
+                        span.elements.start
+                    };
+                    let element = &mesh.cables[e];
+                    assert_eq!(element.nodes[end], node);
+                    let sign = if end == 0 { 1.0 } else { -1.0 };
+                    let s = element.cable.slope;
+                    stretch.push((
+                        first + j,
+                        [0, 1, 2].map(|c| sign * (span.chord[c] + s * span.in_plane[c])),
+                    ));
+                    let st = &state.spans[j];
+                    let cat = &st.catenary;
+                    let p = if end == 0 {
+                        st.plane.to_global(cat.horizontal, -cat.vertical_left)
+                    } else {
+                        st.plane.to_global(-cat.horizontal, -cat.vertical_right())
+                    };
+                    add(&mut pull, p);
+                }
+                let (string_mass, kind) = match support.kind {
+                    SupportKind::DeadEnd => (0.0, "dead-end"),
+                    SupportKind::Suspension { mass, .. } => (mass, "suspension"),
                 };
-                let element = &mesh.cables[e];
-                assert_eq!(element.nodes[end], node);
-                let sign = if end == 0 { 1.0 } else { -1.0 };
-                let s = element.cable.slope;
-                stretch.push((
-                    first + j,
-                    [0, 1, 2].map(|c| sign * (span.chord[c] + s * span.in_plane[c])),
-                ));
-                let st = &state.spans[j];
-                let cat = &st.catenary;
-                let p = if end == 0 {
-                    st.plane.to_global(cat.horizontal, -cat.vertical_left)
-                } else {
-                    st.plane.to_global(-cat.horizontal, -cat.vertical_right())
-                };
-                add(&mut pull, p);
-            }
-            let (string_mass, kind) = match support.kind {
-                SupportKind::DeadEnd => (0.0, "dead-end"),
-                SupportKind::Suspension { mass, .. } => (mass, "suspension"),
-            };
-            pull[2] -= string_mass * section.gravity;
-            for (p, d) in pull.iter_mut().zip(section.string_drag(i)) {
-                *p += d;
-            }
-            let clamp = mesh.dofs.with_directions(node).collect();
-            supports.push(SupportTerms {
-                node,
-                elements: attached(node),
-                stretch,
-                string_mass,
-                clamp,
-                modal: Vec::new(),
-            });
-            statics.push(pull);
-            kinds.push(kind);
+                pull[2] -= string_mass * section.gravity;
+                for (p, d) in pull.iter_mut().zip(section.string_drag(i)) {
+                    *p += d;
+                }
+                let clamp = mesh.dofs.with_directions(node).collect();
+                supports.push(SupportTerms {
+                    node,
+                    elements: attached(node),
+                    stretch,
+                    string_mass,
+                    clamp,
+                    modal: Vec::new(),
+                });
+                statics.push(pull);
+                kinds.push(kind);
             }
         }
         let damping = &model.structural_damping;

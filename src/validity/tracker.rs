@@ -241,8 +241,7 @@ impl RunTracker {
                     peak_to_peak_over_sag: e.last.map(|w| w.vertical_peak_to_peak / sag),
                     above_chord: s.above_chord,
                     chord_from: s.chord_from,
-                    elements_per_loop: moving
-                        .map(|w| elements_per_span as f64 / w.loops as f64),
+                    elements_per_loop: moving.map(|w| elements_per_span as f64 / w.loops as f64),
                     steps_per_period: steps,
                     samples_per_period: steps.map(|n| n / solver.output_every as f64),
                 }
