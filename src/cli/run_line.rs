@@ -67,8 +67,9 @@ struct LineRunSummary {
     complete: bool,
     failure: Option<String>,
     metric_cycles: usize,
-    /// Where the run left the range of the linear model; its spans and
-    /// strings numbered along the line, wire after wire.
+    /// Where the run left the range of the linear model; its `spans` and
+    /// `strings` numbered along the line, wire after wire (its warnings
+    /// name the wire).
     validity: crate::validity::Validity,
 }
 
@@ -152,6 +153,12 @@ fn summarise(
             }
         })
         .collect();
+    let names: Vec<&str> = line.wires.iter().map(|w| w.name.as_str()).collect();
+    let spans = mesh.line(0).spans.len();
+    let mut validity = o.validity.clone();
+    for warning in &mut validity.warnings {
+        *warning = on_wire(warning, &names, spans);
+    }
     let time = (o.monitors.first())
         .and_then(|m| m.time.last().copied())
         .unwrap_or(0.0);
@@ -168,19 +175,36 @@ fn summarise(
         complete: failure.is_none(),
         failure,
         metric_cycles: METRIC_CYCLES,
-        validity: o.validity.clone(),
+        validity,
     }
+}
+
+/// `warning` of the line's validity guards (`span 7: …`, `support 4: …`,
+/// numbered along the line) with its span or support named on its wire
+/// (`wire \`shield\` span 1: …`): `names` the wires, `spans` per wire.
+fn on_wire(warning: &str, names: &[&str], spans: usize) -> String {
+    for (word, per) in [("span ", spans), ("support ", spans + 1)] {
+        let Some((number, rest)) = warning.strip_prefix(word).and_then(|w| w.split_once(':'))
+        else {
+            continue;
+        };
+        if let Ok(g) = number.parse::<usize>() {
+            let (w, local) = ((g - 1) / per, (g - 1) % per + 1);
+            return format!("wire `{}` {word}{local}:{rest}", names[w]);
+        }
+    }
+    warning.to_string()
 }
 
 /// Prints `s` (JSON or tables) and its warnings.
 fn report(s: &LineRunSummary, json: bool) -> Result<()> {
     for line in &s.validity.warnings {
-        eprintln!("gallop: warning: {line} (spans numbered along the line, wire after wire)");
+        eprintln!("gallop: warning: {line}");
     }
     for c in s.clearances.iter().filter(|c| c.least.pass == Some(false)) {
         let c = (&c.least, c.time);
         eprintln!(
-            "gallop: warning: span {}: the clearance {} to {} came down to {:.3} m at x = {:.3} m, \
+            "gallop: warning: span {}: the clearance from {} to {} came down to {:.3} m at x = {:.3} m, \
              t = {:.3} s, below the required {:.3} m ([clearance] {})",
             c.0.span,
             c.0.from,
