@@ -19,10 +19,10 @@ struct StopFlag(&'static AtomicBool);
 
 impl Sink for StopFlag {
     fn sample(&mut self, _: f64, _: &[f64], _: &[f64], _: &[f64]) -> Result<()> {
-        match self.0.load(Ordering::Relaxed) {
-            true => Err(Error::Interrupted(String::new())),
-            false => Ok(()),
+        if self.0.load(Ordering::Relaxed) {
+            return Err(Error::Interrupted(String::new()));
         }
+        Ok(())
     }
 }
 

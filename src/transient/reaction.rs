@@ -155,9 +155,10 @@ impl SupportReactions {
             let spans = state.spans.len();
             assert!(section.supports.len() == spans + 1 && mesh.line(w).spans.len() == spans);
             for (i, support) in section.supports.iter().enumerate() {
-                let node = match i < spans {
-                    true => mesh.spans[first + i].nodes.start,
-                    false => mesh.spans[first + i - 1].nodes.end - 1,
+                let node = if i < spans {
+                    mesh.spans[first + i].nodes.start
+                } else {
+                    mesh.spans[first + i - 1].nodes.end - 1
                 };
                 let mut stretch = Vec::new();
                 let mut pull = [0.0; 3];
