@@ -138,7 +138,7 @@ fn summarise(
                     .filter(|e| own.contains(&(e.span - 1)))
                     .map(|e| SpanEnvelope {
                         span: local(e.span),
-                        ..e.clone()
+                        ..*e
                     })
                     .collect(),
                 max_tension_per_span: o.max_tension[own.clone()].to_vec(),
