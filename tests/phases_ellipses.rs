@@ -162,12 +162,23 @@ fn a_one_phase_case_keeps_its_json_without_overlaps() {
 #[test]
 fn single_conductor_commands_refuse_a_line_naming_the_key() {
     // `gallop modes` reads a line since issue 23's interphase spacers
-    // (tests/phases_spacer.rs); `run` does not yet.
-    let (code, stdout, stderr) = gallop(&["run", LINE]);
+    // (tests/phases_spacer.rs), `stability` and `run` since its line
+    // analyses (tests/phases_stability.rs, tests/phases_run.rs); `sweep`
+    // does not yet.
+    let out = std::env::temp_dir().join(format!("gallop-line-sweep-{}.csv", std::process::id()));
+    let (code, stdout, stderr) = gallop(&[
+        "sweep",
+        LINE,
+        "--wind",
+        "10:12:2",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
     assert_eq!(code, 2, "{stderr}");
     assert!(stdout.is_empty());
     assert!(
         stderr.contains("`phase`") && !stderr.contains("panicked"),
         "{stderr}"
     );
+    assert!(!out.exists(), "a refused sweep wrote {}", out.display());
 }

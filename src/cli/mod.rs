@@ -177,6 +177,30 @@ pub fn exit_code(e: &Error) -> u8 {
 /// unit slip, a clamp below the ground, a wind above any design storm) and,
 /// given its static state, of a string longer than the sag. Called once
 /// the solve succeeded; a failed one carries them as its likely cause.
+/// The required distance and the verdict of a clearance, as the tables
+/// print them ("-" when `[clearance]` gives no requirement).
+fn clearance_verdict(required: Option<f64>, pass: Option<bool>) -> (String, &'static str) {
+    match (required, pass) {
+        (Some(r), Some(p)) => (format!("{r:.3}"), if p { "pass" } else { "FAIL" }),
+        _ => ("-".to_string(), "-"),
+    }
+}
+
+/// What joins a line's wires, as the tables' headers say it: the count
+/// ("4 bundle spacers") and the joints' name.
+fn line_joints(line: &crate::model::line::Line) -> (String, &'static str) {
+    match &line.bundle {
+        Some(b) => (
+            format!("{} bundle spacers", b.spacers.len()),
+            "the bundle's spacers",
+        ),
+        None => (
+            format!("{} interphase spacers", line.spacers.len()),
+            "the interphase spacers",
+        ),
+    }
+}
+
 fn warn_implausible(section: &crate::model::Section, state: Option<&crate::statics::StaticState>) {
     use crate::validity::plausibility;
     let mut found = plausibility::check(section);

@@ -286,16 +286,7 @@ fn run_line(line: &Line, count: usize, json: bool) -> Result<()> {
         return Ok(());
     }
     let names: Vec<&str> = line.wires.iter().map(|w| w.name.as_str()).collect();
-    let (joints, joined) = match &line.bundle {
-        Some(b) => (
-            format!("{} bundle spacers", b.spacers.len()),
-            "the bundle's spacers",
-        ),
-        None => (
-            format!("{} interphase spacers", line.spacers.len()),
-            "the interphase spacers",
-        ),
-    };
+    let (joints, joined) = super::line_joints(line);
     println!(
         "{} ({} wires, {joints}, {} DOFs)",
         line.title,

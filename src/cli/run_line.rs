@@ -318,10 +318,7 @@ fn print_clearances(rows: &[RunClearance]) {
     );
     for r in rows {
         let c = &r.least;
-        let (need, check) = match (c.required, c.pass) {
-            (Some(r), Some(p)) => (format!("{r:.3}"), if p { "pass" } else { "FAIL" }),
-            _ => ("-".to_string(), "-"),
-        };
+        let (need, check) = super::clearance_verdict(c.required, c.pass);
         println!(
             "{:>15} {:>8} {:>8} {:>4} {:>13.3} {:>9.3} {:>9.3} {:>9.3} {:>9.3} {:>9} {:>6}",
             c.check.name(),

@@ -677,16 +677,7 @@ fn run_line(
         return Ok(());
     }
     let names: Vec<&str> = report.phases.iter().map(String::as_str).collect();
-    let (joints, joined) = match &line.bundle {
-        Some(b) => (
-            format!("{} bundle spacers", b.spacers.len()),
-            "the bundle's spacers",
-        ),
-        None => (
-            format!("{} interphase spacers", line.spacers.len()),
-            "the interphase spacers",
-        ),
-    };
+    let (joints, joined) = super::line_joints(line);
     println!(
         "{} ({} wires, {joints}, {} DOFs)",
         report.title,

@@ -294,10 +294,7 @@ fn print_clearances(r: &StaticReport) {
         let Some(c) = &s.ground_clearance else {
             continue;
         };
-        let (need, check) = match (c.required, c.pass) {
-            (Some(r), Some(p)) => (format!("{r:.3}"), if p { "pass" } else { "FAIL" }),
-            _ => ("-".to_string(), "-"),
-        };
+        let (need, check) = super::clearance_verdict(c.required, c.pass);
         println!(
             "{:>4} {:>13.3} {:>9.3} {:>9.3} {:>12.3} {:>9} {:>6}",
             s.index, c.distance, c.x, c.z, c.ground_z, need, check
@@ -512,10 +509,7 @@ fn print_line(r: &LineReport) {
         "check"
     );
     for c in &r.clearances {
-        let (need, check) = match (c.required, c.pass) {
-            (Some(r), Some(p)) => (format!("{r:.3}"), if p { "pass" } else { "FAIL" }),
-            _ => ("-".to_string(), "-"),
-        };
+        let (need, check) = super::clearance_verdict(c.required, c.pass);
         println!(
             "{:>15} {:>8} {:>8} {:>4} {:>13.3} {:>9.3} {:>9.3} {:>9.3} {:>9.3} {:>9} {:>6}",
             c.check.name(),

@@ -212,9 +212,9 @@ impl Section {
             return Err(check.invalid(
                 "phase",
                 format!(
-                    "a line of {} wires ([[phase]] tables): `gallop static`, `gallop \
-                     ellipses` and `gallop modes` read it; this command reads \
-                     single-conductor cases only for now",
+                    "a line of {} wires ([[phase]] tables): `gallop static`, `modes`, \
+                     `stability`, `run` and `ellipses` read it (and `gallop.Line` in \
+                     Python); this command reads single-conductor cases only for now",
                     case.phases.len()
                 ),
             ));
