@@ -18,9 +18,10 @@ use std::sync::atomic::{AtomicBool, Ordering};
 struct StopFlag(&'static AtomicBool);
 
 impl Sink for StopFlag {
-    fn sample(&mut self, _: f64, _: &[f64], _: &[f64], _: &[f64]) -> Result<()> {
+    fn sample(&mut self, t: f64, _: &[f64], _: &[f64], _: &[f64]) -> Result<()> {
         if self.0.load(Ordering::Relaxed) {
-            return Err(Error::Interrupted(String::new()));
+            // As a section's run says it (no result files to mark).
+            return Err(Error::Interrupted(format!("stopped at t = {t:.2} s")));
         }
         Ok(())
     }
